@@ -1,0 +1,2 @@
+# Benchmark programs (never run as tests; results recorded in bench/README.md).
+# Add each bench_<name>.cpp here.

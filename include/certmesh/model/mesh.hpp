@@ -1,0 +1,54 @@
+// certmesh/model/mesh.hpp — the output: a mesh of order-n Bézier triangles.
+//
+// Mirrors the exact mesh JSON of FORMATS.md: shared control points stored once,
+// each element references its (n+1)(n+2)/2 control points in the Bézier-triangle
+// order of bezier/triangle.hpp (corners v0, v1, v2 counter-clockwise).
+// curve_edges lists element edges lying on input curves: local edge l runs from
+// v_l to v_{(l+1) mod 3}; its control points equal input curve `curve` restricted
+// to [t0, t1] (t0 > t1 when the edge runs against the curve).
+#pragma once
+
+#include "certmesh/bezier/triangle.hpp"
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace certmesh {
+
+enum class ElementTag { Corner, Curve, Free };
+
+const char* to_string(ElementTag tag);                       // "corner", "curve", "free"
+std::optional<ElementTag> element_tag_from_string(const std::string& s);
+
+struct MeshElement {
+  std::vector<std::size_t> nodes;       // indices into Mesh::points
+  ElementTag tag = ElementTag::Free;
+  int region = 0;
+  std::optional<Rational> sj_lower;     // certified scaled Jacobian lower bound
+  std::optional<Rational> mips_upper;   // certified MIPS upper bound (vs equilateral)
+};
+
+struct CurveEdge {
+  std::size_t curve = 0;   // index in the input curve array
+  Rational t0, t1;
+  std::size_t triangle = 0;
+  int edge = 0;            // local edge 0, 1, 2
+};
+
+struct Mesh {
+  int order = 1;
+  std::vector<Point2> points;
+  std::vector<MeshElement> triangles;
+  std::vector<CurveEdge> curve_edges;
+  // Free-form, deterministic (sorted) key/values: "mu", "rho", "tan_phi", "lambda".
+  std::map<std::string, std::string> params;
+  // Provenance (FORMATS.md): certmesh version, input name and sha256, options.
+  std::map<std::string, std::string> provenance;
+
+  BezierTriangle element(std::size_t t) const;  // the control net of triangle t
+};
+
+}  // namespace certmesh

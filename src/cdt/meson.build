@@ -1,0 +1,7 @@
+# Module 'cdt' (see README Architecture). Add this module's .cpp files here.
+cdt_sources = files(
+)
+cdt_lib = static_library('certmesh_cdt', cdt_sources,
+  include_directories : inc, dependencies : [geom_dep])
+cdt_dep = declare_dependency(link_with : cdt_lib, include_directories : inc,
+  dependencies : [geom_dep])

@@ -1,0 +1,10 @@
+# The `certmesh` executable. Each subcommand is one cmd_<name>.cpp that registers
+# itself (command.hpp); add it to this list. It is compiled into the executable (not
+# a library) so that the static registrations are never dropped by the linker.
+cli_sources = files(
+  'main.cpp',
+)
+certmesh_exe = executable('certmesh', cli_sources,
+  cpp_args : ['-DCERTMESH_VERSION="' + meson.project_version() + '"'],
+  dependencies : [pipeline_dep, io_dep],
+  install : true)

@@ -1,0 +1,7 @@
+# Module 'exact' (see README Architecture). Add this module's .cpp files here.
+exact_sources = files(
+)
+exact_lib = static_library('certmesh_exact', exact_sources,
+  include_directories : inc, dependencies : [number_deps])
+exact_dep = declare_dependency(link_with : exact_lib, include_directories : inc,
+  dependencies : [number_deps])

@@ -1,0 +1,7 @@
+# Module 'io' (see README Architecture). Add this module's .cpp files here.
+io_sources = files(
+)
+io_lib = static_library('certmesh_io', io_sources,
+  include_directories : inc, dependencies : [model_dep, bezier_dep])
+io_dep = declare_dependency(link_with : io_lib, include_directories : inc,
+  dependencies : [model_dep, bezier_dep])

@@ -1,0 +1,7 @@
+# Module 'pipeline' (see README Architecture). Add this module's .cpp files here.
+pipeline_sources = files(
+)
+pipeline_lib = static_library('certmesh_pipeline', pipeline_sources,
+  include_directories : inc, dependencies : [envelope_dep, cdt_dep, quality_dep, model_dep])
+pipeline_dep = declare_dependency(link_with : pipeline_lib, include_directories : inc,
+  dependencies : [envelope_dep, cdt_dep, quality_dep, model_dep])

@@ -1,0 +1,7 @@
+# Module 'quality' (see README Architecture). Add this module's .cpp files here.
+quality_sources = files(
+)
+quality_lib = static_library('certmesh_quality', quality_sources,
+  include_directories : inc, dependencies : [bezier_dep])
+quality_dep = declare_dependency(link_with : quality_lib, include_directories : inc,
+  dependencies : [bezier_dep])

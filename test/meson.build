@@ -1,0 +1,47 @@
+# Test suites: one doctest executable per module suite (test_<suite>.cpp), plus
+# repository checks (scripts). A suite file is picked up when it exists, so modules
+# can land one at a time. Map: suite name -> dependency it links.
+doctest_dep = dependency('doctest', method : 'cmake',
+  fallback : ['doctest', 'doctest_dep'])
+
+test_main = static_library('certmesh_test_main', 'test_main.cpp',
+  dependencies : [doctest_dep])
+
+fs = import('fs')
+suites = {
+  'exact' : exact_dep,
+  'geom' : geom_dep,
+  'bezier_curve' : bezier_dep,
+  'bezier_triangle' : bezier_dep,
+  'quality' : quality_dep,
+  'cdt' : cdt_dep,
+  'refine' : cdt_dep,
+  'envelope' : envelope_dep,
+  'model' : model_dep,
+  'io' : io_dep,
+  'pipeline' : pipeline_dep,
+}
+foreach name, dep : suites
+  src = 'test_' + name + '.cpp'
+  if fs.exists(src)
+    exe = executable('test_' + name, src,
+      link_with : test_main, dependencies : [dep, doctest_dep],
+      cpp_args : ['-DCERTMESH_TEST_DATA="' + meson.current_source_dir() / 'data' + '"',
+                  '-DCERTMESH_SHARED_DATA="' + meson.project_source_root() / '..' / 'shared' / 'data' + '"'])
+    test(name, exe, timeout : 600)
+  endif
+endforeach
+
+# Repository rules (README "Rules"): no floating point, module include direction.
+test('no_floating_point', find_program('check_no_floating_point.sh'),
+  args : [meson.project_source_root()])
+test('include_direction', find_program('check_include_direction.sh'),
+  args : [meson.project_source_root()])
+
+# The CLI end to end (scripts that run the built `certmesh`).
+if fs.exists('cli_tests.sh')
+  test('cli', find_program('cli_tests.sh'),
+    args : [certmesh_exe.full_path(), meson.current_source_dir() / 'data',
+            meson.project_source_root()],
+    depends : certmesh_exe, timeout : 900)
+endif
