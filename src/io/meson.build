@@ -1,5 +1,6 @@
 # Module 'io' (see README Architecture). Add this module's .cpp files here.
 io_sources = files(
+  'atomic_file.cpp',
 )
 io_lib = static_library('certmesh_io', io_sources,
   include_directories : inc, dependencies : [model_dep, bezier_dep])
