@@ -1,5 +1,8 @@
 # Module 'exact' (see README Architecture). Add this module's .cpp files here.
 exact_sources = files(
+  'bits.cpp',
+  'decimal.cpp',
+  'sqrt_bounds.cpp',
 )
 exact_lib = static_library('certmesh_exact', exact_sources,
   include_directories : inc, dependencies : [number_deps])

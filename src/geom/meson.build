@@ -1,5 +1,9 @@
 # Module 'geom' (see README Architecture). Add this module's .cpp files here.
 geom_sources = files(
+  'angle.cpp',
+  'circumcenter.cpp',
+  'mips.cpp',
+  'segment.cpp',
 )
 geom_lib = static_library('certmesh_geom', geom_sources,
   include_directories : inc, dependencies : [exact_dep])

@@ -4,10 +4,12 @@
 //  orient2d(a, b, c)    > 0  iff a, b, c are counter-clockwise (left turn)
 //  incircle(a, b, c, d) > 0  iff d is strictly inside the circle through the CCW
 //                            triangle a, b, c (sign flips for a CW triangle)
-// Segment tests (point on segment, segment/segment relation) live here too.
+// Segment tests (point on segment, segment/segment relation) are in geom/segment.hpp,
+// included here so that one include gives all exact predicates.
 #pragma once
 
 #include "certmesh/geom/point.hpp"
+#include "certmesh/geom/segment.hpp"
 
 namespace certmesh {
 

@@ -1,0 +1,41 @@
+// certmesh/exact/bits.hpp — sizes, integer parts and dyadic rounding of exact numbers.
+//
+// DESIGN.md "Bit growth is the enemy": every point the mesher is free to move is
+// rounded to a dyadic grid 2^-m Z whose m comes from the local size (floor_log2 of a
+// squared radius). These functions are that machinery, in exact integer arithmetic.
+//
+// Conventions
+//  - bit_length(z) is the number of bits of |z| (0 for z = 0); for a Rational it is the
+//    larger of the numerator's and the denominator's bit lengths (a cost measure).
+//  - Dyadic grid of exponent m: the points k * 2^-m, k integer; m may be negative
+//    (coarse grids 2^|m| Z). Rounding goes to the nearest grid point, ties to the one
+//    with even k (so rounding never drifts in one direction).
+//  - floor_log2(x) for x > 0 is the largest integer e with 2^e <= x.
+// Preconditions violated by a caller (non-positive argument to floor_log2) are bugs,
+// reported with std::invalid_argument.
+#pragma once
+
+#include "certmesh/exact/number.hpp"
+
+#include <cstddef>
+
+namespace certmesh {
+
+std::size_t bit_length(const Integer& z);
+std::size_t bit_length(const Rational& r);
+
+// Exact 2^e for any integer e (negative e gives 1/2^|e|).
+Rational power_of_two(long e);
+
+Integer floor_to_integer(const Rational& x);
+Integer ceil_to_integer(const Rational& x);
+// Nearest integer, ties to even.
+Integer round_half_even(const Rational& x);
+
+// Nearest point of 2^-m Z, ties to even multiples.
+Rational round_to_dyadic(const Rational& x, long m);
+
+// Largest e with 2^e <= x; x must be > 0.
+long floor_log2(const Rational& x);
+
+}  // namespace certmesh

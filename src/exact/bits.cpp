@@ -1,0 +1,66 @@
+#include "certmesh/exact/bits.hpp"
+
+#include <gmp.h>
+
+#include <stdexcept>
+
+namespace certmesh {
+
+std::size_t bit_length(const Integer& z) {
+  if (z.is_zero()) return 0;
+  return mpz_sizeinbase(z.backend().data(), 2);
+}
+
+std::size_t bit_length(const Rational& r) {
+  const std::size_t n = bit_length(numerator_of(r));
+  const std::size_t d = bit_length(denominator_of(r));
+  return n > d ? n : d;
+}
+
+Rational power_of_two(long e) {
+  Integer p = 1;
+  const unsigned long shift = e >= 0 ? static_cast<unsigned long>(e) : 0UL - static_cast<unsigned long>(e);
+  mpz_mul_2exp(p.backend().data(), p.backend().data(), shift);
+  return e >= 0 ? Rational(p) : Rational(Integer(1), p);
+}
+
+Integer floor_to_integer(const Rational& x) {
+  Integer q;
+  mpz_fdiv_q(q.backend().data(), mpq_numref(x.backend().data()), mpq_denref(x.backend().data()));
+  return q;
+}
+
+Integer ceil_to_integer(const Rational& x) {
+  Integer q;
+  mpz_cdiv_q(q.backend().data(), mpq_numref(x.backend().data()), mpq_denref(x.backend().data()));
+  return q;
+}
+
+Integer round_half_even(const Rational& x) {
+  const Integer lo = floor_to_integer(x);
+  const Rational frac = x - Rational(lo);  // in [0, 1)
+  const Rational half(1, 2);
+  if (frac < half) return lo;
+  if (frac > half) return lo + 1;
+  return mpz_even_p(lo.backend().data()) ? lo : Integer(lo + 1);
+}
+
+Rational round_to_dyadic(const Rational& x, long m) {
+  return Rational(round_half_even(x * power_of_two(m))) * power_of_two(-m);
+}
+
+long floor_log2(const Rational& x) {
+  if (x.sign() <= 0) throw std::invalid_argument("floor_log2: argument must be positive");
+  const Integer p = numerator_of(x), q = denominator_of(x);
+  const long e0 = static_cast<long>(bit_length(p)) - static_cast<long>(bit_length(q));
+  // x lies in (2^(e0-1), 2^(e0+1)), so the answer is e0 or e0 - 1.
+  Integer lhs = p, rhs = q;
+  if (e0 >= 0) {
+    mpz_mul_2exp(rhs.backend().data(), rhs.backend().data(), static_cast<unsigned long>(e0));
+  } else {
+    mpz_mul_2exp(lhs.backend().data(), lhs.backend().data(), static_cast<unsigned long>(-e0));
+  }
+  return lhs >= rhs ? e0 : e0 - 1;
+}
+
+}  // namespace certmesh
