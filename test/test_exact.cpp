@@ -1,0 +1,311 @@
+// Tests of the exact kernel: decimal parse/print, bit lengths, dyadic rounding,
+// square-root brackets. Random data from fixed seeds; every check is an exact
+// property computed independently of the code under test.
+#include <doctest/doctest.h>
+
+#include "certmesh/exact/bits.hpp"
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
+#include "certmesh/exact/sqrt_bounds.hpp"
+
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace certmesh;
+
+namespace {
+
+// Uniform-ish integer with up to `bits` bits, random sign when `signed_`.
+Integer random_integer(std::mt19937& rng, int bits, bool signed_ = true) {
+  Integer z = 0;
+  const int used = std::uniform_int_distribution<int>(1, bits)(rng);
+  for (int i = 0; i < used; i += 16) z = z * 65536 + Integer(rng() & 0xffffu);
+  z = z % (Integer(1) << used);
+  if (signed_ && (rng() & 1u)) z = -z;
+  return z;
+}
+
+Rational random_rational(std::mt19937& rng, int bits) {
+  const Integer q = random_integer(rng, bits, false) + 1;
+  return Rational(random_integer(rng, bits), q);
+}
+
+Rational ten_to(long e) {
+  Rational r = 1;
+  for (long i = 0; i < (e >= 0 ? e : -e); ++i) r *= 10;
+  return e >= 0 ? r : Rational(1) / r;
+}
+
+Rational two_to(long e) {
+  Rational r = 1;
+  for (long i = 0; i < (e >= 0 ? e : -e); ++i) r *= 2;
+  return e >= 0 ? r : Rational(1) / r;
+}
+
+// floor(log10 |x|) by repeated multiplication, x != 0.
+long naive_decimal_exponent(const Rational& x) {
+  Rational a = abs(x);
+  long e = 0;
+  while (a >= 10) { a /= 10; ++e; }
+  while (a < 1) { a *= 10; --e; }
+  return e;
+}
+
+bool is_integer(const Rational& r) { return denominator_of(r) == 1; }
+
+}  // namespace
+
+TEST_CASE("parse_rational reads every accepted form exactly") {
+  CHECK(parse_rational("12") == Rational(12));
+  CHECK(parse_rational("-3/7") == Rational(-3, 7));
+  CHECK(parse_rational("+2") == Rational(2));
+  CHECK(parse_rational("0.125") == Rational(1, 8));
+  CHECK(parse_rational("-.5") == Rational(-1, 2));
+  CHECK(parse_rational("5.") == Rational(5));
+  CHECK(parse_rational("1e-3") == Rational(1, 1000));
+  CHECK(parse_rational("1.5E+10") == Rational(15000000000LL));
+  CHECK(parse_rational("-2.5e3") == Rational(-2500));
+  CHECK(parse_rational("6/4") == Rational(3, 2));
+  CHECK(parse_rational("-0") == Rational(0));
+  CHECK(parse_rational("0/5") == Rational(0));
+  CHECK(parse_rational("007.50") == Rational(15, 2));
+  CHECK(parse_rational("1e0000000000000000000000005") == Rational(100000));
+  CHECK(parse_rational("0.1") == Rational(1, 10));
+  CHECK(parse_integer("-123") == Integer(-123));
+  CHECK(parse_integer("+0") == Integer(0));
+}
+
+TEST_CASE("malformed numbers are InputErrors that quote the text") {
+  const std::vector<std::string> bad = {"",     " 1",   "1 ",    "abc", "1.2.3", "0x10", "inf",
+                                        "nan",  "1e",   "1e+",   "--1", "+-1",   "1/2/3", "1.5/2",
+                                        "1/0",  "1/-2", "/2",    "1/",  ".",     "-",     "e5",
+                                        "1e5.", "1,5",  "1e1e1", "٣",   "1/0x2", "1e100001"};
+  for (const auto& s : bad) {
+    CAPTURE(s);
+    bool thrown = false;
+    try {
+      parse_rational(s);
+    } catch (const InputError& e) {
+      thrown = true;
+      CHECK(std::string(e.what()).find("\"" + s + "\"") != std::string::npos);
+    }
+    CHECK(thrown);
+  }
+  for (const std::string s : {"1.5", "1e3", "1/2", "", "x", "--2"}) {
+    CAPTURE(s);
+    CHECK_THROWS_AS(parse_integer(s), InputError);
+  }
+}
+
+TEST_CASE("huge values parse exactly") {
+  std::mt19937 rng(11);
+  std::string digits = "9";
+  for (int i = 0; i < 400; ++i) digits += static_cast<char>('0' + rng() % 10);
+  CHECK(parse_rational(digits) == Rational(Integer(digits)));
+  CHECK(parse_rational("-" + digits + "/" + digits + "0") == Rational(-1, 10));
+  CHECK(parse_rational("1e100000") == Rational(pow(Integer(10), 100000)));
+  CHECK(parse_rational("-3e-100000") == Rational(Integer(-3), pow(Integer(10), 100000)));
+  CHECK(parse_rational("1." + digits + "e401") == Rational(Integer("1" + digits)));  // 401 fraction digits
+}
+
+TEST_CASE("to_fraction_string round trips and is canonical") {
+  std::mt19937 rng(1);
+  for (int i = 0; i < 2000; ++i) {
+    const Rational x = random_rational(rng, 1 + i % 300);
+    const std::string s = to_fraction_string(x);
+    CAPTURE(s);
+    CHECK(parse_rational(s) == x);
+    const auto slash = s.find('/');
+    if (slash == std::string::npos) {
+      CHECK(is_integer(x));
+    } else {
+      const Integer p = parse_integer(s.substr(0, slash)), q = parse_integer(s.substr(slash + 1));
+      CHECK(q > 1);
+      CHECK(gcd(p, q) == 1);
+    }
+  }
+  CHECK(to_fraction_string(Rational(-6, 4)) == "-3/2");
+  CHECK(to_fraction_string(Rational(0)) == "0");
+}
+
+TEST_CASE("to_decimal known values") {
+  CHECK(to_decimal(Rational(0)) == "0");
+  CHECK(to_decimal(Rational(1, 8)) == "0.125");
+  CHECK(to_decimal(Rational(-3)) == "-3");
+  CHECK(to_decimal(Rational(100)) == "100");
+  CHECK(to_decimal(Rational(1, 3)) == "0.33333333333333333");
+  CHECK(to_decimal(Rational(2, 3), 5) == "0.66667");
+  CHECK(to_decimal(Rational(-2, 3), 1) == "-0.7");
+  CHECK(to_decimal(Rational(1, 10000)) == "0.0001");
+  CHECK(to_decimal(Rational(1, 100000)) == "1e-5");
+  CHECK(to_decimal(Rational(1, 10000000)) == "1e-7");
+  CHECK(to_decimal(ten_to(20)) == "1e+20");
+  CHECK(to_decimal(Rational(123456), 3) == "1.23e+5");
+  CHECK(to_decimal(Rational(12345), 5) == "12345");
+  CHECK(to_decimal(Rational(-15, 1000), 17) == "-0.015");
+  // Round half to even.
+  CHECK(to_decimal(Rational(1, 8), 2) == "0.12");
+  CHECK(to_decimal(Rational(3, 8), 2) == "0.38");
+  CHECK(to_decimal(Rational(5, 2), 1) == "2");
+  CHECK(to_decimal(Rational(7, 2), 1) == "4");
+  CHECK(to_decimal(Rational(19, 2), 1) == "1e+1");  // 9.5 rounds up to the next decade
+  CHECK(to_decimal(Rational(99999), 3) == "1e+5");
+  CHECK(to_decimal(Rational(-999, 1000), 2) == "-1");
+  CHECK_THROWS_AS(to_decimal(Rational(1), 0), std::invalid_argument);
+}
+
+TEST_CASE("to_decimal with 40 digits prints dyadic values p/2^k exactly") {
+  std::mt19937 rng(2);
+  for (int i = 0; i < 2000; ++i) {
+    const Rational x = Rational(random_integer(rng, 20)) * two_to(-static_cast<long>(rng() % 21));
+    const std::string s = to_decimal(x, 40);
+    CAPTURE(s);
+    CHECK(parse_rational(s) == x);
+  }
+}
+
+TEST_CASE("to_decimal is correctly rounded and formatted like %g") {
+  std::mt19937 rng(3);
+  for (int i = 0; i < 3000; ++i) {
+    Rational x = random_rational(rng, 1 + i % 120);
+    if (x.is_zero()) continue;
+    if (i % 3 == 0) x *= ten_to(static_cast<long>(rng() % 61) - 30);
+    const int n = 1 + static_cast<int>(rng() % 25);
+    const std::string s = to_decimal(x, n);
+    CAPTURE(x);
+    CAPTURE(n);
+    CAPTURE(s);
+    const Rational y = parse_rational(s);
+    REQUIRE(!y.is_zero());
+    CHECK(sign_of(y) == sign_of(x));
+    const long ex = naive_decimal_exponent(x), ey = naive_decimal_exponent(y);
+    CHECK((ey == ex || ey == ex + 1));
+    // y has at most n significant digits...
+    CHECK(is_integer(y * ten_to(n - 1 - ey)));
+    // ...and is the nearest such number (ties to even): the candidates one unit
+    // of the last place away are not closer.
+    const Rational ulp = ten_to(ex - n + 1);
+    const Rational err = abs(x - y);
+    CHECK(2 * err <= ulp);
+    CHECK(abs(x - (y + ulp)) >= err);
+    CHECK(abs(x - (y - ulp)) >= err);
+    if (2 * err == ulp) {
+      const Integer last = numerator_of(abs(y) / ulp);  // integer: y is on the ulp grid
+      CHECK(last % 2 == 0);
+    }
+    // %g layout: scientific exactly when the exponent is < -4 or >= n.
+    const bool scientific = s.find('e') != std::string::npos;
+    CHECK(scientific == (ey < -4 || ey >= n));
+    const std::string mantissa = scientific ? s.substr(0, s.find('e')) : s;
+    if (mantissa.find('.') != std::string::npos) {
+      CHECK(mantissa.back() != '0');
+      CHECK(mantissa.back() != '.');
+    }
+  }
+}
+
+TEST_CASE("bit lengths") {
+  CHECK(bit_length(Integer(0)) == 0);
+  CHECK(bit_length(Integer(1)) == 1);
+  CHECK(bit_length(Integer(255)) == 8);
+  CHECK(bit_length(Integer(256)) == 9);
+  CHECK(bit_length(Integer(-256)) == 9);
+  CHECK(bit_length(Rational(3, 1024)) == 11);
+  CHECK(bit_length(Rational(-1000, 3)) == 10);
+  std::mt19937 rng(4);
+  for (int i = 0; i < 1000; ++i) {
+    const Integer z = random_integer(rng, 500);
+    if (z.is_zero()) continue;
+    const std::size_t b = bit_length(z);
+    CHECK(Rational(abs(z)) >= two_to(static_cast<long>(b) - 1));
+    CHECK(Rational(abs(z)) < two_to(static_cast<long>(b)));
+  }
+}
+
+TEST_CASE("floor, ceil and dyadic rounding are exact and nearest") {
+  std::mt19937 rng(5);
+  for (int i = 0; i < 2000; ++i) {
+    const Rational x = random_rational(rng, 1 + i % 200);
+    const Rational f(floor_to_integer(x)), c(ceil_to_integer(x));
+    CHECK(f <= x);
+    CHECK(x < f + 1);
+    CHECK(c >= x);
+    CHECK(c - 1 < x);
+    const long m = static_cast<long>(rng() % 71) - 20;
+    const Rational y = round_to_dyadic(x, m);
+    const Rational step = two_to(-m);
+    CAPTURE(x);
+    CAPTURE(m);
+    const Rational k = y / step;
+    CHECK(is_integer(k));
+    const Rational err = abs(x - y);
+    CHECK(abs(x - (y + step)) >= err);
+    CHECK(abs(x - (y - step)) >= err);
+    if (2 * err == step) CHECK(numerator_of(k) % 2 == 0);
+    CHECK(power_of_two(m) == two_to(m));
+  }
+  CHECK(round_to_dyadic(Rational(3, 2), 0) == 2);
+  CHECK(round_to_dyadic(Rational(5, 2), 0) == 2);
+  CHECK(round_to_dyadic(Rational(-5, 2), 0) == -2);
+  CHECK(round_to_dyadic(Rational(6), -2) == 8);  // grid 4Z: 6 is a tie between 4 and 8
+  CHECK(round_to_dyadic(Rational(10), -2) == 8);
+  CHECK(floor_to_integer(Rational(-7, 2)) == -4);
+  CHECK(ceil_to_integer(Rational(-7, 2)) == -3);
+}
+
+TEST_CASE("floor_log2 is exact") {
+  CHECK(floor_log2(Rational(1)) == 0);
+  CHECK(floor_log2(Rational(1, 2)) == -1);
+  CHECK(floor_log2(Rational(3, 4)) == -1);
+  CHECK(floor_log2(Rational(1024)) == 10);
+  CHECK(floor_log2(Rational(1023)) == 9);
+  CHECK_THROWS_AS(floor_log2(Rational(0)), std::invalid_argument);
+  CHECK_THROWS_AS(floor_log2(Rational(-1)), std::invalid_argument);
+  std::mt19937 rng(6);
+  for (int i = 0; i < 2000; ++i) {
+    const Rational x = abs(random_rational(rng, 1 + i % 150));
+    if (x.is_zero()) continue;
+    const long e = floor_log2(x);
+    CHECK(two_to(e) <= x);
+    CHECK(x < two_to(e + 1));
+  }
+}
+
+TEST_CASE("integer square roots and square-root brackets") {
+  std::mt19937 rng(7);
+  for (int i = 0; i < 1000; ++i) {
+    const Integer n = random_integer(rng, 400, false);
+    const Integer r = isqrt_floor(n);
+    CHECK(r * r <= n);
+    CHECK(n < (r + 1) * (r + 1));
+  }
+  CHECK_THROWS_AS(isqrt_floor(Integer(-1)), std::invalid_argument);
+  CHECK_THROWS_AS(sqrt_bounds(Rational(-1, 3), 10), std::invalid_argument);
+  for (int i = 0; i < 1500; ++i) {
+    Rational x = abs(random_rational(rng, 1 + i % 100));
+    if (i % 4 == 0) x = x * x;  // perfect squares of rationals
+    const int bits = static_cast<int>(rng() % 80) - 10;
+    const SqrtBounds b = sqrt_bounds(x, bits);
+    CAPTURE(x);
+    CAPTURE(bits);
+    CHECK(b.lower.sign() >= 0);
+    CHECK(b.lower * b.lower <= x);
+    CHECK(x <= b.upper * b.upper);
+    const Rational width = b.upper - b.lower;
+    const Rational tol = two_to(-bits);
+    if (x <= 1) {
+      CHECK(width <= tol);
+    } else {
+      CHECK(width * width <= tol * tol * x);
+    }
+    CHECK(sqrt_lower(x, bits) == b.lower);
+    CHECK(sqrt_upper(x, bits) == b.upper);
+  }
+  CHECK(sqrt_bounds(Rational(9, 4), 5).lower == Rational(3, 2));
+  CHECK(sqrt_bounds(Rational(9, 4), 5).upper == Rational(3, 2));
+  CHECK(sqrt_bounds(Rational(0), 5).upper == 0);
+  // sqrt(2) to 30 bits, and the bracket is tight: it is one grid step wide.
+  const SqrtBounds s2 = sqrt_bounds(Rational(2), 30);
+  CHECK(s2.upper - s2.lower == two_to(-30));
+}
