@@ -1,0 +1,26 @@
+// certmesh/io/curve_json.hpp — the curve JSON input (FORMATS.md; TriWild / Bézier Guarding).
+//
+//   [{"type": "BezierCurve", "curve_id": 0, "degree": 3, "poles": [[x, y], ...]},
+//    {"type": "Line", "start": [x, y], "end": [x, y]}]
+//
+// Numbers are exact as written ("0.1" is 1/10); "p/q" strings are accepted as coordinates.
+// A stated degree must equal poles - 1. Rejected with an InputError naming file, line and
+// curve (index and curve_id): fewer than 2 poles, all poles equal (zero-length curve),
+// unknown type, missing fields, non-numeric coordinates. Fields paras and v_ids are ignored.
+// Only the file's own structure is checked here; the domain (joints, crossings, regularity,
+// paper Sec. 3.1) is validated by the pipeline.
+#pragma once
+
+#include "certmesh/model/curve_input.hpp"
+
+#include <string>
+#include <string_view>
+
+namespace certmesh::io {
+
+CurveInput read_curve_json(const std::string& path);
+
+// Same, from text already in memory; `source_name` names it in messages.
+CurveInput parse_curve_json(std::string_view text, const std::string& source_name);
+
+}  // namespace certmesh::io

@@ -1,0 +1,78 @@
+// certmesh/io/json.hpp — a small strict JSON reader and the string escaping of our writers.
+//
+// Why our own: certmesh reads numbers exactly as written (FORMATS.md: "0.1" is 1/10), so a
+// number value keeps its source text untouched; the text is then read exactly with
+// parse_rational (exact/decimal.hpp). Nothing is ever converted through binary fractions.
+//
+// Conventions
+//  - Strict RFC 8259: no comments, no trailing commas, no NaN/Infinity, no leading zeros,
+//    no duplicate object keys, one top-level value then only whitespace.
+//  - Objects keep their members in file order (messages and round trips stay stable).
+//  - Every value records the 1-based line and column of its first character.
+//  - Errors are InputError "NAME:LINE:COLUMN: expected ..., found ...".
+//  - Nesting deeper than kMaxJsonDepth is an InputError (bounded stack on hostile input).
+#pragma once
+
+#include "certmesh/exact/number.hpp"
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace certmesh::io {
+
+inline constexpr int kMaxJsonDepth = 256;
+
+struct JsonValue {
+  enum class Kind { Null, Boolean, Number, String, Array, Object };
+
+  Kind kind = Kind::Null;
+  bool boolean = false;
+  std::string text;  // Number: the source text; String: the decoded UTF-8 contents
+  std::vector<JsonValue> items;                             // Array
+  std::vector<std::pair<std::string, JsonValue>> members;   // Object, file order
+  int line = 0;
+  int column = 0;
+
+  bool is_null() const { return kind == Kind::Null; }
+  bool is_number() const { return kind == Kind::Number; }
+  bool is_string() const { return kind == Kind::String; }
+  bool is_array() const { return kind == Kind::Array; }
+  bool is_object() const { return kind == Kind::Object; }
+
+  // The member named `key` of an object, or nullptr (also for non-objects).
+  const JsonValue* find(std::string_view key) const;
+};
+
+// "null", "true/false", "number", "string", "array", "object".
+const char* kind_name(JsonValue::Kind kind);
+
+// Parses a whole document; `source_name` prefixes every error message.
+JsonValue parse_json(std::string_view text, const std::string& source_name);
+
+// Reads and parses a file (InputError naming the path when it cannot be read).
+JsonValue read_json_file(const std::string& path);
+
+// "NAME:LINE:COLUMN: " for messages about a value of a parsed document.
+std::string json_location(const std::string& source_name, const JsonValue& value);
+
+// An exact number from a JSON number or a string "p", "p/q" or decimal; anything else is
+// an InputError naming `what` and the location.
+Rational json_rational(const JsonValue& value, const std::string& source_name,
+                       const std::string& what);
+
+// A JSON number that is an integer in [lo, hi] (InputError otherwise).
+long long json_integer(const JsonValue& value, const std::string& source_name,
+                       const std::string& what, long long lo, long long hi);
+
+// The member `key` of object `object`, which must exist (InputError naming `what` otherwise).
+const JsonValue& json_required(const JsonValue& object, std::string_view key,
+                               const std::string& source_name, const std::string& what);
+
+// `s` as a JSON string literal with quotes; escapes '"', '\\' and control characters
+// (as \n, \t, ... or \u00XX), leaves other bytes as they are (UTF-8 passes through).
+std::string json_quote(std::string_view s);
+
+}  // namespace certmesh::io

@@ -1,0 +1,40 @@
+// certmesh/io/mesh_json.hpp — the certmesh exact mesh JSON, version 1 (FORMATS.md).
+//
+//   {"format": "certmesh-mesh", "version": 1, "order": n,
+//    "points": [["p", "p/q"], ...],                        one point per line
+//    "triangles": [{"nodes": [...], "tag": "curve", "region": 0,
+//                   "sj_lower": "1/2", "mips_upper": null}, ...],   one per line
+//    "curve_edges": [{"curve": c, "t0": "0", "t1": "1/2", "triangle": t, "edge": l}, ...],
+//    "params": {...}, "provenance": {...}}
+//
+// Writing is deterministic (same Mesh, same bytes): numbers are to_fraction_string
+// (lowest terms), maps are sorted, one item per line so that reader errors name a line.
+// Mesh::provenance keys "options.NAME" are written as the nested object "options" that
+// FORMATS.md shows, and read back into the same flat keys.
+// Reading is exact and validates: node count = (n+1)(n+2)/2 per triangle, indices in
+// range, tags known, curve_edges refer to existing triangles and edges 0..2; errors are
+// InputError "FILE:LINE:COLUMN: ...".
+#pragma once
+
+#include "certmesh/model/mesh.hpp"
+
+#include <iosfwd>
+#include <string>
+#include <string_view>
+
+namespace certmesh::io {
+
+// Highest order accepted on reading (a guard against absurd files, not a limit of the format).
+inline constexpr int kMaxMeshOrder = 64;
+
+void write_mesh_json(std::ostream& out, const Mesh& mesh);
+// Atomic (io/atomic_file.hpp); "-" is stdout.
+void write_mesh_json_file(const std::string& path, const Mesh& mesh);
+
+Mesh parse_mesh_json(std::string_view text, const std::string& source_name);
+Mesh read_mesh_json(const std::string& path);
+
+// Records "input" (the path as given) and "input_sha256" (of the file's bytes).
+void record_input_provenance(Mesh& mesh, const std::string& input_path);
+
+}  // namespace certmesh::io

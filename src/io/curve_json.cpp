@@ -1,0 +1,105 @@
+// Implementation of certmesh/io/curve_json.hpp.
+#include "certmesh/io/curve_json.hpp"
+
+#include <limits>
+
+#include "certmesh/exact/error.hpp"
+#include "certmesh/io/json.hpp"
+#include "certmesh/io/read_file.hpp"
+
+namespace certmesh::io {
+namespace {
+
+// The curve named in messages: its index and, when given, its curve_id.
+std::string curve_label(std::size_t index, const JsonValue& entry) {
+  std::string label = "curve " + std::to_string(index);
+  if (const JsonValue* id = entry.find("curve_id"); id != nullptr && id->is_number())
+    label += " (curve_id " + id->text + ")";
+  return label;
+}
+
+Point2 read_point(const JsonValue& v, const std::string& source, const std::string& what) {
+  if (!v.is_array() || v.items.size() != 2)
+    throw InputError(json_location(source, v) + what + ": expected a point [x, y], found " +
+                     (v.is_array() ? "an array of " + std::to_string(v.items.size()) + " values"
+                                   : std::string(kind_name(v.kind))));
+  return Point2{json_rational(v.items[0], source, what + " x"),
+                json_rational(v.items[1], source, what + " y")};
+}
+
+InputCurve read_curve(const JsonValue& entry, std::size_t index, const std::string& source) {
+  if (!entry.is_object())
+    throw InputError(json_location(source, entry) + "curve " + std::to_string(index) +
+                     ": expected an object, found " + kind_name(entry.kind));
+  const std::string label = curve_label(index, entry);
+  InputCurve curve;
+  curve.source_line = entry.line;
+  curve.id = static_cast<long long>(index);
+  if (const JsonValue* id = entry.find("curve_id"); id != nullptr)
+    curve.id = json_integer(*id, source, label + " curve_id",
+                            std::numeric_limits<long long>::min(),
+                            std::numeric_limits<long long>::max());
+
+  const JsonValue& type = json_required(entry, "type", source, label);
+  if (!type.is_string())
+    throw InputError(json_location(source, type) + label + ": \"type\" must be a string");
+  std::vector<Point2> poles;
+  if (type.text == "BezierCurve") {
+    const JsonValue& list = json_required(entry, "poles", source, label);
+    if (!list.is_array())
+      throw InputError(json_location(source, list) + label +
+                       ": \"poles\" must be an array of points");
+    for (std::size_t k = 0; k < list.items.size(); ++k)
+      poles.push_back(read_point(list.items[k], source, label + " pole " + std::to_string(k)));
+    if (poles.size() < 2)
+      throw InputError(json_location(source, list) + label + ": needs at least 2 poles, has " +
+                       std::to_string(poles.size()));
+    if (const JsonValue* degree = entry.find("degree"); degree != nullptr) {
+      const long long stated = json_integer(*degree, source, label + " degree", 0,
+                                            std::numeric_limits<long long>::max());
+      if (stated != static_cast<long long>(poles.size()) - 1)
+        throw InputError(json_location(source, *degree) + label + ": stated degree " +
+                         std::to_string(stated) + " disagrees with its " +
+                         std::to_string(poles.size()) + " poles (degree " +
+                         std::to_string(poles.size() - 1) + ")");
+    }
+  } else if (type.text == "Line") {
+    poles.push_back(read_point(json_required(entry, "start", source, label), source,
+                               label + " start"));
+    poles.push_back(read_point(json_required(entry, "end", source, label), source,
+                               label + " end"));
+  } else {
+    throw InputError(json_location(source, type) + label + ": unknown type \"" + type.text +
+                     "\" (expected \"BezierCurve\" or \"Line\")");
+  }
+  bool all_equal = true;
+  for (const Point2& p : poles) all_equal = all_equal && p == poles.front();
+  if (all_equal)
+    throw InputError(json_location(source, entry) + label +
+                     ": zero-length curve (all control points are equal)");
+  curve.curve = BezierCurve(std::move(poles));
+  return curve;
+}
+
+}  // namespace
+
+CurveInput parse_curve_json(std::string_view text, const std::string& source_name) {
+  const JsonValue doc = parse_json(text, source_name);
+  if (!doc.is_array())
+    throw InputError(json_location(source_name, doc) +
+                     "expected an array of curves at the top level, found " +
+                     kind_name(doc.kind));
+  CurveInput input;
+  input.source_name = source_name;
+  for (std::size_t i = 0; i < doc.items.size(); ++i)
+    input.curves.push_back(read_curve(doc.items[i], i, source_name));
+  if (input.curves.empty())
+    throw InputError(json_location(source_name, doc) + "the curve list is empty");
+  return input;
+}
+
+CurveInput read_curve_json(const std::string& path) {
+  return parse_curve_json(read_file_bytes(path), path);
+}
+
+}  // namespace certmesh::io

@@ -1,0 +1,460 @@
+// Tests of the io module: atomic output files, JSON, curve input, mesh JSON, MSH, VTU.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "certmesh/exact/error.hpp"
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/io/atomic_file.hpp"
+#include "certmesh/io/curve_json.hpp"
+#include "certmesh/io/json.hpp"
+#include "certmesh/io/mesh_json.hpp"
+#include "certmesh/io/sha256.hpp"
+
+namespace fs = std::filesystem;
+using namespace certmesh;
+
+namespace {
+
+fs::path scratch_dir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("certmesh_test_io_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t entries_in(const fs::path& dir) {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("write_file_atomically writes the whole content and leaves no temporary") {
+  const fs::path dir = scratch_dir("atomic_ok");
+  const fs::path target = dir / "out.txt";
+  io::write_file_atomically(target.string(), [](std::ostream& o) { o << "first\n"; });
+  CHECK(slurp(target) == "first\n");
+  io::write_file_atomically(target.string(), [](std::ostream& o) { o << "second\n"; });
+  CHECK(slurp(target) == "second\n");
+  CHECK(entries_in(dir) == 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("write_file_atomically keeps the old file and removes the temporary on failure") {
+  const fs::path dir = scratch_dir("atomic_fail");
+  const fs::path target = dir / "out.txt";
+  io::write_file_atomically(target.string(), [](std::ostream& o) { o << "old\n"; });
+  CHECK_THROWS_AS(io::write_file_atomically(target.string(),
+                                            [](std::ostream& o) {
+                                              o << "partial";
+                                              throw std::logic_error("writer failed");
+                                            }),
+                  std::logic_error);
+  CHECK(slurp(target) == "old\n");
+  CHECK(entries_in(dir) == 1);
+
+  // A stream put into a failed state counts as an I/O failure of the output.
+  const fs::path fresh = dir / "never.txt";
+  CHECK_THROWS_AS(io::write_file_atomically(fresh.string(),
+                                            [](std::ostream& o) {
+                                              o << "x";
+                                              o.setstate(std::ios::badbit);
+                                            }),
+                  InputError);
+  CHECK(!fs::exists(fresh));
+  CHECK(entries_in(dir) == 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("write_file_atomically names the path when the directory does not exist") {
+  const fs::path dir = scratch_dir("atomic_nodir");
+  const std::string target = (dir / "missing" / "out.txt").string();
+  try {
+    io::write_file_atomically(target, [](std::ostream& o) { o << "x"; });
+    FAIL("expected InputError");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find(target) != std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------------------
+// SHA-256 (FIPS 180-4 / NIST example vectors)
+
+
+TEST_CASE("sha256 matches the standard test vectors") {
+  CHECK(io::sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  CHECK(io::sha256_hex("abc") ==
+        "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(io::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+        "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  CHECK(io::sha256_hex("abcdefghbcdefghicdefghijdefghijkefghijklfghijklmghijklmnhijklmnoijklmnopjklmnopqklmnopqrlmnopqrsmnopqrstnopqrstu") ==
+        "cf5b16a778af8380036ce59e7b0492370b249b11e8f07a51afac45037afee9d1");
+  CHECK(io::sha256_hex(std::string(1000000, 'a')) ==
+        "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST_CASE("sha256 does not depend on how the bytes are split into updates") {
+  std::mt19937 rng(20261212);
+  for (int round = 0; round < 50; ++round) {
+    std::string data(rng() % 300, '\0');
+    for (char& c : data) c = static_cast<char>(rng() % 256);
+    io::Sha256 h;
+    std::size_t pos = 0;
+    while (pos < data.size()) {
+      const std::size_t len = std::min<std::size_t>(data.size() - pos, rng() % 70);
+      h.update(std::string_view(data).substr(pos, len));
+      pos += len;
+    }
+    const auto digest = h.finish();
+    std::string hex;
+    static const char digits[] = "0123456789abcdef";
+    for (auto b : digest) {
+      hex += digits[b >> 4];
+      hex += digits[b & 15];
+    }
+    CHECK(hex == io::sha256_hex(data));
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// JSON reader
+
+namespace {
+
+// The InputError message of `f`, or "" when it does not throw one.
+template <class F>
+std::string input_error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+}  // namespace
+
+TEST_CASE("json keeps number text, member order and positions") {
+  const std::string text = "{\"b\": [1, -0.5e+3, 1E2],\n \"a\": {\"x\": \"\\u00e9\\n\\\"\"},\n  \"z\": null}";
+  const io::JsonValue v = io::parse_json(text, "t.json");
+  REQUIRE(v.is_object());
+  REQUIRE(v.members.size() == 3);
+  CHECK(v.members[0].first == "b");
+  CHECK(v.members[1].first == "a");
+  CHECK(v.members[2].first == "z");
+  const io::JsonValue& b = *v.find("b");
+  REQUIRE(b.items.size() == 3);
+  CHECK(b.items[1].text == "-0.5e+3");
+  CHECK(b.items[2].text == "1E2");
+  CHECK(b.items[1].line == 1);
+  CHECK(b.items[1].column == 11);
+  CHECK(io::json_rational(b.items[1], "t.json", "n") == Rational(-500));
+  const io::JsonValue& a = *v.find("a");
+  CHECK(a.line == 2);
+  CHECK(a.column == 7);
+  CHECK(a.find("x")->text == "\xc3\xa9\n\"");
+  CHECK(v.find("z")->is_null());
+  CHECK(v.find("missing") == nullptr);
+}
+
+TEST_CASE("json rejects what strict JSON rejects, naming line and column") {
+  struct Bad {
+    const char* text;
+    const char* where;
+  };
+  const Bad cases[] = {
+      {"[1, 2,]", "t:1:7:"},         {"{\"a\": 1,}", "t:1:9:"},  {"[01]", "t:1:3:"},
+      {"[1.]", "t:1:4:"},            {"[NaN]", "t:1:2:"},         {"[Infinity]", "t:1:2:"},
+      {"[1]\n x", "t:2:2:"},         {"{\"a\": 1, \"a\": 2}", "t:1:10:"},
+      {"\"tab\there\"", "t:1:5:"},   {"[\"\\x\"]", "t:1:4:"},     {"", "t:1:1:"},
+      {"[\n\n  {\"a\" 1}]", "t:3:8:"}, {"[1 2]", "t:1:4:"},       {"[\"\\ud800\"]", "t:1:9:"},
+      {"// c\n[]", "t:1:1:"},        {"[.5]", "t:1:2:"},          {"[+1]", "t:1:2:"},
+  };
+  for (const Bad& c : cases) {
+    const std::string msg = input_error_of([&] { io::parse_json(c.text, "t"); });
+    INFO(std::string(c.text), " -> ", msg);
+    CHECK(msg.rfind(c.where, 0) == 0);
+  }
+}
+
+TEST_CASE("json survives deep nesting and long inputs without crashing") {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  CHECK(contains(input_error_of([&] { io::parse_json(deep, "deep"); }), "nesting deeper"));
+  const std::string ok_depth = std::string(io::kMaxJsonDepth, '[') +
+                               std::string(io::kMaxJsonDepth, ']');
+  CHECK(io::parse_json(ok_depth, "ok").is_array());
+  std::string big = "[";
+  for (int i = 0; i < 200000; ++i) big += (i ? ",\"" : "\"") + std::to_string(i) + "/7\"";
+  big += "]";
+  const io::JsonValue v = io::parse_json(big, "big");
+  REQUIRE(v.items.size() == 200000);
+  CHECK(io::json_rational(v.items[199999], "big", "x") == Rational(199999, 7));
+}
+
+TEST_CASE("json_quote output parses back to the same bytes") {
+  std::mt19937 rng(4242);
+  for (int round = 0; round < 300; ++round) {
+    std::string s(rng() % 40, '\0');
+    // ASCII including every control character, plus some UTF-8 multibyte text.
+    for (char& c : s) c = static_cast<char>(rng() % 128);
+    if (round % 3 == 0) s += "\xc3\xa9\xe2\x82\xac";
+    const io::JsonValue v = io::parse_json(io::json_quote(s), "q");
+    REQUIRE(v.is_string());
+    CHECK(v.text == s);
+  }
+}
+
+TEST_CASE("json_integer checks integrality and range") {
+  const io::JsonValue v = io::parse_json("[3, 2.5, 1e1, -4, \"5\"]", "i");
+  CHECK(io::json_integer(v.items[0], "i", "n", 0, 10) == 3);
+  CHECK(contains(input_error_of([&] { io::json_integer(v.items[1], "i", "n", 0, 10); }), "i:1:5:"));
+  CHECK(io::json_integer(v.items[2], "i", "n", 0, 10) == 10);
+  CHECK(!input_error_of([&] { io::json_integer(v.items[3], "i", "n", 0, 10); }).empty());
+  CHECK(!input_error_of([&] { io::json_integer(v.items[4], "i", "n", 0, 10); }).empty());
+}
+
+// ---------------------------------------------------------------------------------------
+// Curve JSON input
+
+TEST_CASE("curve json reads the Bezier Guarding examples exactly") {
+  const std::string path = std::string(CERTMESH_SHARED_DATA) + "/bezier-guarding-examples/example1.json";
+  const CurveInput in = io::read_curve_json(path);
+  REQUIRE(in.curves.size() == 8);
+  CHECK(in.source_name == path);
+  CHECK(in.curves[0].id == 0);
+  CHECK(in.curves[0].curve.degree() == 3);
+  CHECK(in.curves[0].source_line == 2);
+  CHECK(in.curves[0].curve.poles[0] == Point2{Rational(2475744, 100000), Rational(43278273, 1000000)});
+  CHECK(in.curves[0].curve.poles[1].y == Rational(9638393099999999LL, 100000000000000LL));
+  CHECK(in.curves[2].curve.degree() == 2);
+  // The file is a closed loop: each curve starts exactly where the previous one ends.
+  for (std::size_t i = 0; i < in.curves.size(); ++i)
+    CHECK(in.curves[i].curve.back() == in.curves[(i + 1) % in.curves.size()].curve.front());
+  for (std::size_t i = 1; i < in.curves.size(); ++i)
+    CHECK(in.curves[i].source_line > in.curves[i - 1].source_line);
+
+  const CurveInput in2 = io::read_curve_json(std::string(CERTMESH_SHARED_DATA) +
+                                             "/bezier-guarding-examples/example2.json");
+  CHECK(in2.curves.size() == 2);
+}
+
+TEST_CASE("curve json: numbers exact as written, fractions, Line entries, ignored fields") {
+  const CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/io/exact_numbers.json");
+  REQUIRE(in.curves.size() == 2);
+  const BezierCurve& c = in.curves[0].curve;
+  CHECK(in.curves[0].id == 10);
+  CHECK(in.curves[0].source_line == 2);
+  REQUIRE(c.degree() == 2);
+  CHECK(c.poles[0] == Point2{Rational(1, 10), Rational(-1, 400)});
+  CHECK(c.poles[1] == Point2{Rational(1, 3), Rational(100)});
+  CHECK(c.poles[2].x == 0);
+  CHECK(in.curves[1].id == 1);  // no curve_id: the index
+  CHECK(in.curves[1].source_line == 4);
+  CHECK(in.curves[1].curve.degree() == 1);
+  CHECK(in.curves[1].curve.front() == c.back());
+  CHECK(in.curves[1].curve.back() == Point2{Rational(-1, 2), Rational(1, 10)});
+}
+
+TEST_CASE("curve json: bad files give an InputError naming file, line and curve") {
+  struct Bad {
+    const char* file;
+    std::vector<std::string> must_mention;
+  };
+  const std::vector<Bad> cases = {
+      {"bad_degree.json", {":2:", "curve 1", "curve_id 7", "degree 3", "3 poles"}},
+      {"one_pole.json", {":1:", "curve 0", "curve_id 3", "at least 2 poles"}},
+      {"zero_length.json", {":1:", "curve_id 4", "zero-length"}},
+      {"unknown_type.json", {":1:", "curve_id 5", "unknown type \"Arc\""}},
+      {"missing_end.json", {":1:", "curve_id 6", "missing member \"end\""}},
+      {"non_numeric.json", {":2:", "curve_id 8", "start y", "zero"}},
+      {"nan.json", {":1:", "NaN"}},
+      {"truncated.json", {":3:", "end of file"}},
+  };
+  for (const Bad& c : cases) {
+    const std::string path = std::string(CERTMESH_TEST_DATA) + "/io/" + c.file;
+    const std::string msg = input_error_of([&] { io::read_curve_json(path); });
+    INFO(c.file, " -> ", msg);
+    CHECK(msg.rfind(path + ":", 0) == 0);
+    for (const std::string& word : c.must_mention) CHECK(contains(msg, word));
+  }
+  CHECK(contains(input_error_of([] { io::read_curve_json("/nonexistent/curves.json"); }),
+                 "/nonexistent/curves.json"));
+  CHECK(contains(input_error_of([] { io::parse_curve_json("{}", "s"); }), "array of curves"));
+  CHECK(contains(input_error_of([] { io::parse_curve_json("[]", "s"); }), "empty"));
+  CHECK(contains(input_error_of([] {
+          io::parse_curve_json("[{\"type\":\"Line\",\"start\":[0,0,0],\"end\":[1,1]}]", "s");
+        }),
+                 "[x, y]"));
+}
+
+// ---------------------------------------------------------------------------------------
+// Exact mesh JSON
+
+namespace {
+
+Rational random_rational(std::mt19937& rng) {
+  const long long num = static_cast<long long>(rng() % 2000001) - 1000000;
+  const long long den = static_cast<long long>(rng() % 1000) + 1;
+  if (rng() % 4 == 0) {  // a few huge values: exactness must not depend on size
+    Integer big = Integer(num) * Integer(1000000007LL) * Integer(998244353LL) * Integer(num);
+    return Rational(big, Integer(den));
+  }
+  return Rational(num, den);
+}
+
+Mesh random_mesh(std::mt19937& rng) {
+  Mesh m;
+  m.order = 1 + static_cast<int>(rng() % 6);
+  const std::size_t point_count = 3 + rng() % 40;
+  for (std::size_t i = 0; i < point_count; ++i)
+    m.points.push_back(Point2{random_rational(rng), random_rational(rng)});
+  const std::size_t triangle_count = rng() % 12;
+  for (std::size_t t = 0; t < triangle_count; ++t) {
+    MeshElement e;
+    for (std::size_t k = 0; k < triangle_net_size(m.order); ++k) e.nodes.push_back(rng() % point_count);
+    e.tag = static_cast<ElementTag>(rng() % 3);
+    e.region = static_cast<int>(rng() % 5) - 1;
+    if (rng() % 3) e.sj_lower = random_rational(rng);
+    if (rng() % 3) e.mips_upper = random_rational(rng);
+    m.triangles.push_back(std::move(e));
+  }
+  if (triangle_count > 0) {
+    for (std::size_t c = 0; c < rng() % 8; ++c) {
+      CurveEdge ce;
+      ce.curve = rng() % 10;
+      ce.t0 = random_rational(rng);
+      ce.t1 = random_rational(rng);
+      ce.triangle = rng() % triangle_count;
+      ce.edge = static_cast<int>(rng() % 3);
+      m.curve_edges.push_back(ce);
+    }
+  }
+  m.params["mu"] = "5";
+  m.params["tan_phi"] = "109/200";
+  if (rng() % 2) {
+    m.provenance["certmesh"] = "0.1";
+    m.provenance["input"] = "dir/with \"quotes\"\\and\ttab.json";
+    m.provenance["options.rho"] = "1/2";
+    m.provenance["options.order"] = "3";
+  }
+  return m;
+}
+
+void check_same_mesh(const Mesh& a, const Mesh& b) {
+  CHECK(a.order == b.order);
+  CHECK(a.points == b.points);
+  REQUIRE(a.triangles.size() == b.triangles.size());
+  for (std::size_t t = 0; t < a.triangles.size(); ++t) {
+    CHECK(a.triangles[t].nodes == b.triangles[t].nodes);
+    CHECK(a.triangles[t].tag == b.triangles[t].tag);
+    CHECK(a.triangles[t].region == b.triangles[t].region);
+    CHECK(a.triangles[t].sj_lower == b.triangles[t].sj_lower);
+    CHECK(a.triangles[t].mips_upper == b.triangles[t].mips_upper);
+  }
+  REQUIRE(a.curve_edges.size() == b.curve_edges.size());
+  for (std::size_t c = 0; c < a.curve_edges.size(); ++c) {
+    CHECK(a.curve_edges[c].curve == b.curve_edges[c].curve);
+    CHECK(a.curve_edges[c].t0 == b.curve_edges[c].t0);
+    CHECK(a.curve_edges[c].t1 == b.curve_edges[c].t1);
+    CHECK(a.curve_edges[c].triangle == b.curve_edges[c].triangle);
+    CHECK(a.curve_edges[c].edge == b.curve_edges[c].edge);
+  }
+  CHECK(a.params == b.params);
+  CHECK(a.provenance == b.provenance);
+}
+
+std::string mesh_json_text(const Mesh& m) {
+  std::ostringstream s;
+  io::write_mesh_json(s, m);
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("mesh json round trip is exact and writing is deterministic") {
+  std::mt19937 rng(777);
+  for (int round = 0; round < 60; ++round) {
+    const Mesh m = random_mesh(rng);
+    const std::string text = mesh_json_text(m);
+    const Mesh back = io::parse_mesh_json(text, "round");
+    check_same_mesh(m, back);
+    CHECK(mesh_json_text(back) == text);
+    // The output is the JSON of FORMATS.md that other parsers accept too.
+    const io::JsonValue doc = io::parse_json(text, "doc");
+    CHECK(doc.find("format")->text == "certmesh-mesh");
+    CHECK(doc.find("points")->items.size() == m.points.size());
+    if (!m.provenance.empty()) CHECK(doc.find("provenance")->find("options")->find("rho")->text == "1/2");
+  }
+}
+
+TEST_CASE("mesh json file writing and provenance of the input") {
+  const fs::path dir = scratch_dir("mesh_json");
+  const fs::path input = dir / "in.json";
+  { std::ofstream(input, std::ios::binary) << "abc"; }
+  std::mt19937 rng(31);
+  Mesh m = random_mesh(rng);
+  io::record_input_provenance(m, input.string());
+  CHECK(m.provenance["input_sha256"] == io::sha256_hex("abc"));
+  const fs::path out = dir / "mesh.json";
+  io::write_mesh_json_file(out.string(), m);
+  check_same_mesh(m, io::read_mesh_json(out.string()));
+  CHECK(slurp(out) == mesh_json_text(m));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("mesh json reader validates and names the line") {
+  const std::string head = "{\"format\": \"certmesh-mesh\", \"version\": 1, \"order\": 1,\n";
+  const std::string points = " \"points\": [[\"0\", \"0\"], [\"1\", \"0\"],\n [\"0\", \"1\"]],\n";
+  struct Bad {
+    std::string text;
+    std::vector<std::string> must_mention;
+  };
+  const std::vector<Bad> cases = {
+      {head + points + " \"triangles\": [\n{\"nodes\": [0, 1], \"tag\": \"free\", \"region\": 0}]}",
+       {"m:5:", "needs 3 nodes"}},
+      {head + points + " \"triangles\": [\n{\"nodes\": [0, 1, 3], \"tag\": \"free\", \"region\": 0}]}",
+       {"m:5:", "[0, 2]"}},
+      {head + points + " \"triangles\": [\n{\"nodes\": [0, 1, 2], \"tag\": \"odd\", \"region\": 0}]}",
+       {"m:5:", "tag"}},
+      {head + points +
+           " \"triangles\": [{\"nodes\": [0, 1, 2], \"tag\": \"free\", \"region\": 0}],\n"
+           " \"curve_edges\": [\n{\"curve\": 0, \"t0\": \"0\", \"t1\": \"1\", \"triangle\": 1, \"edge\": 0}]}",
+       {"m:6:", "triangle"}},
+      {head + points +
+           " \"triangles\": [{\"nodes\": [0, 1, 2], \"tag\": \"free\", \"region\": 0}],\n"
+           " \"curve_edges\": [\n{\"curve\": 0, \"t0\": \"0\", \"t1\": \"1\", \"triangle\": 0, \"edge\": 3}]}",
+       {"m:6:", "edge"}},
+      {head + " \"points\": [[\"0\", \"1/0\"]], \"triangles\": []}", {"m:2:", "point 0 y"}},
+      {"{\"format\": \"certmesh-mesh\", \"version\": 2, \"order\": 1}", {"m:1:", "version 2"}},
+      {"{\"format\": \"other\", \"version\": 1}", {"m:1:", "certmesh-mesh"}},
+      {"{\"format\": \"certmesh-mesh\", \"version\": 1, \"order\": 0}", {"m:1:", "order"}},
+      {head + points + "\"triangles\": 3}", {"m:4:", "expected an array"}},
+      {head + " \"points\": []}", {"m:1:", "missing member \"triangles\""}},
+  };
+  for (const Bad& c : cases) {
+    const std::string msg = input_error_of([&] { io::parse_mesh_json(c.text, "m"); });
+    INFO(std::string(c.text), " -> ", msg);
+    CHECK(!msg.empty());
+    for (const std::string& word : c.must_mention) CHECK(contains(msg, word));
+  }
+}
