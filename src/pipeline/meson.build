@@ -1,5 +1,7 @@
 # Module 'pipeline' (see README Architecture). Add this module's .cpp files here.
 pipeline_sources = files(
+  'network.cpp',
+  'validate.cpp',
 )
 pipeline_lib = static_library('certmesh_pipeline', pipeline_sources,
   include_directories : inc, dependencies : [envelope_dep, cdt_dep, quality_dep, model_dep])

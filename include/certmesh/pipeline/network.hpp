@@ -1,0 +1,69 @@
+// certmesh/pipeline/network.hpp — the input curves as a network of joints (Sec. 3.1, 4.2).
+//
+// All curves are elevated to the common order n. A joint is a point where curve ends
+// meet (exactly equal end points). Around a joint the incident curve ends are sorted
+// counter-clockwise by their outgoing tangent (first nonzero control vector leaving the
+// joint); sector s is the CCW angle from end s to end s+1 (mod count):
+//
+//            end 1
+//             \   sector 0
+//              \______ end 0          a single end (dangling curve) has one
+//   sector 1   /J                     sector of 360°
+//             /   sector 2
+//            end 2
+//
+// Closed single curves (p_0 == p_n) are split at t = 1/2 first, so that every curve has
+// a base line. Virtual curves (Fig. 10) are straight segments added later by step 1; they
+// are constraints, not input curves (no curve_edges, never a region boundary).
+#pragma once
+
+#include "certmesh/bezier/curve.hpp"
+#include "certmesh/model/curve_input.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace certmesh::pipeline {
+
+struct NetworkCurve {
+  BezierCurve curve;            // elevated to the network order
+  std::size_t input_index = 0;  // index in the input array (the first half for split closed curves)
+  Rational input_t0{0}, input_t1{1};  // this curve is input[input_index] on [input_t0, input_t1]
+  long long id = 0;             // curve_id for messages
+  bool is_virtual = false;
+};
+
+struct CurveEnd {
+  std::size_t curve = 0;
+  bool at_start = true;  // the end c(0) (else c(1))
+};
+
+struct Joint {
+  Point2 point;
+  std::vector<CurveEnd> ends;  // CCW by outgoing tangent
+};
+
+struct CurveNetwork {
+  int order = 1;
+  std::vector<NetworkCurve> curves;
+  std::vector<Joint> joints;
+  // joint index of each curve's start and end
+  std::vector<std::size_t> start_joint, end_joint;
+
+  // Outgoing tangent of an end (direction leaving the joint into the curve).
+  Point2 outgoing_tangent(const CurveEnd& e) const;
+  // The curve oriented away from the joint at that end (c(0) == joint).
+  BezierCurve oriented_from(const CurveEnd& e) const;
+  std::string describe(std::size_t curve) const;  // "curve 3 (curve_id 7)"
+  // Recomputes joints (after adding virtual curves); sorted ends, deterministic order.
+  void rebuild_joints();
+};
+
+// Elevates to `order` (0: max degree; smaller than a curve's degree is an InputError),
+// splits closed curves, builds joints. Throws InputError naming the curve for constant
+// curves.
+CurveNetwork build_network(const CurveInput& input, int order);
+
+}  // namespace certmesh::pipeline

@@ -1,0 +1,42 @@
+// certmesh/pipeline/options.hpp — the parameters of `certmesh mesh` (paper Sec. 5.1).
+//
+// rho: scaled Jacobian lower bound; mu: MIPS upper bound (vs the equilateral triangle,
+// away from input corners sharper than phi); tan_phi: the angle parameter of the envelope
+// construction and of the linear mesh (default 109/200, phi = 28.59° just below 28.6°);
+// lambda: envelope margin of Sec. 5.2.3. Separate angles for the envelopes' inner angles,
+// their outer angles and the linear mesh (Fig. 26) default to tan_phi.
+#pragma once
+
+#include "certmesh/exact/number.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace certmesh::pipeline {
+
+enum class BoxMode {
+  Auto,    // a padded bounding box only when no closed loop bounds a domain
+  Force,   // always mesh the padded bounding box (loops become interfaces)
+  Refuse,  // an input without a closed loop is an error
+};
+
+struct MeshOptions {
+  Rational rho{1, 2};
+  Rational mu{5};
+  Rational tan_phi{109, 200};
+  std::optional<Rational> tan_phi_outer;   // step 2b; default tan_phi
+  std::optional<Rational> tan_phi_linear;  // step 3 (Chew); default tan_phi
+  Rational lambda{1, 5};
+  int order = 0;                  // 0: the largest input degree
+  int quality_depth = 10;         // adaptive subdivision levels of the certified tests
+  int rounding_k = 20;            // constructed points rounded within 2^-k of local size
+  std::size_t max_elements = 5'000'000;
+  std::size_t max_bisections = 1'000'000;
+  BoxMode box = BoxMode::Auto;
+  // Receives progress lines ("step 2: 120 envelopes, 3 violations"); may be empty.
+  std::function<void(const std::string&)> progress;
+};
+
+}  // namespace certmesh::pipeline
