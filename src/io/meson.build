@@ -1,6 +1,11 @@
 # Module 'io' (see README Architecture). Add this module's .cpp files here.
 io_sources = files(
   'atomic_file.cpp',
+  'json.cpp',
+  'sha256.cpp',
+  'read_file.cpp',
+  'curve_json.cpp',
+  'mesh_json.cpp',
 )
 io_lib = static_library('certmesh_io', io_sources,
   include_directories : inc, dependencies : [model_dep, bezier_dep])
