@@ -243,6 +243,13 @@ TEST_CASE("floor, ceil and dyadic rounding are exact and nearest") {
     CHECK(abs(x - (y + step)) >= err);
     CHECK(abs(x - (y - step)) >= err);
     if (2 * err == step) CHECK(numerator_of(k) % 2 == 0);
+    const Rational lo = floor_to_dyadic(x, m), hi = ceil_to_dyadic(x, m);
+    CHECK(is_integer(lo / step));
+    CHECK(is_integer(hi / step));
+    CHECK(lo <= x);
+    CHECK(x < lo + step);
+    CHECK(hi >= x);
+    CHECK(hi - step < x);
     CHECK(power_of_two(m) == two_to(m));
   }
   CHECK(round_to_dyadic(Rational(3, 2), 0) == 2);

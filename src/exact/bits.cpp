@@ -49,6 +49,14 @@ Rational round_to_dyadic(const Rational& x, long m) {
   return Rational(round_half_even(x * power_of_two(m))) * power_of_two(-m);
 }
 
+Rational floor_to_dyadic(const Rational& x, long m) {
+  return Rational(floor_to_integer(x * power_of_two(m))) * power_of_two(-m);
+}
+
+Rational ceil_to_dyadic(const Rational& x, long m) {
+  return Rational(ceil_to_integer(x * power_of_two(m))) * power_of_two(-m);
+}
+
 long floor_log2(const Rational& x) {
   if (x.sign() <= 0) throw std::invalid_argument("floor_log2: argument must be positive");
   const Integer p = numerator_of(x), q = denominator_of(x);

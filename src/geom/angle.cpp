@@ -75,7 +75,7 @@ bool triangle_all_angles_at_least(const Point2& a, const Point2& b, const Point2
   const Rational area2 = cross(ab, -ca);
   if (area2.sign() <= 0) return false;
   const Rational da = -dot(ab, ca), db = -dot(bc, ab), dc = -dot(ca, bc);
-  const Rational& worst = std::max(da, std::max(db, dc));
+  const Rational worst = std::max(da, std::max(db, dc));
   return tan_phi * worst <= area2;
 }
 

@@ -34,6 +34,10 @@ Integer round_half_even(const Rational& x);
 
 // Nearest point of 2^-m Z, ties to even multiples.
 Rational round_to_dyadic(const Rational& x, long m);
+// Directed versions, for rational substitutes on a known safe side (DESIGN.md):
+// the largest grid point <= x and the smallest grid point >= x.
+Rational floor_to_dyadic(const Rational& x, long m);
+Rational ceil_to_dyadic(const Rational& x, long m);
 
 // Largest e with 2^e <= x; x must be > 0.
 long floor_log2(const Rational& x);
