@@ -1,5 +1,9 @@
 # Module 'bezier' (see README Architecture). Add this module's .cpp files here.
 bezier_sources = files(
+  'triangle_ops.cpp',
+  'triangle_product.cpp',
+  'jacobian.cpp',
+  'barycentric_extension.cpp',
 )
 bezier_lib = static_library('certmesh_bezier', bezier_sources,
   include_directories : inc, dependencies : [geom_dep])

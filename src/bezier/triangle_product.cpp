@@ -1,0 +1,61 @@
+// bezier/triangle_product.hpp: multinomials and the cached product tables.
+#include "certmesh/bezier/triangle_product.hpp"
+
+#include "certmesh/bezier/bernstein.hpp"
+
+#include <boost/multiprecision/integer.hpp>
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+namespace certmesh {
+
+Integer triangle_multinomial(int d, int i, int j) {
+  if (i < 0 || j < 0 || i + j > d) return Integer(0);
+  return binomial(d, i) * binomial(d - i, j);
+}
+
+namespace {
+
+std::unique_ptr<ProductTable> build_table(int m1, int m2) {
+  auto t = std::make_unique<ProductTable>();
+  t->m1 = m1;
+  t->m2 = m2;
+  const int d = m1 + m2;
+  t->result_multinomial.reserve(triangle_net_size(d));
+  t->common_multiple = 1;
+  for (int i = d; i >= 0; --i)
+    for (int j = d - i; j >= 0; --j) {
+      t->result_multinomial.push_back(triangle_multinomial(d, i, j));
+      t->common_multiple = boost::multiprecision::lcm(t->common_multiple, t->result_multinomial.back());
+    }
+  for (const Integer& c : t->result_multinomial) t->cofactor.push_back(t->common_multiple / c);
+  for (int gi = d; gi >= 0; --gi)
+    for (int gj = d - gi; gj >= 0; --gj)
+      for (int ri = std::max(0, gi - m2); ri <= std::min(gi, m1); ++ri)
+        for (int rj = std::max(0, gj - m2); rj <= std::min(gj, m1 - ri); ++rj) {
+          const int si = gi - ri, sj = gj - rj;
+          if (si + sj > m2) continue;
+          t->terms.push_back({static_cast<std::uint32_t>(triangle_net_index(m1, ri, rj)),
+                              static_cast<std::uint32_t>(triangle_net_index(m2, si, sj)),
+                              static_cast<std::uint32_t>(triangle_net_index(d, gi, gj)),
+                              triangle_multinomial(m1, ri, rj) * triangle_multinomial(m2, si, sj)});
+        }
+  return t;
+}
+
+}  // namespace
+
+const ProductTable& product_table(int m1, int m2) {
+  if (m1 < 0 || m2 < 0)
+    throw InputError("product_table: degrees " + std::to_string(m1) + ", " + std::to_string(m2) + " must be >= 0");
+  static std::mutex mutex;
+  static std::map<std::pair<int, int>, std::unique_ptr<ProductTable>> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = cache[{m1, m2}];
+  if (!slot) slot = build_table(m1, m2);
+  return *slot;
+}
+
+}  // namespace certmesh
