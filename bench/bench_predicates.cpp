@@ -1,6 +1,7 @@
 // Benchmark of the exact geometric kernel: orient2d, incircle,
 // triangle_all_angles_at_least and rounded_circumcenter on random points with integer
-// coordinates of 30 and 200 bits. Prints integer nanoseconds per call (std::chrono).
+// coordinates of 30 and 200 bits, and on dyadic points (30-bit numerators over 2^20, the
+// kind the grid rounding produces). Prints integer nanoseconds per call (std::chrono).
 // Results are recorded in bench/README.md; this is a program, never a test.
 #include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/circumcenter.hpp"
@@ -23,11 +24,11 @@ Integer random_integer(std::mt19937& rng, int bits) {
   return (rng() & 1u) ? Integer(-z) : z;
 }
 
-std::vector<Point2> random_points(std::mt19937& rng, int bits, std::size_t n) {
+std::vector<Point2> random_points(std::mt19937& rng, int bits, std::size_t n, const Rational& unit) {
   std::vector<Point2> pts;
   for (std::size_t i = 0; i < n; ++i) {
-    const Rational x(random_integer(rng, bits));
-    pts.push_back({x, Rational(random_integer(rng, bits))});
+    const Rational x = Rational(random_integer(rng, bits)) * unit;
+    pts.push_back({x, Rational(random_integer(rng, bits)) * unit});
   }
   return pts;
 }
@@ -51,11 +52,19 @@ int main() {
   std::mt19937 rng(2026);
   long sink = 0;
   const std::size_t n = 1000;
-  std::printf("%-32s %8s %12s\n", "operation", "bits", "ns/op");
-  for (const int bits : {30, 200}) {
-    const std::vector<Point2> p = random_points(rng, bits, n + 3);
+  struct Kind {
+    const char* name;
+    int bits;
+    Rational unit;
+  };
+  const Kind kinds[] = {{"int30", 30, Rational(1)},
+                        {"int200", 200, Rational(1)},
+                        {"dyadic30/2^20", 30, Rational(Integer(1), Integer(1) << 20)}};
+  std::printf("%-32s %-14s %10s\n", "operation", "coordinates", "ns/op");
+  for (const Kind& kind : kinds) {
+    const std::vector<Point2> p = random_points(rng, kind.bits, n + 3, kind.unit);
     auto report = [&](const char* name, const std::function<long(std::size_t)>& op) {
-      std::printf("%-32s %8d %12lld\n", name, bits, time_ns_per_op(op, n, sink));
+      std::printf("%-32s %-14s %10lld\n", name, kind.name, time_ns_per_op(op, n, sink));
     };
     report("orient2d", [&](std::size_t i) { return orient2d(p[i], p[i + 1], p[i + 2]); });
     report("incircle", [&](std::size_t i) { return incircle(p[i], p[i + 1], p[i + 2], p[i + 3]); });
