@@ -1,5 +1,8 @@
 # Module 'cdt' (see README Architecture). Add this module's .cpp files here.
 cdt_sources = files(
+  'kernel.cpp',
+  'triangulation.cpp',
+  'triangulation_edit.cpp',
 )
 cdt_lib = static_library('certmesh_cdt', cdt_sources,
   include_directories : inc, dependencies : [geom_dep])

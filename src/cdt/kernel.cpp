@@ -1,0 +1,102 @@
+// Exact integer fast path of the CDT predicates (see cdt/kernel.hpp for why).
+#include "certmesh/cdt/kernel.hpp"
+
+#include "certmesh/exact/bits.hpp"
+#include "certmesh/geom/predicates.hpp"
+
+#include <algorithm>
+
+namespace certmesh::cdt {
+namespace {
+
+using i128 = __int128;
+
+bool is_power_of_two(const Integer& d) { return d > 0 && (d & (d - 1)) == 0; }
+
+int sign128(i128 v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
+
+int bits_of(std::int64_t v) {
+  std::uint64_t u = v < 0 ? static_cast<std::uint64_t>(-v) : static_cast<std::uint64_t>(v);
+  int b = 0;
+  while (u != 0) { ++b; u >>= 1; }
+  return b;
+}
+
+// The mantissas of the given points on their common (finest) exponent, or false when an
+// aligned mantissa would need more than 62 bits.
+template <std::size_t N>
+bool align(const KernelPoint* const (&pts)[N], std::int64_t (&x)[N], std::int64_t (&y)[N]) {
+  int e = 0;
+  for (const KernelPoint* p : pts) {
+    if (!p->small) return false;
+    e = std::max(e, p->e);
+  }
+  for (std::size_t i = 0; i < N; ++i) {
+    const int s = e - pts[i]->e;
+    if (pts[i]->bits + s > 62) return false;
+    x[i] = pts[i]->mx * (std::int64_t{1} << s);
+    y[i] = pts[i]->my * (std::int64_t{1} << s);
+  }
+  return true;
+}
+
+}  // namespace
+
+KernelPoint make_kernel_point(const Point2& p) {
+  KernelPoint k;
+  k.p = p;
+  const Integer dx = denominator_of(p.x), dy = denominator_of(p.y);
+  if (!is_power_of_two(dx) || !is_power_of_two(dy)) return k;
+  const Integer d = std::max(dx, dy);
+  const long e = static_cast<long>(bit_length(d)) - 1;
+  const Integer mx = numerator_of(p.x) * (d / dx), my = numerator_of(p.y) * (d / dy);
+  if (bit_length(mx) > 62 || bit_length(my) > 62 || e > 1000) return k;
+  k.small = true;
+  k.mx = static_cast<std::int64_t>(mx);
+  k.my = static_cast<std::int64_t>(my);
+  k.e = static_cast<int>(e);
+  k.bits = std::max(bits_of(k.mx), bits_of(k.my));
+  return k;
+}
+
+int kernel_orient(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c) {
+  const KernelPoint* const pts[3] = {&a, &b, &c};
+  std::int64_t x[3], y[3];
+  if (!align(pts, x, y)) return orient2d(a.p, b.p, c.p);
+  const i128 bx = i128(x[1]) - x[0], by = i128(y[1]) - y[0];
+  const i128 cx = i128(x[2]) - x[0], cy = i128(y[2]) - y[0];
+  return sign128(bx * cy - by * cx);
+}
+
+int kernel_incircle(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
+                    const KernelPoint& d) {
+  const KernelPoint* const pts[4] = {&a, &b, &c, &d};
+  std::int64_t x[4], y[4];
+  if (!align(pts, x, y)) return incircle(a.p, b.p, c.p, d.p);
+  // Differences to d fit in 64 bits (|mantissa| < 2^62).
+  std::int64_t ux[3], uy[3];
+  std::int64_t m = 0;
+  for (int i = 0; i < 3; ++i) {
+    ux[i] = x[i] - x[3];
+    uy[i] = y[i] - y[3];
+    m = std::max({m, ux[i] < 0 ? -ux[i] : ux[i], uy[i] < 0 ? -uy[i] : uy[i]});
+  }
+  if (m < (std::int64_t{1} << 30)) {
+    // |lift| < 2^61, |cross| < 2^61: each product < 2^122, the sum < 2^124.
+    i128 l[3], cr[3];
+    for (int i = 0; i < 3; ++i) l[i] = i128(ux[i]) * ux[i] + i128(uy[i]) * uy[i];
+    cr[0] = i128(ux[1]) * uy[2] - i128(uy[1]) * ux[2];
+    cr[1] = i128(ux[0]) * uy[2] - i128(uy[0]) * ux[2];
+    cr[2] = i128(ux[0]) * uy[1] - i128(uy[0]) * ux[1];
+    return sign128(l[0] * cr[0] - l[1] * cr[1] + l[2] * cr[2]);
+  }
+  Integer X[3], Y[3];
+  for (int i = 0; i < 3; ++i) { X[i] = ux[i]; Y[i] = uy[i]; }
+  const Integer l0 = X[0] * X[0] + Y[0] * Y[0], l1 = X[1] * X[1] + Y[1] * Y[1],
+                l2 = X[2] * X[2] + Y[2] * Y[2];
+  const Integer det = l0 * (X[1] * Y[2] - Y[1] * X[2]) - l1 * (X[0] * Y[2] - Y[0] * X[2]) +
+                      l2 * (X[0] * Y[1] - Y[0] * X[1]);
+  return sign_of(det);
+}
+
+}  // namespace certmesh::cdt

@@ -1,0 +1,302 @@
+// Tests of the exact constrained Delaunay triangulation (issue 3 sections 1 and 4).
+#include <doctest/doctest.h>
+
+#include "certmesh/cdt/triangulation.hpp"
+#include "certmesh/exact/bits.hpp"
+#include "certmesh/geom/predicates.hpp"
+#include "certmesh/geom/segment.hpp"
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace certmesh;
+using namespace certmesh::cdt;
+
+namespace {
+
+void require_valid(const Triangulation& t) {
+  std::string why;
+  const bool ok = t.is_valid(&why);
+  INFO(why);
+  REQUIRE(ok);
+}
+
+// Every triangle's circumcircle is empty of all live vertices (unconstrained Delaunay).
+bool brute_force_delaunay(const Triangulation& t) {
+  bool ok = true;
+  t.for_each_triangle([&](TriangleId id) {
+    const auto v = t.vertices(id);
+    for (std::uint32_t k = 0; k < t.vertex_count() && ok; ++k) {
+      const VertexId x{k};
+      if (!t.is_vertex_live(x) || x == v[0] || x == v[1] || x == v[2]) continue;
+      if (incircle(t.point(v[0]), t.point(v[1]), t.point(v[2]), t.point(x)) > 0) ok = false;
+    }
+  });
+  return ok;
+}
+
+// Triangles (by points, rotated to start at the smallest) and constrained edges with owners:
+// independent of slot numbering.
+std::vector<std::string> canonical(const Triangulation& t) {
+  std::vector<std::string> out;
+  t.for_each_triangle([&](TriangleId id) {
+    const auto v = t.vertices(id);
+    std::array<Point2, 3> p{t.point(v[0]), t.point(v[1]), t.point(v[2])};
+    const auto m = std::min_element(p.begin(), p.end()) - p.begin();
+    std::rotate(p.begin(), p.begin() + m, p.end());
+    std::ostringstream os;
+    os << "T" << p[0] << p[1] << p[2];
+    out.push_back(os.str());
+    for (int i = 0; i < 3; ++i) {
+      if (!t.is_constrained(id, i)) continue;
+      Point2 a = t.point(v[(i + 1) % 3]), b = t.point(v[(i + 2) % 3]);
+      if (b < a) std::swap(a, b);
+      std::ostringstream es;
+      es << "C" << a << b;
+      for (ConstraintOwner o : t.owners(id, i)) es << ' ' << o;
+      out.push_back(es.str());
+    }
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Point2 ip(long x, long y) { return Point2(Rational(x), Rational(y)); }
+
+bool edge_constrained(const Triangulation& t, VertexId a, VertexId b) {
+  const auto e = t.find_edge(a, b);
+  return e && t.is_constrained(e->t, e->edge);
+}
+
+}  // namespace
+
+TEST_CASE("empty box is two valid triangles") {
+  Triangulation t(ip(0, 0), ip(4, 3));
+  require_valid(t);
+  CHECK(t.triangle_count() == 2);
+  CHECK(t.live_vertex_count() == 4);
+  for (std::uint32_t i = 0; i < 4; ++i) CHECK(t.is_box_vertex(VertexId{i}));
+}
+
+TEST_CASE("random integer points are Delaunay (brute force)") {
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<long> coord(-1000, 1000);
+  Triangulation t(ip(-2000, -2000), ip(2000, 2000));
+  std::vector<VertexId> ids;
+  for (int i = 0; i < 300; ++i) {
+    const Point2 p = ip(coord(rng), coord(rng));
+    const VertexId v = t.insert_point(p);
+    CHECK(t.point(v) == p);
+    ids.push_back(v);
+    if (i % 50 == 0) require_valid(t);
+  }
+  require_valid(t);
+  CHECK(brute_force_delaunay(t));
+  // Euler: a triangulation of a box with n vertices (4 on the hull) has 2n - 2 - 4 triangles.
+  CHECK(t.triangle_count() == 2 * t.live_vertex_count() - 6);
+}
+
+TEST_CASE("random rational and large dyadic points (all predicate paths)") {
+  std::mt19937 rng(777);
+  std::uniform_int_distribution<long> num(-100000, 100000), den(51, 97);
+  Triangulation t(ip(-2000, -2000), ip(2000, 2000));
+  for (int i = 0; i < 120; ++i)
+    t.insert_point(Point2(Rational(num(rng), den(rng)), Rational(num(rng), den(rng))));
+  require_valid(t);
+  CHECK(brute_force_delaunay(t));
+  // Dyadic points with ~50-bit mantissas: the Integer fallback of incircle.
+  Triangulation d(ip(-2, -2), ip(2, 2));
+  std::uniform_int_distribution<long long> big(-(1LL << 50), 1LL << 50);
+  const Rational scale = power_of_two(-50);
+  for (int i = 0; i < 120; ++i) d.insert_point(Point2(Rational(big(rng)) * scale, Rational(big(rng)) * scale));
+  // Near-cocircular tiny perturbations of one circle stress the exact signs.
+  for (int i = 0; i < 40; ++i) {
+    const long k = i % 4;
+    const Rational eps = Rational(big(rng) % 5) * power_of_two(-56);
+    const Point2 q = k == 0 ? Point2(Rational(1) + eps, Rational(0))
+                   : k == 1 ? Point2(Rational(0), Rational(1) + eps)
+                   : k == 2 ? Point2(Rational(-1), eps)
+                            : Point2(eps, Rational(-1));
+    d.insert_point(q);
+  }
+  require_valid(d);
+  CHECK(brute_force_delaunay(d));
+}
+
+TEST_CASE("duplicates return the existing vertex") {
+  Triangulation t(ip(0, 0), ip(10, 10));
+  const VertexId a = t.insert_point(ip(3, 4));
+  const VertexId b = t.insert_point(ip(6, 2));
+  CHECK(t.insert_point(ip(3, 4)) == a);
+  CHECK(t.insert_point(Point2(Rational(12, 2), Rational(2)), a) == b);
+  CHECK(t.live_vertex_count() == 6);
+  require_valid(t);
+}
+
+TEST_CASE("grid points (massively cocircular) and collinear sets") {
+  Triangulation t(ip(-1, -1), ip(21, 21));
+  std::mt19937 rng(99);
+  std::vector<Point2> pts;
+  for (long x = 0; x <= 20; ++x)
+    for (long y = 0; y <= 20; ++y) pts.push_back(ip(x, y));
+  std::shuffle(pts.begin(), pts.end(), rng);
+  for (const Point2& p : pts) t.insert_point(p);
+  require_valid(t);
+  CHECK(brute_force_delaunay(t));
+  CHECK(t.live_vertex_count() == 441 + 4);
+
+  Triangulation c(ip(-1, -50), ip(101, 50));
+  for (long x = 0; x <= 100; x += 3) c.insert_point(ip(x, 0));       // on one line
+  for (long x = 100; x >= 0; x -= 7) c.insert_point(ip(x, 0));       // and again, between
+  require_valid(c);
+  CHECK(brute_force_delaunay(c));
+}
+
+TEST_CASE("hinted insertion gives the same triangulation") {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<long> coord(1, 999);
+  std::vector<Point2> pts;
+  for (int i = 0; i < 200; ++i) pts.push_back(ip(coord(rng), coord(rng)));
+  Triangulation a(ip(0, 0), ip(1000, 1000)), b(ip(0, 0), ip(1000, 1000));
+  VertexId last{0};
+  for (const Point2& p : pts) {
+    a.insert_point(p);
+    last = b.insert_point(p, last);
+  }
+  require_valid(b);
+  // Generic points (no four cocircular is not guaranteed, so compare Delaunay-ness only).
+  CHECK(brute_force_delaunay(b));
+  CHECK(a.triangle_count() == b.triangle_count());
+}
+
+TEST_CASE("constraint insertion: recovery, touching, conflicts leave the CDT unchanged") {
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<long> coord(1, 199);
+  Triangulation t(ip(0, 0), ip(200, 200));
+  for (int i = 0; i < 150; ++i) t.insert_point(ip(coord(rng), coord(rng)));
+  const VertexId a = t.insert_point(Point2(Rational(1, 2), Rational(201, 2)));
+  const VertexId b = t.insert_point(Point2(Rational(399, 2), Rational(203, 2)));
+  REQUIRE(!t.insert_constraint(a, b, 7));
+  require_valid(t);
+  CHECK(edge_constrained(t, a, b));
+  // Shared end point: touching is fine.
+  const VertexId c = t.insert_point(Point2(Rational(571, 3), Rational(1, 2)));
+  REQUIRE(!t.insert_constraint(b, c, 8));
+  require_valid(t);
+  // The same segment with another owner: both owners kept.
+  REQUIRE(!t.insert_constraint(c, b, 9));
+  {
+    const auto e = t.find_edge(b, c);
+    REQUIRE(e);
+    CHECK(t.owners(e->t, e->edge) == std::vector<ConstraintOwner>{8, 9});
+  }
+  // Crossing: reported with the crossed edge and its owners; nothing changes.
+  const VertexId d = t.insert_point(Point2(Rational(201, 2), Rational(1, 3)));
+  const VertexId e = t.insert_point(Point2(Rational(201, 2), Rational(599, 3)));
+  const auto before = canonical(t);
+  const auto conflict = t.insert_constraint(d, e, 10);
+  REQUIRE(conflict);
+  CHECK(conflict->kind == Triangulation::Conflict::Kind::CrossesConstraint);
+  CHECK(conflict->owners == std::vector<ConstraintOwner>{7});
+  CHECK(segment_relation(t.point(conflict->a), t.point(conflict->b), t.point(a), t.point(b)) ==
+        SegmentRelation::Overlapping);
+  CHECK(canonical(t) == before);
+  require_valid(t);
+  // Passing through a vertex: reported, unchanged.
+  const VertexId m = t.insert_point(ip(40, 40));
+  const VertexId f = t.insert_point(ip(20, 20)), g = t.insert_point(ip(60, 60));
+  const auto before2 = canonical(t);
+  const auto c2 = t.insert_constraint(f, g, 11);
+  REQUIRE(c2);
+  CHECK(c2->kind == Triangulation::Conflict::Kind::PassesThroughVertex);
+  CHECK(point_on_segment(t.point(c2->vertex), t.point(f), t.point(g)));
+  CHECK(c2->vertex != f);
+  CHECK(c2->vertex != g);
+  CHECK(canonical(t) == before2);
+  (void)m;
+}
+
+TEST_CASE("collinear overlapping constraints and points splitting constraints") {
+  Triangulation t(ip(0, 0), ip(100, 100));
+  const VertexId a = t.insert_point(ip(10, 50)), b = t.insert_point(ip(60, 50));
+  REQUIRE(!t.insert_constraint(a, b, 1));
+  const VertexId c = t.insert_point(ip(30, 50)), d = t.insert_point(ip(90, 50));
+  // c split the constraint: both halves keep owner 1.
+  CHECK(edge_constrained(t, a, c));
+  CHECK(edge_constrained(t, c, b));
+  require_valid(t);
+  // Overlapping segment (c, d) passes through b.
+  const auto before = canonical(t);
+  const auto conflict = t.insert_constraint(c, d, 2);
+  REQUIRE(conflict);
+  CHECK(conflict->kind == Triangulation::Conflict::Kind::PassesThroughVertex);
+  CHECK(conflict->vertex == b);
+  CHECK(canonical(t) == before);
+  // (b, d) continues it: fine.
+  REQUIRE(!t.insert_constraint(b, d, 2));
+  require_valid(t);
+  CHECK(t.constrained_degree(b) == 2);
+}
+
+TEST_CASE("remove_constraint restores the Delaunay property") {
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<long> coord(1, 499);
+  Triangulation t(ip(0, 0), ip(500, 500));
+  std::vector<VertexId> v;
+  for (int i = 0; i < 200; ++i) v.push_back(t.insert_point(ip(coord(rng), coord(rng))));
+  std::vector<std::pair<VertexId, VertexId>> cons;
+  for (int i = 0; i + 1 < 60; i += 2) {
+    if (v[i] == v[i + 1]) continue;
+    if (!t.insert_constraint(v[i], v[i + 1], static_cast<ConstraintOwner>(i)))
+      cons.push_back({v[i], v[i + 1]});
+    require_valid(t);
+  }
+  REQUIRE(cons.size() >= 3);
+  CHECK(!brute_force_delaunay(t));  // long random constraints do break plain Delaunay
+  CHECK(!t.remove_constraint(cons[0].first, cons[0].second, 9999));
+  for (std::size_t k = 0; k < cons.size(); ++k) {
+    const auto& [a, b] = cons[k];
+    // Find its owner: the index used at insertion.
+    bool removed = false;
+    for (ConstraintOwner o = 0; o < 60 && !removed; ++o) removed = t.remove_constraint(a, b, o);
+    REQUIRE(removed);
+    require_valid(t);
+  }
+  CHECK(brute_force_delaunay(t));
+}
+
+TEST_CASE("remove_vertex keeps a valid (constrained) Delaunay triangulation") {
+  std::mt19937 rng(8);
+  std::uniform_int_distribution<long> coord(1, 299);
+  Triangulation t(ip(0, 0), ip(300, 300));
+  std::vector<VertexId> v;
+  for (int i = 0; i < 150; ++i) v.push_back(t.insert_point(ip(coord(rng), coord(rng))));
+  const VertexId a = t.insert_point(ip(10, 150)), b = t.insert_point(ip(290, 151));
+  REQUIRE(!t.insert_constraint(a, b, 0));
+  CHECK_THROWS_AS(t.remove_vertex(a), std::invalid_argument);
+  CHECK_THROWS_AS(t.remove_vertex(VertexId{0}), std::invalid_argument);
+  std::set<std::uint32_t> gone;
+  for (int i = 0; i < 150; i += 2) {
+    if (gone.count(v[i].value) || t.constrained_degree(v[i]) != 0) continue;
+    t.remove_vertex(v[i]);
+    gone.insert(v[i].value);
+    CHECK(!t.is_vertex_live(v[i]));
+    require_valid(t);
+  }
+  CHECK(t.live_vertex_count() == t.vertex_count() - gone.size());
+  // Also on a grid (cocircular cavities).
+  Triangulation g(ip(-1, -1), ip(11, 11));
+  std::vector<VertexId> gv;
+  for (long x = 0; x <= 10; ++x)
+    for (long y = 0; y <= 10; ++y) gv.push_back(g.insert_point(ip(x, y)));
+  for (std::size_t i = 0; i < gv.size(); i += 3) {
+    g.remove_vertex(gv[i]);
+    require_valid(g);
+  }
+  CHECK(brute_force_delaunay(g));
+}
