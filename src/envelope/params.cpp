@@ -1,0 +1,65 @@
+#include "certmesh/envelope/params.hpp"
+
+#include "certmesh/exact/bits.hpp"
+#include "certmesh/exact/sqrt_bounds.hpp"
+#include "certmesh/geom/mips.hpp"
+
+#include <algorithm>
+
+namespace certmesh::envelope {
+
+namespace {
+
+// Bounded bit lengths: thresholds end up in every termwise test of (2c).
+constexpr long kResultGrid = 40;
+
+Rational round_down(const Rational& x, long m) {
+  return Rational(floor_to_integer(x * power_of_two(m))) * power_of_two(-m);
+}
+Rational round_up(const Rational& x, long m) {
+  return Rational(ceil_to_integer(x * power_of_two(m))) * power_of_two(-m);
+}
+
+}  // namespace
+
+Rational mu_phi_upper(const Rational& tan_phi) {
+  // mu_phi > 0, so sqrt_upper of its exact square is an upper bound of it.
+  return sqrt_upper(worst_mips_squared_for_min_angle(tan_phi), 44);
+}
+
+std::optional<Rational> mu_g_lower(const Rational& mu, const Rational& tan_phi) {
+  const Rational mu_phi_sq = worst_mips_squared_for_min_angle(tan_phi);
+  if (mu.sign() <= 0 || mu * mu <= mu_phi_sq) return std::nullopt;  // mu <= mu_phi exactly
+  for (int bits = 44; bits <= 44 * 8; bits *= 2) {
+    // mu_phi <= phi_up and S increasing: S(mu_phi) <= phi_up + sqrt_upper(phi_up^2 - 4).
+    // (phi_up >= mu_phi >= 2 by AM-GM on 3 + t^2 >= 2 sqrt3 t, so phi_up^2 - 4 >= 0.)
+    const Rational phi_up = sqrt_upper(mu_phi_sq, bits);
+    if (mu <= phi_up) continue;
+    const Rational s_mu_low = mu + sqrt_lower(mu * mu - 4, bits);
+    const Rational s_phi_up = phi_up + sqrt_upper(phi_up * phi_up - 4, bits);
+    // x_low <= x = S(mu) / S(mu_phi); x + 1/x increases on [1, inf), so with
+    // 1 < x_low <= x the value x_low + 1/x_low is <= mu_g.
+    const Rational x_low = s_mu_low / s_phi_up;
+    if (x_low <= 1) continue;
+    const Rational g = x_low + 1 / x_low;  // > 2
+    const Rational rounded = round_down(g, kResultGrid);
+    return rounded > 2 ? rounded : g;
+  }
+  return std::nullopt;
+}
+
+Rational composed_mips_upper(const Rational& warp_mips_upper, const Rational& linear_mips_squared) {
+  // s(m) = (m + sqrt(m^2 - 4)) / 2 is increasing in m >= 2, so an upper bound of m gives
+  // one of s; MIPS is >= 2 always, so clamping to 2 keeps every bound an upper bound.
+  const Rational mg = std::max(warp_mips_upper, Rational(2));
+  const Rational ml_sq = std::max(linear_mips_squared, Rational(4));
+  constexpr int bits = 44;
+  const Rational s_g = (mg + sqrt_upper(mg * mg - 4, bits)) / 2;
+  const Rational s_l = (sqrt_upper(ml_sq, bits) + sqrt_upper(ml_sq - 4, bits)) / 2;
+  // sigma1(AB) <= sigma1(A) sigma1(B), sigma2(AB) >= sigma2(A) sigma2(B): s(g o l) <= s_g s_l,
+  // and s + 1/s increases for s >= 1 (s_g, s_l >= 1).
+  const Rational s = s_g * s_l;
+  return round_up(s + 1 / s, kResultGrid);
+}
+
+}  // namespace certmesh::envelope
