@@ -1,6 +1,7 @@
 // Tests of the exact constrained Delaunay triangulation (issue 3 sections 1 and 4).
 #include <doctest/doctest.h>
 
+#include "certmesh/cdt/regions.hpp"
 #include "certmesh/cdt/triangulation.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/geom/predicates.hpp"
@@ -299,4 +300,80 @@ TEST_CASE("remove_vertex keeps a valid (constrained) Delaunay triangulation") {
     require_valid(g);
   }
   CHECK(brute_force_delaunay(g));
+}
+
+namespace {
+
+// Inserts the closed polygon as constraints owned by `owner`.
+void add_loop(Triangulation& t, const std::vector<Point2>& loop, ConstraintOwner owner) {
+  std::vector<VertexId> v;
+  for (const Point2& p : loop) v.push_back(t.insert_point(p));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    REQUIRE(!t.insert_constraint(v[i], v[(i + 1) % v.size()], owner));
+}
+
+std::vector<Point2> square(long x0, long y0, long x1, long y1) {
+  return {ip(x0, y0), ip(x1, y0), ip(x1, y1), ip(x0, y1)};
+}
+
+Point2 centroid(const Triangulation& t, TriangleId id) {
+  const auto v = t.vertices(id);
+  return (t.point(v[0]) + t.point(v[1]) + t.point(v[2])) / Rational(3);
+}
+
+bool inside_square(const Point2& p, long x0, long y0, long x1, long y1) {
+  return p.x > x0 && p.x < x1 && p.y > y0 && p.y < y1;
+}
+
+}  // namespace
+
+TEST_CASE("regions: holes and nested loops by parity, seeds, interfaces") {
+  Triangulation t(ip(-10, -10), ip(110, 110));
+  add_loop(t, square(0, 0, 100, 100), 0);
+  add_loop(t, square(20, 20, 80, 80), 1);  // hole
+  add_loop(t, square(40, 40, 60, 60), 2);  // island inside the hole
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<long> coord(-5, 105);
+  for (int i = 0; i < 200; ++i) t.insert_point(ip(coord(rng), coord(rng)));
+  require_valid(t);
+  const RegionLabels parity = classify_regions(t);
+  CHECK(parity.region_count == 2);
+  // Exact expectation from the geometry: centroid in outer ring or island <=> in domain.
+  t.for_each_triangle([&](TriangleId x) {
+    const Point2 c = centroid(t, x);
+    const bool ring = inside_square(c, 0, 0, 100, 100) && !inside_square(c, 20, 20, 80, 80);
+    const bool island = inside_square(c, 40, 40, 60, 60);
+    CHECK(parity.in_domain(x) == (ring || island));
+  });
+  // Triangle's rule: no parity; seeds make holes.
+  const Point2 seed = ip(30, 30);
+  const RegionLabels seeds = classify_regions(t, std::span(&seed, 1), HoleRule::SeedsOnly);
+  CHECK(seeds.region_count == 2);
+  t.for_each_triangle([&](TriangleId x) {
+    const Point2 c = centroid(t, x);
+    const bool ring = inside_square(c, 0, 0, 100, 100) && !inside_square(c, 20, 20, 80, 80);
+    const bool island = inside_square(c, 40, 40, 60, 60);
+    CHECK(seeds.in_domain(x) == (ring || island));
+  });
+  const RegionLabels all = classify_regions(t, {}, HoleRule::SeedsOnly);
+  CHECK(all.region_count == 3);
+  // An interface chord splits the outer ring's left part off: one more region.
+  const VertexId a = t.insert_point(ip(0, 50)), b = t.insert_point(ip(20, 50));
+  REQUIRE(!t.insert_constraint(a, b, 3));
+  const VertexId c = t.insert_point(ip(80, 50)), d = t.insert_point(ip(100, 50));
+  REQUIRE(!t.insert_constraint(c, d, 3));
+  require_valid(t);
+  const RegionLabels split = classify_regions(t);
+  CHECK(split.region_count == 3);
+  std::set<int> top, bottom;
+  t.for_each_triangle([&](TriangleId x) {
+    const Point2 p = centroid(t, x);
+    if (!split.in_domain(x) || inside_square(p, 40, 40, 60, 60)) return;
+    (p.y > 50 ? top : bottom).insert(split.region_of_triangle[x.value]);
+  });
+  CHECK(top.size() == 1);
+  CHECK(bottom.size() == 1);
+  CHECK(*top.begin() != *bottom.begin());
+  apply_region_tags(t, split);
+  t.for_each_triangle([&](TriangleId x) { CHECK(t.region_tag(x) == split.region_of_triangle[x.value]); });
 }

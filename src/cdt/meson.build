@@ -1,6 +1,7 @@
 # Module 'cdt' (see README Architecture). Add this module's .cpp files here.
 cdt_sources = files(
   'kernel.cpp',
+  'regions.cpp',
   'triangulation.cpp',
   'triangulation_edit.cpp',
 )
