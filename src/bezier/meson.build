@@ -4,6 +4,13 @@ bezier_sources = files(
   'triangle_product.cpp',
   'jacobian.cpp',
   'barycentric_extension.cpp',
+  'bernstein.cpp',
+  'curve_ops.cpp',
+  'curve_shape.cpp',
+  'curve_regularity.cpp',
+  'direction_cone.cpp',
+  'control_hull.cpp',
+  'curve_intersection.cpp',
 )
 bezier_lib = static_library('certmesh_bezier', bezier_sources,
   include_directories : inc, dependencies : [geom_dep])

@@ -1,0 +1,81 @@
+// certmesh/bezier/curve_intersection.hpp — exact intersection tests of Bézier curves by
+// subdivision (input assumption of paper Sec. 3.1: curves meet only at end points;
+// envelope conflicts of Sec. 5.2 step (2e) reuse it).
+//
+// Pairs of pieces (a over [a0, a1], b over [b0, b1]) are halved at 1/2, breadth first,
+// and each pair is decided by exact tests, cheapest first:
+//   1. end points: a common piece end that is not an end of both curves (T-contact,
+//      crossing at a dyadic parameter) is an exact common point -> Intersect;
+//      identical pieces (also run backwards) -> Intersect with overlap = true;
+//   2. bounding boxes, then convex hulls of the poles, strictly apart -> nothing here;
+//   3. joint (a piece end that is an end of both curves, P): the pieces' poles seen from
+//      P span two pointed cones; if they share no ray the pieces meet only at P:
+//
+//            b ..        cone of b             if both curves leave P in the same
+//           /   ..                             direction (zero angle at the joint)
+//          P------- a    cone of a             the pair is Undecided, with
+//                                              tangent_at_joint = true (never split)
+//   4. crossing certificate: with T the strip parallel to b's chord holding b's poles and
+//      U the strip parallel to a's chord holding a's poles, a's ends strictly outside T on
+//      opposite sides and b's ends strictly outside U on opposite sides prove a crossing
+//      inside the parallelogram T n U (two paths joining opposite sides must meet); tried
+//      also with a piece widened around a subdivision point, so that crossings at a dyadic
+//      parameter of only one curve are found;
+//   5. otherwise halve both (until max_depth: Undecided with that pair).
+// Two straight segments (degree 1) are decided exactly by geom/segment.hpp.
+//
+// Result: Intersect (with the pair, and the exact point when one is known) as soon as one
+// is found; else Undecided if any pair stayed open; else MeetAtSharedEndpoints if the
+// curves meet at joints only; else Disjoint.
+#pragma once
+
+#include "certmesh/bezier/curve.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace certmesh {
+
+enum class IntersectionKind { Disjoint, MeetAtSharedEndpoints, Intersect, Undecided };
+
+const char* to_string(IntersectionKind kind);
+
+// Parameter intervals [a0, a1] of the first and [b0, b1] of the second curve.
+struct ParameterBox {
+  Rational a0{0}, a1{1}, b0{0}, b1{1};
+};
+
+struct CurveIntersection {
+  IntersectionKind kind = IntersectionKind::Undecided;
+  // Intersect: contains a common point that is not a joint (a0 == a1 and b0 == b1 when it
+  // is exact). Undecided: the first pair left open.
+  ParameterBox where;
+  std::optional<Point2> point;    // the exact common point, when known
+  bool overlap = false;           // identical pieces: the curves share a whole arc
+  bool tangent_at_joint = false;  // Undecided because of a zero angle at a joint
+  std::vector<Point2> joints;     // shared end points where the curves were seen to meet
+};
+
+// Both curves need >= 2 poles, not all equal (InputError). Degrees may differ.
+CurveIntersection intersect(const BezierCurve& a, const BezierCurve& b, int max_depth = 24);
+
+enum class SelfIntersectionKind { Simple, Intersect, Undecided };
+
+const char* to_string(SelfIntersectionKind kind);
+
+struct SelfIntersection {
+  SelfIntersectionKind kind = SelfIntersectionKind::Undecided;
+  // Intersect: [a0, a1] x [b0, b1] (a1 <= b0) holds parameters s < t with c(s) == c(t);
+  // Undecided: the open pair. Simple: unused.
+  ParameterBox where;
+  std::optional<Point2> point;
+  bool overlap = false;  // the curve runs back over itself
+  bool closed = false;   // p_0 == p_n: that end contact is not counted as an intersection
+};
+
+// A closed curve (p_0 == p_n) is Simple when it meets itself only there. Certificate for
+// a piece: its hodograph cone is < 180°, so the piece is strictly monotone in a direction;
+// otherwise halve and test both halves and the pair (sharing the middle point).
+SelfIntersection self_intersection(const BezierCurve& c, int max_depth = 16);
+
+}  // namespace certmesh

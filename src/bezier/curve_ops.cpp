@@ -1,0 +1,91 @@
+// Curve operations on top of the generic Bernstein algorithms of bernstein.hpp.
+#include "certmesh/bezier/curve_ops.hpp"
+
+#include "certmesh/bezier/bernstein.hpp"
+#include "certmesh/exact/error.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+
+namespace certmesh {
+
+namespace {
+
+std::string describe(const Rational& r) {
+  std::ostringstream os;
+  os << r;
+  return os.str();
+}
+
+}  // namespace
+
+void require_poles(const BezierCurve& c, std::size_t min_poles, const char* operation) {
+  if (c.poles.size() < min_poles)
+    throw InputError(std::string(operation) + ": curve has " + std::to_string(c.poles.size()) +
+                     " poles, needs at least " + std::to_string(min_poles));
+}
+
+bool is_constant(const BezierCurve& c) {
+  if (c.poles.empty()) return false;
+  return std::all_of(c.poles.begin(), c.poles.end(),
+                     [&](const Point2& p) { return p == c.poles.front(); });
+}
+
+void require_nondegenerate(const BezierCurve& c, const char* operation) {
+  require_poles(c, 2, operation);
+  if (is_constant(c)) {
+    std::ostringstream os;
+    os << operation << ": zero-length curve (all " << c.poles.size() << " poles equal "
+       << c.poles.front() << ")";
+    throw InputError(os.str());
+  }
+}
+
+Point2 evaluate(const BezierCurve& c, const Rational& t) {
+  require_poles(c, 1, "evaluate");
+  return bernstein_evaluate(c.poles, t);
+}
+
+std::pair<BezierCurve, BezierCurve> split(const BezierCurve& c, const Rational& t) {
+  require_poles(c, 1, "split");
+  if (sign_of(t) <= 0 || t >= 1)
+    throw InputError("split: parameter " + describe(t) + " is not strictly between 0 and 1");
+  auto halves = bernstein_split(c.poles, t);
+  return {BezierCurve(std::move(halves.first)), BezierCurve(std::move(halves.second))};
+}
+
+BezierCurve restrict_to(const BezierCurve& c, const Rational& t0, const Rational& t1) {
+  require_poles(c, 1, "restrict_to");
+  for (const Rational* t : {&t0, &t1})
+    if (sign_of(*t) < 0 || *t > 1)
+      throw InputError("restrict_to: parameter " + describe(*t) + " is outside [0, 1]");
+  if (t0 == t1) throw InputError("restrict_to: empty interval [" + describe(t0) + ", " + describe(t1) + "]");
+  if (t0 > t1) return reversed(restrict_to(c, t1, t0));
+  // Cut at t1 first, then the left piece (over [0, t1]) at t0 / t1.
+  std::vector<Point2> poles = c.poles;
+  if (t1 < 1) poles = bernstein_split(std::move(poles), t1).first;
+  if (sign_of(t0) > 0) poles = bernstein_split(std::move(poles), t0 / t1).second;
+  return BezierCurve(std::move(poles));
+}
+
+BezierCurve reversed(const BezierCurve& c) {
+  return BezierCurve(std::vector<Point2>(c.poles.rbegin(), c.poles.rend()));
+}
+
+BezierCurve elevate(const BezierCurve& c, int n) {
+  require_poles(c, 1, "elevate");
+  return BezierCurve(bernstein_elevate_to(c.poles, n));
+}
+
+BezierCurve hodograph(const BezierCurve& c) {
+  require_poles(c, 2, "hodograph");
+  return BezierCurve(bernstein_derivative(c.poles));
+}
+
+Point2 derivative_at(const BezierCurve& c, const Rational& t) {
+  require_poles(c, 2, "derivative_at");
+  return bernstein_evaluate(bernstein_derivative(c.poles), t);
+}
+
+}  // namespace certmesh

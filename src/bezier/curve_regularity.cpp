@@ -1,0 +1,54 @@
+// Regularity by hodograph subdivision (see header). Depth-first, left to right; an exact
+// zero ends the search at once, an undecided piece only after all others were tried.
+#include "certmesh/bezier/curve_regularity.hpp"
+
+#include "certmesh/bezier/bernstein.hpp"
+#include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/direction_cone.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace certmesh {
+
+namespace {
+
+struct Piece {
+  std::vector<Point2> h;  // hodograph coefficients over [t0, t1]
+  Rational t0, t1;
+  int depth;
+};
+
+}  // namespace
+
+RegularityResult regularity(const BezierCurve& c, int max_depth) {
+  require_poles(c, 2, "regularity");
+  RegularityResult result;
+  std::optional<RegularityResult> undecided;
+  std::vector<Piece> stack;
+  stack.push_back({bernstein_derivative(c.poles), Rational(0), Rational(1), 0});
+  const Rational half(1, 2);
+  while (!stack.empty()) {
+    Piece piece = std::move(stack.back());
+    stack.pop_back();
+    if (is_zero_vector(piece.h.front()) || is_zero_vector(piece.h.back())) {
+      result.status = Certainty::Fails;
+      result.t0 = result.t1 = is_zero_vector(piece.h.front()) ? piece.t0 : piece.t1;
+      return result;
+    }
+    if (pointed_cone(piece.h)) continue;
+    if (piece.depth >= max_depth) {
+      if (!undecided) undecided = RegularityResult{Certainty::Undecided, piece.t0, piece.t1};
+      continue;
+    }
+    auto halves = bernstein_split(std::move(piece.h), half);
+    const Rational mid = (piece.t0 + piece.t1) / 2;
+    stack.push_back({std::move(halves.second), mid, piece.t1, piece.depth + 1});
+    stack.push_back({std::move(halves.first), piece.t0, mid, piece.depth + 1});
+  }
+  if (undecided) return *undecided;
+  result.status = Certainty::Holds;
+  return result;
+}
+
+}  // namespace certmesh

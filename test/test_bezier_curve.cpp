@@ -1,0 +1,565 @@
+// Bézier curves: Bernstein algorithms, curve operations, shape measures, regularity and
+// intersection tests, on seeded random exact curves of degree 1..6 and constructed cases
+// whose answers follow from their construction.
+#include "certmesh/bezier/bernstein.hpp"
+#include "certmesh/bezier/control_hull.hpp"
+#include "certmesh/bezier/curve_intersection.hpp"
+#include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/curve_regularity.hpp"
+#include "certmesh/bezier/curve_shape.hpp"
+#include "certmesh/bezier/direction_cone.hpp"
+#include "certmesh/exact/error.hpp"
+
+#include <doctest/doctest.h>
+
+#include <random>
+#include <vector>
+
+using namespace certmesh;
+
+namespace {
+
+Rational random_rational(std::mt19937& rng, int range = 20, int max_den = 8) {
+  std::uniform_int_distribution<int> num(-range, range), den(1, max_den);
+  return Rational(num(rng), den(rng));
+}
+
+// A parameter strictly inside (0, 1) with a small denominator (often not dyadic).
+Rational random_parameter(std::mt19937& rng) {
+  std::uniform_int_distribution<int> den(2, 17);
+  const int q = den(rng);
+  std::uniform_int_distribution<int> num(1, q - 1);
+  return Rational(num(rng), q);
+}
+
+BezierCurve random_curve(std::mt19937& rng, int degree) {
+  std::vector<Point2> poles;
+  for (int i = 0; i <= degree; ++i) poles.emplace_back(random_rational(rng), random_rational(rng));
+  if (poles.front() == poles.back()) poles.back().x += 1;
+  return BezierCurve(poles);
+}
+
+Point2 P(long x, long y) { return Point2(Rational(x), Rational(y)); }
+Point2 P(const Rational& x, const Rational& y) { return Point2(x, y); }
+
+// C(n, k) by the multiplicative formula, independent of the cached Pascal triangle.
+Rational choose(int n, int k) {
+  Rational r(1);
+  for (int i = 1; i <= k; ++i) r = r * Rational(n - k + i) / Rational(i);
+  return r;
+}
+
+Rational power(const Rational& x, int e) {
+  Rational r(1);
+  for (int i = 0; i < e; ++i) r *= x;
+  return r;
+}
+
+// Bernstein coefficients of sum_k a_k t^k (degree n = a.size() - 1):
+//   b_i = sum_{k <= i} C(i, k) / C(n, k) a_k.
+std::vector<Point2> power_to_bernstein(const std::vector<Point2>& a) {
+  const int n = static_cast<int>(a.size()) - 1;
+  std::vector<Point2> b(a.size(), P(0, 0));
+  for (int i = 0; i <= n; ++i)
+    for (int k = 0; k <= i; ++k) b[i] += (choose(i, k) / choose(n, k)) * a[k];
+  return b;
+}
+
+Point2 power_evaluate(const std::vector<Point2>& a, const Rational& t) {
+  Point2 r = P(0, 0);
+  for (std::size_t k = 0; k < a.size(); ++k) r += power(t, static_cast<int>(k)) * a[k];
+  return r;
+}
+
+Point2 power_derivative(const std::vector<Point2>& a, const Rational& t) {
+  Point2 r = P(0, 0);
+  for (std::size_t k = 1; k < a.size(); ++k)
+    r += (Rational(static_cast<long>(k)) * power(t, static_cast<int>(k) - 1)) * a[k];
+  return r;
+}
+
+bool contains(const Rational& lo, const Rational& hi, const Rational& t) { return lo <= t && t <= hi; }
+
+}  // namespace
+
+TEST_CASE("binomial coefficients match the multiplicative formula") {
+  for (int n = 0; n <= 30; ++n)
+    for (int k = -1; k <= n + 1; ++k) {
+      const Rational expected = (k < 0 || k > n) ? Rational(0) : choose(n, k);
+      CHECK(Rational(binomial(n, k)) == expected);
+    }
+  CHECK_THROWS_AS(binomial(-1, 0), InputError);
+}
+
+TEST_CASE("scalar Bernstein evaluation equals the explicit basis sum") {
+  std::mt19937 rng(11);
+  for (int n = 0; n <= 6; ++n)
+    for (int rep = 0; rep < 10; ++rep) {
+      std::vector<Rational> b;
+      for (int i = 0; i <= n; ++i) b.push_back(random_rational(rng));
+      const Rational t = random_rational(rng, 3, 5);  // also outside [0, 1]
+      Rational sum(0);
+      for (int i = 0; i <= n; ++i) sum += choose(n, i) * power(1 - t, n - i) * power(t, i) * b[i];
+      CHECK(bernstein_evaluate(b, t) == sum);
+      // Split halves evaluate to the same polynomial on their sub-intervals.
+      const Rational s = random_parameter(rng);
+      const auto halves = bernstein_split(b, s);
+      CHECK(bernstein_evaluate(halves.first, t) == bernstein_evaluate(b, s * t));
+      CHECK(bernstein_evaluate(halves.second, t) == bernstein_evaluate(b, s + (1 - s) * t));
+      // One-step elevation equals repeated elevation by one, and keeps the values.
+      std::vector<Rational> stepwise = b;
+      for (int m = n + 1; m <= n + 3; ++m) stepwise = bernstein_elevate(stepwise);
+      CHECK(bernstein_elevate_to(b, n + 3) == stepwise);
+      CHECK(bernstein_evaluate(stepwise, t) == bernstein_evaluate(b, t));
+    }
+  CHECK_THROWS_AS(bernstein_elevate_to(std::vector<Rational>{1, 2, 3}, 1), InputError);
+  CHECK_THROWS_AS(bernstein_evaluate(std::vector<Rational>{}, Rational(0)), InputError);
+}
+
+TEST_CASE("evaluate, split and restrict agree on random curves of degree 1..6") {
+  std::mt19937 rng(2026);
+  for (int n = 1; n <= 6; ++n)
+    for (int rep = 0; rep < 8; ++rep) {
+      const BezierCurve c = random_curve(rng, n);
+      CHECK(evaluate(c, Rational(0)) == c.front());
+      CHECK(evaluate(c, Rational(1)) == c.back());
+      const Rational t = random_parameter(rng);
+      const auto [left, right] = split(c, t);
+      CHECK(left.degree() == n);
+      CHECK(left.back() == evaluate(c, t));
+      CHECK(right.front() == evaluate(c, t));
+      for (int k = 0; k < 5; ++k) {
+        const Rational u = random_parameter(rng);
+        CHECK(evaluate(left, u) == evaluate(c, t * u));
+        CHECK(evaluate(right, u) == evaluate(c, t + (1 - t) * u));
+      }
+      Rational t0 = random_parameter(rng), t1 = random_parameter(rng);
+      if (t0 == t1) t1 = 1;
+      const BezierCurve piece = restrict_to(c, t0, t1);
+      const BezierCurve back = restrict_to(c, t1, t0);
+      CHECK(piece.front() == evaluate(c, t0));
+      CHECK(back.front() == evaluate(c, t1));
+      CHECK(back == reversed(piece));
+      for (int k = 0; k < 5; ++k) {
+        const Rational u = random_parameter(rng);
+        CHECK(evaluate(piece, u) == evaluate(c, t0 + (t1 - t0) * u));
+        CHECK(evaluate(back, u) == evaluate(c, t1 + (t0 - t1) * u));
+      }
+      CHECK(restrict_to(c, Rational(0), Rational(1)) == c);
+      CHECK(restrict_to(c, Rational(1), Rational(0)) == reversed(c));
+      CHECK(restrict_to(c, Rational(0), t) == left);
+      CHECK(restrict_to(c, t, Rational(1)) == right);
+    }
+}
+
+TEST_CASE("parameter errors are InputErrors") {
+  const BezierCurve c({P(0, 0), P(1, 2), P(3, 0)});
+  CHECK_THROWS_AS(split(c, Rational(0)), InputError);
+  CHECK_THROWS_AS(split(c, Rational(1)), InputError);
+  CHECK_THROWS_AS(restrict_to(c, Rational(1, 2), Rational(1, 2)), InputError);
+  CHECK_THROWS_AS(restrict_to(c, Rational(-1, 2), Rational(1, 2)), InputError);
+  CHECK_THROWS_AS(restrict_to(c, Rational(0), Rational(3, 2)), InputError);
+  CHECK_THROWS_AS(elevate(c, 1), InputError);
+  CHECK_THROWS_AS(hodograph(BezierCurve({P(1, 1)})), InputError);
+  CHECK_THROWS_AS(evaluate(BezierCurve(), Rational(0)), InputError);
+  const BezierCurve point({P(2, 3), P(2, 3), P(2, 3)});
+  CHECK_THROWS_AS(intersect(point, c), InputError);
+  CHECK_THROWS_AS(self_intersection(point), InputError);
+  CHECK_THROWS_AS(control_angle(point), InputError);
+  CHECK_THROWS_AS(start_tangent(point), InputError);
+}
+
+TEST_CASE("degree elevation keeps the curve") {
+  std::mt19937 rng(7);
+  for (int n = 1; n <= 6; ++n)
+    for (int rep = 0; rep < 5; ++rep) {
+      const BezierCurve c = random_curve(rng, n);
+      const BezierCurve e = elevate(c, n + 1 + rep);
+      CHECK(e.degree() == n + 1 + rep);
+      CHECK(e.front() == c.front());
+      CHECK(e.back() == c.back());
+      for (int k = 0; k < 8; ++k) {
+        const Rational t = random_rational(rng, 4, 7);
+        CHECK(evaluate(e, t) == evaluate(c, t));
+      }
+      CHECK(elevate(c, n) == c);
+    }
+}
+
+TEST_CASE("hodograph: exact derivative of power-basis curves; commutes with elevation") {
+  std::mt19937 rng(99);
+  for (int n = 1; n <= 6; ++n)
+    for (int rep = 0; rep < 6; ++rep) {
+      std::vector<Point2> a;
+      for (int k = 0; k <= n; ++k) a.emplace_back(random_rational(rng), random_rational(rng));
+      const BezierCurve c(power_to_bernstein(a));
+      for (int k = 0; k < 6; ++k) {
+        const Rational t = random_rational(rng, 3, 7);
+        CHECK(evaluate(c, t) == power_evaluate(a, t));
+        CHECK(derivative_at(c, t) == power_derivative(a, t));
+        CHECK(evaluate(hodograph(c), t) == power_derivative(a, t));
+      }
+      CHECK(hodograph(c).degree() == n - 1);
+      CHECK(hodograph(elevate(c, n + 2)) == elevate(hodograph(c), n + 1));
+    }
+}
+
+TEST_CASE("control width and control angle against constructed end angles") {
+  std::mt19937 rng(5);
+  for (int n = 2; n <= 6; ++n)
+    for (int rep = 0; rep < 6; ++rep) {
+      // Base line p_0 -> p_n along (L, 0), rotated by a random rational direction (u, v)
+      // (a similarity: angles unchanged). Start tangent at tan = 3/4, end at tan = 1.
+      std::uniform_int_distribution<int> len(1, 9), coord(-5, 5);
+      const Rational L(len(rng));
+      int u = coord(rng), v = coord(rng);
+      if (u == 0 && v == 0) u = 1;
+      auto map = [&](const Rational& x, const Rational& y) {
+        return P(Rational(u) * x - Rational(v) * y, Rational(v) * x + Rational(u) * y);
+      };
+      std::vector<Point2> poles(static_cast<std::size_t>(n) + 1);
+      poles.front() = map(Rational(0), Rational(0));
+      poles.back() = map(L, Rational(0));
+      const Rational s0(len(rng), 10), s1(len(rng), 10);
+      poles[1] = map(4 * s0, 3 * s0);             // angle atan(3/4) = 36.87°
+      poles[n - 1] = map(L - s1, s1);             // angle 45°
+      if (n == 2) poles[1] = map(L / 2, L / 2);  // quadratic: both 45°
+      for (int i = 2; i < n - 1; ++i) poles[i] = map(random_rational(rng), random_rational(rng));
+      const BezierCurve c(poles);
+      CHECK(width_squared(c) == L * L * Rational(u * u + v * v));
+      CHECK(compare_angles(end_angle(c), angle_from_tan(Rational(1))) == 0);
+      if (n > 2) CHECK(compare_angles(start_angle(c), angle_from_tan(Rational(3, 4))) == 0);
+      CHECK(compare_angles(control_angle(c), angle_from_tan(Rational(1))) == 0);
+      CHECK(control_angle_at_most(c, Rational(1)));
+      CHECK_FALSE(control_angle_at_most(c, Rational(99, 100)));
+      // Reversal swaps the end angles, the control angle stays.
+      CHECK(compare_angles(start_angle(reversed(c)), end_angle(c)) == 0);
+      CHECK(compare_angles(control_angle(reversed(c)), control_angle(c)) == 0);
+    }
+  // p_1 == p_0: the tangent is p_2 - p_0 (here 90°, beyond any tan bound).
+  const BezierCurve flat({P(0, 0), P(0, 0), P(0, 5), P(4, 0)});
+  CHECK(start_tangent(flat) == P(0, 5));
+  CHECK(compare_angles(start_angle(flat), right_angle()) == 0);
+  CHECK_FALSE(control_angle_at_most(flat, Rational(1000)));
+  CHECK(end_tangent(BezierCurve({P(0, 0), P(1, 1), P(2, 0), P(2, 0)})) == P(-1, 1));
+  // Obtuse end angle (135°): larger than any angle below 90°.
+  const BezierCurve hook({P(0, 0), P(-1, 1), P(2, 0)});
+  CHECK(compare_angles(start_angle(hook), supplement(angle_from_tan(Rational(1)))) == 0);
+  CHECK_FALSE(control_angle_at_most(hook, Rational(1000)));
+  // Closed curve: no base line.
+  const BezierCurve loop({P(0, 0), P(3, 1), P(1, 3), P(0, 0)});
+  CHECK(width_squared(loop) == 0);
+  CHECK_THROWS_AS(control_angle(loop), InputError);
+  CHECK_THROWS_AS(control_angle_at_most(loop, Rational(1)), InputError);
+  CHECK_THROWS_AS(control_angle_at_most(hook, Rational(-1)), InputError);
+}
+
+TEST_CASE("pointed direction cones") {
+  CHECK(pointed_cone({P(1, 0), P(1, 1), P(0, 1)}));
+  CHECK_FALSE(pointed_cone({P(1, 0), P(-1, 0)}));           // opposite
+  CHECK_FALSE(pointed_cone({P(1, 0), P(-1, 1), P(-1, -1)}));  // 0 inside the hull
+  CHECK_FALSE(pointed_cone({P(1, 0), P(0, 0)}));            // zero vector
+  CHECK_FALSE(pointed_cone({}));
+  const auto c = pointed_cone({P(1, 1), P(1, 0), P(2, 3), P(-1, 5), P(3, 1)});
+  REQUIRE(c);
+  CHECK(c->lo == P(1, 0));
+  CHECK(c->hi == P(-1, 5));
+  CHECK(cone_contains(*c, P(0, 1)));
+  CHECK_FALSE(cone_contains(*c, P(1, -1)));
+  CHECK_FALSE(cone_contains(*c, P(-1, 0)));
+  // Random vectors: a cone exists iff 0 is not in their convex hull (brute force: an
+  // opposite pair or a counter-clockwise triangle around 0), and then holds all of them.
+  std::mt19937 rng(3);
+  for (int rep = 0; rep < 300; ++rep) {
+    std::vector<Point2> v;
+    std::uniform_int_distribution<int> count(1, 5), coord(-3, 3);
+    const int m = count(rng);
+    for (int i = 0; i < m; ++i) {
+      Point2 p = P(coord(rng), coord(rng));
+      if (p == P(0, 0)) p = P(1, 2);
+      v.push_back(p);
+    }
+    const auto cone = pointed_cone(v);
+    bool zero_in_hull = false;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      for (std::size_t j = 0; j < v.size(); ++j) {
+        if (sign_of(cross(v[i], v[j])) == 0 && sign_of(dot(v[i], v[j])) < 0) zero_in_hull = true;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+          const int s1 = sign_of(cross(v[i], v[j])), s2 = sign_of(cross(v[j], v[k])),
+                    s3 = sign_of(cross(v[k], v[i]));
+          if (s1 > 0 && s2 > 0 && s3 > 0) zero_in_hull = true;
+        }
+      }
+    CHECK(static_cast<bool>(cone) == !zero_in_hull);
+    if (cone)
+      for (const Point2& p : v) CHECK(cone_contains(*cone, p));
+  }
+}
+
+TEST_CASE("convex hulls and their separation") {
+  const std::vector<Point2> square = convex_hull({P(0, 0), P(2, 0), P(2, 2), P(0, 2), P(1, 1), P(1, 0)});
+  CHECK(square == std::vector<Point2>{P(0, 0), P(2, 0), P(2, 2), P(0, 2)});
+  CHECK(convex_hull({P(0, 0), P(1, 1), P(2, 2), P(1, 1)}) == std::vector<Point2>{P(0, 0), P(2, 2)});
+  CHECK(convex_hull({P(3, 3), P(3, 3)}) == std::vector<Point2>{P(3, 3)});
+  CHECK(hulls_disjoint(square, convex_hull({P(3, 0), P(4, 5), P(5, 0)})));
+  CHECK_FALSE(hulls_disjoint(square, convex_hull({P(2, 2), P(4, 5), P(5, 0)})));  // touch
+  CHECK(hulls_disjoint(square, convex_hull({P(5, 0), P(0, 5), P(5, 5)})));      // diagonal gap
+  CHECK(hulls_disjoint({P(0, 0), P(1, 1)}, {P(2, 2), P(3, 3)}));                // collinear
+  CHECK_FALSE(hulls_disjoint({P(0, 0), P(2, 2)}, {P(1, 1), P(3, 3)}));
+  CHECK(hulls_disjoint({P(0, 0), P(2, 2)}, {P(3, 3)}));
+  CHECK_FALSE(hulls_disjoint(square, {P(1, 1)}));
+}
+
+namespace {
+
+BezierCurve from_power(const std::vector<Point2>& a) { return BezierCurve(power_to_bernstein(a)); }
+
+// x'(t) of the backtracking line 0, 3, -1, 2: 9 - 42 t + 42 t^2 (irrational roots).
+Rational backtrack_speed(const Rational& t) { return 9 - 42 * t + 42 * t * t; }
+
+}  // namespace
+
+TEST_CASE("regularity: lines, backtracking lines, cusps, loops") {
+  CHECK(regularity(BezierCurve({P(0, 0), P(3, 1)})).status == Certainty::Holds);
+  CHECK(regularity(elevate(BezierCurve({P(0, 0), P(3, 1)}), 5)).status == Certainty::Holds);
+  // Collinear and backtracking poles, yet x' = 3 (2 - 6t + 6t^2) > 0: regular.
+  CHECK(regularity(BezierCurve({P(0, 0), P(2, 0), P(1, 0), P(3, 0)})).status == Certainty::Holds);
+  // x' = 9 (1 - 2t)^2: stops at t = 1/2.
+  const RegularityResult stop = regularity(BezierCurve({P(0, 0), P(3, 0), P(0, 0), P(3, 0)}));
+  CHECK(stop.status == Certainty::Fails);
+  CHECK(stop.t0 == Rational(1, 2));
+  CHECK(stop.t1 == Rational(1, 2));
+  // Real reversal of direction at irrational t: never Holds; the open interval brackets a
+  // root of x'.
+  const RegularityResult back = regularity(BezierCurve({P(0, 0), P(3, 0), P(-1, 0), P(2, 0)}));
+  REQUIRE(back.status == Certainty::Undecided);
+  CHECK(sign_of(backtrack_speed(back.t0)) * sign_of(backtrack_speed(back.t1)) <= 0);
+  CHECK(back.t1 - back.t0 == Rational(1, 65536));
+  // Cusp at t = 1/2: c' = (2t - 1) (1, t).
+  const BezierCurve cusp = from_power({P(0, 0), P(-1, 0), P(Rational(1), Rational(-1, 2)), P(Rational(0), Rational(2, 3))});
+  CHECK(derivative_at(cusp, Rational(1, 2)) == P(0, 0));
+  const RegularityResult at_half = regularity(cusp);
+  CHECK(at_half.status == Certainty::Fails);
+  CHECK(at_half.t0 == Rational(1, 2));
+  // Cusp at t = 1/3: c' = (3t - 1) (1, t); subdivision cannot hit 1/3, but never Holds.
+  const BezierCurve cusp3 = from_power({P(0, 0), P(-1, 0), P(Rational(3, 2), Rational(-1, 2)), P(0, 1)});
+  CHECK(derivative_at(cusp3, Rational(1, 3)) == P(0, 0));
+  const RegularityResult at_third = regularity(cusp3, 12);
+  REQUIRE(at_third.status == Certainty::Undecided);
+  CHECK(contains(at_third.t0, at_third.t1, Rational(1, 3)));
+  // A loop is regular.
+  CHECK(regularity(BezierCurve({P(-1, 0), P(3, 3), P(-3, 3), P(1, 0)})).status == Certainty::Holds);
+  // A constant curve stops everywhere.
+  CHECK(regularity(BezierCurve({P(1, 1), P(1, 1)})).status == Certainty::Fails);
+  // Random curves: the answer is consistent with exact derivative values.
+  std::mt19937 rng(31);
+  int holds = 0;
+  for (int n = 1; n <= 6; ++n)
+    for (int rep = 0; rep < 10; ++rep) {
+      const BezierCurve c = random_curve(rng, n);
+      const RegularityResult r = regularity(c);
+      if (r.status == Certainty::Fails) CHECK(derivative_at(c, r.t0) == P(0, 0));
+      if (r.status == Certainty::Holds) {
+        ++holds;
+        for (int k = 0; k < 5; ++k) CHECK(derivative_at(c, random_parameter(rng)) != P(0, 0));
+      }
+    }
+  CHECK(holds > 30);
+}
+
+TEST_CASE("intersection: far apart, shared end points, zero-angle joints") {
+  std::mt19937 rng(41);
+  for (int n = 1; n <= 5; ++n) {
+    const BezierCurve a = random_curve(rng, n);
+    std::vector<Point2> moved = random_curve(rng, 6 - n).poles;
+    for (Point2& p : moved) p.x += 1000;
+    const CurveIntersection r = intersect(a, BezierCurve(moved));
+    CHECK(r.kind == IntersectionKind::Disjoint);
+    CHECK(r.joints.empty());
+  }
+  const BezierCurve a({P(0, 0), P(1, 2), P(3, 2), P(4, 0)});
+  const BezierCurve b({P(4, 0), P(5, -2), P(7, -1), P(8, 0)});
+  for (const BezierCurve& x : {a, reversed(a)})
+    for (const BezierCurve& y : {b, reversed(b), elevate(b, 5)}) {
+      const CurveIntersection r = intersect(x, y);
+      CHECK(r.kind == IntersectionKind::MeetAtSharedEndpoints);
+      CHECK(r.joints == std::vector<Point2>{P(4, 0)});
+    }
+  // Sharp joint (small angle, 1/20 rad-ish) still separates.
+  CHECK(intersect(a, BezierCurve({P(4, 0), P(5, -1), P(8, -21)})).kind ==
+        IntersectionKind::MeetAtSharedEndpoints);
+  // Two arcs between the same end points (a lens).
+  const CurveIntersection lens = intersect(BezierCurve({P(0, 0), P(1, 1), P(2, 0)}), BezierCurve({P(0, 0), P(1, -1), P(2, 0)}));
+  CHECK(lens.kind == IntersectionKind::MeetAtSharedEndpoints);
+  CHECK(lens.joints.size() == 2);
+  // Joint where b comes back across a: not only the joint.
+  CHECK(intersect(a, BezierCurve({P(4, 0), P(0, 6), P(2, -3)})).kind == IntersectionKind::Intersect);
+  // Zero angle at the joint: both leave (0, 0) along +x.
+  const CurveIntersection tangent = intersect(BezierCurve({P(0, 0), P(1, 0), P(2, 1)}), BezierCurve({P(0, 0), P(1, 0), P(2, -1)}));
+  CHECK(tangent.kind == IntersectionKind::Undecided);
+  CHECK(tangent.tangent_at_joint);
+  // A segment and a curve meeting at their ends.
+  CHECK(intersect(BezierCurve({P(4, 0), P(4, -5)}), a).kind == IntersectionKind::MeetAtSharedEndpoints);
+}
+
+TEST_CASE("intersection: T-contacts") {
+  std::mt19937 rng(43);
+  for (int n = 2; n <= 6; ++n) {
+    const BezierCurve b = random_curve(rng, n);
+    const Point2 d = derivative_at(b, Rational(1, 2));
+    if (d == P(0, 0)) continue;
+    const Point2 x = evaluate(b, Rational(1, 2));
+    // A segment from b(1/2) along the normal: touches b exactly there.
+    const CurveIntersection r = intersect(BezierCurve({x, x + P(-d.y, d.x)}), b);
+    REQUIRE(r.kind == IntersectionKind::Intersect);
+    if (r.point) {
+      CHECK(evaluate(BezierCurve({x, x + P(-d.y, d.x)}), r.where.a0) == *r.point);
+      CHECK(evaluate(b, r.where.b0) == *r.point);
+    }
+    // At t = 1/3 the contact cannot be found exactly by halving, but it is never refuted.
+    const Point2 y = evaluate(b, Rational(1, 3));
+    const Point2 e = derivative_at(b, Rational(1, 3));
+    const CurveIntersection s = intersect(b, BezierCurve({y, y + P(-e.y, e.x)}), 12);
+    CHECK((s.kind == IntersectionKind::Intersect || s.kind == IntersectionKind::Undecided));
+  }
+}
+
+TEST_CASE("intersection: crossings at a known exact point") {
+  std::mt19937 rng(47);
+  std::uniform_int_distribution<int> small(1, 4);
+  for (int rep = 0; rep < 12; ++rep) {
+    const Rational ts = random_parameter(rng);
+    // b(t) = (x(t), (t - ts)(1 + t^2)) with x increasing: crosses y = 0 exactly once.
+    const Rational alpha(-small(rng)), beta(small(rng)), gamma(small(rng));
+    const BezierCurve b = from_power({P(alpha, -ts), P(beta, Rational(1)), P(Rational(0), -ts), P(gamma, Rational(1))});
+    CHECK(evaluate(b, ts).y == 0);
+    const Rational xs = evaluate(b, ts).x;
+    const BezierCurve line({P(-10, 0), P(10, 0)});
+    const CurveIntersection r = intersect(line, b);
+    REQUIRE(r.kind == IntersectionKind::Intersect);
+    CHECK(contains(r.where.a0, r.where.a1, (xs + 10) / 20));
+    CHECK(contains(r.where.b0, r.where.b1, ts));
+    if (r.point) CHECK(*r.point == P(xs, Rational(0)));
+    // Crossing at the middle of the line (a dyadic parameter of one curve only).
+    const BezierCurve centred({P(xs - 5, Rational(0)), P(xs + 5, Rational(0))});
+    const CurveIntersection m = intersect(b, centred);
+    REQUIRE(m.kind == IntersectionKind::Intersect);
+    CHECK(contains(m.where.a0, m.where.a1, ts));
+    CHECK(contains(m.where.b0, m.where.b1, Rational(1, 2)));
+
+    // Two cubics a(s) = (4s - 2, p(s)), b(t) = (4t - 2, p(t) - (t - ts)(1 + t^2)): they meet
+    // only at s = t = ts.
+    std::vector<Point2> pa{P(Rational(-2), random_rational(rng)), P(Rational(4), random_rational(rng)),
+                           P(Rational(0), random_rational(rng)), P(Rational(0), random_rational(rng))};
+    std::vector<Point2> pb = pa;
+    pb[0].y += ts;
+    pb[1].y -= 1;
+    pb[2].y += ts;
+    pb[3].y -= 1;
+    const BezierCurve ca = from_power(pa), cb = from_power(pb);
+    const CurveIntersection k = intersect(ca, cb);
+    REQUIRE(k.kind == IntersectionKind::Intersect);
+    CHECK(contains(k.where.a0, k.where.a1, ts));
+    CHECK(contains(k.where.b0, k.where.b1, ts));
+    if (k.point) CHECK(*k.point == evaluate(ca, ts));
+  }
+}
+
+TEST_CASE("intersection: tangency, overlap, identical curves") {
+  const BezierCurve bowl({P(0, 1), P(1, -1), P(2, 1)});  // y = (1 - 2t)^2 >= 0, touches at (1, 0)
+  const CurveIntersection dyadic = intersect(bowl, BezierCurve({P(-1, 0), P(3, 0)}));
+  CHECK(dyadic.kind == IntersectionKind::Intersect);
+  REQUIRE(dyadic.point);
+  CHECK(*dyadic.point == P(1, 0));
+  const CurveIntersection other = intersect(bowl, BezierCurve({P(-2, 0), P(3, 0)}), 16);
+  CHECK((other.kind == IntersectionKind::Intersect || other.kind == IntersectionKind::Undecided));
+  CHECK(intersect(bowl, BezierCurve({P(Rational(-2), Rational(-1, 100)), P(Rational(3), Rational(-1, 100))})).kind == IntersectionKind::Disjoint);
+
+  std::mt19937 rng(53);
+  for (int n = 2; n <= 5; ++n) {
+    const BezierCurve c = random_curve(rng, n);
+    for (const BezierCurve& d : {c, reversed(c), elevate(c, n + 1)}) {
+      const CurveIntersection r = intersect(c, d);
+      CHECK(r.kind == IntersectionKind::Intersect);
+      CHECK(r.overlap);
+    }
+    const CurveIntersection part = intersect(c, restrict_to(c, Rational(1, 3), Rational(1, 2)), 12);
+    CHECK((part.kind == IntersectionKind::Intersect || part.kind == IntersectionKind::Undecided));
+  }
+}
+
+TEST_CASE("intersection of straight segments is exact") {
+  const BezierCurve s({P(0, 0), P(4, 2)});
+  const CurveIntersection cross = intersect(s, BezierCurve({P(0, 3), P(3, 0)}));
+  REQUIRE(cross.kind == IntersectionKind::Intersect);
+  REQUIRE(cross.point);
+  CHECK(*cross.point == P(2, 1));
+  CHECK(cross.where.a0 == Rational(1, 2));
+  CHECK(cross.where.b0 == Rational(2, 3));
+  CHECK(intersect(s, BezierCurve({P(4, 2), P(5, 0)})).kind == IntersectionKind::MeetAtSharedEndpoints);
+  CHECK(intersect(s, BezierCurve({P(2, 1), P(5, 0)})).kind == IntersectionKind::Intersect);  // T
+  CHECK(intersect(s, BezierCurve({P(2, 1), P(6, 3)})).overlap);
+  CHECK(intersect(s, BezierCurve({P(1, 3), P(5, 5)})).kind == IntersectionKind::Disjoint);
+}
+
+TEST_CASE("intersection answers are consistent on random curve pairs") {
+  std::mt19937 rng(59);
+  std::uniform_int_distribution<int> deg(1, 4);
+  int decided = 0;
+  for (int rep = 0; rep < 40; ++rep) {
+    const BezierCurve a = random_curve(rng, deg(rng)), b = random_curve(rng, deg(rng));
+    const CurveIntersection rs[3] = {intersect(a, b, 14), intersect(b, a, 14), intersect(reversed(a), b, 14)};
+    for (const CurveIntersection& r : rs) {
+      if (r.kind != IntersectionKind::Undecided) ++decided;
+      if (r.kind == IntersectionKind::Undecided) continue;
+      for (const CurveIntersection& q : rs)
+        if (q.kind != IntersectionKind::Undecided) CHECK(q.kind == r.kind);
+    }
+    const CurveIntersection& r = rs[0];
+    if (r.kind == IntersectionKind::Intersect && r.point) {
+      CHECK(evaluate(a, r.where.a0) == *r.point);
+      CHECK(evaluate(b, r.where.b0) == *r.point);
+    } else if (r.kind == IntersectionKind::Intersect) {
+      CHECK_FALSE(boxes_disjoint(bounding_box(restrict_to(a, r.where.a0, r.where.a1).poles),
+                                 bounding_box(restrict_to(b, r.where.b0, r.where.b1).poles)));
+    }
+    // The two halves of a curve always meet at the split point.
+    const auto [l, rr] = split(a, random_parameter(rng));
+    CHECK(intersect(l, rr, 10).kind != IntersectionKind::Disjoint);
+  }
+  CHECK(decided > 100);
+}
+
+TEST_CASE("self-intersection: loops, simple arcs, closed curves, retracing") {
+  // x = 8 (t - 1/2)(t - 1/4)(t - 3/4), y = 4 t (1 - t): double point (0, 3/4) at t = 1/4, 3/4.
+  const BezierCurve loop4 = from_power({P(Rational(-3, 4), Rational(0)), P(Rational(11, 2), Rational(4)),
+                                        P(-12, -4), P(8, 0)});
+  CHECK(evaluate(loop4, Rational(1, 4)) == evaluate(loop4, Rational(3, 4)));
+  const SelfIntersection s4 = self_intersection(loop4);
+  REQUIRE(s4.kind == SelfIntersectionKind::Intersect);
+  REQUIRE(s4.point);
+  CHECK(*s4.point == P(Rational(0), Rational(3, 4)));
+  CHECK(s4.where.a0 == Rational(1, 4));
+  CHECK(s4.where.b0 == Rational(3, 4));
+  // x = 9 (t - 1/2)(t - 1/3)(t - 2/3), y = t (1 - t): double point at t = 1/3, 2/3.
+  const BezierCurve loop3 = from_power({P(-1, 0), P(Rational(13, 2), Rational(1)), P(Rational(-27, 2), Rational(-1)),
+                                        P(9, 0)});
+  CHECK(evaluate(loop3, Rational(1, 3)) == evaluate(loop3, Rational(2, 3)));
+  const SelfIntersection s3 = self_intersection(loop3);
+  REQUIRE(s3.kind == SelfIntersectionKind::Intersect);
+  CHECK(contains(s3.where.a0, s3.where.a1, Rational(1, 3)));
+  CHECK(contains(s3.where.b0, s3.where.b1, Rational(2, 3)));
+  CHECK(self_intersection(BezierCurve({P(-1, 0), P(3, 3), P(-3, 3), P(1, 0)})).kind == SelfIntersectionKind::Intersect);
+
+  CHECK(self_intersection(BezierCurve({P(0, 0), P(1, 0), P(1, 1)})).kind == SelfIntersectionKind::Simple);
+  CHECK(self_intersection(BezierCurve({P(0, 0), P(4, 0), P(4, 2), P(0, 2)})).kind == SelfIntersectionKind::Simple);
+  CHECK(self_intersection(BezierCurve({P(0, 0), P(2, 0)})).kind == SelfIntersectionKind::Simple);
+  const SelfIntersection closed = self_intersection(BezierCurve({P(0, 0), P(4, 0), P(4, 4), P(0, 4), P(0, 0)}));
+  CHECK(closed.kind == SelfIntersectionKind::Simple);
+  CHECK(closed.closed);
+  // Runs out and back along a line.
+  const SelfIntersection retrace = self_intersection(BezierCurve({P(0, 0), P(2, 0), P(0, 0)}));
+  CHECK(retrace.kind == SelfIntersectionKind::Intersect);
+  CHECK(retrace.overlap);
+  CHECK(self_intersection(BezierCurve({P(0, 0), P(3, 0), P(1, 0)}), 10).kind != SelfIntersectionKind::Simple);
+}
