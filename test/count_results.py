@@ -8,6 +8,7 @@ import re
 import sys
 
 SUMMARY = re.compile(r"\[doctest\] test cases:\s*(\d+)\s*\|\s*(\d+) passed\s*\|\s*(\d+) failed")
+SCRIPT_LINE = re.compile(r"^(ok  |FAIL) \S", re.M)  # test/cli_tests.sh: one line per script
 
 passed = failed = 0
 for build in sys.argv[1:]:
@@ -20,8 +21,15 @@ for build in sys.argv[1:]:
         continue
     for rec in records:
         ok = rec.get("result") == "OK"
-        m = SUMMARY.search(rec.get("stdout", "") or "")
-        if m:
+        out = rec.get("stdout", "") or ""
+        m = SUMMARY.search(out)
+        scripts = SCRIPT_LINE.findall(out)
+        if scripts:
+            passed += sum(1 for s in scripts if s == "ok  ")
+            failed += sum(1 for s in scripts if s == "FAIL")
+            if not ok and "FAIL" not in scripts:
+                failed += 1
+        elif m:
             passed += int(m.group(2))
             failed += int(m.group(3))
             if not ok and int(m.group(3)) == 0:

@@ -2,6 +2,9 @@
 pipeline_sources = files(
   'network.cpp',
   'validate.cpp',
+  'envelope_set.cpp',
+  'assemble.cpp',
+  'mesher.cpp',
 )
 pipeline_lib = static_library('certmesh_pipeline', pipeline_sources,
   include_directories : inc, dependencies : [envelope_dep, cdt_dep, quality_dep, model_dep])

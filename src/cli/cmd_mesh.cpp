@@ -1,0 +1,155 @@
+// `certmesh mesh`: curve JSON in, certified higher-order mesh out (paper Sec. 5.2).
+#include "args.hpp"
+#include "command.hpp"
+
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
+#include "certmesh/io/atomic_file.hpp"
+#include "certmesh/io/curve_json.hpp"
+#include "certmesh/io/gmsh_msh.hpp"
+#include "certmesh/io/json.hpp"
+#include "certmesh/io/mesh_json.hpp"
+#include "certmesh/pipeline/mesher.hpp"
+
+#include <iostream>
+#include <sstream>
+
+namespace certmesh::cli {
+
+namespace {
+
+const char* kUsage =
+    "usage: certmesh mesh IN.json -o OUT.json|OUT.msh [-o ...] [--mu 5] [--rho 0.5] [--order N]\n"
+    "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
+    "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box] [--quiet]\n"
+    "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
+    "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu away from corners sharper\n"
+    "than phi. -o - writes the exact JSON to stdout. Exit: 0 done, 2 bad input, 3 limit.\n";
+
+std::string dec(const std::optional<Rational>& r) { return r ? to_decimal(*r, 6) : std::string("none"); }
+
+std::string ends_with_ext(const std::string& path) {
+  auto dot = path.rfind('.');
+  return dot == std::string::npos ? std::string() : path.substr(dot);
+}
+
+void write_output(const std::string& path, const Mesh& mesh) {
+  const std::string ext = ends_with_ext(path);
+  if (path == "-" || ext == ".json") io::write_mesh_json_file(path, mesh);
+  else if (ext == ".msh") io::write_msh_file(path, mesh);
+  else throw UsageError("output " + path + ": unknown extension (use .json or .msh)");
+}
+
+std::string summary(const std::string& in, const pipeline::MeshResult& r) {
+  const auto& s = r.stats;
+  const auto& e = s.envelopes;
+  const auto& a = s.assemble;
+  std::ostringstream o;
+  o << "certmesh mesh " << in << ": order " << r.mesh.order << (s.box_mode ? ", padded box" : ", closed domain") << '\n'
+    << "  curves " << s.input_curves << " (network " << s.network_curves << ", joints " << s.joints
+    << ", virtual bisectors " << e.virtual_curves << ")\n"
+    << "  envelopes: " << s.curve_envelopes << " curve, " << s.corner_envelopes << " corner; bisections "
+    << e.bisections << ", corner radius halvings " << e.radius_halvings << ", iterations " << e.iterations << '\n'
+    << "  bisection causes: no apex " << e.fail_apex << ", scaled Jacobian " << e.fail_sj << ", MIPS "
+    << e.fail_mips << ", outer angle " << e.fail_outer_angle << ", overlap/margin " << e.fail_overlap << '\n'
+    << "  elements " << r.mesh.triangles.size() << ": corner " << a.corner_elements << " (sharp "
+    << a.sharp_corner_elements << "), curve " << a.curve_elements << ", free " << a.free_elements << "; points "
+    << r.mesh.points.size() << ", linear vertices " << a.cdt_vertices + a.steiner_points << " ("
+    << a.steiner_points << " Steiner)\n"
+    << "  time ms: validate " << s.ms_validate << ", steps 1+2 " << s.ms_step2 << " (2a-d " << e.ms_2ad
+    << ", 2b " << e.ms_2b << ", 2e " << e.ms_2e << "), 3 cdt " << a.ms_cdt << " + refine " << a.ms_refine
+    << ", 4 warp " << a.ms_warp << ", total " << s.ms_total << '\n'
+    << "  certified: min scaled Jacobian >= " << dec(a.min_sj) << ", max MIPS away from sharp corners <= "
+    << dec(a.max_mips_away_from_corners) << ", in sharp corners <= " << dec(a.max_mips_sharp_corners) << '\n'
+    << "  max coordinate bit length " << a.max_bits << '\n';
+  return o.str();
+}
+
+void write_stats(const std::string& path, const std::string& in, const pipeline::MeshResult& r) {
+  const auto& s = r.stats;
+  const auto& e = s.envelopes;
+  const auto& a = s.assemble;
+  auto q = [](const std::optional<Rational>& x) { return x ? io::json_quote(to_fraction_string(*x)) : std::string("null"); };
+  io::write_file_atomically(path, [&](std::ostream& o) {
+    o << "{\"input\": " << io::json_quote(in) << ", \"order\": " << r.mesh.order
+      << ", \"box_mode\": " << (s.box_mode ? "true" : "false") << ",\n"
+      << " \"curves\": " << s.input_curves << ", \"network_curves\": " << s.network_curves
+      << ", \"joints\": " << s.joints << ", \"virtual_bisectors\": " << e.virtual_curves << ",\n"
+      << " \"curve_envelopes\": " << s.curve_envelopes << ", \"corner_envelopes\": " << s.corner_envelopes
+      << ", \"bisections\": " << e.bisections << ", \"radius_halvings\": " << e.radius_halvings << ",\n"
+      << " \"elements\": " << r.mesh.triangles.size() << ", \"corner_elements\": " << a.corner_elements
+      << ", \"sharp_corner_elements\": " << a.sharp_corner_elements << ", \"curve_elements\": "
+      << a.curve_elements << ", \"free_elements\": " << a.free_elements << ", \"points\": " << r.mesh.points.size()
+      << ",\n \"ms\": {\"validate\": " << s.ms_validate << ", \"steps_1_2\": " << s.ms_step2 << ", \"2a_d\": "
+      << e.ms_2ad << ", \"2b\": " << e.ms_2b << ", \"2e\": " << e.ms_2e << ", \"3_cdt\": " << a.ms_cdt
+      << ", \"3_refine\": " << a.ms_refine << ", \"4_warp\": " << a.ms_warp << ", \"total\": " << s.ms_total
+      << "},\n \"min_sj\": " << q(a.min_sj) << ", \"max_mips_away_from_corners\": "
+      << q(a.max_mips_away_from_corners) << ", \"max_mips_sharp_corners\": " << q(a.max_mips_sharp_corners)
+      << ", \"max_bits\": " << a.max_bits << "}\n";
+  });
+}
+
+int run(const std::vector<std::string>& argv) {
+  try {
+    const Args args(argv,
+                    {"-o", "--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer", "--tan-phi-linear",
+                     "--lambda", "--max-elements", "--max-bisections", "--stats"},
+                    {"--quiet", "--box", "--no-box", "--help"});
+    if (args.flag("--help")) {
+      std::cout << kUsage;
+      return kOk;
+    }
+    if (args.positional().size() != 1) throw UsageError("expected one input file");
+    const std::string in = args.positional()[0];
+    const std::vector<std::string> outs = args.all("-o");
+    if (outs.empty()) throw UsageError("no output: give -o OUT.json (or -o - for stdout)");
+    if (args.flag("--box") && args.flag("--no-box")) throw UsageError("--box and --no-box exclude each other");
+    for (const auto& o : outs) {
+      const std::string ext = ends_with_ext(o);
+      if (o != "-" && ext != ".json" && ext != ".msh")
+        throw UsageError("output " + o + ": unknown extension (use .json or .msh)");
+    }
+    pipeline::MeshOptions opt;
+    if (auto v = args.rational("--mu")) opt.mu = *v;
+    if (auto v = args.rational("--rho")) opt.rho = *v;
+    if (auto v = args.rational("--tan-phi")) opt.tan_phi = *v;
+    if (auto v = args.rational("--tan-phi-outer")) opt.tan_phi_outer = *v;
+    if (auto v = args.rational("--tan-phi-linear")) opt.tan_phi_linear = *v;
+    if (auto v = args.rational("--lambda")) opt.lambda = *v;
+    if (auto v = args.integer("--order", 1, 12)) opt.order = static_cast<int>(*v);
+    if (auto v = args.integer("--max-elements", 1, 1LL << 40)) opt.max_elements = static_cast<std::size_t>(*v);
+    if (auto v = args.integer("--max-bisections", 1, 1LL << 40)) opt.max_bisections = static_cast<std::size_t>(*v);
+    opt.box = args.flag("--box") ? pipeline::BoxMode::Force
+              : args.flag("--no-box") ? pipeline::BoxMode::Refuse
+                                      : pipeline::BoxMode::Auto;
+    const bool quiet = args.flag("--quiet");
+    if (!quiet) opt.progress = [](const std::string& s) { std::cerr << "  .. " << s << '\n'; };
+
+    const CurveInput input = io::read_curve_json(in);
+    pipeline::MeshResult r = pipeline::mesh_curves(input, opt);
+    io::record_input_provenance(r.mesh, in);
+    for (const auto& o : outs) write_output(o, r.mesh);
+    if (auto s = args.value("--stats")) write_stats(*s, in, r);
+    if (!quiet) {
+      bool to_stdout = true;
+      for (const auto& o : outs) to_stdout = to_stdout && o != "-";
+      (to_stdout ? std::cout : std::cerr) << summary(in, r);
+    }
+    return kOk;
+  } catch (const UsageError& e) {
+    std::cerr << "certmesh mesh: " << e.what() << "\n" << kUsage;
+    return kBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "certmesh mesh: error: " << e.what() << '\n';
+    return kBadInput;
+  } catch (const LimitError& e) {
+    std::cerr << "certmesh mesh: limit reached: " << e.what() << '\n';
+    return kLimitReached;
+  }
+}
+
+const Registration reg{"mesh", "mesh a curve domain with certified higher-order triangles", &run};
+
+}  // namespace
+
+}  // namespace certmesh::cli

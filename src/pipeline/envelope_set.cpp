@@ -1,0 +1,520 @@
+// Steps 1 and 2 of Sec. 5.2 (pipeline/envelope_set.hpp).
+#include "certmesh/pipeline/envelope_set.hpp"
+
+#include "certmesh/bezier/control_hull.hpp"
+#include "certmesh/bezier/curve_intersection.hpp"
+#include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/curve_shape.hpp"
+#include "certmesh/envelope/apex.hpp"
+#include "certmesh/envelope/corner.hpp"
+#include "certmesh/envelope/overlap.hpp"
+#include "certmesh/envelope/params.hpp"
+#include "certmesh/envelope/virtual_bisector.hpp"
+#include "certmesh/exact/bits.hpp"
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
+#include "certmesh/geom/angle.hpp"
+#include "certmesh/geom/direction_order.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <set>
+
+namespace certmesh::pipeline {
+
+namespace {
+
+using envelope::EnvelopeTriangle;
+using envelope::Side;
+
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+using Clock = std::chrono::steady_clock;
+long long ms_since(Clock::time_point t0) {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - t0).count();
+}
+
+Side side_of(int s) { return s == 0 ? Side::Left : Side::Right; }
+
+std::string approx(const Point2& p) { return "(" + to_decimal(p.x, 8) + ", " + to_decimal(p.y, 8) + ")"; }
+
+// Corner state of one joint: which sectors have a corner triangle and where the curves
+// are cut (network parameter of q per end).
+struct JointCorners {
+  std::vector<int> sectors;            // sector index k: from end k CCW to end k+1
+  std::vector<std::size_t> corner_ids; // per entry of `sectors`, index in EnvelopeSet::corners
+  std::vector<bool> end_in_corner;     // per end of the joint
+  std::vector<Rational> s_q;           // per end: network parameter of q (if in a corner)
+  Rational r_squared;
+};
+
+// One envelope triangle as seen by the checks of steps 2b and 2e.
+struct TriRef {
+  std::array<Point2, 3> v;
+  std::array<bool, 3> on_curve;
+  bool is_corner;
+  std::size_t index;  // piece index (curve envelope) or corner index
+  int side;           // curve envelope side
+};
+
+class Builder {
+ public:
+  Builder(CurveNetwork& net, const MeshOptions& o) : net_(net), opt_(o) {
+    params_.tan_phi = o.tan_phi;
+    params_.rho = o.rho;
+    params_.mu = o.mu;
+    params_.quality_depth = o.quality_depth;
+    params_.rounding_k = o.rounding_k;
+    auto mu_g = envelope::mu_g_lower(o.mu, o.tan_phi);
+    if (!mu_g)
+      throw InputError("mu = " + to_decimal(o.mu, 8) + " is not above mu_phi = " +
+                       to_decimal(envelope::mu_phi_upper(o.tan_phi), 8) +
+                       " (the worst linear triangle with angles >= phi, Appendix B): no mesh can"
+                       " guarantee it; choose a larger --mu or a larger --tan-phi");
+    mu_g_ = *mu_g;
+    phi_ = angle_from_tan(o.tan_phi);
+    phi_outer_ = angle_from_tan(o.tan_phi_outer.value_or(o.tan_phi));
+    four_phi_ = multiply_angle(phi_, 4);
+  }
+
+  EnvelopeSet run() {
+    const auto t0 = Clock::now();
+    add_virtual_bisectors();
+    setup_corners();
+    make_pieces();
+    set_.stats.ms_step1 = ms_since(t0);
+    loop();
+    EnvelopeSet out;
+    for (Piece& p : set_.pieces)
+      if (p.alive) out.pieces.push_back(std::move(p));
+    std::sort(out.pieces.begin(), out.pieces.end(), [](const Piece& a, const Piece& b) {
+      return a.curve < b.curve || (a.curve == b.curve && a.s0 < b.s0);
+    });
+    out.corners = std::move(set_.corners);
+    out.stats = set_.stats;
+    return out;
+  }
+
+ private:
+  CurveNetwork& net_;
+  const MeshOptions& opt_;
+  envelope::QualityParams params_;
+  Rational mu_g_;
+  RationalAngle phi_, phi_outer_, four_phi_;
+  EnvelopeSet set_;
+  std::vector<JointCorners> joints_;
+
+  void progress(const std::string& s) const {
+    if (opt_.progress) opt_.progress(s);
+  }
+
+  bool sector_below(const Joint& j, std::size_t k, const RationalAngle& a) const {
+    const Point2 u = net_.outgoing_tangent(j.ends[k]);
+    const Point2 v = net_.outgoing_tangent(j.ends[(k + 1) % j.ends.size()]);
+    return compare_ccw_angle(u, v, a) < 0;
+  }
+
+  // ---- Step 1a: virtual bisectors (Fig. 10), only for sectors in [180 - 2phi, 4phi).
+  void add_virtual_bisectors() {
+    const RationalAngle wide = supplement(multiply_angle(phi_, 2));
+    if (compare_angles(wide, four_phi_) >= 0) return;  // phi <= 30°: no such sector exists
+    const std::size_t input_curves = net_.curves.size();
+    std::vector<NetworkCurve> added;
+    for (const Joint& j : net_.joints) {
+      if (j.ends.size() < 2) continue;
+      Rational w2_min = -1;
+      for (const CurveEnd& e : j.ends) {
+        Rational w2 = width_squared(net_.curves[e.curve].curve);
+        if (w2_min < 0 || w2 < w2_min) w2_min = w2;
+      }
+      for (std::size_t k = 0; k < j.ends.size(); ++k) {
+        if (!sector_below(j, k, four_phi_) || sector_below(j, k, wide)) continue;
+        const Point2 u = net_.outgoing_tangent(j.ends[k]);
+        const Point2 v = net_.outgoing_tangent(j.ends[(k + 1) % j.ends.size()]);
+        auto w = envelope::virtual_bisector(u, v, opt_.tan_phi);
+        if (!w) continue;
+        // Length about half the shortest incident width, on a dyadic scale, shortened until
+        // the segment meets nothing but its joint.
+        Rational scale = power_of_two(floor_log2(w2_min / (4 * squared_length(*w))) / 2);
+        for (int attempt = 0;; ++attempt) {
+          if (attempt > 60)
+            throw InputError("no room for a virtual bisector at the joint " + approx(j.point));
+          BezierCurve seg(std::vector<Point2>{j.point, j.point + scale * *w});
+          seg = elevate(seg, net_.order);
+          bool clear = true;
+          for (std::size_t c = 0; c < input_curves && clear; ++c) {
+            auto x = intersect(seg, net_.curves[c].curve, 24);
+            clear = x.kind == IntersectionKind::Disjoint || x.kind == IntersectionKind::MeetAtSharedEndpoints;
+          }
+          if (clear) {
+            added.push_back({std::move(seg), kNone, Rational(0), Rational(1), -1, true});
+            break;
+          }
+          scale /= 2;
+        }
+      }
+    }
+    set_.stats.virtual_curves = added.size();
+    for (auto& c : added) net_.curves.push_back(std::move(c));
+    if (!added.empty()) net_.rebuild_joints();
+  }
+
+  // ---- Step 1b: corner envelopes (Construction 4.3) at joints with sectors < 4 phi.
+  void setup_corners() {
+    joints_.assign(net_.joints.size(), {});
+    for (std::size_t ji = 0; ji < net_.joints.size(); ++ji) {
+      const Joint& j = net_.joints[ji];
+      JointCorners& jc = joints_[ji];
+      jc.end_in_corner.assign(j.ends.size(), false);
+      jc.s_q.assign(j.ends.size(), Rational(0));
+      if (j.ends.size() < 2) continue;
+      for (std::size_t k = 0; k < j.ends.size(); ++k)
+        if (sector_below(j, k, four_phi_)) jc.sectors.push_back(static_cast<int>(k));
+      if (jc.sectors.empty()) continue;
+      Rational r2 = -1;
+      for (const CurveEnd& e : j.ends) {
+        Rational w2 = width_squared(net_.curves[e.curve].curve);
+        if (r2 < 0 || w2 < r2) r2 = w2;
+      }
+      for (int k : jc.sectors) {
+        jc.corner_ids.push_back(set_.corners.size());
+        set_.corners.push_back({ji, static_cast<std::size_t>(k), {}, false});
+      }
+      compute_corner(ji, r2);
+    }
+  }
+
+  // Runs Algorithm 1 at joint ji from r2_start, halving until every corner warp passes.
+  void compute_corner(std::size_t ji, Rational r2_start) {
+    const Joint& j = net_.joints[ji];
+    JointCorners& jc = joints_[ji];
+    std::vector<BezierCurve> oriented;
+    for (const CurveEnd& e : j.ends) oriented.push_back(net_.oriented_from(e));
+    for (int attempt = 0;; ++attempt) {
+      if (attempt > 200)
+        throw LimitError("corner envelope at the joint " + approx(j.point) +
+                         " did not reach the quality bounds after 200 radius halvings");
+      envelope::CornerResult res =
+          envelope::corner_envelopes(j.point, oriented, jc.sectors, r2_start, params_);
+      bool ok = true;
+      for (std::size_t s = 0; s < jc.sectors.size() && ok; ++s) {
+        const envelope::WarpCheck chk = envelope::check_corner_warp(res.triangles[s], params_, mu_g_);
+        if (!chk.ok) {
+          ok = false;
+          if (chk.reason == envelope::WarpCheck::ScaledJacobian) ++set_.stats.fail_sj;
+          else ++set_.stats.fail_mips;
+        }
+      }
+      if (ok) {
+        jc.r_squared = res.r_squared;
+        std::fill(jc.end_in_corner.begin(), jc.end_in_corner.end(), false);
+        for (std::size_t s = 0; s < jc.sectors.size(); ++s) {
+          const std::size_t k = static_cast<std::size_t>(jc.sectors[s]);
+          const std::size_t k1 = (k + 1) % j.ends.size();
+          jc.end_in_corner[k] = jc.end_in_corner[k1] = true;
+          CornerTriangle& ct = set_.corners[jc.corner_ids[s]];
+          ct.tri = res.triangles[s];
+          ct.sharp = envelope::corner_is_sharp(ct.tri, opt_.tan_phi);
+        }
+        for (std::size_t k = 0; k < j.ends.size(); ++k)
+          if (jc.end_in_corner[k])
+            jc.s_q[k] = j.ends[k].at_start ? res.t_q[k] : Rational(1) - res.t_q[k];
+        for (std::size_t s = 0; s < jc.sectors.size(); ++s) {
+          const std::size_t i = static_cast<std::size_t>(jc.sectors[s]);
+          const std::size_t k = (i + 1) % j.ends.size();
+          auto at_joint = [&](std::size_t e) { return j.ends[e].at_start ? Rational(0) : Rational(1); };
+          CornerTriangle& ct = set_.corners[jc.corner_ids[s]];
+          ct.on_curve[0] = EdgeOnCurve{j.ends[i].curve, at_joint(i), jc.s_q[i]};
+          ct.on_curve[1].reset();
+          ct.on_curve[2] = EdgeOnCurve{j.ends[k].curve, jc.s_q[k], at_joint(k)};
+        }
+        return;
+      }
+      r2_start = res.r_squared / 2;
+      ++set_.stats.radius_halvings;
+    }
+  }
+
+  // Sides of a corner piece (curve end k at joint ji) covered by corner triangles.
+  void assign_corner_sides(Piece& p, std::size_t ji, std::size_t k) {
+    const Joint& j = net_.joints[ji];
+    const JointCorners& jc = joints_[ji];
+    const bool at_start = j.ends[k].at_start;
+    const std::size_t m = j.ends.size();
+    for (std::size_t s = 0; s < jc.sectors.size(); ++s) {
+      const std::size_t sec = static_cast<std::size_t>(jc.sectors[s]);
+      // sector k lies Left of end k's outgoing direction; sector k-1 lies Right of it
+      if (sec == k) p.corner_side[at_start ? 0 : 1] = jc.corner_ids[s];
+      if ((sec + 1) % m == k) p.corner_side[at_start ? 1 : 0] = jc.corner_ids[s];
+    }
+    p.corner_joint = ji;
+  }
+
+  std::size_t end_index(std::size_t ji, std::size_t curve, bool at_start) const {
+    const Joint& j = net_.joints[ji];
+    for (std::size_t k = 0; k < j.ends.size(); ++k)
+      if (j.ends[k].curve == curve && j.ends[k].at_start == at_start) return k;
+    throw std::logic_error("curve end not at its joint");
+  }
+
+  void add_piece(std::size_t curve, const Rational& s0, const Rational& s1) {
+    Piece p;
+    p.curve = curve;
+    p.s0 = s0;
+    p.s1 = s1;
+    p.bez = restrict_to(net_.curves[curve].curve, s0, s1);
+    set_.pieces.push_back(std::move(p));
+  }
+
+  void make_pieces() {
+    for (std::size_t c = 0; c < net_.curves.size(); ++c) {
+      const std::size_t js = net_.start_joint[c], je = net_.end_joint[c];
+      const std::size_t ks = end_index(js, c, true), ke = end_index(je, c, false);
+      const bool cs = joints_[js].end_in_corner[ks], ce = joints_[je].end_in_corner[ke];
+      const Rational a = cs ? joints_[js].s_q[ks] : Rational(0);
+      const Rational b = ce ? joints_[je].s_q[ke] : Rational(1);
+      if (cs) {
+        add_piece(c, 0, a);
+        assign_corner_sides(set_.pieces.back(), js, ks);
+      }
+      add_piece(c, a, b);
+      if (ce) {
+        add_piece(c, b, 1);
+        assign_corner_sides(set_.pieces.back(), je, ke);
+      }
+    }
+  }
+
+  // ---- Step 2: bisection.
+  void bisect(std::size_t pi) {
+    if (++set_.stats.bisections > opt_.max_bisections)
+      throw LimitError("more than " + std::to_string(opt_.max_bisections) +
+                       " curve bisections (--max-bisections); last at " + net_.describe(set_.pieces[pi].curve));
+    Piece& p = set_.pieces[pi];
+    p.alive = false;
+    const std::size_t curve = p.curve;
+    const Rational s0 = p.s0, s1 = p.s1, mid = (p.s0 + p.s1) / 2;
+    auto [a, b] = split(p.bez, Rational(1, 2));
+    Piece left, right;
+    left.curve = right.curve = curve;
+    left.s0 = s0;
+    left.s1 = right.s0 = mid;
+    right.s1 = s1;
+    left.bez = std::move(a);
+    right.bez = std::move(b);
+    set_.pieces.push_back(std::move(left));
+    set_.pieces.push_back(std::move(right));
+  }
+
+  // "For a corner curve, recompute its corner envelope from a halved radius instead."
+  void halve_joint(std::size_t ji) {
+    ++set_.stats.radius_halvings;
+    const Joint& j = net_.joints[ji];
+    JointCorners& jc = joints_[ji];
+    const std::vector<Rational> old_s = jc.s_q;
+    const std::vector<bool> old_in = jc.end_in_corner;
+    compute_corner(ji, jc.r_squared / 2);
+    for (std::size_t k = 0; k < j.ends.size(); ++k) {
+      if (!old_in[k]) continue;
+      const CurveEnd& e = j.ends[k];
+      // the alive corner piece of this end
+      std::size_t pi = kNone;
+      for (std::size_t i = 0; i < set_.pieces.size(); ++i) {
+        const Piece& p = set_.pieces[i];
+        if (p.alive && p.curve == e.curve && p.corner_joint == ji &&
+            (e.at_start ? p.s0 == 0 : p.s1 == 1)) {
+          pi = i;
+          break;
+        }
+      }
+      if (pi == kNone) throw std::logic_error("corner piece lost at joint " + approx(j.point));
+      const Rational s_new = jc.s_q[k];
+      const bool shrank = e.at_start ? s_new < old_s[k] : s_new > old_s[k];
+      if (!shrank)
+        throw std::logic_error("corner radius halving did not shrink the corner at " + approx(j.point));
+      set_.pieces[pi].alive = false;
+      if (e.at_start) {
+        add_piece(e.curve, 0, s_new);
+        assign_corner_sides(set_.pieces.back(), ji, k);
+        add_piece(e.curve, s_new, old_s[k]);
+      } else {
+        add_piece(e.curve, old_s[k], s_new);
+        add_piece(e.curve, s_new, 1);
+        assign_corner_sides(set_.pieces.back(), ji, k);
+      }
+    }
+  }
+
+  struct Marks {
+    std::set<std::size_t> pieces, joints;
+    bool empty() const { return pieces.empty() && joints.empty(); }
+  };
+
+  void mark_piece(Marks& m, std::size_t pi) const {
+    const Piece& p = set_.pieces[pi];
+    if (p.corner_joint) m.joints.insert(*p.corner_joint);
+    else m.pieces.insert(pi);
+  }
+  void mark_tri(Marks& m, const TriRef& t) const {
+    if (t.is_corner) m.joints.insert(set_.corners[t.index].joint);
+    else mark_piece(m, t.index);
+  }
+
+  void apply(const Marks& m) {
+    for (std::size_t pi : m.pieces) bisect(pi);
+    for (std::size_t ji : m.joints) halve_joint(ji);
+  }
+
+  // Steps 2a, 2c, 2d for every side without a certified envelope.
+  void build_missing(Marks& m) {
+    for (std::size_t pi = 0; pi < set_.pieces.size(); ++pi) {
+      Piece& p = set_.pieces[pi];
+      if (!p.alive) continue;
+      for (int s = 0; s < 2; ++s) {
+        if (p.corner_side[s] || p.env[s]) continue;
+        auto o = envelope::apex(p.bez, side_of(s), params_);
+        if (!o) {
+          ++set_.stats.fail_apex;
+          mark_piece(m, pi);
+          break;
+        }
+        EnvelopeTriangle e = envelope::curve_envelope(p.bez, side_of(s), *o);
+        const envelope::WarpCheck chk = envelope::check_warp(e, params_, mu_g_);
+        if (!chk.ok) {
+          if (chk.reason == envelope::WarpCheck::ScaledJacobian) ++set_.stats.fail_sj;
+          else ++set_.stats.fail_mips;
+          mark_piece(m, pi);
+          break;
+        }
+        p.env[s] = std::move(e);
+      }
+    }
+  }
+
+  std::vector<TriRef> triangles() const {
+    std::vector<TriRef> out;
+    for (std::size_t pi = 0; pi < set_.pieces.size(); ++pi) {
+      const Piece& p = set_.pieces[pi];
+      if (!p.alive) continue;
+      for (int s = 0; s < 2; ++s)
+        if (p.env[s]) out.push_back({p.env[s]->domain, {true, true, false}, false, pi, s});
+    }
+    for (std::size_t ci = 0; ci < set_.corners.size(); ++ci)
+      out.push_back({set_.corners[ci].tri.domain, {true, true, true}, true, ci, 0});
+    return out;
+  }
+
+  // Step 2b: around every on-curve vertex, the gaps between envelope triangles are >= phi
+  // (or exactly zero where two triangles share an edge).
+  void check_outer_angles(const std::vector<TriRef>& tris, Marks& m) {
+    struct Wedge { Point2 from, to; std::size_t tri; };
+    std::map<Point2, std::vector<Wedge>> at;
+    for (std::size_t t = 0; t < tris.size(); ++t)
+      for (int i = 0; i < 3; ++i) {
+        if (!tris[t].on_curve[i]) continue;
+        const Point2& v = tris[t].v[i];
+        at[v].push_back({tris[t].v[(i + 1) % 3] - v, tris[t].v[(i + 2) % 3] - v, t});
+      }
+    for (auto& [v, wedges] : at) {
+      if (wedges.size() < 2) continue;
+      std::sort(wedges.begin(), wedges.end(),
+                [](const Wedge& a, const Wedge& b) { return direction_less(a.from, b.from); });
+      for (std::size_t w = 0; w < wedges.size(); ++w) {
+        const Wedge& a = wedges[w];
+        const Wedge& b = wedges[(w + 1) % wedges.size()];
+        if (compare_directions(a.to, b.from) == 0) {
+          if (a.to == b.from) continue;  // a shared edge
+          // collinear edges of different lengths: a vertex on the other's edge
+        } else if (compare_ccw_angle(a.to, b.from, phi_outer_) >= 0) {
+          continue;
+        }
+        ++set_.stats.fail_outer_angle;
+        const TriRef& ta = tris[a.tri];
+        const TriRef& tb = tris[b.tri];
+        if (ta.is_corner && tb.is_corner) mark_tri(m, ta);
+        else if (ta.is_corner) mark_tri(m, tb);
+        else if (tb.is_corner) mark_tri(m, ta);
+        else {
+          const int c = compare_angles(control_angle(set_.pieces[ta.index].bez),
+                                       control_angle(set_.pieces[tb.index].bez));
+          mark_tri(m, c >= 0 ? ta : tb);
+        }
+      }
+    }
+  }
+
+  // Step 2e with the margin of Sec. 5.2.3: sweep over bounding boxes grown by the margin.
+  void check_overlaps(const std::vector<TriRef>& tris, Marks& m) {
+    struct Box { Rational lo_x, lo_y, hi_x, hi_y; };
+    std::vector<Box> boxes;
+    std::vector<Rational> area;
+    for (const TriRef& t : tris) {
+      BoundingBox b = bounding_box(std::vector<Point2>(t.v.begin(), t.v.end()));
+      // every edge is at most width + height long, so this covers lambda * longest edge
+      const Rational grow = opt_.lambda * ((b.hi.x - b.lo.x) + (b.hi.y - b.lo.y));
+      boxes.push_back({b.lo.x - grow, b.lo.y - grow, b.hi.x + grow, b.hi.y + grow});
+      area.push_back(abs(envelope::triangle_area2(t.v)));
+    }
+    std::vector<std::size_t> order(tris.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return boxes[a].lo_x < boxes[b].lo_x || (boxes[a].lo_x == boxes[b].lo_x && a < b);
+    });
+    for (std::size_t x = 0; x < order.size(); ++x) {
+      const std::size_t i = order[x];
+      for (std::size_t y = x + 1; y < order.size(); ++y) {
+        const std::size_t j = order[y];
+        if (boxes[j].lo_x > boxes[i].hi_x) break;
+        if (boxes[j].lo_y > boxes[i].hi_y || boxes[i].lo_y > boxes[j].hi_y) continue;
+        bool adjacent = false;
+        for (const Point2& a : tris[i].v)
+          for (const Point2& b : tris[j].v) adjacent = adjacent || a == b;
+        bool bad = envelope::interiors_overlap(tris[i].v, tris[j].v);
+        if (!bad && !adjacent)
+          bad = envelope::closer_than_margin(tris[i].v, tris[i].on_curve, tris[j].v,
+                                             tris[j].on_curve, opt_.lambda);
+        if (!bad) continue;
+        ++set_.stats.fail_overlap;
+        const int c = area[i].compare(area[j]);
+        if (c >= 0) mark_tri(m, tris[i]);
+        if (c <= 0) mark_tri(m, tris[j]);
+      }
+    }
+  }
+
+  void loop() {
+    for (;;) {
+      ++set_.stats.iterations;
+      Marks m;
+      auto t = Clock::now();
+      build_missing(m);
+      set_.stats.ms_2ad += ms_since(t);
+      if (m.empty()) {
+        const std::vector<TriRef> tris = triangles();
+        t = Clock::now();
+        check_outer_angles(tris, m);
+        set_.stats.ms_2b += ms_since(t);
+        t = Clock::now();
+        if (m.empty()) check_overlaps(tris, m);
+        set_.stats.ms_2e += ms_since(t);
+        if (m.empty()) {
+          progress("step 2: " + std::to_string(tris.size()) + " envelope triangles, done after " +
+                   std::to_string(set_.stats.bisections) + " bisections");
+          return;
+        }
+        progress("step 2: " + std::to_string(tris.size()) + " envelope triangles, " +
+                 std::to_string(m.pieces.size() + m.joints.size()) + " to refine");
+      }
+      apply(m);
+    }
+  }
+};
+
+}  // namespace
+
+EnvelopeSet build_envelopes(CurveNetwork& net, const MeshOptions& options) {
+  return Builder(net, options).run();
+}
+
+}  // namespace certmesh::pipeline

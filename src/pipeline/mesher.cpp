@@ -1,0 +1,85 @@
+// The whole algorithm (pipeline/mesher.hpp).
+#include "certmesh/pipeline/mesher.hpp"
+
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
+#include "certmesh/pipeline/validate.hpp"
+
+#include <chrono>
+#include <numeric>
+
+namespace certmesh::pipeline {
+
+namespace {
+
+long long ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+bool has_closed_loop(const CurveNetwork& net) {
+  std::vector<std::size_t> parent(net.joints.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (std::size_t c = 0; c < net.curves.size(); ++c) {
+    if (net.curves[c].is_virtual) continue;
+    const std::size_t a = find(net.start_joint[c]), b = find(net.end_joint[c]);
+    if (a == b) return true;
+    parent[a] = b;
+  }
+  return false;
+}
+
+MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (input.curves.empty()) throw InputError(input.source_name + ": no curves");
+  if (options.rho < 0 || options.rho >= 1)
+    throw InputError("rho must be in [0, 1), got " + to_decimal(options.rho, 8));
+  if (options.tan_phi <= 0) throw InputError("tan(phi) must be positive");
+  if (options.lambda < 0) throw InputError("lambda must be >= 0");
+  MeshResult result;
+  MeshStats& st = result.stats;
+  auto progress = [&](const std::string& s) {
+    if (options.progress) options.progress(s);
+  };
+
+  CurveNetwork net = build_network(input, options.order);
+  validate_network(net, input.source_name);
+  st.input_curves = input.curves.size();
+  st.ms_validate = ms_since(start);
+
+  const bool loops = has_closed_loop(net);
+  if (!loops && options.box == BoxMode::Refuse)
+    throw InputError(input.source_name + ": the curves bound no closed domain (--no-box)");
+  st.box_mode = options.box == BoxMode::Force || !loops;
+  progress("validated " + std::to_string(input.curves.size()) + " curves" +
+           (st.box_mode ? "; meshing a padded bounding box" : "; meshing the closed domain"));
+
+  auto t = std::chrono::steady_clock::now();
+  EnvelopeSet env = build_envelopes(net, options);
+  st.ms_step2 = ms_since(t);  // includes step 1 (corner envelopes), reported separately below
+  st.network_curves = net.curves.size();
+  st.joints = net.joints.size();
+  st.envelopes = env.stats;
+  for (const Piece& p : env.pieces) st.curve_envelopes += p.env[0].has_value() + p.env[1].has_value();
+  st.corner_envelopes = env.corners.size();
+  progress("step 2: " + std::to_string(st.curve_envelopes) + " curve envelopes, " +
+           std::to_string(st.corner_envelopes) + " corner envelopes");
+
+  result.mesh = assemble_mesh(net, env, options, st.box_mode, st.assemble);
+  if (result.mesh.triangles.size() > options.max_elements)
+    throw LimitError("the mesh has " + std::to_string(result.mesh.triangles.size()) +
+                     " elements, above --max-elements " + std::to_string(options.max_elements));
+  result.mesh.params = {{"mu", to_fraction_string(options.mu)},
+                        {"rho", to_fraction_string(options.rho)},
+                        {"tan_phi", to_fraction_string(options.tan_phi)},
+                        {"lambda", to_fraction_string(options.lambda)}};
+  st.ms_total = ms_since(start);
+  return result;
+}
+
+}  // namespace certmesh::pipeline
