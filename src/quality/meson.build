@@ -1,5 +1,9 @@
 # Module 'quality' (see README Architecture). Add this module's .cpp files here.
 quality_sources = files(
+  'jacobian_subnet.cpp',
+  'certified_tests.cpp',
+  'enclosures.cpp',
+  'element_certificate.cpp',
 )
 quality_lib = static_library('certmesh_quality', quality_sources,
   include_directories : inc, dependencies : [bezier_dep])

@@ -1,0 +1,198 @@
+// quality/certified_tests.hpp.
+#include "certmesh/quality/certified_tests.hpp"
+
+#include "certmesh/quality/jacobian_subnet.hpp"
+
+#include <vector>
+
+namespace certmesh {
+
+namespace {
+
+enum class Verdict { Holds, Fails, Split };
+
+struct Judgement {
+  Verdict verdict;
+  int corner = 0;  // Fails: the corner of the sub-net where the exact value violates
+};
+
+Bary corner_point(const JacobianSubnet& s, int corner) {
+  return subnet_corners(s.path)[static_cast<std::size_t>(corner)];
+}
+
+// Depth-first test of a property that holds iff it holds on every sub-net.
+template <class Judge>
+CertifiedAnswer local_test(const IntegerJacobianNets& nets, bool with_q, const SubdivisionLimits& limits, Judge judge) {
+  CertifiedAnswer out;
+  std::vector<JacobianSubnet> stack;
+  stack.push_back(root_subnet(nets, with_q));
+  bool undecided = false;
+  while (!stack.empty()) {
+    JacobianSubnet s = std::move(stack.back());
+    stack.pop_back();
+    if (s.level > out.depth) out.depth = s.level;
+    const Judgement j = judge(s);
+    if (j.verdict == Verdict::Holds) continue;
+    if (j.verdict == Verdict::Fails) {
+      out.answer = Certainty::Fails;
+      out.witness = corner_point(s, j.corner);
+      return out;
+    }
+    if (s.level >= limits.max_depth || out.subnets + 4 > limits.max_subnets) {
+      undecided = true;
+      continue;
+    }
+    for (JacobianSubnet& c : split_subnet(s)) stack.push_back(std::move(c));
+    out.subnets += 4;
+  }
+  out.answer = undecided ? Certainty::Undecided : Certainty::Holds;
+  return out;
+}
+
+void require_q(const IntegerJacobianNets& nets, const char* what) {
+  if (nets.q.net.size() != nets.det.net.size())
+    throw InputError(std::string(what) + ": the Jacobian nets carry no Q polynomial");
+}
+
+}  // namespace
+
+CertifiedAnswer validity(const IntegerJacobianNets& nets, const SubdivisionLimits& limits) {
+  return local_test(nets, false, limits, [](const JacobianSubnet& s) {
+    bool all_positive = true;
+    for (const Integer& c : s.det.net)
+      if (c.sign() <= 0) { all_positive = false; break; }
+    if (all_positive) return Judgement{Verdict::Holds};
+    for (int l = 0; l < 3; ++l)
+      if (s.det.net[triangle_corner_index(s.det.degree, l)].sign() <= 0) return Judgement{Verdict::Fails, l};
+    return Judgement{Verdict::Split};
+  });
+}
+
+CertifiedAnswer validity(const BezierTriangle& map, const SubdivisionLimits& limits) {
+  return validity(integer_jacobian_nets(map), limits);
+}
+
+CertifiedAnswer mips_at_most(const IntegerJacobianNets& nets, const Rational& mu, const SubdivisionLimits& limits) {
+  require_q(nets, "mips_at_most");
+  if (mu.sign() <= 0) {  // MIPS >= 2 > mu wherever it is defined, and undefined elsewhere
+    CertifiedAnswer out;
+    out.answer = Certainty::Fails;
+    out.witness = bary_corner(0);
+    return out;
+  }
+  // 4 Q^2 <= 3 mu^2 det^2 with mu = a / b:  (4 b^2) Q^2 <= (3 a^2) det^2.
+  const Integer lhs_factor = 4 * denominator_of(mu) * denominator_of(mu);
+  const Integer rhs_factor = 3 * numerator_of(mu) * numerator_of(mu);
+  const auto within = [&](const Integer& q, const Integer& det) {
+    return q.sign() <= 0 || lhs_factor * q * q <= rhs_factor * det * det;
+  };
+  return local_test(nets, true, limits, [&](const JacobianSubnet& s) {
+    bool holds = true;
+    for (std::size_t g = 0; g < s.det.net.size() && holds; ++g)
+      holds = s.det.net[g].sign() > 0 && within(s.q.net[g], s.det.net[g]);
+    if (holds) return Judgement{Verdict::Holds};
+    for (int l = 0; l < 3; ++l) {
+      const std::size_t c = triangle_corner_index(s.det.degree, l);
+      if (s.det.net[c].sign() <= 0 || !within(s.q.net[c], s.det.net[c])) return Judgement{Verdict::Fails, l};
+    }
+    return Judgement{Verdict::Split};
+  });
+}
+
+CertifiedAnswer mips_at_most(const BezierTriangle& map, const Rational& mu, const SubdivisionLimits& limits) {
+  return mips_at_most(integer_jacobian_nets(map), mu, limits);
+}
+
+namespace {
+
+struct ExactValue {
+  Rational value;
+  std::vector<std::uint8_t> path;
+  int corner = 0;
+};
+
+struct DetLeaf {
+  JacobianSubnet net;
+  Rational lo, hi;  // smallest and largest coefficient value
+};
+
+DetLeaf make_leaf(JacobianSubnet s, const IntegerJacobianNets& nets, ExactValue& smallest, ExactValue& largest) {
+  const auto [lo, hi] = min_max_index(s.det.net);
+  DetLeaf leaf{std::move(s), {}, {}};
+  leaf.lo = subnet_value(leaf.net.det.net[lo], nets, leaf.net.level);
+  leaf.hi = subnet_value(leaf.net.det.net[hi], nets, leaf.net.level);
+  for (int l = 0; l < 3; ++l) {
+    const Rational v = subnet_value(leaf.net.det.net[triangle_corner_index(leaf.net.det.degree, l)], nets, leaf.net.level);
+    if (v < smallest.value) smallest = {v, leaf.net.path, l};
+    if (v > largest.value) largest = {v, leaf.net.path, l};
+  }
+  return leaf;
+}
+
+}  // namespace
+
+CertifiedAnswer scaled_jacobian_at_least(const IntegerJacobianNets& nets, const Rational& rho,
+                                         const SubdivisionLimits& limits) {
+  CertifiedAnswer out;
+  if (rho.sign() <= 0) {
+    out.answer = Certainty::Holds;
+    return out;
+  }
+  // Fast path, the common case: every coefficient positive and min >= rho max at level 0.
+  {
+    const auto [lo, hi] = min_max_index(nets.det.net);
+    const Integer& mn = nets.det.net[lo];
+    if (mn.sign() > 0 && denominator_of(rho) * mn >= numerator_of(rho) * nets.det.net[hi]) {
+      out.answer = Certainty::Holds;
+      return out;
+    }
+  }
+  const std::size_t c0 = triangle_corner_index(nets.det.degree, 0);
+  ExactValue smallest{subnet_value(nets.det.net[c0], nets, 0), {}, 0};
+  ExactValue largest = smallest;
+  std::vector<DetLeaf> leaves;
+  leaves.push_back(make_leaf(root_subnet(nets, false), nets, smallest, largest));
+  for (;;) {
+    Rational lower = leaves.front().lo, upper = leaves.front().hi;
+    for (const DetLeaf& f : leaves) {
+      if (f.lo < lower) lower = f.lo;
+      if (f.hi > upper) upper = f.hi;
+      if (f.net.level > out.depth) out.depth = f.net.level;
+    }
+    if (lower.sign() > 0 && lower >= rho * upper) {
+      out.answer = Certainty::Holds;
+      return out;
+    }
+    if (smallest.value.sign() <= 0 || smallest.value < rho * largest.value) {
+      out.answer = Certainty::Fails;
+      out.witness = subnet_corners(smallest.path)[static_cast<std::size_t>(smallest.corner)];
+      out.witness_other = subnet_corners(largest.path)[static_cast<std::size_t>(largest.corner)];
+      return out;
+    }
+    // Split the sub-nets that keep the bounds apart: a too small minimum or a too large maximum.
+    std::vector<DetLeaf> next;
+    bool split_any = false;
+    for (DetLeaf& f : leaves) {
+      const bool culprit = f.lo < rho * upper || rho * f.hi > lower;
+      if (!culprit || f.net.level >= limits.max_depth || out.subnets + 4 > limits.max_subnets) {
+        next.push_back(std::move(f));
+        continue;
+      }
+      for (JacobianSubnet& c : split_subnet(f.net)) next.push_back(make_leaf(std::move(c), nets, smallest, largest));
+      out.subnets += 4;
+      split_any = true;
+    }
+    if (!split_any) {
+      out.answer = Certainty::Undecided;
+      return out;
+    }
+    leaves = std::move(next);
+  }
+}
+
+CertifiedAnswer scaled_jacobian_at_least(const BezierTriangle& map, const Rational& rho,
+                                         const SubdivisionLimits& limits) {
+  return scaled_jacobian_at_least(integer_jacobian_nets(map), rho, limits);
+}
+
+}  // namespace certmesh
