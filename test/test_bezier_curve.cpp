@@ -8,6 +8,7 @@
 #include "certmesh/bezier/curve_regularity.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/direction_cone.hpp"
+#include "certmesh/bezier/polynomial.hpp"
 #include "certmesh/exact/error.hpp"
 
 #include <doctest/doctest.h>
@@ -319,6 +320,56 @@ Rational backtrack_speed(const Rational& t) { return 9 - 42 * t + 42 * t * t; }
 
 }  // namespace
 
+TEST_CASE("power-basis polynomials: conversion, gcd, root counts and brackets") {
+  std::mt19937 rng(13);
+  for (int n = 0; n <= 6; ++n) {
+    std::vector<Rational> b;
+    for (int i = 0; i <= n; ++i) b.push_back(random_rational(rng));
+    const PowerPolynomial a = power_from_bernstein(b);
+    for (int k = 0; k < 5; ++k) {
+      const Rational t = random_rational(rng, 3, 5);
+      CHECK(evaluate_power(a, t) == bernstein_evaluate(b, t));
+    }
+  }
+  // (t - 1/3)(t - 1/2)^2 (t - 3) and (t - 1/2)(t + 1): gcd t - 1/2.
+  auto times = [](const PowerPolynomial& p, const Rational& root) {
+    PowerPolynomial r(p.size() + 1, Rational(0));
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      r[k + 1] += p[k];
+      r[k] -= root * p[k];
+    }
+    return r;
+  };
+  const PowerPolynomial p = times(times(times(times({Rational(2)}, Rational(1, 3)), Rational(1, 2)), Rational(1, 2)), Rational(3));
+  const PowerPolynomial q = times(times({Rational(-5)}, Rational(1, 2)), Rational(-1));
+  CHECK(polynomial_gcd(p, q) == PowerPolynomial{Rational(-1, 2), Rational(1)});
+  CHECK(polynomial_gcd(p, {}) == divide(p, {Rational(2)}).first);
+  const auto [quot, rem] = divide(p, q);
+  CHECK(rem.size() <= 2);
+  for (int k = -3; k <= 3; ++k) {
+    const Rational t(k, 2);
+    CHECK(evaluate_power(p, t) == evaluate_power(q, t) * evaluate_power(quot, t) + evaluate_power(rem, t));
+  }
+  CHECK(count_roots(p, Rational(0), Rational(1)) == 2);  // distinct: 1/3, 1/2
+  CHECK(count_roots(p, Rational(1, 3), Rational(1, 2)) == 1);
+  CHECK(count_roots(p, Rational(-10), Rational(10)) == 3);
+  const auto first = first_root(p, Rational(0), Rational(1), Rational(1, 1000));
+  REQUIRE(first);
+  CHECK(first->lo <= Rational(1, 3));
+  CHECK(first->hi >= Rational(1, 3));
+  CHECK(first->hi - first->lo <= Rational(1, 1000));
+  const auto half = first_root(p, Rational(2, 5), Rational(3, 5), Rational(1, 1000));  // hits 1/2
+  REQUIRE(half);
+  CHECK(half->lo == Rational(1, 2));
+  CHECK(half->hi == Rational(1, 2));
+  CHECK_FALSE(first_root(p, Rational(3, 5), Rational(2), Rational(1, 1000)));
+  // t^2 - 2: the root sqrt 2 bracketed.
+  const auto sqrt2 = first_root({Rational(-2), Rational(0), Rational(1)}, Rational(0), Rational(2), Rational(1, 1 << 20));
+  REQUIRE(sqrt2);
+  CHECK(sqrt2->lo * sqrt2->lo < 2);
+  CHECK(sqrt2->hi * sqrt2->hi > 2);
+}
+
 TEST_CASE("regularity: lines, backtracking lines, cusps, loops") {
   CHECK(regularity(BezierCurve({P(0, 0), P(3, 1)})).status == Certainty::Holds);
   CHECK(regularity(elevate(BezierCurve({P(0, 0), P(3, 1)}), 5)).status == Certainty::Holds);
@@ -329,24 +380,33 @@ TEST_CASE("regularity: lines, backtracking lines, cusps, loops") {
   CHECK(stop.status == Certainty::Fails);
   CHECK(stop.t0 == Rational(1, 2));
   CHECK(stop.t1 == Rational(1, 2));
-  // Real reversal of direction at irrational t: never Holds; the open interval brackets a
-  // root of x'.
+  // Real reversal of direction at irrational t = 1/2 - sqrt(7)/14: Fails, with a bracket
+  // of that root of x'.
   const RegularityResult back = regularity(BezierCurve({P(0, 0), P(3, 0), P(-1, 0), P(2, 0)}));
-  REQUIRE(back.status == Certainty::Undecided);
-  CHECK(sign_of(backtrack_speed(back.t0)) * sign_of(backtrack_speed(back.t1)) <= 0);
-  CHECK(back.t1 - back.t0 == Rational(1, 65536));
+  REQUIRE(back.status == Certainty::Fails);
+  CHECK(sign_of(backtrack_speed(back.t0)) * sign_of(backtrack_speed(back.t1)) < 0);
+  CHECK(back.t1 - back.t0 <= Rational(1, 65536));
+  CHECK(back.t1 < Rational(1, 2));
+  // (1/2 - t)^2 = 7/196 at the root: bracket it.
+  CHECK((Rational(1, 2) - back.t0) * (Rational(1, 2) - back.t0) > Rational(7, 196));
+  CHECK((Rational(1, 2) - back.t1) * (Rational(1, 2) - back.t1) < Rational(7, 196));
   // Cusp at t = 1/2: c' = (2t - 1) (1, t).
   const BezierCurve cusp = from_power({P(0, 0), P(-1, 0), P(Rational(1), Rational(-1, 2)), P(Rational(0), Rational(2, 3))});
   CHECK(derivative_at(cusp, Rational(1, 2)) == P(0, 0));
   const RegularityResult at_half = regularity(cusp);
   CHECK(at_half.status == Certainty::Fails);
   CHECK(at_half.t0 == Rational(1, 2));
-  // Cusp at t = 1/3: c' = (3t - 1) (1, t); subdivision cannot hit 1/3, but never Holds.
+  // Cusp at t = 1/3: c' = (3t - 1) (1, t); subdivision cannot hit 1/3, the gcd finds it.
   const BezierCurve cusp3 = from_power({P(0, 0), P(-1, 0), P(Rational(3, 2), Rational(-1, 2)), P(0, 1)});
   CHECK(derivative_at(cusp3, Rational(1, 3)) == P(0, 0));
-  const RegularityResult at_third = regularity(cusp3, 12);
-  REQUIRE(at_third.status == Certainty::Undecided);
-  CHECK(contains(at_third.t0, at_third.t1, Rational(1, 3)));
+  for (int depth : {0, 3, 12}) {
+    const RegularityResult at_third = regularity(cusp3, depth);
+    REQUIRE(at_third.status == Certainty::Fails);
+    CHECK(at_third.t0 == Rational(1, 3));
+    CHECK(at_third.t1 == Rational(1, 3));
+  }
+  // Depth 0 skips subdivision: the gcd alone decides regular curves too.
+  CHECK(regularity(BezierCurve({P(-1, 0), P(3, 3), P(-3, 3), P(1, 0)}), 0).status == Certainty::Holds);
   // A loop is regular.
   CHECK(regularity(BezierCurve({P(-1, 0), P(3, 3), P(-3, 3), P(1, 0)})).status == Certainty::Holds);
   // A constant curve stops everywhere.
@@ -358,7 +418,8 @@ TEST_CASE("regularity: lines, backtracking lines, cusps, loops") {
     for (int rep = 0; rep < 10; ++rep) {
       const BezierCurve c = random_curve(rng, n);
       const RegularityResult r = regularity(c);
-      if (r.status == Certainty::Fails) CHECK(derivative_at(c, r.t0) == P(0, 0));
+      CHECK(r.status != Certainty::Undecided);
+      if (r.status == Certainty::Fails && r.t0 == r.t1) CHECK(derivative_at(c, r.t0) == P(0, 0));
       if (r.status == Certainty::Holds) {
         ++holds;
         for (int k = 0; k < 5; ++k) CHECK(derivative_at(c, random_parameter(rng)) != P(0, 0));
@@ -416,11 +477,24 @@ TEST_CASE("intersection: T-contacts") {
       CHECK(evaluate(BezierCurve({x, x + P(-d.y, d.x)}), r.where.a0) == *r.point);
       CHECK(evaluate(b, r.where.b0) == *r.point);
     }
-    // At t = 1/3 the contact cannot be found exactly by halving, but it is never refuted.
+    // At t = 1/3 halving never hits the contact; the exact end-point test finds it.
     const Point2 y = evaluate(b, Rational(1, 3));
     const Point2 e = derivative_at(b, Rational(1, 3));
-    const CurveIntersection s = intersect(b, BezierCurve({y, y + P(-e.y, e.x)}), 12);
-    CHECK((s.kind == IntersectionKind::Intersect || s.kind == IntersectionKind::Undecided));
+    const CurveIntersection s = intersect(b, BezierCurve({y + P(-e.y, e.x), y}), 12);
+    REQUIRE(s.kind == IntersectionKind::Intersect);
+    if (s.point) CHECK(evaluate(b, s.where.a0) == *s.point);
+  }
+  // On a convex arc, the outward normal segment at b(1/3) meets b only there.
+  const BezierCurve arc({P(0, 0), P(1, 2), P(2, 0)});
+  const Point2 y = evaluate(arc, Rational(1, 3));
+  for (const BezierCurve& stick : {BezierCurve({y + P(1, 2), y}), BezierCurve({y, y + P(1, 2)})}) {
+    const CurveIntersection s = intersect(arc, stick, 12);
+    REQUIRE(s.kind == IntersectionKind::Intersect);
+    REQUIRE(s.point);
+    CHECK(*s.point == y);
+    CHECK(s.where.a0 == Rational(1, 3));
+    CHECK(s.where.a1 == Rational(1, 3));
+    CHECK(s.where.b0 == (stick.front() == y ? Rational(0) : Rational(1)));
   }
 }
 

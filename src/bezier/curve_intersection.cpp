@@ -5,6 +5,7 @@
 #include "certmesh/bezier/control_hull.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/direction_cone.hpp"
+#include "certmesh/bezier/polynomial.hpp"
 #include "certmesh/geom/segment.hpp"
 
 #include <algorithm>
@@ -258,6 +259,33 @@ CurveIntersection intersect_segments(const BezierCurve& a, const BezierCurve& b)
   return r;
 }
 
+// An end point E of `a` on `b` at a parameter strictly inside (0, 1) (a T-contact that
+// halving at 1/2 cannot hit): a root of gcd(x_b - E.x, y_b - E.y) in (0, 1). Roots at
+// 0 and 1 are joints (b's end is E) and are divided out first.
+std::optional<CurveIntersection> end_point_on_curve(const BezierCurve& a, const BezierCurve& b, bool swapped,
+                                                    int max_depth) {
+  for (int e = 0; e < 2; ++e) {
+    const Point2& p = e == 0 ? a.front() : a.back();
+    std::vector<Rational> bx, by;
+    for (const Point2& q : b.poles) {
+      bx.push_back(q.x - p.x);
+      by.push_back(q.y - p.y);
+    }
+    PowerPolynomial g = polynomial_gcd(power_from_bernstein(bx), power_from_bernstein(by));
+    for (const Rational& end : {Rational(0), Rational(1)})
+      while (g.size() > 1 && sign_of(evaluate_power(g, end)) == 0) g = divide(g, PowerPolynomial{-end, Rational(1)}).first;
+    if (g.size() <= 1) continue;
+    const Rational width = Rational(1) / Rational(Integer(1) << (max_depth > 0 ? max_depth : 1));
+    const auto root = first_root(g, Rational(0), Rational(1), width);
+    if (!root) continue;
+    const Rational t(e);
+    CurveIntersection r = hit(swapped ? ParameterBox{root->lo, root->hi, t, t} : ParameterBox{t, t, root->lo, root->hi});
+    r.point = p;
+    return r;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 CurveIntersection intersect(const BezierCurve& a_in, const BezierCurve& b_in, int max_depth) {
@@ -286,6 +314,13 @@ CurveIntersection intersect(const BezierCurve& a_in, const BezierCurve& b_in, in
     level.swap(next);
   }
   if (s.open) {
+    // Before giving up: the exact test for end points touching the other curve.
+    auto contact = end_point_on_curve(a, b, false, max_depth);
+    if (!contact) contact = end_point_on_curve(b, a, true, max_depth);
+    if (contact) {
+      contact->joints = s.joints;
+      return *contact;
+    }
     s.open->joints = s.joints;
     return *s.open;
   }

@@ -5,6 +5,7 @@
 #include "certmesh/bezier/bernstein.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/direction_cone.hpp"
+#include "certmesh/bezier/polynomial.hpp"
 
 #include <optional>
 #include <vector>
@@ -18,6 +19,27 @@ struct Piece {
   Rational t0, t1;
   int depth;
 };
+
+// The exact decision behind an undecided subdivision: c' vanishes at t iff t is a common
+// root of x' and y', i.e. a root of their gcd.
+RegularityResult decide_by_gcd(const std::vector<Point2>& h, int max_depth) {
+  std::vector<Rational> hx, hy;
+  for (const Point2& v : h) {
+    hx.push_back(v.x);
+    hy.push_back(v.y);
+  }
+  const PowerPolynomial g = polynomial_gcd(power_from_bernstein(hx), power_from_bernstein(hy));
+  RegularityResult r;
+  r.status = Certainty::Holds;
+  if (g.size() <= 1) return r;  // no common complex root at all
+  const Rational width = Rational(1) / Rational(Integer(1) << (max_depth > 0 ? max_depth : 1));
+  if (const auto root = first_root(g, Rational(0), Rational(1), width)) {
+    r.status = Certainty::Fails;
+    r.t0 = root->lo;
+    r.t1 = root->hi;
+  }
+  return r;
+}
 
 }  // namespace
 
@@ -46,7 +68,7 @@ RegularityResult regularity(const BezierCurve& c, int max_depth) {
     stack.push_back({std::move(halves.second), mid, piece.t1, piece.depth + 1});
     stack.push_back({std::move(halves.first), piece.t0, mid, piece.depth + 1});
   }
-  if (undecided) return *undecided;
+  if (undecided) return decide_by_gcd(bernstein_derivative(c.poles), max_depth);
   result.status = Certainty::Holds;
   return result;
 }

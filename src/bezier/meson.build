@@ -11,6 +11,7 @@ bezier_sources = files(
   'direction_cone.cpp',
   'control_hull.cpp',
   'curve_intersection.cpp',
+  'polynomial.cpp',
 )
 bezier_lib = static_library('certmesh_bezier', bezier_sources,
   include_directories : inc, dependencies : [geom_dep])

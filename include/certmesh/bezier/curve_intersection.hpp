@@ -22,6 +22,11 @@
 //      also with a piece widened around a subdivision point, so that crossings at a dyadic
 //      parameter of only one curve are found;
 //   5. otherwise halve both (until max_depth: Undecided with that pair).
+// Before answering Undecided, an exact test looks for an end point of one curve on the
+// other at a parameter in (0, 1) (T-contact at a non-dyadic parameter: a root of
+// gcd(x - E.x, y - E.y), polynomial.hpp); found -> Intersect with that exact point.
+// Not decided exactly: tangential contacts between interiors at non-dyadic parameters
+// and partially coincident arcs of different extent (both end Undecided).
 // Two straight segments (degree 1) are decided exactly by geom/segment.hpp.
 //
 // Result: Intersect (with the pair, and the exact point when one is known) as soon as one
