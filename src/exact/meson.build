@@ -3,6 +3,7 @@ exact_sources = files(
   'bits.cpp',
   'decimal.cpp',
   'sqrt_bounds.cpp',
+  'tan_bounds.cpp',
 )
 exact_lib = static_library('certmesh_exact', exact_sources,
   include_directories : inc, dependencies : [number_deps])

@@ -6,6 +6,7 @@ io_sources = files(
   'read_file.cpp',
   'curve_json.cpp',
   'mesh_json.cpp',
+  'triangle_files.cpp',
 )
 io_lib = static_library('certmesh_io', io_sources,
   include_directories : inc, dependencies : [model_dep, bezier_dep])
