@@ -43,12 +43,16 @@ struct Piece {
   BezierCurve c;
   Rational t0, t1;
   BoundingBox box;
-  std::vector<Point2> hull;
+  mutable std::optional<std::vector<Point2>> hull_cache;  // only when boxes overlap
   mutable std::shared_ptr<const Piece> left, right;
 
   Piece(BezierCurve curve, Rational a, Rational b)
-      : c(std::move(curve)), t0(std::move(a)), t1(std::move(b)), box(bounding_box(c.poles)),
-        hull(convex_hull(c.poles)) {}
+      : c(std::move(curve)), t0(std::move(a)), t1(std::move(b)), box(bounding_box(c.poles)) {}
+
+  const std::vector<Point2>& hull() const {
+    if (!hull_cache) hull_cache = convex_hull(c.poles);
+    return *hull_cache;
+  }
 
   const Point2& end_point(int e) const { return e == 0 ? c.front() : c.back(); }
   const Rational& end_parameter(int e) const { return e == 0 ? t0 : t1; }
@@ -173,7 +177,7 @@ std::optional<CurveIntersection> widened_crossing(const Piece& pa, const Piece& 
 std::optional<CurveIntersection> examine(const Pair& pair, int depth, Search& s, std::vector<Pair>& next) {
   const Piece& pa = *pair.a;
   const Piece& pb = *pair.b;
-  if (pa.c.poles == pb.c.poles || pa.c.poles == reversed(pb.c).poles) {
+  if (pa.c.poles == pb.c.poles || std::equal(pa.c.poles.begin(), pa.c.poles.end(), pb.c.poles.rbegin())) {
     CurveIntersection r = hit(box_of(pa, pb));
     r.overlap = true;
     return r;
@@ -192,7 +196,7 @@ std::optional<CurveIntersection> examine(const Pair& pair, int depth, Search& s,
       r.point = pa.end_point(ea);
       return r;
     }
-  if (boxes_disjoint(pa.box, pb.box) || hulls_disjoint(pa.hull, pb.hull)) return std::nullopt;
+  if (boxes_disjoint(pa.box, pb.box) || hulls_disjoint(pa.hull(), pb.hull())) return std::nullopt;
 
   if (joints.size() == 1) {
     const Point2& p = pa.end_point(joints[0].ea);
@@ -291,6 +295,11 @@ std::optional<CurveIntersection> end_point_on_curve(const BezierCurve& a, const 
 CurveIntersection intersect(const BezierCurve& a_in, const BezierCurve& b_in, int max_depth) {
   require_nondegenerate(a_in, "intersect (first curve)");
   require_nondegenerate(b_in, "intersect (second curve)");
+  if (boxes_disjoint(bounding_box(a_in.poles), bounding_box(b_in.poles))) {
+    CurveIntersection r;
+    r.kind = IntersectionKind::Disjoint;
+    return r;
+  }
   if (a_in.degree() == 1 && b_in.degree() == 1) return intersect_segments(a_in, b_in);
   // A common degree makes identical arcs have identical poles.
   const int n = std::max(a_in.degree(), b_in.degree());
