@@ -2,4 +2,3 @@
 # Add each bench_<name>.cpp here.
 executable('bench_predicates', 'bench_predicates.cpp', dependencies : [geom_dep])
 executable('bench_curve_intersection', 'bench_curve_intersection.cpp', dependencies : [bezier_dep])
-executable('gen_wavy_pslg', 'gen_wavy_pslg.cpp', dependencies : [io_dep])
