@@ -4,10 +4,12 @@
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
+#include "certmesh/envelope/warp_quality.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/predicates.hpp"
+#include "certmesh/quality/certified_tests.hpp"
 
 #include <string>
 
@@ -195,6 +197,18 @@ bool corner_is_sharp(const EnvelopeTriangle& t, const Rational& tan_phi) {
   const Point2 u = start_tangent(edge_curve(t.warp, 0));
   const Point2 v = end_tangent(edge_curve(t.warp, 2));
   return !angle_at_least(u, v, angle_from_tan(tan_phi));
+}
+
+WarpCheck check_corner_warp(const EnvelopeTriangle& t, const QualityParams& params, const Rational& mu_g) {
+  const SubdivisionLimits limits{params.quality_depth, SubdivisionLimits{}.max_subnets};
+  if (scaled_jacobian_at_least(t.warp, params.rho, limits).answer != Certainty::Holds)
+    return {false, WarpCheck::ScaledJacobian};
+  // Below phi the limit triangle itself has MIPS > mu_g can allow (Sec. 5.4.1): such corners
+  // are certified for the scaled Jacobian only and reported separately by the caller.
+  if (!corner_is_sharp(t, params.tan_phi) &&
+      warp_mips_at_most(t.warp, t.domain, mu_g, params.quality_depth) != Certainty::Holds)
+    return {false, WarpCheck::Mips};
+  return {true, WarpCheck::None};
 }
 
 }  // namespace certmesh::envelope
