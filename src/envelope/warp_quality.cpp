@@ -6,6 +6,9 @@
 #include "certmesh/bezier/triangle_subdivision.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/quality/jacobian_subnet.hpp"
+
+#include <boost/multiprecision/integer.hpp>
 
 #include <algorithm>
 #include <queue>
@@ -15,49 +18,110 @@ namespace certmesh::envelope {
 
 namespace {
 
-using Net = BernsteinTriangle<Rational>;
-
-struct Piece {
-  Net n;  // numerator N
-  Net d;  // det X
-  int depth = 0;
+// The domain metric times a positive integer (MIPS relative to the domain does not change
+// when the domain is scaled): integer Gram entries and det E.
+struct IntegerMetric {
+  Integer e1e1, e1e2, e2e2, det_e;
+  Integer k;  // the factor: e1e1 = k |e1|^2, ..., det_e = k det E
 };
 
-bool is_corner_index(const Net& p, std::size_t idx) {
+Integer lcm_of_denominators(const std::vector<const Rational*>& values) {
+  Integer l = 1;
+  for (const Rational* v : values) l = boost::multiprecision::lcm(l, denominator_of(*v));
+  return l;
+}
+
+IntegerMetric integer_metric(const DomainMetric& m, const Rational& det_e) {
+  const Integer k = lcm_of_denominators({&m.e1e1, &m.e1e2, &m.e2e2, &det_e});
+  const auto as_int = [&](const Rational& r) { return numerator_of(r) * (k / denominator_of(r)); };
+  return {as_int(m.e1e1), as_int(m.e1e2), as_int(m.e2e2), as_int(det_e), k};
+}
+
+struct IntVec {
+  Integer x, y;
+};
+
+// N and det X as Integer nets with quality/'s scale convention (exact = entry / scale, the
+// same scale for both), so that quality/jacobian_subnet.hpp subdivides them: the map is
+// scaled to integer control points first (an exact similarity, as in bezier/jacobian).
+IntegerJacobianNets integer_mips_nets(const BezierTriangle& g, const IntegerMetric& m) {
+  require_triangle_net(g, "warp MIPS");
+  if (g.degree < 1) throw InputError("warp MIPS: a degree-0 map has no Jacobian");
+  std::vector<const Rational*> coords;
+  for (const Point2& p : g.net) {
+    coords.push_back(&p.x);
+    coords.push_back(&p.y);
+  }
+  const Integer common = lcm_of_denominators(coords);
+  BernsteinTriangle<IntVec> ip{g.degree, {}};
+  for (const Point2& p : g.net)
+    ip.net.push_back({numerator_of(p.x) * (common / denominator_of(p.x)),
+                      numerator_of(p.y) * (common / denominator_of(p.y))});
+  // Derivative nets without the factor n (it goes into the scale): (x_u, x_v) per index.
+  struct Pair {
+    IntVec u, v;
+  };
+  const int d1 = g.degree - 1;
+  BernsteinTriangle<Pair> uv{d1, {}};
+  for (int i = d1; i >= 0; --i)
+    for (int j = d1 - i; j >= 0; --j) {
+      const int k = d1 - i - j;
+      const IntVec& base = ip.at(i, j, k + 1);
+      const IntVec& pu = ip.at(i + 1, j, k);
+      const IntVec& pv = ip.at(i, j + 1, k);
+      uv.net.push_back({{pu.x - base.x, pu.y - base.y}, {pv.x - base.x, pv.y - base.y}});
+    }
+  const auto dot_i = [](const IntVec& a, const IntVec& b) { return a.x * b.x + a.y * b.y; };
+  // Summing over all ordered pairs (r, s) symmetrises the mixed and the cross terms.
+  std::vector<Integer> num = bernstein_product_raw<Integer>(uv, uv, [&](const Pair& a, const Pair& b) {
+    return m.e2e2 * dot_i(a.u, b.u) - m.e1e2 * (dot_i(a.u, b.v) + dot_i(a.v, b.u)) + m.e1e1 * dot_i(a.v, b.v);
+  });
+  std::vector<Integer> det = bernstein_product_raw<Integer>(uv, uv, [](const Pair& a, const Pair& b) {
+    return a.u.x * b.v.y - a.u.y * b.v.x;
+  });
+  const ProductTable& table = product_table(d1, d1);
+  for (std::size_t k = 0; k < det.size(); ++k) {
+    num[k] *= table.cofactor[k];
+    det[k] *= table.cofactor[k];
+  }
+  const Integer n2 = Integer(g.degree) * g.degree;
+  return {{2 * d1, std::move(det)}, {2 * d1, std::move(num)},
+          Rational(table.common_multiple * common * common, n2)};
+}
+
+Rational domain_det(const std::array<Point2, 3>& domain) {
+  const Rational det_e = cross(domain[0] - domain[2], domain[1] - domain[2]);
+  if (det_e.sign() <= 0) throw InputError("warp MIPS: the domain triangle is not counter-clockwise");
+  return det_e;
+}
+
+bool is_corner_index(int degree, std::size_t idx) {
   for (int l = 0; l < 3; ++l)
-    if (triangle_corner_index(p.degree, l) == idx) return true;
+    if (triangle_corner_index(degree, l) == idx) return true;
   return false;
 }
 
 enum class Verdict { Holds, Fails, Split };
 
-// Termwise decision on one piece for the bound c = mu det E (see header).
-Verdict decide(const Piece& p, const Rational& c) {
+// Termwise decision on one sub-net: b N <= a det_e D with mu = a / b, D > 0 (entries
+// share one positive scale, so it cancels).
+Verdict decide(const JacobianSubnet& s, const Integer& a_det_e, const Integer& b) {
   bool holds = true;
-  for (std::size_t k = 0; k < p.n.net.size(); ++k) {
-    const bool ok = p.d.net[k].sign() > 0 && p.n.net[k] <= c * p.d.net[k];
-    if (ok) continue;
+  for (std::size_t k = 0; k < s.det.net.size(); ++k) {
+    if (s.det.net[k].sign() > 0 && b * s.q.net[k] <= a_det_e * s.det.net[k]) continue;
     // Corner coefficients are exact values of the polynomials: a counterexample.
-    if (is_corner_index(p.n, k)) return Verdict::Fails;
+    if (is_corner_index(s.det.degree, k)) return Verdict::Fails;
     holds = false;
   }
   return holds ? Verdict::Holds : Verdict::Split;
 }
 
-std::array<Piece, 4> split(const Piece& p) {
-  auto ns = midpoint_split(p.n);
-  auto ds = midpoint_split(p.d);
-  std::array<Piece, 4> out;
-  for (std::size_t l = 0; l < 4; ++l) out[l] = {std::move(ns[l]), std::move(ds[l]), p.depth + 1};
-  return out;
-}
-
-// Smallest c with N <= c det X termwise (nullopt unless every det coefficient is > 0).
-std::optional<Rational> termwise_ratio(const Piece& p) {
+// Smallest c with N <= c D termwise (entries of one sub-net), nullopt unless D > 0.
+std::optional<Rational> termwise_ratio(const JacobianSubnet& s) {
   Rational worst(0);
-  for (std::size_t k = 0; k < p.n.net.size(); ++k) {
-    if (p.d.net[k].sign() <= 0) return std::nullopt;
-    worst = std::max(worst, p.n.net[k] / p.d.net[k]);
+  for (std::size_t k = 0; k < s.det.net.size(); ++k) {
+    if (s.det.net[k].sign() <= 0) return std::nullopt;
+    worst = std::max(worst, Rational(s.q.net[k], s.det.net[k]));
   }
   return worst;
 }
@@ -71,28 +135,22 @@ DomainMetric domain_metric(const std::array<Point2, 3>& domain) {
 }
 
 BernsteinTriangle<Rational> mips_numerator_net(const BezierTriangle& g, const DomainMetric& metric) {
-  const BezierTriangle xu = derivative_u(g);
-  const BezierTriangle xv = derivative_v(g);
-  struct Pair {
-    const Point2* u;
-    const Point2* v;
-  };
-  BernsteinTriangle<Pair> uv{xu.degree, {}};
-  uv.net.reserve(xu.net.size());
-  for (std::size_t r = 0; r < xu.net.size(); ++r) uv.net.push_back({&xu.net[r], &xv.net[r]});
-  // Summing over all ordered pairs (r, s) symmetrises the mixed term.
-  return bernstein_product(uv, uv, [&](const Pair& a, const Pair& b) {
-    return metric.e2e2 * dot(*a.u, *b.u) - metric.e1e2 * (dot(*a.u, *b.v) + dot(*a.v, *b.u)) +
-           metric.e1e1 * dot(*a.v, *b.v);
-  });
+  const IntegerMetric m = integer_metric(metric, Rational(1));
+  const IntegerJacobianNets nets = integer_mips_nets(g, m);
+  BernsteinTriangle<Rational> out{nets.q.degree, {}};
+  for (const Integer& c : nets.q.net) out.net.push_back(Rational(c) / (nets.scale * Rational(m.k)));
+  return out;
 }
 
 WarpMipsNets warp_mips_nets(const BezierTriangle& g, const std::array<Point2, 3>& domain) {
-  require_triangle_net(g, "warp_mips_nets");
-  if (g.degree < 1) throw InputError("warp_mips_nets: a degree-0 map has no Jacobian");
-  const Rational det_e = cross(domain[0] - domain[2], domain[1] - domain[2]);
-  if (det_e.sign() <= 0) throw InputError("warp_mips_nets: the domain triangle is not counter-clockwise");
-  return {mips_numerator_net(g, domain_metric(domain)), jacobian_polynomials(g).det, det_e};
+  const Rational det_e = domain_det(domain);
+  const IntegerMetric m = integer_metric(domain_metric(domain), det_e);
+  const IntegerJacobianNets nets = integer_mips_nets(g, m);
+  const Rational k(m.k);
+  WarpMipsNets out{{nets.q.degree, {}}, {nets.det.degree, {}}, det_e};
+  for (const Integer& c : nets.q.net) out.numerator.net.push_back(Rational(c) / (nets.scale * k));
+  for (const Integer& c : nets.det.net) out.det_x.net.push_back(Rational(c) / nets.scale);
+  return out;
 }
 
 std::optional<Rational> warp_mips_at(const BezierTriangle& g, const std::array<Point2, 3>& domain,
@@ -105,72 +163,67 @@ std::optional<Rational> warp_mips_at(const BezierTriangle& g, const std::array<P
 
 Certainty warp_mips_at_most(const BezierTriangle& g, const std::array<Point2, 3>& domain,
                             const Rational& mu, int depth) {
-  WarpMipsNets nets = warp_mips_nets(g, domain);
-  const Rational c = mu * nets.det_e;
-  std::vector<Piece> todo;
-  todo.push_back({std::move(nets.numerator), std::move(nets.det_x), 0});
+  const IntegerMetric m = integer_metric(domain_metric(domain), domain_det(domain));
+  const IntegerJacobianNets nets = integer_mips_nets(g, m);
+  const Integer a_det_e = numerator_of(mu) * m.det_e;
+  const Integer b = denominator_of(mu);
+  std::vector<JacobianSubnet> todo{root_subnet(nets, true)};
   bool undecided = false;
   while (!todo.empty()) {
-    Piece p = std::move(todo.back());
+    JacobianSubnet s = std::move(todo.back());
     todo.pop_back();
-    const Verdict v = decide(p, c);
+    const Verdict v = decide(s, a_det_e, b);
     if (v == Verdict::Fails) return Certainty::Fails;
     if (v == Verdict::Holds) continue;
-    if (p.depth >= depth) {
+    if (s.level >= depth) {
       undecided = true;  // keep looking: another piece may still give an exact Fails
       continue;
     }
-    for (Piece& child : split(p)) todo.push_back(std::move(child));
+    for (JacobianSubnet& child : split_subnet(s)) todo.push_back(std::move(child));
   }
   return undecided ? Certainty::Undecided : Certainty::Holds;
 }
 
 std::optional<Rational> warp_mips_upper(const BezierTriangle& g, const std::array<Point2, 3>& domain,
                                         int depth) {
-  WarpMipsNets nets = warp_mips_nets(g, domain);
+  const IntegerMetric m = integer_metric(domain_metric(domain), domain_det(domain));
+  const IntegerJacobianNets nets = integer_mips_nets(g, m);
   struct Ranked {
-    Rational bound;  // +infinity encoded by positive = false
+    Rational bound;  // of N / D on the piece, when finite
     bool finite;
-    Piece piece;
+    JacobianSubnet piece;
   };
-  const auto worse = [](const Ranked& a, const Ranked& b) {  // max-heap on the bound
-    if (a.finite != b.finite) return a.finite;
-    return a.finite && a.bound < b.bound;
+  const auto worse = [](const Ranked& x, const Ranked& y) {  // max-heap, infinite on top
+    if (x.finite != y.finite) return x.finite;
+    return x.finite && x.bound < y.bound;
   };
   std::priority_queue<Ranked, std::vector<Ranked>, decltype(worse)> heap(worse);
-  const auto push = [&](Piece p) {
-    const auto r = termwise_ratio(p);
-    heap.push({r ? *r : Rational(0), r.has_value(), std::move(p)});
-  };
   // Exact values at the corners of the pieces give a lower bound of the true maximum.
   Rational lower(0);
-  const auto note_corners = [&](const Piece& p) {
+  const auto push = [&](JacobianSubnet s) {
     for (int l = 0; l < 3; ++l) {
-      const std::size_t k = triangle_corner_index(p.n.degree, l);
-      if (p.d.net[k].sign() > 0) lower = std::max(lower, p.n.net[k] / p.d.net[k]);
+      const std::size_t k = triangle_corner_index(s.det.degree, l);
+      if (s.det.net[k].sign() > 0) lower = std::max(lower, Rational(s.q.net[k], s.det.net[k]));
     }
+    const auto r = termwise_ratio(s);
+    heap.push({r ? *r : Rational(0), r.has_value(), std::move(s)});
   };
-  Piece root{std::move(nets.numerator), std::move(nets.det_x), 0};
-  note_corners(root);
-  push(std::move(root));
+  push(root_subnet(nets, true));
   // Refine the worst piece until it is within 2^-12 of the lower bound, at its depth
   // limit, or a budget of splits is spent (keeps the statistics cheap).
   const int budget = 16 * std::max(depth, 1);
   for (int splits = 0; splits < budget; ++splits) {
     const Ranked& top = heap.top();
     if (top.finite && top.bound <= lower * Rational(4097, 4096)) break;
-    if (top.piece.depth >= depth) break;
-    Piece p = top.piece;
+    if (top.piece.level >= depth) break;
+    const JacobianSubnet s = top.piece;
     heap.pop();
-    for (Piece& child : split(p)) {
-      note_corners(child);
-      push(std::move(child));
-    }
+    for (JacobianSubnet& child : split_subnet(s)) push(std::move(child));
   }
   if (!heap.top().finite) return std::nullopt;
-  const Rational bound = heap.top().bound / nets.det_e;
-  const long m = 40;  // round up: short numbers in the statistics
-  return Rational(ceil_to_integer(bound * power_of_two(m))) * power_of_two(-m);
+  const Rational bound = heap.top().bound / Rational(m.det_e);
+  const long grid = 40;  // round up: short numbers in the statistics
+  return Rational(ceil_to_integer(bound * power_of_two(grid))) * power_of_two(-grid);
 }
 
 }  // namespace certmesh::envelope

@@ -17,7 +17,11 @@
 // the difference: MIPS <= mu on a piece if every det X coefficient is > 0 and every
 // coefficient of mu det E det X - N is >= 0 (sharper than the paper's max N / min det,
 // equally sound by the convex hull property),
-// refined by 1-to-4 subdivision of the domain (Leroy 2008) up to `depth` levels. Corner
+// refined by 1-to-4 subdivision of the domain (Leroy 2008) up to `depth` levels.
+// Implementation: map and domain are scaled to integers (MIPS is invariant under both
+// scalings), N and det X become Integer nets with quality/'s scale convention
+// (IntegerJacobianNets with q := N) and are subdivided by quality/jacobian_subnet.hpp;
+// the quality module's own tests are the equilateral special case of this one. Corner
 // coefficients of each piece are exact values: one of them with N > mu detE detX (or
 // det X <= 0) is an exact counterexample (Fails).
 #pragma once
