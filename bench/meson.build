@@ -2,3 +2,4 @@
 # Add each bench_<name>.cpp here.
 executable('bench_predicates', 'bench_predicates.cpp', dependencies : [geom_dep])
 executable('bench_curve_intersection', 'bench_curve_intersection.cpp', dependencies : [bezier_dep])
+executable('bench_certify', 'bench_certify.cpp', dependencies : [quality_dep])
