@@ -1,0 +1,72 @@
+// certmesh/cdt/refine.hpp — Chew's second Delaunay refinement on an exact CDT.
+//
+// Paper Sec. 5.2 step 3 (the linear part of the mesh, minimum angle phi, 28.6° in the paper).
+// Chew 1993 "Guaranteed-quality mesh generation for curved surfaces"; Shewchuk 2002
+// "Delaunay refinement algorithms for triangular mesh generation".
+//
+// A triangle of the domain is bad when some angle is < phi (exact test tan(phi) * max dot <=
+// doubled area, geom/angle.hpp) or, with max_area, its area exceeds it. For a bad triangle t:
+//
+//     c = circumcenter(t) rounded to a dyadic grid within 2^-k r        (DESIGN.md: bit growth)
+//     c must still be strictly inside t's circumcircle, else the exact circumcenter is used
+//     walk from t to c:  visible      -> insert c (a deletable "free" vertex)
+//                        blocked by s -> split subsegment s, delete the free vertices strictly
+//                                        inside its diametral circle
+//
+// Subsegment splits are dyadic: at the midpoint, or — for a subsegment with one end at a sharp
+// input corner (two input segments meeting at < 60°) — on a concentric shell around that
+// apex: at distance 2^j from it (2^j in (L/3, 2L/3], L the subsegment length, realised within
+// relative 2^-30 along the input segment, so the points stay exactly on it). Shell points of the
+// two segments of a corner are then (nearly) equidistant from the apex, and a bad triangle whose
+// shortest edge joins two such points (distance ratio within 2^-10 of 1) is left alone: its small
+// angle is caused by the input corner (Shewchuk's rule in Triangle; without it the splitting
+// cascades). Such triangles are counted in RefineStats::exempt_triangles.
+//
+// Coordinates: every inserted point is dyadic relative to its neighbourhood: bit lengths are
+// bounded by about log2(box / shortest edge) + k + the input's bits (RefineStats reports the max).
+// Determinism: a FIFO queue fed in triangle-id order; no pointer or hash order anywhere.
+#pragma once
+
+#include "certmesh/cdt/triangulation.hpp"
+#include "certmesh/exact/number.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace certmesh::cdt {
+
+struct RefineOptions {
+  Rational tan_min_angle = Rational(109, 200);  // phi = 28.59°, just below 28.6° (DESIGN.md)
+  std::optional<Rational> max_area;             // optional area bound
+  std::size_t max_inserted_points = 10'000'000;  // safety limit -> LimitError
+  int rounding_k = 20;                           // Steiner points within 2^-k r of the center
+  // Which live triangles to refine; empty means region_tag(t) >= 0 (see apply_region_tags).
+  std::function<bool(TriangleId)> in_domain;
+};
+
+struct RefineStats {
+  std::size_t inserted_circumcenters = 0;
+  std::size_t split_segments = 0;
+  std::size_t deleted_vertices = 0;
+  std::size_t exact_center_fallbacks = 0;  // rounded center left the circumcircle
+  std::size_t exempt_triangles = 0;        // bad triangles kept at sharp input corners (at end)
+  std::size_t max_coordinate_bits = 0;     // largest bit_length of a live vertex coordinate
+};
+
+RefineStats refine(Triangulation& t, const RefineOptions& options);
+
+// The core of the sharp-corner exemption: input segments (apex, end1) and (apex, end2) meet at
+// an angle < 60°, and u, w (on them) are equidistant from the apex within relative 2^-10.
+bool is_sharp_corner_pair(const Point2& apex, const Point2& end1, const Point2& end2,
+                          const Point2& u, const Point2& w);
+
+// The exemption for a triangle given the input segments (the constrained edges present when
+// refinement started): its shortest edge (u, w) has u on one segment and w on another that
+// share an end point and satisfy is_sharp_corner_pair. For tests and reports (linear in the
+// number of segments).
+bool is_sharp_corner_triangle(const Triangulation& t, TriangleId tri,
+                              const std::vector<std::array<Point2, 2>>& input_segments);
+
+}  // namespace certmesh::cdt

@@ -1,0 +1,335 @@
+// Chew's second refinement algorithm on the exact CDT (see cdt/refine.hpp).
+#include "certmesh/cdt/refine.hpp"
+
+#include "certmesh/exact/bits.hpp"
+#include "certmesh/exact/error.hpp"
+#include "certmesh/exact/sqrt_bounds.hpp"
+#include "certmesh/geom/angle.hpp"
+#include "certmesh/geom/circumcenter.hpp"
+#include "certmesh/geom/predicates.hpp"
+#include "certmesh/geom/segment.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <sstream>
+
+namespace certmesh::cdt {
+namespace {
+
+inline int next(int i) { return i == 2 ? 0 : i + 1; }
+inline int prev(int i) { return i == 0 ? 2 : i - 1; }
+
+// Angle at apex between the two directions is < 60°: dot > 0 and cross^2 < 3 dot^2.
+bool sharper_than_60(const Point2& apex, const Point2& e1, const Point2& e2) {
+  const Point2 u = e1 - apex, v = e2 - apex;
+  const Rational d = dot(u, v);
+  if (d.sign() <= 0) return false;
+  const Rational c = cross(u, v);
+  return c * c < 3 * d * d;
+}
+
+// Distances from the apex agree within relative 2^-10 (on squares: ratio in [1-2^-9, 1+2^-9]).
+bool equidistant(const Point2& apex, const Point2& u, const Point2& w) {
+  const Rational du = squared_distance(apex, u), dw = squared_distance(apex, w);
+  const Rational tol = power_of_two(-9);
+  return du <= (1 + tol) * dw && dw <= (1 + tol) * du;
+}
+
+// Index of the shortest edge of the triangle (ties: the lowest index).
+int shortest_edge(const std::array<Point2, 3>& p) {
+  int best = 0;
+  Rational len = squared_distance(p[1], p[2]);
+  for (int i = 1; i < 3; ++i) {
+    const Rational l = squared_distance(p[next(i)], p[prev(i)]);
+    if (l < len) {
+      len = l;
+      best = i;
+    }
+  }
+  return best;
+}
+
+// Relative precision of shell radii: far below the 2^-10 equidistance tolerance, whatever k.
+constexpr long kShellBits = 30;
+
+// An input segment a vertex lies on: (A, B) with its parameter tau (point = A + tau (B - A)).
+struct OnSegment {
+  VertexId a, b;
+  Rational tau;
+};
+
+class Refiner {
+ public:
+  Refiner(Triangulation& t, const RefineOptions& o) : t_(t), o_(o) {
+    if (o_.tan_min_angle.sign() <= 0)
+      throw std::invalid_argument("refine: tan(min angle) must be positive");
+    if (o_.max_area && o_.max_area->sign() <= 0)
+      throw std::invalid_argument("refine: max area must be positive");
+    if (o_.rounding_k < 2 || o_.rounding_k > 200)
+      throw std::invalid_argument("refine: rounding_k must be in [2, 200]");
+    original_count_ = t_.vertex_count();
+    input_segments_.resize(original_count_);
+    sharp_.assign(original_count_, 0);
+    for (std::uint32_t i = 0; i < original_count_; ++i) {
+      const VertexId v{i};
+      if (!t_.is_vertex_live(v) || t_.constrained_degree(v) == 0) continue;
+      std::vector<VertexId>& ends = input_segments_[i];
+      for (TriangleId s : t_.star(v)) {
+        const auto tv = t_.vertices(s);
+        const int k = tv[0] == v ? 0 : (tv[1] == v ? 1 : 2);
+        if (t_.is_constrained(s, prev(k))) ends.push_back(tv[next(k)]);  // edge (v, v+1)
+      }
+      for (std::size_t x = 0; x < ends.size(); ++x)
+        for (std::size_t y = x + 1; y < ends.size(); ++y)
+          if (sharper_than_60(t_.point(v), t_.point(ends[x]), t_.point(ends[y]))) sharp_[i] = 1;
+    }
+  }
+
+  RefineStats run() {
+    t_.set_journal(true);
+    t_.for_each_triangle([&](TriangleId x) { consider(x); });
+    while (!queue_.empty()) {
+      const Entry e = queue_.front();
+      queue_.pop_front();
+      if (!t_.is_triangle_live(e.t) || t_.vertices(e.t) != e.v) continue;
+      process(e);
+      for (TriangleId x : t_.take_journal())
+        if (t_.is_triangle_live(x)) consider(x);
+    }
+    t_.set_journal(false);
+    t_.for_each_triangle([&](TriangleId x) {
+      if (in_domain(x) && skinny(x) && exempt(x)) ++stats_.exempt_triangles;
+    });
+    for (std::uint32_t i = 0; i < t_.vertex_count(); ++i) {
+      const VertexId v{i};
+      if (!t_.is_vertex_live(v)) continue;
+      stats_.max_coordinate_bits =
+          std::max({stats_.max_coordinate_bits, bit_length(t_.point(v).x), bit_length(t_.point(v).y)});
+    }
+    return stats_;
+  }
+
+ private:
+  struct Entry {
+    TriangleId t;
+    std::array<VertexId, 3> v;
+  };
+
+  bool in_domain(TriangleId x) const {
+    return o_.in_domain ? o_.in_domain(x) : t_.region_tag(x) >= 0;
+  }
+  std::array<Point2, 3> points(TriangleId x) const {
+    const auto v = t_.vertices(x);
+    return {t_.point(v[0]), t_.point(v[1]), t_.point(v[2])};
+  }
+  bool skinny(TriangleId x) const {
+    const auto p = points(x);
+    return !triangle_all_angles_at_least(p[0], p[1], p[2], o_.tan_min_angle);
+  }
+  bool too_large(TriangleId x) const {
+    if (!o_.max_area) return false;
+    const auto p = points(x);
+    return cross(p[1] - p[0], p[2] - p[0]) > 2 * *o_.max_area;
+  }
+
+  // Input segments through v: (A, B) pairs with v's parameter.
+  std::vector<OnSegment> segments_of(VertexId v) const {
+    std::vector<OnSegment> out;
+    if (v.value < original_count_) {
+      for (VertexId e : input_segments_[v.value]) out.push_back({v, e, Rational(0)});
+    } else if (v.value - original_count_ < on_segment_.size() &&
+               on_segment_[v.value - original_count_]) {
+      out.push_back(*on_segment_[v.value - original_count_]);
+    }
+    return out;
+  }
+
+  bool exempt(TriangleId x) const {
+    const auto v = t_.vertices(x);
+    const auto p = points(x);
+    const int i = shortest_edge(p);
+    const VertexId u = v[next(i)], w = v[prev(i)];
+    for (const OnSegment& su : segments_of(u))
+      for (const OnSegment& sw : segments_of(w))
+        for (VertexId apex : {su.a, su.b}) {
+          if (apex == u || apex == w || apex.value >= original_count_ || !sharp_[apex.value])
+            continue;
+          const VertexId e1 = apex == su.a ? su.b : su.a;
+          if (sw.a != apex && sw.b != apex) continue;
+          const VertexId e2 = apex == sw.a ? sw.b : sw.a;
+          if (e1 == e2) continue;
+          if (is_sharp_corner_pair(t_.point(apex), t_.point(e1), t_.point(e2), t_.point(u),
+                                   t_.point(w)))
+            return true;
+        }
+    return false;
+  }
+
+  void consider(TriangleId x) {
+    if (!in_domain(x)) return;
+    if (too_large(x) || (skinny(x) && !exempt(x))) queue_.push_back({x, t_.vertices(x)});
+  }
+
+  void count_insertion() {
+    if (++inserted_ > o_.max_inserted_points) {
+      std::ostringstream os;
+      os << "refinement stopped: more than " << o_.max_inserted_points
+         << " points inserted (limit max_inserted_points; a tiny max area or a very small "
+            "feature?)";
+      throw LimitError(os.str());
+    }
+  }
+
+  void process(const Entry& e) {
+    const auto p = points(e.t);
+    Point2 c = rounded_circumcenter(p[0], p[1], p[2], o_.rounding_k).p;
+    if (incircle(p[0], p[1], p[2], c) <= 0) {
+      c = circumcenter(p[0], p[1], p[2]);
+      ++stats_.exact_center_fallbacks;
+    }
+    const auto blocked = t_.first_constraint_crossed(e.t, c);
+    if (!blocked) {
+      count_insertion();
+      const std::size_t before = t_.vertex_count();
+      const VertexId v = t_.insert_point(c, e.v[0]);
+      if (t_.vertex_count() == before)
+        throw std::logic_error("refine: a visible circumcenter coincides with a vertex");
+      if (free_.size() <= v.value) free_.resize(v.value + 1, 0);
+      free_[v.value] = 1;
+      ++stats_.inserted_circumcenters;
+      return;
+    }
+    if (!t_.is_constrained(blocked->t, blocked->edge)) {
+      std::ostringstream os;
+      os << "refinement: the circumcenter " << c << " of a domain triangle lies outside the box; "
+         << "the domain is not enclosed by constraints";
+      throw InputError(os.str());
+    }
+    const auto bv = t_.vertices(blocked->t);
+    split(bv[next(blocked->edge)], bv[prev(blocked->edge)]);
+    // The triangle itself may survive the split; look at it again.
+    if (t_.is_triangle_live(e.t) && t_.vertices(e.t) == e.v) consider(e.t);
+  }
+
+  // Parameter of v along input segment (A, B).
+  Rational tau_of(VertexId v, VertexId a, VertexId b) const {
+    if (v == a) return 0;
+    if (v == b) return 1;
+    return on_segment_[v.value - original_count_]->tau;
+  }
+
+  void split(VertexId u, VertexId w) {
+    // The input segment (A, B) that the subsegment (u, w) belongs to.
+    VertexId a = u, b = w;
+    for (VertexId x : {u, w})
+      if (x.value >= original_count_ && x.value - original_count_ < on_segment_.size() &&
+          on_segment_[x.value - original_count_]) {
+        a = on_segment_[x.value - original_count_]->a;
+        b = on_segment_[x.value - original_count_]->b;
+      }
+    const Point2 &pa = t_.point(a), &pb = t_.point(b);
+    const Rational tu = tau_of(u, a, b), tw = tau_of(w, a, b);
+    Rational tau = (tu + tw) / 2;
+    Point2 m = midpoint(t_.point(u), t_.point(w));
+    const bool sharp_u = (u == a || u == b) && u.value < original_count_ && sharp_[u.value];
+    const bool sharp_w = (w == a || w == b) && w.value < original_count_ && sharp_[w.value];
+    if (sharp_u != sharp_w) {
+      // Concentric shells: distance 2^j from the apex, 2^j in (L/3, 2L/3].
+      const VertexId apex = sharp_u ? u : w;
+      const Rational l2 = squared_distance(t_.point(u), t_.point(w));
+      const long j = floor_log2(4 * l2 / 9) >= 0 ? floor_log2(4 * l2 / 9) / 2
+                                                 : -((1 - floor_log2(4 * l2 / 9)) / 2);
+      const Rational ab2 = squared_distance(pa, pb);
+      const long e = floor_log2(ab2);
+      const long h = e >= 0 ? e / 2 : -((1 - e) / 2);
+      const Rational scaled = ab2 / power_of_two(2 * h);  // in [1, 16)
+      const Rational ab_len = sqrt_lower(scaled, kShellBits + 8) * power_of_two(h);
+      Rational rel = power_of_two(j) / ab_len;
+      rel = round_to_dyadic(rel, kShellBits - floor_log2(rel));
+      const Rational shell_tau = apex == a ? rel : 1 - rel;
+      const Rational lo = std::min(tu, tw), hi = std::max(tu, tw);
+      if (lo < shell_tau && shell_tau < hi) {
+        tau = shell_tau;
+        m = pa + tau * (pb - pa);
+      }
+    }
+    count_insertion();
+    const std::size_t before = t_.vertex_count();
+    const VertexId v = t_.insert_point(m, u);
+    if (t_.vertex_count() == before)
+      throw std::logic_error("refine: subsegment split point already exists");
+    if (on_segment_.size() <= v.value - original_count_)
+      on_segment_.resize(v.value - original_count_ + 1);
+    on_segment_[v.value - original_count_] = OnSegment{a, b, tau};
+    ++stats_.split_segments;
+    // Chew: delete the free vertices strictly inside the diametral circle of (u, w).
+    const Point2 center = midpoint(t_.point(u), t_.point(w));
+    const Rational r2 = squared_distance(t_.point(u), t_.point(w)) / 4;
+    std::vector<VertexId> doomed, frontier{v};
+    std::vector<VertexId> seen{v};
+    while (!frontier.empty()) {
+      const VertexId x = frontier.back();
+      frontier.pop_back();
+      for (TriangleId s : t_.star(x))
+        for (VertexId y : t_.vertices(s)) {
+          if (std::find(seen.begin(), seen.end(), y) != seen.end()) continue;
+          seen.push_back(y);
+          if (squared_distance(center, t_.point(y)) >= r2) continue;
+          frontier.push_back(y);
+          if (y.value < free_.size() && free_[y.value] && t_.constrained_degree(y) == 0)
+            doomed.push_back(y);
+        }
+    }
+    std::sort(doomed.begin(), doomed.end());
+    for (VertexId y : doomed) {
+      t_.remove_vertex(y);
+      free_[y.value] = 0;
+      ++stats_.deleted_vertices;
+    }
+  }
+
+  Triangulation& t_;
+  const RefineOptions& o_;
+  std::size_t original_count_ = 0;
+  std::vector<std::vector<VertexId>> input_segments_;  // other ends of constrained edges
+  std::vector<char> sharp_;                            // original vertex is a sharp apex
+  std::vector<std::optional<OnSegment>> on_segment_;   // by vertex id - original_count_
+  std::vector<char> free_;                             // deletable circumcenter vertices
+  std::deque<Entry> queue_;
+  std::size_t inserted_ = 0;
+  RefineStats stats_;
+};
+
+}  // namespace
+
+bool is_sharp_corner_pair(const Point2& apex, const Point2& end1, const Point2& end2,
+                          const Point2& u, const Point2& w) {
+  return sharper_than_60(apex, end1, end2) && equidistant(apex, u, w);
+}
+
+bool is_sharp_corner_triangle(const Triangulation& t, TriangleId tri,
+                              const std::vector<std::array<Point2, 2>>& input_segments) {
+  const auto v = t.vertices(tri);
+  const std::array<Point2, 3> p{t.point(v[0]), t.point(v[1]), t.point(v[2])};
+  const int i = shortest_edge(p);
+  const Point2 &u = p[next(i)], &w = p[prev(i)];
+  for (const auto& s1 : input_segments) {
+    if (!point_on_segment(u, s1[0], s1[1])) continue;
+    for (const auto& s2 : input_segments) {
+      if (&s1 == &s2 || !point_on_segment(w, s2[0], s2[1])) continue;
+      for (int k1 = 0; k1 < 2; ++k1)
+        for (int k2 = 0; k2 < 2; ++k2) {
+          const Point2& apex = s1[k1];
+          if (apex != s2[k2] || apex == u || apex == w) continue;
+          if (is_sharp_corner_pair(apex, s1[1 - k1], s2[1 - k2], u, w)) return true;
+        }
+    }
+  }
+  return false;
+}
+
+RefineStats refine(Triangulation& t, const RefineOptions& options) {
+  return Refiner(t, options).run();
+}
+
+}  // namespace certmesh::cdt

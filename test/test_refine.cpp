@@ -1,0 +1,186 @@
+// Tests of Chew's second refinement on the exact CDT (issue 3 sections 2 and 4).
+#include <doctest/doctest.h>
+
+#include "certmesh/cdt/refine.hpp"
+#include "certmesh/cdt/regions.hpp"
+#include "certmesh/cdt/triangulation.hpp"
+#include "certmesh/exact/bits.hpp"
+#include "certmesh/exact/error.hpp"
+#include "certmesh/geom/angle.hpp"
+
+#include <algorithm>
+#include <vector>
+
+using namespace certmesh;
+using namespace certmesh::cdt;
+
+namespace {
+
+Point2 ip(long x, long y) { return Point2(Rational(x), Rational(y)); }
+
+struct Pslg {
+  std::vector<Point2> points;
+  std::vector<std::array<int, 2>> segments;
+  std::vector<std::array<Point2, 2>> segment_points() const {
+    std::vector<std::array<Point2, 2>> out;
+    for (const auto& s : segments) out.push_back({points[s[0]], points[s[1]]});
+    return out;
+  }
+  void loop(const std::vector<Point2>& pts) {
+    const int base = static_cast<int>(points.size());
+    for (const Point2& p : pts) points.push_back(p);
+    const int n = static_cast<int>(pts.size());
+    for (int i = 0; i < n; ++i) segments.push_back({base + i, base + (i + 1) % n});
+  }
+};
+
+struct Meshed {
+  Triangulation t;
+  RefineStats stats;
+};
+
+Triangulation build(const Pslg& g, long box) {
+  Triangulation t(ip(-box, -box), ip(box, box));
+  std::vector<VertexId> v;
+  for (const Point2& p : g.points) v.push_back(t.insert_point(p));
+  for (std::size_t i = 0; i < g.segments.size(); ++i)
+    REQUIRE(!t.insert_constraint(v[g.segments[i][0]], v[g.segments[i][1]],
+                                 static_cast<ConstraintOwner>(i)));
+  apply_region_tags(t, classify_regions(t));
+  return t;
+}
+
+// Bit length of the largest input coordinate.
+std::size_t input_bits(const Pslg& g) {
+  std::size_t b = 0;
+  for (const Point2& p : g.points) b = std::max({b, bit_length(p.x), bit_length(p.y)});
+  return b;
+}
+
+// Checks the refinement guarantees on a refined domain; returns the number of triangles that
+// are below the angle bound (all of them certified sharp-corner triangles).
+std::size_t check_refined(const Triangulation& t, const Pslg& g, const RefineOptions& o,
+                          const RefineStats& stats, long box) {
+  std::string why;
+  const bool valid = t.is_valid(&why);
+  INFO(why);
+  REQUIRE(valid);
+  const auto segs = g.segment_points();
+  std::size_t below = 0;
+  Rational shortest = -1;
+  std::size_t in_domain = 0;
+  t.for_each_triangle([&](TriangleId x) {
+    if (t.region_tag(x) < 0) return;
+    ++in_domain;
+    const auto v = t.vertices(x);
+    const Point2 &a = t.point(v[0]), &b = t.point(v[1]), &c = t.point(v[2]);
+    for (const Rational& l : {squared_distance(a, b), squared_distance(b, c), squared_distance(c, a)})
+      if (shortest < 0 || l < shortest) shortest = l;
+    if (o.max_area) CHECK(cross(b - a, c - a) <= 2 * *o.max_area);
+    if (!triangle_all_angles_at_least(a, b, c, o.tan_min_angle)) {
+      ++below;
+      CHECK(is_sharp_corner_triangle(t, x, segs));
+    }
+  });
+  CHECK(in_domain > 0);
+  CHECK(below == stats.exempt_triangles);
+  // Bit bound. A Steiner point of a triangle with circumradius r lies on the grid 2^-m with
+  // m <= k + 1.5 - log2 r, and r >= l_min / 2 (l_min the shortest edge, which refinement
+  // never undercuts by more than a constant: Chew's spacing argument). Its coordinates are
+  // bounded by the box, so bits <= log2(box) + k + log2(box / l_min) + a few; the input's bits
+  // enter through the shell points (input segment endpoints times a k-bit parameter).
+  const long log_box = floor_log2(Rational(box)) + 1;
+  const long log_ratio = (floor_log2(Rational(box) * box / shortest) + 2) / 2;
+  const std::size_t bound = input_bits(g) + static_cast<std::size_t>(log_box + o.rounding_k + log_ratio) + 8;
+  CHECK(stats.max_coordinate_bits <= bound);
+  return below;
+}
+
+Pslg dart(long tip_y) {
+  // Corner at the origin between (1000, 0) and (500, tip_y): atan(tip_y / 500); the arms
+  // differ in length, so the corner triangle itself is not exempt and must be split.
+  Pslg g;
+  g.loop({ip(0, 0), ip(1000, 0), ip(1200, 300), ip(500, tip_y)});
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("square with a hole: all angles >= phi, max area respected") {
+  Pslg g;
+  g.loop({ip(0, 0), ip(100, 0), ip(100, 100), ip(0, 100)});
+  g.loop({ip(30, 30), ip(70, 30), ip(70, 60), ip(30, 60)});
+  for (const bool with_area : {false, true}) {
+    Triangulation t = build(g, 128);
+    RefineOptions o;
+    if (with_area) o.max_area = Rational(20);
+    const RefineStats s = refine(t, o);
+    if (with_area) CHECK(s.inserted_circumcenters > 0);
+    CHECK(check_refined(t, g, o, s, 128) == 0);
+    // The hole stays empty: no domain triangle has its centroid inside it.
+    t.for_each_triangle([&](TriangleId x) {
+      if (t.region_tag(x) < 0) return;
+      const auto v = t.vertices(x);
+      const Point2 c = (t.point(v[0]) + t.point(v[1]) + t.point(v[2])) / Rational(3);
+      CHECK(!(c.x > 30 && c.x < 70 && c.y > 30 && c.y < 60));
+    });
+  }
+}
+
+TEST_CASE("polygon with a slit and 60 degree corners") {
+  Pslg g;
+  g.loop({ip(0, 0), ip(400, 0), ip(200, 347)});  // corners of about 60 degrees
+  g.points.push_back(ip(200, 0));
+  g.points.push_back(ip(200, 200));
+  // The slit: a segment from the bottom side into the interior (split the side at (200, 0)).
+  g.segments[0] = {0, 3};
+  g.segments.push_back({3, 1});
+  g.segments.push_back({3, 4});
+  Triangulation t = build(g, 512);
+  RefineOptions o;
+  const RefineStats s = refine(t, o);
+  CHECK(check_refined(t, g, o, s, 512) == 0);
+  // A stricter angle works too (about 30 degrees: 0.577 < tan 30).
+  Triangulation t2 = build(g, 512);
+  RefineOptions o2;
+  o2.tan_min_angle = Rational(57, 100);
+  const RefineStats s2 = refine(t2, o2);
+  CHECK(check_refined(t2, g, o2, s2, 512) == 0);
+  CHECK(s2.inserted_circumcenters >= s.inserted_circumcenters);
+}
+
+TEST_CASE("5 and 1 degree corners terminate; only sharp-corner triangles stay below phi") {
+  for (const long tip : {44L, 9L}) {  // 5.03 and 1.03 degrees
+    CAPTURE(tip);
+    const Pslg g = dart(tip);
+    Triangulation t = build(g, 2048);
+    RefineOptions o;
+    const RefineStats s = refine(t, o);
+    check_refined(t, g, o, s, 2048);
+    CHECK(s.split_segments > 0);
+  }
+}
+
+TEST_CASE("sharp corners with max area, and rounding precision k") {
+  const Pslg g = dart(9);
+  for (const int k : {8, 30}) {
+    Triangulation t = build(g, 2048);
+    RefineOptions o;
+    o.rounding_k = k;
+    o.max_area = Rational(500);
+    const RefineStats s = refine(t, o);
+    check_refined(t, g, o, s, 2048);
+  }
+}
+
+TEST_CASE("limit on inserted points") {
+  Pslg g;
+  g.loop({ip(0, 0), ip(100, 0), ip(100, 100), ip(0, 100)});
+  Triangulation t = build(g, 128);
+  RefineOptions o;
+  o.max_area = Rational(1);
+  o.max_inserted_points = 10;
+  CHECK_THROWS_AS(refine(t, o), LimitError);
+  std::string why;
+  CHECK(t.is_valid(&why));
+}
