@@ -25,8 +25,11 @@
 // Before answering Undecided, an exact test looks for an end point of one curve on the
 // other at a parameter in (0, 1) (T-contact at a non-dyadic parameter: a root of
 // gcd(x - E.x, y - E.y), polynomial.hpp); found -> Intersect with that exact point.
-// Not decided exactly: tangential contacts between interiors at non-dyadic parameters
-// and partially coincident arcs of different extent (both end Undecided).
+// Partially coincident arcs are found that way too (an end of one lies inside the
+// other), as Intersect without the overlap flag. Not decided: tangential contacts between
+// interiors at non-dyadic parameters, and the same arc under different parameterisations
+// with the same end points (e.g. c(t^2) against c(t)): Undecided at max_depth, or when
+// more than 4096 pairs are alive on one level.
 // Two straight segments (degree 1) are decided exactly by geom/segment.hpp.
 //
 // Result: Intersect (with the pair, and the exact point when one is known) as soon as one
