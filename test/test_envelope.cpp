@@ -344,6 +344,68 @@ TEST_CASE("bisection of a cubic arc eventually passes all warp checks") {
   CHECK(level >= 1);  // the whole arc (control angle > 60 degrees) has no valid envelope
 }
 
+TEST_CASE("random x-monotone cubics: apexes and warp checks after finitely many bisections") {
+  // x-monotone control polygons: regular curves without self-intersections (Prop. 4.2, 4.3).
+  std::mt19937 gen(35);
+  const Rational mu_g = *mu_g_lower(Rational(10), kParams.tan_phi);
+  for (int trial = 0; trial < 4; ++trial) {
+    const BezierCurve c = curve_of({P(0, 0), P(Rational(1), rnd(gen, -8, 8, 8)), P(Rational(2), rnd(gen, -8, 8, 8)),
+                                    P(Rational(3), rnd(gen, -8, 8, 8))});
+    std::vector<BezierCurve> todo{c};
+    int done = 0, deepest = 0;
+    std::vector<int> depth_of{0};
+    while (!todo.empty()) {
+      const BezierCurve p = todo.back();
+      const int d = depth_of.back();
+      todo.pop_back();
+      depth_of.pop_back();
+      bool ok = true;
+      for (const Side side : {Side::Left, Side::Right}) {
+        const auto o = apex(p, side, kParams);
+        ok = ok && o && check_warp(curve_envelope(p, side, *o), kParams, mu_g).ok;
+      }
+      if (ok) {
+        ++done;
+        deepest = std::max(deepest, d);
+        continue;
+      }
+      REQUIRE(d < 9);
+      auto [a, b] = split(p, Rational(1, 2));
+      todo.push_back(a);
+      todo.push_back(b);
+      depth_of.push_back(d + 1);
+      depth_of.push_back(d + 1);
+    }
+    CHECK(done >= 1);
+  }
+}
+
+TEST_CASE("check_warp names the failing condition") {
+  const BezierCurve arc = curve_of({P(0, 0), P(2, 1), P(5, 1), P(7, 0)});
+  const auto pieces = split(arc, Rational(1, 2));
+  const BezierCurve& p = pieces.first;
+  const auto o = apex(p, Side::Right, kParams);
+  REQUIRE(o.has_value());
+  const EnvelopeTriangle t = curve_envelope(p, Side::Right, *o);
+  REQUIRE(scaled_jacobian_at_least(t.warp, kParams.rho).answer == Certainty::Holds);
+  // Just below the exact MIPS at a corner of the domain: a certified failure of (2c).
+  const auto at_corner = warp_mips_at(t.warp, t.domain, bary_corner(0));
+  REQUIRE(at_corner.has_value());
+  CHECK(*at_corner > 2);
+  const WarpCheck w = check_warp(t, kParams, *at_corner - Rational(1, 1000));
+  CHECK_FALSE(w.ok);
+  CHECK(w.reason == WarpCheck::Mips);
+  // The certified upper bound passes the certified test.
+  const auto upper = warp_mips_upper(t.warp, t.domain, kParams.quality_depth);
+  REQUIRE(upper.has_value());
+  CHECK(*upper >= *at_corner);
+  CHECK(warp_mips_at_most(t.warp, t.domain, *upper * Rational(1001, 1000), kParams.quality_depth) == Certainty::Holds);
+  // A scaled Jacobian demand of 1 fails for a curved map (det J not constant).
+  QualityParams strict = kParams;
+  strict.rho = 1;
+  CHECK(check_warp(t, strict, Rational(100)).reason == WarpCheck::ScaledJacobian);
+}
+
 // ---------------------------------------------------------------- corner envelopes
 
 namespace {
