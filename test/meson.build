@@ -19,6 +19,7 @@ suites = {
   'envelope' : envelope_dep,
   'model' : model_dep,
   'io' : io_dep,
+  'svg' : io_dep,
   'triangle_files' : io_dep,
   'pipeline' : pipeline_dep,
 }

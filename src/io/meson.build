@@ -7,6 +7,9 @@ io_sources = files(
   'curve_json.cpp',
   'mesh_json.cpp',
   'triangle_files.cpp',
+  'svg_xml.cpp',
+  'svg_path.cpp',
+  'svg_input.cpp',
 )
 io_lib = static_library('certmesh_io', io_sources,
   include_directories : inc, dependencies : [model_dep, bezier_dep])

@@ -1,0 +1,70 @@
+// certmesh/io/svg_input.hpp — SVG drawings as input curves (issue 5 §2).
+//
+// What is read (everything exact: decimals of the file are read as written, "0.1" = 1/10):
+//   <path d>     M L H V C S Q T Z, absolute and relative, implicit repeats ("M 0 0 1 1"
+//                is M then L), numbers "1.5e-3", "-.5.5" (= -0.5 0.5), commas/whitespace;
+//   <polygon points>, <polyline points>, <line x1 y1 x2 y2>, <rect x y width height>;
+//   transform="..." on <g>, <svg>, <a> and on shapes: matrix, translate, scale, rotate(a [cx cy])
+//   with a a multiple of 90 degrees, skewX/skewY by a multiple of 45 degrees (tan in {0, 1, -1});
+//   nested groups compose (parent * child). Anything irrational is an InputError naming the
+//   element, e.g. rotate(33).
+// Not polynomial, refused unless SvgOptions::arcs_to_cubics: path arcs A/a, <circle>,
+// <ellipse>, <rect> with rx/ry. With the flag they become cubic Béziers with rational
+// control points, and SvgReadResult::approximated is set:
+//   circles, ellipses, rounded corners: quarter arcs, handles kappa = 0.55228475 exactly
+//     (4/3 (sqrt2 - 1) = 0.5522847498..., radial error about 2.7e-4 of the radius);
+//   path arcs: the SVG endpoint-to-centre conversion (spec F.6.5) with the square root
+//     replaced by a 2^-48-close rational when it is not exact, x-axis-rotation a multiple of
+//     90 degrees (any rotation when rx = ry), split at the ellipse's axis points into pieces
+//     of at most 90 degrees, handle 4/3 tan(theta/4) rounded to 2^-40; the arc's end points
+//     stay exactly the path's points (curves still join exactly).
+// Skipped (listed in notes): subtrees of defs, clipPath, mask, symbol, marker, pattern,
+// gradients, filter, metadata, title, desc, style, script, text, foreign elements
+// (inkscape:*, sodipodi:*); <use>, <image>; display="none"; zero-length segments.
+//
+// Coordinates are kept as written: SVG's y axis points down, ours up, so the drawing is
+// mirrored, which does not matter to the mesher (orientation is recomputed) and keeps
+// numbers identical to the file. viewBox and width/height units are ignored.
+// Each segment becomes one InputCurve (degree 1, 2 or 3) in document order, id = its index,
+// source_line = the line of its element. A subpath closed with Z gets a closing line segment
+// when its last point differs from its first.
+//
+// Overlaps and self-intersections are common in real drawings: svg_intersection_report
+// names the elements whose curves cross (bezier/curve_intersection.hpp), so that a refusal
+// by the mesher's validation can be traced to the drawing.
+#pragma once
+
+#include "certmesh/model/curve_input.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace certmesh::io {
+
+struct SvgOptions {
+  bool arcs_to_cubics = false;  // approximate arcs/circles/ellipses/rounded rects by cubics
+};
+
+struct SvgReadResult {
+  CurveInput curves;
+  bool approximated = false;          // some arc was replaced by cubics (the domain differs)
+  std::vector<std::string> notes;     // what was skipped or approximated, one line each
+  std::vector<std::string> labels;    // per curve: its element, e.g. `<path id="leaf"> (line 7)`
+};
+
+SvgReadResult parse_svg(std::string_view text, const std::string& source_name,
+                        const SvgOptions& options = {});
+SvgReadResult read_svg(const std::string& path, const SvgOptions& options = {});
+
+// The curves only (for `certmesh mesh drawing.svg`).
+CurveInput read_svg_curves(const std::string& path, const SvgOptions& options = {});
+
+// One line per pair of elements whose curves intersect other than at shared end points
+// (and per self-intersecting curve), with an approximate location; empty when none.
+// Undecided pairs (depth limit, tangent joints) are listed as such. At most max_lines.
+std::vector<std::string> svg_intersection_report(const SvgReadResult& svg, std::size_t max_lines = 50);
+// The same naming curves by index and source line (no element labels known).
+std::vector<std::string> svg_intersection_report(const CurveInput& curves, std::size_t max_lines = 50);
+
+}  // namespace certmesh::io

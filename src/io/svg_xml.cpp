@@ -1,0 +1,284 @@
+// Implementation of src/io/svg_xml.hpp.
+#include "svg_xml.hpp"
+
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
+
+#include <cctype>
+
+namespace certmesh::io::svg_detail {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_name_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.' ||
+         c == ':' || static_cast<unsigned char>(c) >= 0x80;
+}
+
+class XmlScanner {
+ public:
+  XmlScanner(std::string_view text, const std::string& source) : s_(text), source_(source) {}
+
+  std::vector<XmlTag> run() {
+    std::vector<XmlTag> tags;
+    std::vector<std::pair<std::string, int>> open;
+    while (pos_ < s_.size()) {
+      if (s_[pos_] != '<') {
+        advance(1);
+        continue;
+      }
+      if (starts("<!--")) skip_past("-->", "comment");
+      else if (starts("<![CDATA[")) skip_past("]]>", "CDATA section");
+      else if (starts("<?")) skip_past("?>", "processing instruction");
+      else if (starts("<!")) skip_declaration();
+      else {
+        XmlTag tag = read_tag();
+        if (tag.kind == XmlTag::Kind::Start) open.emplace_back(tag.name, tag.line);
+        if (tag.kind == XmlTag::Kind::End) {
+          if (open.empty()) fail(tag.line, "end tag </" + tag.name + "> without a start tag");
+          if (open.back().first != tag.name)
+            fail(tag.line, "end tag </" + tag.name + "> does not match <" + open.back().first +
+                               "> of line " + std::to_string(open.back().second));
+          open.pop_back();
+        }
+        tags.push_back(std::move(tag));
+      }
+    }
+    if (!open.empty())
+      fail(open.back().second, "element <" + open.back().first + "> is never closed");
+    if (tags.empty()) fail(line_, "no XML elements (is this an SVG file?)");
+    return tags;
+  }
+
+ private:
+  [[noreturn]] void fail(int line, const std::string& message) const {
+    throw InputError(source_ + ":" + std::to_string(line) + ": " + message);
+  }
+  bool starts(std::string_view p) const { return s_.substr(pos_, p.size()) == p; }
+  void advance(std::size_t n) {
+    for (std::size_t k = 0; k < n && pos_ < s_.size(); ++k, ++pos_)
+      if (s_[pos_] == '\n') ++line_;
+  }
+  void skip_past(std::string_view end, const char* what) {
+    const int start = line_;
+    const std::size_t at = s_.find(end, pos_);
+    if (at == std::string_view::npos) fail(start, std::string("unterminated ") + what);
+    advance(at + end.size() - pos_);
+  }
+  void skip_declaration() {  // <!DOCTYPE ... [ ... ]>
+    const int start = line_;
+    int depth = 0;
+    char quote = 0;
+    advance(2);
+    while (pos_ < s_.size()) {
+      const char c = s_[pos_];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') quote = c;
+      else if (c == '[') ++depth;
+      else if (c == ']') --depth;
+      else if (c == '>' && depth <= 0) {
+        advance(1);
+        return;
+      }
+      advance(1);
+    }
+    fail(start, "unterminated <! declaration");
+  }
+  void skip_spaces() {
+    while (pos_ < s_.size() && is_space(s_[pos_])) advance(1);
+  }
+  std::string read_name(const char* what) {
+    const std::size_t b = pos_;
+    while (pos_ < s_.size() && is_name_char(s_[pos_])) advance(1);
+    if (pos_ == b) {
+      std::string found = "end of file";
+      if (pos_ < s_.size()) {
+        found = "'";
+        found += s_[pos_];
+        found += "'";
+      }
+      fail(line_, std::string("expected ") + what + ", found " + found);
+    }
+    return std::string(s_.substr(b, pos_ - b));
+  }
+  std::string decode(std::string_view v, int line) const {
+    std::string out;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (v[k] != '&') {
+        out += v[k];
+        continue;
+      }
+      const std::size_t semi = v.find(';', k);
+      if (semi == std::string_view::npos) fail(line, "unterminated entity reference in attribute value");
+      const std::string_view name = v.substr(k + 1, semi - k - 1);
+      if (name == "amp") out += '&';
+      else if (name == "lt") out += '<';
+      else if (name == "gt") out += '>';
+      else if (name == "quot") out += '"';
+      else if (name == "apos") out += '\'';
+      else if (name.size() > 1 && name[0] == '#') {
+        const bool hex = name[1] == 'x' || name[1] == 'X';
+        unsigned long code = 0;
+        const std::string_view digits = name.substr(hex ? 2 : 1);
+        if (digits.empty() || digits.size() > 6) fail(line, "bad character reference &" + std::string(name) + ";");
+        for (char c : digits) {
+          const int d = is_digit(c) ? c - '0'
+                        : hex && std::isxdigit(static_cast<unsigned char>(c))
+                            ? std::tolower(static_cast<unsigned char>(c)) - 'a' + 10
+                            : -1;
+          if (d < 0) fail(line, "bad character reference &" + std::string(name) + ";");
+          code = code * (hex ? 16 : 10) + static_cast<unsigned long>(d);
+        }
+        // Only ASCII matters for geometry; other characters are kept as '?' in names.
+        out += code < 128 ? static_cast<char>(code) : '?';
+      } else {
+        fail(line, "unknown entity &" + std::string(name) + "; in attribute value");
+      }
+      k = semi;
+    }
+    return out;
+  }
+  XmlTag read_tag() {
+    XmlTag tag;
+    tag.line = line_;
+    advance(1);  // '<'
+    if (pos_ < s_.size() && s_[pos_] == '/') {
+      advance(1);
+      tag.kind = XmlTag::Kind::End;
+      tag.name = read_name("an element name after '</'");
+      skip_spaces();
+      if (pos_ >= s_.size() || s_[pos_] != '>') fail(tag.line, "unterminated end tag </" + tag.name);
+      advance(1);
+      return tag;
+    }
+    tag.name = read_name("an element name after '<'");
+    for (;;) {
+      skip_spaces();
+      if (pos_ >= s_.size()) fail(tag.line, "unterminated tag <" + tag.name);
+      if (s_[pos_] == '>') {
+        advance(1);
+        return tag;
+      }
+      if (starts("/>")) {
+        advance(2);
+        tag.kind = XmlTag::Kind::Empty;
+        return tag;
+      }
+      const int attr_line = line_;
+      std::string key = read_name("an attribute name");
+      skip_spaces();
+      if (pos_ >= s_.size() || s_[pos_] != '=')
+        fail(attr_line, "attribute " + key + " of <" + tag.name + "> has no '=' value");
+      advance(1);
+      skip_spaces();
+      if (pos_ >= s_.size() || (s_[pos_] != '"' && s_[pos_] != '\''))
+        fail(attr_line, "attribute " + key + " of <" + tag.name + ">: value must be quoted");
+      const char quote = s_[pos_];
+      advance(1);
+      const std::size_t end = s_.find(quote, pos_);
+      if (end == std::string_view::npos)
+        fail(attr_line, "attribute " + key + " of <" + tag.name + ">: unterminated value");
+      const std::string_view raw = s_.substr(pos_, end - pos_);
+      advance(end + 1 - pos_);
+      if (tag.attribute(key) != nullptr)
+        fail(attr_line, "attribute " + key + " given twice in <" + tag.name + ">");
+      tag.attributes.emplace_back(std::move(key), decode(raw, attr_line));
+    }
+  }
+
+  std::string_view s_;
+  const std::string& source_;
+  std::size_t pos_ = 0;
+  int line_ = 1;
+};
+
+}  // namespace
+
+std::vector<XmlTag> scan_xml(std::string_view text, const std::string& source_name) {
+  return XmlScanner(text, source_name).run();
+}
+
+void NumberScanner::skip_whitespace() {
+  while (pos_ < s_.size() && is_space(s_[pos_])) ++pos_;
+}
+
+void NumberScanner::skip_separators() {
+  skip_whitespace();
+  if (pos_ < s_.size() && s_[pos_] == ',') {
+    ++pos_;
+    skip_whitespace();
+  }
+}
+
+bool NumberScanner::at_end() {
+  skip_whitespace();
+  return pos_ >= s_.size();
+}
+
+bool NumberScanner::at_number() {
+  skip_separators();
+  if (pos_ >= s_.size()) return false;
+  const char c = s_[pos_];
+  if (is_digit(c)) return true;
+  std::size_t k = pos_;
+  if (c == '+' || c == '-') ++k;
+  if (k < s_.size() && is_digit(s_[k])) return true;
+  return k + 1 < s_.size() && s_[k] == '.' && is_digit(s_[k + 1]);
+}
+
+void NumberScanner::fail(const std::string& message) const {
+  const std::size_t from = pos_ > 12 ? pos_ - 12 : 0;
+  throw InputError(what_ + ": " + message + " at offset " + std::to_string(pos_) + " (near \"" +
+                   std::string(s_.substr(from, 24)) + "\")");
+}
+
+Rational NumberScanner::number() {
+  if (!at_number()) fail("expected a number");
+  const std::size_t b = pos_;
+  if (s_[pos_] == '+' || s_[pos_] == '-') ++pos_;
+  while (pos_ < s_.size() && is_digit(s_[pos_])) ++pos_;
+  if (pos_ < s_.size() && s_[pos_] == '.') {
+    ++pos_;
+    while (pos_ < s_.size() && is_digit(s_[pos_])) ++pos_;
+  }
+  if (pos_ < s_.size() && (s_[pos_] == 'e' || s_[pos_] == 'E')) {
+    std::size_t k = pos_ + 1;
+    if (k < s_.size() && (s_[k] == '+' || s_[k] == '-')) ++k;
+    if (k < s_.size() && is_digit(s_[k])) {  // else the 'e' belongs to what follows
+      pos_ = k;
+      while (pos_ < s_.size() && is_digit(s_[pos_])) ++pos_;
+    }
+  }
+  std::string text(s_.substr(b, pos_ - b));
+  if (text.back() == '.') text.pop_back();  // "5." is 5
+  try {
+    return parse_rational(text);
+  } catch (const InputError& e) {
+    pos_ = b;
+    fail(e.what());
+  }
+}
+
+bool NumberScanner::flag() {
+  skip_separators();
+  const char c = peek();
+  if (c != '0' && c != '1') fail("expected an arc flag 0 or 1");
+  ++pos_;
+  return c == '1';
+}
+
+Rational length_attribute(const std::string& text, const std::string& what) {
+  NumberScanner s(text, what);
+  const Rational v = s.number();
+  s.skip_whitespace();
+  const std::size_t rest = s.position();
+  std::string unit(text.substr(rest));
+  while (!unit.empty() && is_space(unit.back())) unit.pop_back();
+  if (!unit.empty() && unit != "px")
+    throw InputError(what + ": unit '" + unit + "' is not supported (plain numbers or px only)");
+  return v;
+}
+
+}  // namespace certmesh::io::svg_detail

@@ -1,0 +1,67 @@
+// src/io/svg_xml.hpp — (internal to io) the small part of XML that SVG drawings need, and the
+// SVG number-list scanner shared by path data, points and transforms.
+//
+// XML: a flat sequence of start/end tags with attributes and line numbers; comments,
+// processing instructions, DOCTYPE (with an internal subset), CDATA and text are skipped.
+// Attribute values are entity-decoded (&amp; &lt; &gt; &quot; &apos; &#N; &#xN;).
+// Malformed markup (unterminated tags or comments, unbalanced end tags) is an InputError
+// "NAME:LINE: ...".
+//
+// Numbers (SVG 1.1 grammar): [+-] (digits [. digits*] | . digits) [(e|E) [+-] digits];
+// a number ends where the grammar stops, so "-.5.5" is -0.5 then 0.5 and "1-2" is 1, -2.
+// Separators are whitespace and at most one comma. Each number text is read exactly by
+// parse_rational.
+#pragma once
+
+#include "certmesh/exact/number.hpp"
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace certmesh::io::svg_detail {
+
+struct XmlTag {
+  enum class Kind { Start, End, Empty };  // <a ...>, </a>, <a .../>
+  Kind kind = Kind::Start;
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> attributes;
+  int line = 0;
+
+  const std::string* attribute(std::string_view key) const {
+    for (const auto& [k, v] : attributes)
+      if (k == key) return &v;
+    return nullptr;
+  }
+};
+
+// All tags of the document in order; checks that start and end tags balance.
+std::vector<XmlTag> scan_xml(std::string_view text, const std::string& source_name);
+
+class NumberScanner {
+ public:
+  // `what` names the attribute in messages (e.g. `<path> (line 3) attribute d`).
+  NumberScanner(std::string_view text, std::string what) : s_(text), what_(std::move(what)) {}
+
+  void skip_separators();     // whitespace, at most one comma, whitespace
+  void skip_whitespace();
+  bool at_end();              // after whitespace
+  bool at_number();           // after separators: does a number start here?
+  char peek() const { return pos_ < s_.size() ? s_[pos_] : '\0'; }
+  char take() { return pos_ < s_.size() ? s_[pos_++] : '\0'; }
+  std::size_t position() const { return pos_; }
+  Rational number();          // after separators; InputError when none
+  bool flag();                // arc flags: a single '0' or '1'
+  [[noreturn]] void fail(const std::string& message) const;
+
+ private:
+  std::string_view s_;
+  std::string what_;
+  std::size_t pos_ = 0;
+};
+
+// A plain number attribute (optionally followed by "px"); other units are an InputError.
+Rational length_attribute(const std::string& text, const std::string& what);
+
+}  // namespace certmesh::io::svg_detail

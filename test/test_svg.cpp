@@ -1,0 +1,347 @@
+// Tests of the SVG reader (io/svg_input.hpp): path commands, shapes, transforms, arcs,
+// bad files, the intersection report, and SVG icons shipped with Debian packages.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
+#include "certmesh/io/svg_input.hpp"
+
+namespace fs = std::filesystem;
+using namespace certmesh;
+using io::parse_svg;
+using io::SvgOptions;
+
+namespace {
+
+std::string svg(const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\">\n" + body + "\n</svg>\n";
+}
+
+std::vector<BezierCurve> curves_of(const std::string& body, bool arcs = false) {
+  SvgOptions o;
+  o.arcs_to_cubics = arcs;
+  std::vector<BezierCurve> out;
+  for (const auto& c : parse_svg(svg(body), "t.svg", o).curves.curves) out.push_back(c.curve);
+  return out;
+}
+
+Point2 P(const char* x, const char* y) { return {parse_rational(x), parse_rational(y)}; }
+
+// Decimal text of an exact terminating decimal (k / 1000), as SVG writes numbers.
+std::string dec(const Rational& r) { return to_decimal(r, 40); }
+
+std::string message_of(const std::string& text, bool arcs = false) {
+  SvgOptions o;
+  o.arcs_to_cubics = arcs;
+  try {
+    parse_svg(text, "bad.svg", o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("svg numbers: exponents, implicit separators, signs and commas are read exactly") {
+  const auto c = curves_of("<path d='M1.5e-3-.5.5-2L-3.25E1 3.,4 5'/>");
+  REQUIRE(c.size() == 3);
+  CHECK(c[0].poles[0] == Point2(Rational(3, 2000), Rational(-1, 2)));
+  CHECK(c[0].poles[1] == Point2(Rational(1, 2), Rational(-2)));  // "-.5.5" is -0.5 then 0.5
+  CHECK(c[1].poles[1] == Point2(Rational(-325, 10), Rational(3)));
+  CHECK(c[2].poles[1] == Point2(Rational(4), Rational(5)));
+  CHECK(c[1].poles[0] == c[0].poles[1]);
+}
+
+TEST_CASE("svg path: relative commands give exactly the absolute curves (seeded random)") {
+  std::mt19937 rng(20261212);
+  std::uniform_int_distribution<int> coord(-50000, 50000);
+  auto rnd = [&] { return Point2(Rational(coord(rng), 1000), Rational(coord(rng), 1000)); };
+  for (int round = 0; round < 30; ++round) {
+    std::vector<Point2> p;
+    for (int k = 0; k < 9; ++k) p.push_back(rnd());
+    auto xy = [](const Point2& q) { return dec(q.x) + " " + dec(q.y); };
+    auto rel = [&](const Point2& q, const Point2& from) { return xy(q - from); };
+    // M p0 L p1 C p2 p3 p4 Q p5 p6 H p7.x V p8.y Z
+    const std::string abs = std::string(1, 'M') += xy(p[0]) + " L" + xy(p[1]) + " C" + xy(p[2]) + "," + xy(p[3]) + "," + xy(p[4]) +
+                            " Q" + xy(p[5]) + " " + xy(p[6]) + " H" + dec(p[7].x) + " V" + dec(p[8].y) + " Z";
+    const Point2 h{p[7].x, p[6].y};
+    const std::string r = std::string(1, 'm') += xy(p[0]) + " l" + rel(p[1], p[0]) + " c" + rel(p[2], p[1]) + " " + rel(p[3], p[1]) +
+                          " " + rel(p[4], p[1]) + " q" + rel(p[5], p[4]) + " " + rel(p[6], p[4]) + " h" +
+                          dec(p[7].x - p[6].x) + " v" + dec(p[8].y - p[6].y) + " z";
+    const auto a = curves_of("<path d='" + abs + "'/>");
+    const auto b = curves_of("<path d='" + r + "'/>");
+    REQUIRE(a.size() == 6);
+    REQUIRE(b.size() == a.size());
+    for (std::size_t k = 0; k < a.size(); ++k) CHECK(a[k] == b[k]);
+    CHECK(a[1] == BezierCurve({p[1], p[2], p[3], p[4]}));
+    CHECK(a[2] == BezierCurve({p[4], p[5], p[6]}));
+    CHECK(a[3] == BezierCurve({p[6], h}));
+    CHECK(a[4] == BezierCurve({h, Point2{p[7].x, p[8].y}}));
+    CHECK(a[5] == BezierCurve({Point2{p[7].x, p[8].y}, p[0]}));  // the closing line of Z
+  }
+}
+
+TEST_CASE("svg path: S and T reflect the previous control point, implicit repeats") {
+  const auto c = curves_of("<path d='M0 0 C1 2 3 2 4 0 S7 -2 8 0 M10 0 Q11 2 12 0 T14 0 T16 0 M0 5 1 5 2 6'/>");
+  REQUIRE(c.size() == 7);
+  CHECK(c[1] == BezierCurve({P("4", "0"), P("5", "-2"), P("7", "-2"), P("8", "0")}));
+  CHECK(c[3] == BezierCurve({P("12", "0"), P("13", "-2"), P("14", "0")}));
+  CHECK(c[4] == BezierCurve({P("14", "0"), P("15", "2"), P("16", "0")}));
+  CHECK(c[5] == BezierCurve({P("0", "5"), P("1", "5")}));  // M with extra pairs: line-tos
+  CHECK(c[6] == BezierCurve({P("1", "5"), P("2", "6")}));
+  // S after a non-cubic uses the current point as first control point.
+  const auto s = curves_of("<path d='M0 0 L1 0 S2 1 3 0'/>");
+  CHECK(s[1] == BezierCurve({P("1", "0"), P("1", "0"), P("2", "1"), P("3", "0")}));
+}
+
+TEST_CASE("svg path: Z adds no zero-length line; zero-length segments are dropped with a note") {
+  const auto r = parse_svg(svg("<path d='M0 0 L1 0 L0 1 L0 0 Z M5 5 L5 5 L6 5'/>"), "t.svg");
+  REQUIRE(r.curves.curves.size() == 4);
+  CHECK(r.curves.curves[2].curve.back() == P("0", "0"));
+  bool noted = false;
+  for (const auto& n : r.notes) noted = noted || n.find("zero-length") != std::string::npos;
+  CHECK(noted);
+}
+
+TEST_CASE("svg shapes: polygon, polyline, rect and line") {
+  const auto c = curves_of(
+      "<polygon points='0,0 4,0 4,3'/><polyline points='0 0 1 1 2 0'/>"
+      "<rect x='1' y='2' width='3' height='0.5'/><line x1='0' y1='0' x2='-1' y2='2'/>");
+  REQUIRE(c.size() == 3 + 2 + 4 + 1);
+  CHECK(c[2] == BezierCurve({P("4", "3"), P("0", "0")}));
+  CHECK(c[4] == BezierCurve({P("1", "1"), P("2", "0")}));
+  CHECK(c[5] == BezierCurve({P("1", "2"), P("4", "2")}));
+  CHECK(c[7] == BezierCurve({P("4", "2.5"), P("1", "2.5")}));
+  CHECK(c[9] == BezierCurve({P("0", "0"), P("-1", "2")}));
+}
+
+TEST_CASE("svg transforms: composition equals applying the matrices one by one (seeded)") {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> v(-9, 9);
+  for (int round = 0; round < 20; ++round) {
+    Rational m[6];
+    do {
+      for (auto& x : m) x = Rational(v(rng), 4);
+    } while (m[0] * m[3] - m[1] * m[2] == 0);
+    const Rational tx(v(rng)), ty(v(rng)), s(v(rng) == 0 ? 2 : 3);
+    const Point2 p{Rational(v(rng)), Rational(v(rng))}, q{Rational(v(rng)), Rational(v(rng)) + 20};
+    std::string mat = "matrix(";
+    for (int k = 0; k < 6; ++k) mat += dec(m[k]) + (k < 5 ? " " : ")");
+    const std::string body = "<g transform='translate(" + dec(tx) + "," + dec(ty) + ")'><g transform='" + mat +
+                             " scale(" + dec(s) + ")'><line x1='" + dec(p.x) + "' y1='" + dec(p.y) + "' x2='" +
+                             dec(q.x) + "' y2='" + dec(q.y) + "' transform='rotate(90)'/></g></g>";
+    const auto c = curves_of(body);
+    REQUIRE(c.size() == 1);
+    auto apply = [&](Point2 a) {
+      a = Point2{-a.y, a.x};  // rotate(90)
+      a = s * a;
+      a = Point2{m[0] * a.x + m[2] * a.y + m[4], m[1] * a.x + m[3] * a.y + m[5]};
+      return a + Point2{tx, ty};
+    };
+    CHECK(c[0] == BezierCurve({apply(p), apply(q)}));
+  }
+}
+
+TEST_CASE("svg transforms: rotate about a centre, skew by 45, exactness refusals name the element") {
+  const auto c = curves_of("<line x1='2' y1='1' x2='3' y2='1' transform='rotate(-270 1 1)'/>"
+                           "<line x1='0' y1='1' x2='0' y2='2' transform='skewX(45)'/>");
+  CHECK(c[0] == BezierCurve({P("1", "2"), P("1", "3")}));
+  CHECK(c[1] == BezierCurve({P("1", "1"), P("2", "2")}));
+  const std::string m = message_of(svg("<g id='outer'>\n<path id='leaf' transform='rotate(33)' d='M0 0 L1 1'/></g>"));
+  CHECK(m.find("leaf") != std::string::npos);
+  CHECK(m.find("bad.svg:4") != std::string::npos);
+  CHECK(m.find("rotate(33)") != std::string::npos);
+  CHECK(message_of(svg("<g transform='scale(0)'><path d='M0 0 L1 1'/></g>")).find("singular") != std::string::npos);
+  CHECK(message_of(svg("<path transform='skewX(30)' d='M0 0 L1 1'/>")).find("skewX(30)") != std::string::npos);
+}
+
+TEST_CASE("svg arcs and circles: refused without the flag, approximated exactly-joined with it") {
+  CHECK(message_of(svg("<path id='a1' d='M0 0 A1 1 0 0 1 1 1'/>")).find("a1") != std::string::npos);
+  CHECK(message_of(svg("<circle id='c' r='2'/>")).find("--arcs-to-cubics") != std::string::npos);
+  CHECK(message_of(svg("<rect width='2' height='2' rx='0.5'/>")).find("rounded") != std::string::npos);
+
+  SvgOptions o;
+  o.arcs_to_cubics = true;
+  const auto circle = parse_svg(svg("<circle cx='1' cy='2' r='3'/>"), "t.svg", o);
+  CHECK(circle.approximated);
+  REQUIRE(circle.curves.curves.size() == 4);
+  const Point2 centre = P("1", "2");
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto& a = circle.curves.curves[k].curve;
+    CHECK(a.back() == circle.curves.curves[(k + 1) % 4].curve.front());  // closed exactly
+    CHECK(squared_distance(a.front(), centre) == 9);
+    const Rational d2 = squared_distance(evaluate(a, Rational(1, 2)), centre);
+    CHECK(d2 > Rational(9) * Rational(999, 1000));
+    CHECK(d2 < Rational(9) * Rational(1001, 1000));
+  }
+
+  // Random arcs: end points exact, pieces chained, every piece close to the circle.
+  std::mt19937 rng(99);
+  std::uniform_int_distribution<int> v(-20, 20);
+  for (int round = 0; round < 40; ++round) {
+    const Point2 c{Rational(v(rng)), Rational(v(rng))};
+    const Point2 a = c + Point2{Rational(3), Rational(4)};
+    const Point2 b = c + (round % 2 ? Point2{Rational(-5), Rational(0)} : Point2{Rational(4), Rational(-3)});
+    const int large = round % 3 == 0 ? 1 : 0, sweep = (round / 2) % 2;
+    const std::string d = std::string(1, 'M') += dec(a.x) + " " + dec(a.y) + " A5 5 17 " + std::to_string(large) + " " +
+                          std::to_string(sweep) + " " + dec(b.x) + " " + dec(b.y);
+    const auto r = parse_svg(svg("<path d='" + d + "'/>"), "t.svg", o);
+    const auto& cs = r.curves.curves;
+    REQUIRE(!cs.empty());
+    CHECK(cs.size() <= 5);
+    CHECK(cs.front().curve.front() == a);
+    CHECK(cs.back().curve.back() == b);
+    // Which of the two circles through a, b of radius 5 is used depends on the flags; the
+    // pieces' points are all at distance 5 from one centre (a point of the arc's circle).
+    for (std::size_t k = 0; k + 1 < cs.size(); ++k) CHECK(cs[k].curve.back() == cs[k + 1].curve.front());
+    const Point2 m0 = evaluate(cs.front().curve, Rational(1, 2));
+    bool near_some_centre = false;
+    for (const Point2& cand : {c, a + b - c}) {
+      bool all = true;
+      for (const auto& piece : cs) {
+        const Rational d2 = squared_distance(evaluate(piece.curve, Rational(1, 2)), cand);
+        all = all && d2 > Rational(25) * Rational(999, 1000) && d2 < Rational(25) * Rational(1001, 1000);
+      }
+      near_some_centre = near_some_centre || all;
+    }
+    CHECK(near_some_centre);
+    (void)m0;
+  }
+}
+
+TEST_CASE("svg arc flags: the large-arc flag picks the long way, the sweep flag the direction") {
+  SvgOptions o;
+  o.arcs_to_cubics = true;
+  // Quarter of the unit circle from (1,0) to (0,1): small arc counter-clockwise is one piece;
+  // large arc the other way round is three quarters (three pieces).
+  const auto small = parse_svg(svg("<path d='M1 0 A1 1 0 0 1 0 1'/>"), "t.svg", o).curves.curves;
+  const auto large = parse_svg(svg("<path d='M1 0 A1 1 0 1 0 0 1'/>"), "t.svg", o).curves.curves;
+  CHECK(small.size() == 1);
+  CHECK(large.size() == 3);
+  CHECK(large[0].curve.back() == P("0", "-1"));  // clockwise from (1,0) about (0,0)
+  CHECK(large[1].curve.back() == P("-1", "0"));
+}
+
+TEST_CASE("svg: skipped elements are listed, hidden ones ignored, nested svg is a group") {
+  const auto r = parse_svg(svg("<defs><path d='M0 0 L9 9'/></defs><text>hi</text>"
+                               "<path d='M0 0 L1 0' style='display: none'/><svg><path d='M0 0 L2 0'/></svg>"
+                               "<sodipodi:namedview/><use href='#x'/>"),
+                           "t.svg");
+  REQUIRE(r.curves.curves.size() == 1);
+  CHECK(r.curves.curves[0].curve.back() == P("2", "0"));
+  std::string all;
+  for (const auto& n : r.notes) all += n + "\n";
+  CHECK(all.find("<defs>") != std::string::npos);
+  CHECK(all.find("<use>") != std::string::npos);
+  CHECK(all.find("display") != std::string::npos);
+  CHECK(!r.approximated);
+}
+
+TEST_CASE("svg bad files: clear errors with the line, never a crash") {
+  struct Case {
+    std::string text, expect;
+  };
+  const std::vector<Case> cases = {
+      {"<svg><path d='M0 0 L1 1'/>", "never closed"},
+      {"<svg>\n<g></svg>", "does not match"},
+      {"<svg>\n<path d='M0 0 L1 1/>\n</svg>", "bad.svg:"},
+      {"<svg>\n<!-- open comment\n<path/></svg>", "unterminated comment"},
+      {"<svg><path d='M0 0 X1 1'/></svg>", "unknown path command 'X'"},
+      {"<svg><path d='L1 1'/></svg>", "begin with M"},
+      {"<svg><path d='M0 0 C1 1 2'/></svg>", "expected a number"},
+      {"<svg><path d='M0 0 L1e99999999 1'/></svg>", "bad.svg"},
+      {"<svg><polygon points='0 0 1'/></svg>", "odd number"},
+      {"<svg><rect width='1'/></svg>", "height is missing"},
+      {"<svg><rect width='1mm' height='1'/></svg>", "unit 'mm'"},
+      {"<svg><rect width='-1' height='1'/></svg>", "negative"},
+      {"<html><path d='M0 0 L1 1'/></html>", "not <svg>"},
+      {"<svg><g/></svg>", "no curves"},
+      {"", "no XML elements"},
+      {"<svg><path d='M0 0 L1 1' d='M0 0'/></svg>", "given twice"},
+      {"<svg><path d=M0/></svg>", "must be quoted"},
+      {"<svg><path d='M0 0 &bogus; L1 1'/></svg>", "unknown entity"},
+      {"<svg><g transform='rotate(90'><path d='M0 0 L1 1'/></g></svg>", "expected ')'"},
+      {"<svg><g transform='spin(3)'><path d='M0 0 L1 1'/></g></svg>", "unknown transform"},
+      {"<svg><g transform='scale(1 2 3)'><path d='M0 0 L1 1'/></g></svg>", "takes 1 or 2"},
+      {"<svg><path d='M0 0 A1 1 0 2 1 1 1'/></svg>", "arc flag"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.text);
+    const std::string m = message_of(c.text, c.text.find("arc") != std::string::npos || c.text.find("A1") != std::string::npos);
+    CHECK(m.find(c.expect) != std::string::npos);
+  }
+  // Truncations of a valid file at every length: an InputError or a result, nothing else.
+  const std::string good = svg("<g transform='translate(1 2)'><path id='p' d='M0 0 C1 2 3 2 4 0 Q5 5 6 0 Z'/>"
+                               "<rect x='0' y='0' width='2' height='3'/></g>");
+  for (std::size_t n = 0; n < good.size(); ++n) {
+    try {
+      parse_svg(good.substr(0, n), "cut.svg");
+    } catch (const InputError&) {
+    }
+  }
+}
+
+TEST_CASE("svg intersection report names the overlapping elements and stays quiet otherwise") {
+  const auto crossing = parse_svg(svg("<rect id='left' x='0' y='0' width='4' height='4'/>\n"
+                                      "<rect id='right' x='2' y='1' width='4' height='2'/>\n"
+                                      "<polygon id='far' points='20,20 21,20 21,21'/>"),
+                                  "d.svg");
+  const auto lines = io::svg_intersection_report(crossing);
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].find("left") != std::string::npos);
+  CHECK(lines[0].find("right") != std::string::npos);
+  CHECK(lines[0].find("far") == std::string::npos);
+
+  const auto apart = parse_svg(svg("<rect x='0' y='0' width='1' height='1'/><rect x='3' y='0' width='1' height='1'/>"), "d.svg");
+  CHECK(io::svg_intersection_report(apart).empty());
+
+  const auto bow = parse_svg(svg("<path id='bow' d='M0 0 L2 2 L2 0 L0 2 Z'/>"), "d.svg");
+  const auto b = io::svg_intersection_report(bow);
+  REQUIRE(b.size() == 1);
+  CHECK(b[0].find("bow") != std::string::npos);
+  CHECK(b[0].find("(1, 1)") != std::string::npos);  // the exact crossing point
+  CHECK(io::svg_intersection_report(bow.curves).size() == 1);
+}
+
+TEST_CASE("svg: icons shipped with Debian packages parse or are refused cleanly") {
+  std::vector<fs::path> files;
+  for (const char* dir : {"/usr/share/icons/Adwaita/scalable", "/usr/share/icons/hicolor/scalable", "/usr/share/icons"}) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+      if (it->path().extension() == ".svg" && it->is_regular_file(ec)) files.push_back(it->path());
+    if (!files.empty()) break;
+  }
+  if (files.empty()) {
+    MESSAGE("skipped: no SVG icons under /usr/share/icons on this machine");
+    return;
+  }
+  std::sort(files.begin(), files.end());
+  if (files.size() > 60) files.resize(60);
+  SvgOptions o;
+  o.arcs_to_cubics = true;
+  std::size_t parsed = 0, refused = 0, curves = 0;
+  for (const auto& f : files) {
+    CAPTURE(f.string());
+    try {
+      const auto r = io::read_svg(f.string(), o);
+      ++parsed;
+      curves += r.curves.curves.size();
+      for (const auto& c : r.curves.curves) CHECK(c.curve.degree() >= 1);
+      for (std::size_t k = 0; k < r.curves.curves.size(); ++k)
+        CHECK(r.labels[k].find(f.string()) != std::string::npos);
+    } catch (const InputError& e) {
+      ++refused;
+      CHECK(std::string(e.what()).find(f.string()) != std::string::npos);
+    }
+  }
+  MESSAGE("Debian icons: " << parsed << " parsed (" << curves << " curves), " << refused << " refused");
+  CHECK(parsed > 0);
+}
