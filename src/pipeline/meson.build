@@ -5,6 +5,7 @@ pipeline_sources = files(
   'envelope_set.cpp',
   'assemble.cpp',
   'mesher.cpp',
+  'pslg_mesher.cpp',
 )
 pipeline_lib = static_library('certmesh_pipeline', pipeline_sources,
   include_directories : inc, dependencies : [envelope_dep, cdt_dep, quality_dep, model_dep])

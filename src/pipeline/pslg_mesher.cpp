@@ -1,0 +1,285 @@
+// Implementation of certmesh/pipeline/pslg_mesher.hpp (decisions documented there).
+#include "certmesh/pipeline/pslg_mesher.hpp"
+
+#include "certmesh/cdt/regions.hpp"
+#include "certmesh/exact/bits.hpp"
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
+#include "certmesh/exact/tan_bounds.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+namespace certmesh::pipeline {
+namespace {
+
+using cdt::TriangleId;
+using cdt::Triangulation;
+using cdt::VertexId;
+
+constexpr std::size_t kUnset = std::numeric_limits<std::size_t>::max();
+
+long long elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() -
+                                                               since)
+      .count();
+}
+
+std::string segment_name(const Pslg& g, std::size_t s) {
+  return "segment " + std::to_string(static_cast<long long>(s) + g.first_index) + " (line " +
+         std::to_string(g.segments[s].source_line) + ")";
+}
+
+Integer gcd_of(Integer a, Integer b) {
+  while (!b.is_zero()) {
+    Integer r = a % b;
+    a = std::move(b);
+    b = std::move(r);
+  }
+  return a;
+}
+
+// lcm of the denominators of all vertex coordinates.
+Rational common_denominator(const Pslg& g) {
+  Integer l = 1;
+  for (const PslgVertex& v : g.vertices) {
+    for (const Rational* c : {&v.p.x, &v.p.y}) {
+      const Integer d = denominator_of(*c);
+      l = l / gcd_of(l, d) * d;
+    }
+  }
+  return Rational(l);
+}
+
+bool strictly_inside(const Point2& p, const Point2& lo, const Point2& hi) {
+  return lo.x < p.x && p.x < hi.x && lo.y < p.y && p.y < hi.y;
+}
+
+// tan of the smallest angle of CCW triangle (a, b, c): doubled area / largest vertex dot
+// (the smallest angle is below 60°, so its dot is the largest and positive).
+Rational smallest_angle_tan(const Point2& a, const Point2& b, const Point2& c) {
+  const Rational area2 = cross(b - a, c - a);
+  const Rational da = dot(b - a, c - a), db = dot(a - b, c - b), dc = dot(a - c, b - c);
+  return area2 / std::max({da, db, dc});
+}
+
+// Inserts segment s as constraints, split at the vertices lying in its interior.
+void insert_segment(Triangulation& t, const Pslg& g, std::size_t s, VertexId a, VertexId b) {
+  std::vector<std::pair<VertexId, VertexId>> pending{{a, b}};
+  while (!pending.empty()) {
+    const auto [u, w] = pending.back();
+    pending.pop_back();
+    const auto conflict = t.insert_constraint(u, w, static_cast<cdt::ConstraintOwner>(s));
+    if (!conflict) continue;
+    if (conflict->kind == Triangulation::Conflict::Kind::PassesThroughVertex) {
+      pending.push_back({conflict->vertex, w});
+      pending.push_back({u, conflict->vertex});
+      continue;
+    }
+    std::string crossed = "an earlier segment";
+    if (!conflict->owners.empty()) crossed = segment_name(g, conflict->owners.front());
+    throw InputError(g.source_name + ":" + std::to_string(g.segments[s].source_line) + ": " +
+                     segment_name(g, s) + " crosses " + crossed);
+  }
+}
+
+// Linear interpolation of vertex attributes over the CDT of the input (box vertices and
+// Steiner-free triangles only carry input vertices; a box vertex's weight is 0 wherever a
+// point of the domain can be).
+class AttributeInterpolator {
+ public:
+  AttributeInterpolator(Triangulation initial, const Pslg& g, const std::vector<VertexId>& ids)
+      : t_(std::move(initial)), g_(g), input_of_(t_.vertex_count(), kUnset) {
+    for (std::size_t i = 0; i < ids.size(); ++i) input_of_[ids[i].value] = i;
+  }
+
+  std::vector<Rational> at(const Point2& p) {
+    hint_ = t_.locate(p, hint_);
+    const auto v = t_.vertices(*hint_);
+    std::array<Point2, 3> q{t_.point(v[0]), t_.point(v[1]), t_.point(v[2])};
+    const Rational area2 = cross(q[1] - q[0], q[2] - q[0]);
+    std::vector<Rational> out(g_.attribute_count);
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t i = input_of_[v[k].value];
+      if (i == kUnset) continue;
+      const Rational weight = cross(q[(k + 1) % 3] - p, q[(k + 2) % 3] - p) / area2;
+      if (weight.is_zero()) continue;
+      for (std::size_t a = 0; a < g_.attribute_count; ++a) {
+        out[a] += weight * g_.vertices[i].attributes[a];
+      }
+    }
+    return out;
+  }
+
+ private:
+  Triangulation t_;
+  const Pslg& g_;
+  std::vector<std::size_t> input_of_;
+  std::optional<TriangleId> hint_;
+};
+
+}  // namespace
+
+PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  PslgMesh mesh;
+  if (input.vertices.empty()) throw InputError(input.source_name + ": the PSLG has no vertices");
+  mesh.scale = common_denominator(input);
+  const Rational& s = mesh.scale;
+
+  // Padded integer box around the scaled vertices.
+  Point2 lo = input.vertices[0].p * s, hi = lo;
+  for (const PslgVertex& v : input.vertices) {
+    const Point2 p = v.p * s;
+    lo = Point2(std::min(lo.x, p.x), std::min(lo.y, p.y));
+    hi = Point2(std::max(hi.x, p.x), std::max(hi.y, p.y));
+  }
+  Rational pad = std::max(hi.x - lo.x, hi.y - lo.y) / 2;
+  if (pad < 1) pad = 1;
+  const Point2 box_lo(Rational(floor_to_integer(lo.x - pad)), Rational(floor_to_integer(lo.y - pad)));
+  const Point2 box_hi(Rational(ceil_to_integer(hi.x + pad)), Rational(ceil_to_integer(hi.y + pad)));
+
+  Triangulation t(box_lo, box_hi);
+  std::vector<VertexId> ids;
+  ids.reserve(input.vertices.size());
+  for (const PslgVertex& v : input.vertices) {
+    ids.push_back(t.insert_point(v.p * s, ids.empty() ? std::nullopt : std::optional(ids.back())));
+  }
+  for (std::size_t k = 0; k < input.segments.size(); ++k) {
+    insert_segment(t, input, k, ids[input.segments[k].a], ids[input.segments[k].b]);
+  }
+
+  // Regions (Triangle's rule) and their attributes.
+  std::vector<Point2> seeds;
+  for (const Point2& h : input.holes) {
+    if (strictly_inside(h * s, box_lo, box_hi)) seeds.push_back(h * s);
+  }
+  const cdt::RegionLabels labels = cdt::classify_regions(t, seeds, cdt::HoleRule::SeedsOnly);
+  cdt::apply_region_tags(t, labels);
+  std::vector<std::optional<Rational>> region_attribute(static_cast<std::size_t>(labels.region_count));
+  bool area_constraints = false;
+  for (const PslgRegion& r : input.regions) {
+    area_constraints = area_constraints || r.max_area.has_value();
+    if (!strictly_inside(r.p * s, box_lo, box_hi)) continue;
+    const int id = t.region_tag(t.locate(r.p * s));
+    if (id >= 0 && !region_attribute[static_cast<std::size_t>(id)]) {
+      region_attribute[static_cast<std::size_t>(id)] = r.attribute;
+    }
+  }
+  if (area_constraints) {
+    mesh.warnings.push_back("regional area constraints are ignored (use --max-area)");
+  }
+  std::optional<AttributeInterpolator> interpolate;
+  if (input.attribute_count > 0) interpolate.emplace(t, input, ids);
+  mesh.triangulate_ms = elapsed_ms(start);
+
+  // Chew's refinement of the domain (region tags >= 0).
+  const auto refine_start = std::chrono::steady_clock::now();
+  cdt::RefineOptions ro;
+  ro.tan_min_angle = options.tan_min_angle;
+  if (options.max_area) ro.max_area = *options.max_area * s * s;
+  ro.max_inserted_points = options.max_inserted_points;
+  ro.rounding_k = options.rounding_k;
+  mesh.stats = cdt::refine(t, ro);
+  mesh.refine_ms = elapsed_ms(refine_start);
+
+  // Output numbering: input vertices, then the Steiner points of the domain by id.
+  const auto collect_start = std::chrono::steady_clock::now();
+  std::vector<std::size_t> out_index(t.vertex_count(), kUnset);
+  for (std::size_t i = 0; i < ids.size(); ++i) out_index[ids[i].value] = i;
+  std::vector<bool> used(t.vertex_count(), false);
+  t.for_each_triangle([&](TriangleId x) {
+    if (t.region_tag(x) < 0) return;
+    for (VertexId v : t.vertices(x)) used[v.value] = true;
+  });
+  Pslg& out = mesh.output;
+  out.source_name = input.source_name;
+  out.first_index = input.first_index;
+  out.attribute_count = input.attribute_count;
+  out.has_vertex_markers = true;
+  out.has_segment_markers = true;
+  out.holes = input.holes;
+  out.regions = input.regions;
+  out.vertices = input.vertices;
+  for (PslgVertex& v : out.vertices) v.source_line = 0;
+  for (std::uint32_t v = 0; v < t.vertex_count(); ++v) {
+    if (!used[v] || out_index[v] != kUnset) continue;
+    out_index[v] = out.vertices.size();
+    PslgVertex pv;
+    pv.p = t.point(VertexId{v}) / s;
+    if (interpolate) pv.attributes = interpolate->at(t.point(VertexId{v}));
+    out.vertices.push_back(std::move(pv));
+  }
+  mesh.steiner_points = out.vertices.size() - input.vertices.size();
+
+  // Triangles, output segments and markers.
+  std::vector<std::optional<long long>> segment_marker(out.vertices.size());
+  std::vector<bool> on_boundary(out.vertices.size(), false);
+  bool first_triangle = true;
+  t.for_each_triangle([&](TriangleId x) {
+    const int tag = t.region_tag(x);
+    if (tag < 0) return;
+    const auto v = t.vertices(x);
+    mesh.triangles.push_back({out_index[v[0].value], out_index[v[1].value], out_index[v[2].value]});
+    if (!input.regions.empty()) {
+      const auto& attr = region_attribute[static_cast<std::size_t>(tag)];
+      mesh.triangle_attributes.push_back(attr ? *attr : Rational(0));
+    }
+    const Rational tan_x = smallest_angle_tan(t.point(v[0]), t.point(v[1]), t.point(v[2]));
+    if (first_triangle || tan_x < mesh.min_angle_tan) mesh.min_angle_tan = tan_x;
+    first_triangle = false;
+    const auto n = t.neighbours(x);
+    for (int i = 0; i < 3; ++i) {
+      if (!t.is_constrained(x, i)) continue;
+      const bool boundary = !n[i].valid() || t.region_tag(n[i]) < 0;
+      if (!boundary && n[i] < x) continue;  // the other side writes it
+      long long marker = 0;
+      for (cdt::ConstraintOwner o : t.owners(x, i)) {
+        if (o < input.segments.size() && input.segments[o].marker != 0) {
+          marker = input.segments[o].marker;
+          break;
+        }
+      }
+      const std::size_t a = out_index[v[(i + 1) % 3].value], b = out_index[v[(i + 2) % 3].value];
+      for (std::size_t e : {a, b}) {
+        if (marker != 0 && !segment_marker[e]) segment_marker[e] = marker;
+        if (boundary) on_boundary[e] = true;
+      }
+      out.segments.push_back({a, b, marker != 0 ? marker : (boundary ? 1 : 0), 0});
+    }
+  });
+  // Vertex markers: a nonzero input marker, else a nonzero segment marker, else boundary 1.
+  for (std::size_t k = 0; k < out.vertices.size(); ++k) {
+    if (out.vertices[k].marker != 0) continue;
+    out.vertices[k].marker = segment_marker[k] ? *segment_marker[k] : (on_boundary[k] ? 1 : 0);
+  }
+  mesh.collect_ms = elapsed_ms(collect_start);
+  return mesh;
+}
+
+Rational certified_min_angle_degrees(const PslgMesh& mesh) {
+  if (mesh.triangles.empty()) return Rational(0);
+  // tan is increasing: find the largest tenth d in (0, 60) with upper(tan d) <= min tan.
+  auto proven = [&](int tenths) {
+    return tan_degrees_bounds(Rational(tenths, 10), 40).upper <= mesh.min_angle_tan;
+  };
+  int lo = 0, hi = 599;  // invariant: lo proven (0 trivially), hi+1 not
+  while (lo < hi) {
+    const int mid = (lo + hi + 1) / 2;
+    if (proven(mid)) lo = mid; else hi = mid - 1;
+  }
+  if (lo == 0) return Rational(0);
+  // The exact per-triangle test on the result (geom/angle.hpp), so that the printed value
+  // comes from the certificate itself.
+  const Rational t = tan_degrees_bounds(Rational(lo, 10), 40).upper;
+  const auto& p = mesh.output.vertices;
+  for (const auto& tri : mesh.triangles) {
+    if (!triangle_all_angles_at_least(p[tri[0]].p, p[tri[1]].p, p[tri[2]].p, t)) {
+      return Rational(0);
+    }
+  }
+  return Rational(lo, 10);
+}
+
+}  // namespace certmesh::pipeline
