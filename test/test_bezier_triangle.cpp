@@ -9,44 +9,13 @@
 #include "certmesh/bezier/triangle_product.hpp"
 #include "certmesh/bezier/triangle_subdivision.hpp"
 
-#include <random>
+#include "triangle_test_random.hpp"
 
 using namespace certmesh;
 
 namespace {
 
-struct Rng {
-  std::mt19937 gen;
-  explicit Rng(unsigned seed) : gen(seed) {}
-  int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(gen); }
-  Rational rational(int range = 20) { return Rational(integer(-range, range), integer(1, 9)); }
-  Point2 point() { return {rational(), rational()}; }
-  // Barycentrics with small denominators; inside the domain when `inside`.
-  Bary bary(bool inside = true) {
-    if (!inside) {
-      const Rational a = rational(3), b = rational(3);
-      return {a, b, Rational(1) - a - b};
-    }
-    const int q = integer(3, 12);
-    const int a = integer(0, q), b = integer(0, q - a);
-    return {Rational(a, q), Rational(b, q), Rational(q - a - b, q)};
-  }
-  Bary interior_bary() {
-    const int q = integer(3, 12);
-    const int a = integer(1, q - 2), b = integer(1, q - a - 1);
-    return {Rational(a, q), Rational(b, q), Rational(q - a - b, q)};
-  }
-  BezierTriangle map(int n) {
-    BezierTriangle t{n, {}};
-    for (std::size_t m = 0; m < triangle_net_size(n); ++m) t.net.push_back(point());
-    return t;
-  }
-  BernsteinTriangle<Rational> scalar(int n) {
-    BernsteinTriangle<Rational> t{n, {}};
-    for (std::size_t m = 0; m < triangle_net_size(n); ++m) t.net.push_back(rational());
-    return t;
-  }
-};
+using Rng = testing::TriangleRng;
 
 // d/dh x(u + h e) at h = 0 from the n+1 samples h = 0, s, .., n s by forward differences:
 // f'(0) = (1/s) sum_{m=1..n} (-1)^(m+1) Delta^m f(0) / m, exact for degree <= n. Uses only

@@ -8,35 +8,13 @@
 #include "certmesh/quality/element_certificate.hpp"
 #include "certmesh/quality/jacobian_subnet.hpp"
 
-#include <random>
+#include "triangle_test_random.hpp"
 
 using namespace certmesh;
 
 namespace {
 
-struct Rng {
-  std::mt19937 gen;
-  explicit Rng(unsigned seed) : gen(seed) {}
-  int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(gen); }
-  Rational rational(int range) { return Rational(integer(-range, range), integer(1, 8)); }
-  // A counter-clockwise triangle with all coordinates in [-10, 10].
-  std::array<Point2, 3> ccw_triangle() {
-    for (;;) {
-      std::array<Point2, 3> t{Point2(rational(10), rational(10)), Point2(rational(10), rational(10)),
-                              Point2(rational(10), rational(10))};
-      const Rational d = cross(t[1] - t[0], t[2] - t[0]);
-      if (d > 4) return t;
-      if (d < -4) return {t[0], t[2], t[1]};
-    }
-  }
-  // The linear map elevated to degree n with every control point moved by up to `amount`.
-  BezierTriangle perturbed(int n, const Rational& amount) {
-    const auto t = ccw_triangle();
-    BezierTriangle p = linear_triangle(t[0], t[1], t[2], n);
-    for (Point2& c : p.net) c += amount * Point2(Rational(integer(-8, 8), 8), Rational(integer(-8, 8), 8));
-    return p;
-  }
-};
+using Rng = testing::TriangleRng;
 
 // Sample points: a barycentric grid of step 1/m over the domain.
 std::vector<Bary> grid(int m) {

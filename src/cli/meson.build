@@ -3,6 +3,7 @@
 # a library) so that the static registrations are never dropped by the linker.
 cli_sources = files(
   'main.cpp',
+  'cmd_certify.cpp',
   'cmd_pslg.cpp',
 )
 certmesh_exe = executable('certmesh', cli_sources,
