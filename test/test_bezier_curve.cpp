@@ -363,11 +363,35 @@ TEST_CASE("power-basis polynomials: conversion, gcd, root counts and brackets") 
   CHECK(half->lo == Rational(1, 2));
   CHECK(half->hi == Rational(1, 2));
   CHECK_FALSE(first_root(p, Rational(3, 5), Rational(2), Rational(1, 1000)));
+  // Isolation: 1/3 and 1/2 in [0, 1] (1/2 found exactly by bisection, 1/3 by the
+  // simplest-rational guess after refinement); sign of other polynomials there.
+  const auto roots = isolate_roots(p, Rational(0), Rational(1));
+  REQUIRE(roots.size() == 2);
+  CHECK(contains(roots[0].lo, roots[0].hi, Rational(1, 3)));
+  CHECK(roots[1].lo == Rational(1, 2));
+  CHECK(refine_root(p, roots[0], Rational(1, 64)).lo == Rational(1, 3));
+  CHECK(sign_at_root(p, roots[0], {Rational(-1, 3), Rational(1)}) == 0);
+  CHECK(sign_at_root(p, roots[0], {Rational(-3, 10), Rational(1)}) == 1);
+  CHECK(sign_at_root(p, roots[0], {Rational(-34, 100), Rational(1)}) == -1);
+  CHECK(isolate_roots(p, Rational(-5), Rational(5)).size() == 3);
+  CHECK(simplest_rational_between(Rational(3, 10), Rational(4, 10)) == Rational(1, 3));
+  CHECK(simplest_rational_between(Rational(-7, 5), Rational(-6, 5)) == Rational(-4, 3));
+  CHECK(simplest_rational_between(Rational(1, 2), Rational(1, 2)) == Rational(1, 2));
+  CHECK(simplest_rational_between(Rational(-1, 2), Rational(1, 7)) == 0);
+  CHECK(simplest_rational_between(Rational(2), Rational(7, 2)) == 2);
   // t^2 - 2: the root sqrt 2 bracketed.
   const auto sqrt2 = first_root({Rational(-2), Rational(0), Rational(1)}, Rational(0), Rational(2), Rational(1, 1 << 20));
   REQUIRE(sqrt2);
   CHECK(sqrt2->lo * sqrt2->lo < 2);
   CHECK(sqrt2->hi * sqrt2->hi > 2);
+  const auto both = isolate_roots({Rational(-2), Rational(0), Rational(1)}, Rational(-2), Rational(2));
+  REQUIRE(both.size() == 2);
+  const RootBracket fine = refine_root({Rational(-2), Rational(0), Rational(1)}, both[1], Rational(1, 1 << 30));
+  CHECK(fine.hi - fine.lo <= Rational(1, 1 << 30));
+  CHECK(fine.lo * fine.lo < 2);
+  CHECK(fine.hi * fine.hi > 2);
+  CHECK(sign_at_root({Rational(-2), Rational(0), Rational(1)}, both[1], {Rational(-141, 100), Rational(1)}) == 1);
+  CHECK(sign_at_root({Rational(-2), Rational(0), Rational(1)}, both[1], {Rational(-142, 100), Rational(1)}) == -1);
 }
 
 TEST_CASE("regularity: lines, backtracking lines, cusps, loops") {
@@ -545,8 +569,30 @@ TEST_CASE("intersection: tangency, overlap, identical curves") {
   CHECK(dyadic.kind == IntersectionKind::Intersect);
   REQUIRE(dyadic.point);
   CHECK(*dyadic.point == P(1, 0));
+  // Line parameter 3/5 at the contact: the exact segment/curve test still finds it.
   const CurveIntersection other = intersect(bowl, BezierCurve({P(-2, 0), P(3, 0)}), 16);
-  CHECK((other.kind == IntersectionKind::Intersect || other.kind == IntersectionKind::Undecided));
+  REQUIRE(other.kind == IntersectionKind::Intersect);
+  REQUIRE(other.point);
+  CHECK(*other.point == P(1, 0));
+  CHECK(other.where.a0 == Rational(1, 2));
+  CHECK(other.where.b0 == Rational(3, 5));
+  // Tangent to the bowl at c(1/3) = (2/3, 1/9), slope 2 (x - 1) = -2/3: touches only there.
+  const BezierCurve touching({P(Rational(-1, 3), Rational(1, 9) + Rational(2, 3)), P(Rational(5, 3), Rational(1, 9) - Rational(2, 3))});
+  const CurveIntersection kiss = intersect(touching, bowl);
+  REQUIRE(kiss.kind == IntersectionKind::Intersect);
+  REQUIRE(kiss.point);
+  CHECK(*kiss.point == P(Rational(2, 3), Rational(1, 9)));
+  CHECK(kiss.where.a0 == Rational(1, 2));
+  CHECK(kiss.where.b0 == Rational(1, 3));
+  // The same tangent moved up by 1/100 misses; moved down it crosses twice.
+  const BezierCurve above({touching.front() - P(Rational(0), Rational(1, 100)), touching.back() - P(Rational(0), Rational(1, 100))});
+  CHECK(intersect(above, bowl).kind == IntersectionKind::Disjoint);
+  const BezierCurve below({touching.front() + P(Rational(0), Rational(1, 100)), touching.back() + P(Rational(0), Rational(1, 100))});
+  CHECK(intersect(below, bowl).kind == IntersectionKind::Intersect);
+  // A segment leaving the bowl's start along its tangent: a zero-angle joint, decided.
+  const CurveIntersection joint = intersect(BezierCurve({P(0, 1), P(Rational(1, 2), Rational(0))}), bowl);
+  CHECK(joint.kind == IntersectionKind::MeetAtSharedEndpoints);
+  CHECK(joint.joints == std::vector<Point2>{P(0, 1)});
   CHECK(intersect(bowl, BezierCurve({P(Rational(-2), Rational(-1, 100)), P(Rational(3), Rational(-1, 100))})).kind == IntersectionKind::Disjoint);
 
   std::mt19937 rng(53);
@@ -636,4 +682,41 @@ TEST_CASE("self-intersection: loops, simple arcs, closed curves, retracing") {
   CHECK(retrace.kind == SelfIntersectionKind::Intersect);
   CHECK(retrace.overlap);
   CHECK(self_intersection(BezierCurve({P(0, 0), P(3, 0), P(1, 0)}), 10).kind != SelfIntersectionKind::Simple);
+}
+
+TEST_CASE("exact segment/curve intersection agrees with the subdivision method") {
+  std::mt19937 rng(61);
+  std::uniform_int_distribution<int> deg(2, 5);
+  int intersecting = 0, compared = 0;
+  for (int rep = 0; rep < 60; ++rep) {
+    const BezierCurve c = random_curve(rng, deg(rng));
+    const Point2 p(random_rational(rng), random_rational(rng));
+    Point2 q(random_rational(rng), random_rational(rng));
+    if (q == p) q.x += 1;
+    const auto exact = intersect_segment_curve(p, q, c);
+    REQUIRE(exact);
+    CHECK(exact->kind != IntersectionKind::Undecided);
+    if (exact->kind == IntersectionKind::Intersect) {
+      ++intersecting;
+      if (exact->point) {
+        CHECK(evaluate(c, exact->where.b0) == *exact->point);
+        CHECK(p + exact->where.a0 * (q - p) == *exact->point);
+      } else {  // an irrational root: the curve crosses the line inside its bracket
+        const Rational f0 = cross(q - p, evaluate(c, exact->where.b0) - p);
+        const Rational f1 = cross(q - p, evaluate(c, exact->where.b1) - p);
+        CHECK(sign_of(f0) * sign_of(f1) <= 0);
+      }
+    }
+    // The same point set with a non-linear parameterisation goes through subdivision.
+    const BezierCurve bent({p, p + (q - p) / Rational(4), q});
+    const CurveIntersection general = intersect(bent, c, 20);
+    if (general.kind != IntersectionKind::Undecided) {
+      ++compared;
+      CHECK(general.kind == exact->kind);
+    }
+  }
+  CHECK(intersecting > 10);
+  CHECK(compared > 40);
+  // A curve on the segment's line is left to the general method.
+  CHECK_FALSE(intersect_segment_curve(P(0, 0), P(1, 0), BezierCurve({P(2, 0), P(5, 0), P(3, 0)})));
 }

@@ -290,6 +290,11 @@ std::optional<CurveIntersection> end_point_on_curve(const BezierCurve& a, const 
   return std::nullopt;
 }
 
+// A segment with its linear parameterisation, possibly degree-elevated.
+bool is_straight(const BezierCurve& c) {
+  return c.degree() == 1 || (c.front() != c.back() && c == elevate(BezierCurve({c.front(), c.back()}), c.degree()));
+}
+
 }  // namespace
 
 CurveIntersection intersect(const BezierCurve& a_in, const BezierCurve& b_in, int max_depth) {
@@ -301,6 +306,13 @@ CurveIntersection intersect(const BezierCurve& a_in, const BezierCurve& b_in, in
     return r;
   }
   if (a_in.degree() == 1 && b_in.degree() == 1) return intersect_segments(a_in, b_in);
+  if (is_straight(a_in))
+    if (auto r = intersect_segment_curve(a_in.front(), a_in.back(), b_in, max_depth)) return *r;
+  if (is_straight(b_in))
+    if (auto r = intersect_segment_curve(b_in.front(), b_in.back(), a_in, max_depth)) {
+      r->where = {r->where.b0, r->where.b1, r->where.a0, r->where.a1};
+      return *r;
+    }
   // A common degree makes identical arcs have identical poles.
   const int n = std::max(a_in.degree(), b_in.degree());
   const BezierCurve a = elevate(a_in, n), b = elevate(b_in, n);

@@ -12,6 +12,7 @@ bezier_sources = files(
   'control_hull.cpp',
   'curve_intersection.cpp',
   'polynomial.cpp',
+  'segment_curve_intersection.cpp',
 )
 bezier_lib = static_library('certmesh_bezier', bezier_sources,
   include_directories : inc, dependencies : [geom_dep])

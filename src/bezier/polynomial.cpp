@@ -142,7 +142,100 @@ std::optional<RootBracket> first_root(const PowerPolynomial& p_in, const Rationa
     return RootBracket{r, r};
   }
   if (sign_of(evaluate_power(q, hi)) == 0 && v_lo - sign_variations(s, hi) == 1) return RootBracket{hi, hi};
+  const Rational guess = simplest_rational_between(lo, hi);
+  if (sign_of(evaluate_power(q, guess)) == 0 && v_lo - sign_variations(s, guess) == 1)
+    return RootBracket{guess, guess};
   return RootBracket{lo, hi};
+}
+
+}  // namespace certmesh
+
+namespace certmesh {
+
+namespace {
+
+void isolate_in(const PowerPolynomial& q, const std::vector<PowerPolynomial>& s, const Rational& lo,
+                const Rational& hi, std::vector<RootBracket>& out) {
+  const int n = sign_variations(s, lo) - sign_variations(s, hi);  // roots in (lo, hi]
+  if (n == 0) return;
+  if (n == 1) {
+    if (sign_of(evaluate_power(q, hi)) == 0) out.push_back({hi, hi});
+    else out.push_back({lo, hi});
+    return;
+  }
+  const Rational mid = (lo + hi) / 2;
+  isolate_in(q, s, lo, mid, out);
+  isolate_in(q, s, mid, hi, out);
+}
+
+}  // namespace
+
+namespace {
+
+Integer floor_of(const Rational& r) {
+  const Integer n = numerator_of(r), d = denominator_of(r);
+  Integer q = n / d;  // truncates toward zero
+  if (sign_of(n) < 0 && q * d != n) q -= 1;
+  return q;
+}
+
+}  // namespace
+
+Rational simplest_rational_between(const Rational& lo, const Rational& hi) {
+  if (hi < lo) throw std::invalid_argument("simplest_rational_between: empty interval");
+  if (sign_of(lo) <= 0 && sign_of(hi) >= 0) return Rational(0);
+  if (sign_of(hi) < 0) return -simplest_rational_between(-hi, -lo);
+  const Integer f = floor_of(lo);
+  if (Rational(f) == lo) return lo;
+  if (Rational(f + 1) <= hi) return Rational(f + 1);
+  // lo, hi in (f, f + 1): f + 1 / x with x simplest in [1 / (hi - f), 1 / (lo - f)].
+  return Rational(f) + Rational(1) / simplest_rational_between(Rational(1) / (hi - Rational(f)),
+                                                               Rational(1) / (lo - Rational(f)));
+}
+
+std::vector<RootBracket> isolate_roots(const PowerPolynomial& p_in, const Rational& lo, const Rational& hi) {
+  PowerPolynomial p = p_in;
+  trim(p);
+  if (p.empty()) throw std::invalid_argument("isolate_roots: zero polynomial");
+  const PowerPolynomial q = squarefree(p);
+  std::vector<RootBracket> out;
+  if (sign_of(evaluate_power(q, lo)) == 0) out.push_back({lo, lo});
+  if (lo < hi) isolate_in(q, sturm_sequence(q), lo, hi, out);
+  return out;
+}
+
+RootBracket refine_root(const PowerPolynomial& p, RootBracket b, const Rational& width) {
+  if (b.lo == b.hi) return b;
+  // The root r is simple for the squarefree part q, alone in (lo, hi) and q(hi) != 0
+  // (q(lo) may vanish: a neighbouring exact root): q has the sign of q(hi) on (r, hi].
+  const PowerPolynomial q = squarefree(p);
+  const int s_hi = sign_of(evaluate_power(q, b.hi));
+  while (b.hi - b.lo > width) {
+    const Rational mid = (b.lo + b.hi) / 2;
+    const int s_mid = sign_of(evaluate_power(q, mid));
+    if (s_mid == 0) return {mid, mid};
+    if (s_mid == s_hi) b.hi = mid; else b.lo = mid;
+  }
+  const Rational guess = simplest_rational_between(b.lo, b.hi);
+  if (sign_of(evaluate_power(q, guess)) == 0) return {guess, guess};
+  return b;
+}
+
+int sign_at_root(const PowerPolynomial& p, const RootBracket& bracket, const PowerPolynomial& h_in) {
+  PowerPolynomial h = h_in;
+  trim(h);
+  if (h.empty()) return 0;
+  if (bracket.lo == bracket.hi) return sign_of(evaluate_power(h, bracket.lo));
+  // Common roots of p and h inside the bracket can only be the isolated root itself.
+  const PowerPolynomial g = polynomial_gcd(p, h);
+  if (g.size() > 1 && count_roots(g, bracket.lo, bracket.hi) > 0) return 0;
+  // h(r) != 0 now: shrink the bracket until h has no root in (lo, hi], where r lies.
+  RootBracket b = bracket;
+  while (count_roots(h, b.lo, b.hi) != 0) {
+    b = refine_root(p, b, (b.hi - b.lo) / 2);
+    if (b.lo == b.hi) break;
+  }
+  return sign_of(evaluate_power(h, b.hi));
 }
 
 }  // namespace certmesh

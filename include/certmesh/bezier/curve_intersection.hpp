@@ -30,7 +30,9 @@
 // interiors at non-dyadic parameters, and the same arc under different parameterisations
 // with the same end points (e.g. c(t^2) against c(t)): Undecided at max_depth, or when
 // more than 4096 pairs are alive on one level.
-// Two straight segments (degree 1) are decided exactly by geom/segment.hpp.
+// Two straight segments (degree 1) are decided exactly by geom/segment.hpp; a straight
+// segment (degree 1, or elevated from degree 1) against a curve not on its line is
+// decided exactly by intersect_segment_curve (tangencies included).
 //
 // Result: Intersect (with the pair, and the exact point when one is known) as soon as one
 // is found; else Undecided if any pair stayed open; else MeetAtSharedEndpoints if the
@@ -66,6 +68,15 @@ struct CurveIntersection {
 
 // Both curves need >= 2 poles, not all equal (InputError). Degrees may differ.
 CurveIntersection intersect(const BezierCurve& a, const BezierCurve& b, int max_depth = 24);
+
+// Exact answer for the segment p -> q (as the first curve, parameter s) against c (second,
+// parameter t): the roots of f(t) = cross(q - p, c(t) - p) in [0, 1] are isolated (Sturm)
+// and each is kept iff 0 <= s(t) <= 1 there, decided exactly (polynomial.hpp); joints are
+// common end points. Irrational roots are bracketed to width <= 2^-max_depth (s too when
+// it is monotone there, else [0, 1]). nullopt when c lies on the line through p and q.
+// Never Undecided; tangent_at_joint is never set (a tangent joint is decided too).
+std::optional<CurveIntersection> intersect_segment_curve(const Point2& p, const Point2& q, const BezierCurve& c,
+                                                         int max_depth = 24);
 
 enum class SelfIntersectionKind { Simple, Intersect, Undecided };
 

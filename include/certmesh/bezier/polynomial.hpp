@@ -42,4 +42,22 @@ struct RootBracket {
 std::optional<RootBracket> first_root(const PowerPolynomial& p, const Rational& lo, const Rational& hi,
                                       const Rational& width);
 
+// The rational with the smallest denominator (then numerator) in [lo, hi], lo <= hi
+// (continued fractions).
+Rational simplest_rational_between(const Rational& lo, const Rational& hi);
+
+// All distinct roots of p (nonzero) in [lo, hi], increasing, each alone in its bracket:
+// exact (lo == hi) when a bisection point or end hits it, otherwise in the open interval
+// (lo, hi) where the squarefree part of p changes sign exactly once.
+std::vector<RootBracket> isolate_roots(const PowerPolynomial& p, const Rational& lo, const Rational& hi);
+
+// Halves an isolating bracket of a root of p (as returned by isolate_roots) until it is
+// exact or at most `width` wide; then tries the simplest rational in the bracket, so that
+// rational roots with small denominators (1/3, 2/7) come out exact.
+RootBracket refine_root(const PowerPolynomial& p, RootBracket bracket, const Rational& width);
+
+// Sign (-1, 0, +1) of h at the root of p isolated by `bracket` (exact: 0 only when h
+// vanishes there, decided through gcd(p, h)). h may be any polynomial ({} gives 0).
+int sign_at_root(const PowerPolynomial& p, const RootBracket& bracket, const PowerPolynomial& h);
+
 }  // namespace certmesh
