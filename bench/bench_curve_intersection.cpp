@@ -1,6 +1,6 @@
 // Benchmark of the exact curve tests the mesher runs for all curve pairs: intersect() on
 // typical configurations (far apart, near but disjoint, shared end point, crossing,
-// interior tangency), self_intersection() and regularity(), on cubic curves with small
+// line tangency), self_intersection() and regularity(), on cubic curves with small
 // rational coordinates. Prints integer microseconds per call (std::chrono); a program,
 // never a test.
 #include "certmesh/bezier/curve_intersection.hpp"
@@ -65,7 +65,7 @@ int main() {
       {"intersect shared end point (joint)", [&] { return static_cast<int>(intersect(arch, next).kind); }},
       {"intersect line crossing cubic", [&] { return static_cast<int>(intersect(arch, line).kind); }},
       {"intersect cubic crossing cubic", [&] { return static_cast<int>(intersect(arch, BezierCurve({P(0, 2), P(1, 0), P(3, 0), P(4, 2)})).kind); }},
-      {"intersect tangency at t=3/5 (undecided, depth 24)", [&] { return static_cast<int>(intersect(bowl, flat).kind); }},
+      {"intersect line tangent to parabola (exact path)", [&] { return static_cast<int>(intersect(bowl, flat).kind); }},
       {"self_intersection loop cubic", [&] { return static_cast<int>(self_intersection(loop).kind); }},
       {"self_intersection simple arch", [&] { return static_cast<int>(self_intersection(arch).kind); }},
       {"regularity random cubic", [&] { k = (k + 1) % 64; return static_cast<int>(regularity(random_near[k]).status); }},
