@@ -4,3 +4,4 @@ executable('bench_predicates', 'bench_predicates.cpp', dependencies : [geom_dep]
 executable('bench_curve_intersection', 'bench_curve_intersection.cpp', dependencies : [bezier_dep])
 executable('bench_certify', 'bench_certify.cpp', dependencies : [quality_dep])
 executable('gen_wavy_pslg', 'gen_wavy_pslg.cpp', dependencies : [io_dep])
+executable('bench_pslg', 'bench_pslg.cpp', dependencies : [pipeline_dep, io_dep])
