@@ -14,6 +14,7 @@
 #include "certmesh/bezier/barycentric_extension.hpp"
 #include "certmesh/quality/element_certificate.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -43,12 +44,17 @@ std::vector<BezierTriangle> make_elements(int n, int count, int amplitude, std::
   return out;
 }
 
+// Best of 5 runs: the machine is shared, the minimum is the least disturbed run.
 template <class F>
 long long nanoseconds_per_op(int count, F f) {
-  const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < count; ++i) f(i);
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count();
-  return ns / count;
+  long long best = -1;
+  for (int run = 0; run < 5; ++run) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < count; ++i) f(i);
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count();
+    if (best < 0 || ns < best) best = ns;
+  }
+  return best / count;
 }
 
 void print_us(long long ns) { std::printf(" %6lld.%01lld", ns / 1000, (ns % 1000) / 100); }
@@ -71,22 +77,20 @@ int main(int argc, char** argv) {
     const long long t_nets = nanoseconds_per_op(count, [&](int i) { nets[i] = integer_jacobian_nets(elements[i]); });
     int sj_holds = 0, mips_holds = 0;
     std::size_t max_subnets = 0;
-    const long long t_sj = nanoseconds_per_op(count, [&](int i) {
-      const CertifiedAnswer a = scaled_jacobian_at_least(nets[i], rho);
+    for (int i = 0; i < count; ++i) {
+      const CertifiedAnswer a = scaled_jacobian_at_least(nets[i], rho), b = mips_at_most(nets[i], mu);
       sj_holds += a.answer == Certainty::Holds;
-      if (a.subnets > max_subnets) max_subnets = a.subnets;
-    });
-    const long long t_mips = nanoseconds_per_op(count, [&](int i) {
-      const CertifiedAnswer a = mips_at_most(nets[i], mu);
-      mips_holds += a.answer == Certainty::Holds;
-      if (a.subnets > max_subnets) max_subnets = a.subnets;
-    });
+      mips_holds += b.answer == Certainty::Holds;
+      max_subnets = std::max({max_subnets, a.subnets, b.subnets});
+    }
+    const long long t_sj = nanoseconds_per_op(count, [&](int i) { (void)scaled_jacobian_at_least(nets[i], rho); });
+    const long long t_mips = nanoseconds_per_op(count, [&](int i) { (void)mips_at_most(nets[i], mu); });
     const long long t_both = nanoseconds_per_op(count, [&](int i) {
       const IntegerJacobianNets j = integer_jacobian_nets(elements[i]);
       (void)scaled_jacobian_at_least(j, rho);
       (void)mips_at_most(j, mu);
     });
-    const int certify_count = count < 50 ? count : 50;
+    const int certify_count = count < 20 ? count : 20;
     const long long t_cert = nanoseconds_per_op(certify_count, [&](int i) { (void)certify_element(nets[i]); });
     std::printf("%3d ", n);
     print_us(t_nets);

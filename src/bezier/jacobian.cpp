@@ -6,7 +6,12 @@
 
 #include <boost/multiprecision/integer.hpp>
 
+#include <cstdint>
+#include <type_traits>
+
 namespace certmesh {
+
+static_assert(sizeof(long) == 8, "the __int128 fast path converts through long (mpz_get_si)");
 
 namespace {
 
@@ -46,42 +51,109 @@ BezierTriangle derivative_v(const BezierTriangle& p) {
   return derivative_net(p, true, [&](const Point2& a, const Point2& b) { return n * (a - b); });
 }
 
+namespace {
+
+// det and Q raw sums (times C(g), without the cofactors) over integer derivative nets of
+// value type V: Integer in general, __int128 when the bit lengths allow (see below).
+template <class V>
+struct Vec {
+  V x, y;
+};
+
+template <class V>
+V weight_as(const ProductTerm& t) {
+  if constexpr (std::is_same_v<V, Integer>) return t.weight;
+  else return static_cast<V>(t.small_weight);
+}
+
+template <class V>
+void raw_products(const BernsteinTriangle<Vec<V>>& du, const BernsteinTriangle<Vec<V>>& dv,
+                  const ProductTable& table, std::vector<V>& det, std::vector<V>& q) {
+  det.assign(table.result_multinomial.size(), V(0));
+  q.assign(table.result_multinomial.size(), V(0));
+  for (const ProductTerm& t : table.terms) {
+    const Vec<V>& ur = du.net[t.r];
+    const Vec<V>& vr = dv.net[t.r];
+    const Vec<V>& us = du.net[t.s];
+    const Vec<V>& vs = dv.net[t.s];
+    const V w = weight_as<V>(t);
+    det[t.g] += w * (ur.x * vs.y - ur.y * vs.x);
+    q[t.g] += w * (ur.x * (us.x - vs.x) + ur.y * (us.y - vs.y) + vr.x * vs.x + vr.y * vs.y);
+  }
+}
+
+Integer from_int128(__int128 v) {
+  if (v >= INT64_MIN && v <= INT64_MAX) return Integer(static_cast<long>(v));
+  const bool negative = v < 0;
+  unsigned __int128 m = negative ? static_cast<unsigned __int128>(-(v + 1)) + 1 : static_cast<unsigned __int128>(v);
+  Integer r = Integer(static_cast<unsigned long>(m >> 64)) << 64;
+  r += Integer(static_cast<unsigned long>(m));
+  return negative ? Integer(-r) : r;
+}
+
+std::size_t bits_of(const Integer& z) { return z.is_zero() ? 0 : boost::multiprecision::msb(abs(z)) + 1; }
+
+std::size_t bits_of(std::size_t v) {
+  std::size_t b = 0;
+  while (v > 0) { ++b; v >>= 1; }
+  return b;
+}
+
+}  // namespace
+
 IntegerJacobianNets integer_jacobian_nets(const BezierTriangle& p) {
   require_map(p, "integer_jacobian_nets");
   Integer common = 1;
-  for (const Point2& c : p.net) {
-    common = boost::multiprecision::lcm(common, denominator_of(c.x));
-    common = boost::multiprecision::lcm(common, denominator_of(c.y));
-  }
+  for (const Point2& c : p.net)
+    for (const Rational* v : {&c.x, &c.y}) {
+      const Integer den = denominator_of(*v);
+      if (den != 1 && den != common) common = boost::multiprecision::lcm(common, den);
+    }
   BernsteinTriangle<IntVec> ip{p.degree, {}};
   ip.net.reserve(p.net.size());
-  for (const Point2& c : p.net)
-    ip.net.push_back({numerator_of(c.x) * (common / denominator_of(c.x)),
-                      numerator_of(c.y) * (common / denominator_of(c.y))});
-  const auto diff = [](const IntVec& a, const IntVec& b) { return IntVec{a.x - b.x, a.y - b.y}; };
-  const BernsteinTriangle<IntVec> du = derivative_net(ip, false, diff);
-  const BernsteinTriangle<IntVec> dv = derivative_net(ip, true, diff);
-
-  // Pair the two derivatives at each index so that one pass gives both det and Q.
-  struct Pair {
-    const IntVec* u;
-    const IntVec* v;
+  std::size_t point_bits = 0;
+  const auto scaled = [&](const Rational& v) {
+    const Integer den = denominator_of(v);
+    Integer z = den == common ? numerator_of(v) : Integer(numerator_of(v) * (common / den));
+    point_bits = std::max(point_bits, bits_of(z));
+    return z;
   };
-  BernsteinTriangle<Pair> duv{du.degree, {}};
-  for (std::size_t r = 0; r < du.net.size(); ++r) duv.net.push_back({&du.net[r], &dv.net[r]});
-
-  std::vector<Integer> det = bernstein_product_raw<Integer>(duv, duv, [](const Pair& a, const Pair& b) {
-    return a.u->x * b.v->y - a.u->y * b.v->x;
-  });
-  std::vector<Integer> q = bernstein_product_raw<Integer>(duv, duv, [](const Pair& a, const Pair& b) {
-    return a.u->x * (b.u->x - b.v->x) + a.u->y * (b.u->y - b.v->y) + a.v->x * b.v->x + a.v->y * b.v->y;
-  });
-  const ProductTable& table = product_table(du.degree, du.degree);
-  for (std::size_t g = 0; g < det.size(); ++g) {
-    det[g] *= table.cofactor[g];
-    q[g] *= table.cofactor[g];
+  for (const Point2& c : p.net) {
+    Integer x = scaled(c.x);
+    ip.net.push_back({std::move(x), scaled(c.y)});
   }
-  const int d = 2 * du.degree;
+  const ProductTable& table = product_table(p.degree - 1, p.degree - 1);
+
+  // Fast path: a derivative component has at most point_bits + 1 bits; a raw sum has at most
+  // terms.size() summands, each a weight times up to 6 products of two components; times
+  // the cofactor. When that bound fits in 126 bits everything is exact in __int128.
+  std::vector<Integer> det, q;
+  const std::size_t need = 2 * (point_bits + 1) + table.weight_bits + bits_of(6 * table.terms.size()) + table.cofactor_bits;
+  if (need <= 126 && point_bits <= 62 && table.weight_bits <= 62 && table.cofactor_bits <= 62) {
+    using Wide = __int128;
+    BernsteinTriangle<Vec<Wide>> ipw{p.degree, {}};
+    for (const IntVec& c : ip.net) ipw.net.push_back({c.x.convert_to<long>(), c.y.convert_to<long>()});  // mpz_get_si
+    const auto diff = [](const Vec<Wide>& a, const Vec<Wide>& b) { return Vec<Wide>{a.x - b.x, a.y - b.y}; };
+    std::vector<Wide> wd, wq;
+    raw_products(derivative_net(ipw, false, diff), derivative_net(ipw, true, diff), table, wd, wq);
+    det.reserve(wd.size());
+    q.reserve(wq.size());
+    for (std::size_t g = 0; g < wd.size(); ++g) {
+      const Wide cof = table.small_cofactor[g];
+      det.push_back(from_int128(wd[g] * cof));
+      q.push_back(from_int128(wq[g] * cof));
+    }
+  } else {
+    BernsteinTriangle<Vec<Integer>> ipz{p.degree, {}};
+    for (const IntVec& c : ip.net) ipz.net.push_back({c.x, c.y});
+    const auto diff = [](const Vec<Integer>& a, const Vec<Integer>& b) { return Vec<Integer>{a.x - b.x, a.y - b.y}; };
+    raw_products(derivative_net(ipz, false, diff), derivative_net(ipz, true, diff), table, det, q);
+    for (std::size_t g = 0; g < det.size(); ++g) {
+      det[g] *= table.cofactor[g];
+      q[g] *= table.cofactor[g];
+    }
+  }
+  const int d = 2 * (p.degree - 1);
   const Integer n2 = Integer(p.degree) * p.degree;
   return {{d, std::move(det)}, {d, std::move(q)}, Rational(table.common_multiple * common * common, n2)};
 }

@@ -5,6 +5,7 @@
 
 #include <boost/multiprecision/integer.hpp>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -30,7 +31,13 @@ std::unique_ptr<ProductTable> build_table(int m1, int m2) {
       t->result_multinomial.push_back(triangle_multinomial(d, i, j));
       t->common_multiple = boost::multiprecision::lcm(t->common_multiple, t->result_multinomial.back());
     }
-  for (const Integer& c : t->result_multinomial) t->cofactor.push_back(t->common_multiple / c);
+  const auto bits = [](const Integer& z) { return z.is_zero() ? std::size_t{0} : boost::multiprecision::msb(z) + 1; };
+  const auto small = [&](const Integer& z) { return bits(z) <= 62 ? z.convert_to<long>() : 0L; };
+  for (const Integer& c : t->result_multinomial) {
+    t->cofactor.push_back(t->common_multiple / c);
+    t->small_cofactor.push_back(small(t->cofactor.back()));
+    t->cofactor_bits = std::max(t->cofactor_bits, bits(t->cofactor.back()));
+  }
   for (int gi = d; gi >= 0; --gi)
     for (int gj = d - gi; gj >= 0; --gj)
       for (int ri = std::max(0, gi - m2); ri <= std::min(gi, m1); ++ri)
@@ -40,7 +47,9 @@ std::unique_ptr<ProductTable> build_table(int m1, int m2) {
           t->terms.push_back({static_cast<std::uint32_t>(triangle_net_index(m1, ri, rj)),
                               static_cast<std::uint32_t>(triangle_net_index(m2, si, sj)),
                               static_cast<std::uint32_t>(triangle_net_index(d, gi, gj)),
-                              triangle_multinomial(m1, ri, rj) * triangle_multinomial(m2, si, sj)});
+                              triangle_multinomial(m1, ri, rj) * triangle_multinomial(m2, si, sj), 0L});
+          t->terms.back().small_weight = small(t->terms.back().weight);
+          t->weight_bits = std::max(t->weight_bits, bits(t->terms.back().weight));
         }
   return t;
 }

@@ -24,6 +24,7 @@ struct ProductTerm {
   std::uint32_t s;  // storage index in the degree-m2 net
   std::uint32_t g;  // storage index in the degree-(m1+m2) net
   Integer weight;   // C(m1; r) C(m2; s)
+  long small_weight;  // the same when it fits in 62 bits, else 0 (integer fast paths)
 };
 
 struct ProductTable {
@@ -32,6 +33,8 @@ struct ProductTable {
   std::vector<Integer> result_multinomial;  // C(m1+m2; g) by storage index of g
   Integer common_multiple;                  // lcm of all C(m1+m2; g)
   std::vector<Integer> cofactor;            // common_multiple / C(m1+m2; g)
+  std::vector<long> small_cofactor;         // the same when they fit in 62 bits, else 0
+  std::size_t weight_bits = 0, cofactor_bits = 0;  // largest bit lengths of the above
 };
 
 // The table for degrees m1, m2 >= 0 (InputError otherwise); built once, then shared.
