@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <random>
+#include <set>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -12,7 +13,11 @@
 #include "certmesh/exact/error.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/io/atomic_file.hpp"
+#include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/io/curve_json.hpp"
+#include "certmesh/io/gmsh_msh.hpp"
+#include "certmesh/io/lagrange_triangle.hpp"
 #include "certmesh/io/json.hpp"
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/io/sha256.hpp"
@@ -457,4 +462,415 @@ TEST_CASE("mesh json reader validates and names the line") {
     CHECK(!msg.empty());
     for (const std::string& word : c.must_mention) CHECK(contains(msg, word));
   }
+}
+
+// ---------------------------------------------------------------------------------------
+// Lagrange nodes (Gmsh/VTK order) and the exact Bernstein conversion
+
+TEST_CASE("lagrange node order follows the Gmsh/VTK rule") {
+  using Idx = std::array<int, 3>;
+  // Gmsh MTriangle6: 3 on edge 0-1, 4 on edge 1-2, 5 on edge 2-0.
+  CHECK(io::lagrange_node_order(2) ==
+        std::vector<Idx>{{2, 0, 0}, {0, 2, 0}, {0, 0, 2}, {1, 1, 0}, {0, 1, 1}, {1, 0, 1}});
+  // Cubic: edges stepped from their first vertex, then the centre.
+  CHECK(io::lagrange_node_order(3) ==
+        std::vector<Idx>{{3, 0, 0}, {0, 3, 0}, {0, 0, 3}, {2, 1, 0}, {1, 2, 0}, {0, 2, 1},
+                         {0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {1, 1, 1}});
+  // Quartic interior: a linear triangle whose corners sit next to v0, v1, v2.
+  const auto q = io::lagrange_node_order(4);
+  CHECK(q[12] == Idx{2, 1, 1});
+  CHECK(q[13] == Idx{1, 2, 1});
+  CHECK(q[14] == Idx{1, 1, 2});
+  for (int n = 1; n <= io::kMaxLagrangeOrder; ++n) {
+    const auto order = io::lagrange_node_order(n);
+    REQUIRE(order.size() == triangle_net_size(n));
+    std::set<Idx> seen(order.begin(), order.end());
+    CHECK(seen.size() == order.size());
+    for (const Idx& ijk : order) CHECK(ijk[0] + ijk[1] + ijk[2] == n);
+    // Edge l's inner nodes lie on edge l (the barycentric of the opposite vertex is 0).
+    for (int l = 0; l < 3; ++l)
+      for (int s = 0; s < n - 1; ++s) CHECK(order[static_cast<std::size_t>(3 + l * (n - 1) + s)][(l + 2) % 3] == 0);
+    if (n >= 3) {
+      for (std::size_t p = 3 * static_cast<std::size_t>(n); p < order.size(); ++p)
+        CHECK(std::min({order[p][0], order[p][1], order[p][2]}) >= 1);
+    }
+    const auto line = io::lagrange_line_order(n);
+    CHECK(line.front() == 0);
+    CHECK(line[1] == n);
+  }
+  CHECK_THROWS_AS(io::lagrange_node_order(7), InputError);
+}
+
+namespace {
+
+Rational small_dyadic(std::mt19937& rng, int bits) {
+  return Rational(static_cast<long long>(rng() % 201) - 100, 1LL << bits);
+}
+
+BezierTriangle random_triangle(std::mt19937& rng, int n) {
+  BezierTriangle t{n, {}};
+  for (std::size_t k = 0; k < triangle_net_size(n); ++k)
+    t.net.push_back(Point2{random_rational(rng), random_rational(rng)});
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("lagrange nodes are the map's values and convert back exactly") {
+  std::mt19937 rng(99);
+  for (int n = 1; n <= io::kMaxLagrangeOrder; ++n) {
+    // An affine map's nodes are the equispaced points of its triangle.
+    const Point2 a{Rational(1, 3), Rational(-2)}, b{Rational(5), Rational(1, 7)}, c{Rational(-1), Rational(4)};
+    const auto nodes = io::lagrange_nodes(linear_triangle(a, b, c, n));
+    const auto order = io::lagrange_node_order(n);
+    for (std::size_t p = 0; p < nodes.size(); ++p) {
+      const Point2 expect = Rational(order[p][0], n) * a + Rational(order[p][1], n) * b +
+                            Rational(order[p][2], n) * c;
+      CHECK(nodes[p] == expect);
+    }
+    for (int round = 0; round < 5; ++round) {
+      const BezierTriangle t = random_triangle(rng, n);
+      const auto values = io::lagrange_nodes(t);
+      for (std::size_t p = 0; p < values.size(); ++p)
+        CHECK(values[p] == evaluate(t, Bary{Rational(order[p][0], n), Rational(order[p][1], n),
+                                            Rational(order[p][2], n)}));
+      const BezierTriangle back = io::bernstein_from_lagrange(n, values);
+      CHECK(back.degree == n);
+      CHECK(back.net == t.net);
+    }
+  }
+  CHECK_THROWS_AS(io::bernstein_from_lagrange(2, std::vector<Point2>(5)), InputError);
+}
+
+// ---------------------------------------------------------------------------------------
+// Gmsh MSH
+
+namespace {
+
+// A conforming k x k grid of squares split into triangles (CCW), order n, with shared
+// control points moved by random dyadic offsets; curve 0 along the bottom (with the
+// curve's direction), curve 3 along the left side (against it).
+Mesh grid_mesh(std::mt19937& rng, int k, int n, int offset_bits) {
+  Mesh m;
+  m.order = n;
+  std::map<Point2, std::size_t> index;
+  auto point_id = [&](const Point2& p) {
+    auto [it, fresh] = index.emplace(p, m.points.size());
+    if (fresh) m.points.push_back(p);
+    return it->second;
+  };
+  auto add_triangle = [&](Point2 a, Point2 b, Point2 c, int region) {
+    MeshElement e;
+    e.region = region;
+    for (const Point2& p : linear_triangle(a, b, c, n).net) e.nodes.push_back(point_id(p));
+    m.triangles.push_back(std::move(e));
+  };
+  for (int y = 0; y < k; ++y)
+    for (int x = 0; x < k; ++x) {
+      const Point2 p00{Rational(x), Rational(y)}, p10{Rational(x + 1), Rational(y)};
+      const Point2 p01{Rational(x), Rational(y + 1)}, p11{Rational(x + 1), Rational(y + 1)};
+      const int region = x < k / 2 ? 0 : 5;
+      add_triangle(p00, p10, p11, region);  // edge 0 is the bottom side of the square
+      add_triangle(p00, p11, p01, region);  // edge 2 runs down the left side
+      if (y == 0) m.curve_edges.push_back({0, Rational(x, k), Rational(x + 1, k), m.triangles.size() - 2, 0});
+      if (x == 0) m.curve_edges.push_back({3, Rational(y, k), Rational(y + 1, k), m.triangles.size() - 1, 2});
+    }
+  for (Point2& p : m.points) {
+    p.x += small_dyadic(rng, offset_bits);
+    p.y += small_dyadic(rng, offset_bits);
+  }
+  return m;
+}
+
+std::string msh_text(const Mesh& m, int version) {
+  std::ostringstream s;
+  io::MshWriteOptions options;
+  options.version = version;
+  io::write_msh(s, m, options);
+  return s.str();
+}
+
+Rational abs_of(const Rational& r) { return r < 0 ? -r : r; }
+
+// Elementwise |a - b| <= tol for two meshes of the same structure (as Bernstein nets).
+void check_close_meshes(const Mesh& written, const Mesh& read, const Rational& tol) {
+  REQUIRE(read.order == written.order);
+  REQUIRE(read.triangles.size() == written.triangles.size());
+  for (std::size_t t = 0; t < written.triangles.size(); ++t) {
+    const BezierTriangle a = written.element(t), b = read.element(t);
+    REQUIRE(a.net.size() == b.net.size());
+    for (std::size_t q = 0; q < a.net.size(); ++q) {
+      CHECK(abs_of(a.net[q].x - b.net[q].x) <= tol);
+      CHECK(abs_of(a.net[q].y - b.net[q].y) <= tol);
+    }
+    CHECK(read.triangles[t].region == (written.triangles[t].region == 0 ? 1 : 2));
+  }
+}
+
+// The same elements in any order (Gmsh renumbers elements when it saves), matched by
+// control nets within tol; regions map 0 -> physical group 1, 5 -> 2.
+void check_same_elements_any_order(const Mesh& written, const Mesh& read, const Rational& tol) {
+  REQUIRE(read.order == written.order);
+  REQUIRE(read.triangles.size() == written.triangles.size());
+  std::vector<bool> used(read.triangles.size(), false);
+  for (std::size_t t = 0; t < written.triangles.size(); ++t) {
+    const BezierTriangle a = written.element(t);
+    bool found = false;
+    for (std::size_t r = 0; r < read.triangles.size() && !found; ++r) {
+      if (used[r]) continue;
+      const BezierTriangle b = read.element(r);
+      bool close = true;
+      for (std::size_t q = 0; q < a.net.size() && close; ++q)
+        close = abs_of(a.net[q].x - b.net[q].x) <= tol && abs_of(a.net[q].y - b.net[q].y) <= tol;
+      if (close) {
+        used[r] = true;
+        found = true;
+        CHECK(read.triangles[r].region == (written.triangles[t].region == 0 ? 1 : 2));
+      }
+    }
+    CHECK(found);
+  }
+}
+
+std::size_t count_distinct_lagrange_nodes(const Mesh& m) {
+  std::set<Point2> all;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (const Point2& p : io::lagrange_nodes(m.element(t))) all.insert(p);
+  return all.size();
+}
+
+}  // namespace
+
+TEST_CASE("msh 4.1 and 2.2 round trips: exact for dyadic nodes, within the digits otherwise") {
+  std::mt19937 rng(2026);
+  for (int n = 1; n <= io::kMaxLagrangeOrder; ++n) {
+    for (int version : {4, 2}) {
+      const Mesh m = grid_mesh(rng, 3, n, 3);
+      const std::string text = msh_text(m, version);
+      CHECK(text == msh_text(m, version));  // deterministic
+      const Mesh back = io::parse_msh(text, "rt.msh");
+      INFO("order ", n, " version ", version);
+      // Nodes are exact in 17 digits when n is a power of two (dyadic values).
+      const bool exact = (n == 1 || n == 2 || n == 4);
+      check_close_meshes(m, back, exact ? Rational(0) : Rational(1, 1000000000000LL));
+    }
+  }
+}
+
+TEST_CASE("msh writer: counts, types, physical groups, shared nodes") {
+  std::mt19937 rng(5);
+  for (int n = 1; n <= io::kMaxLagrangeOrder; ++n) {
+    const Mesh m = grid_mesh(rng, 2, n, 4);
+    const std::string text = msh_text(m, 2);
+    std::istringstream in(text);
+    std::string line;
+    std::size_t nodes = 0, elements = 0;
+    std::map<int, std::size_t> by_type;
+    while (std::getline(in, line)) {
+      if (line == "$Nodes") {
+        in >> nodes;
+      } else if (line == "$Elements") {
+        in >> elements;
+        for (std::size_t e = 0; e < elements; ++e) {
+          long long tag, type;
+          in >> tag >> type;
+          std::getline(in, line);
+          ++by_type[static_cast<int>(type)];
+        }
+      }
+    }
+    CHECK(nodes == count_distinct_lagrange_nodes(m));
+    CHECK(elements == m.triangles.size() + m.curve_edges.size());
+    CHECK(by_type[io::gmsh_triangle_type(n)] == m.triangles.size());
+    CHECK(by_type[io::gmsh_line_type(n)] == m.curve_edges.size());
+    CHECK(contains(text, "2 1 \"region 0\""));
+    CHECK(contains(text, "2 2 \"region 5\""));
+    CHECK(contains(text, "1 1 \"curve 0\""));
+    CHECK(contains(text, "1 4 \"curve 3\""));
+  }
+  const int types[] = {2, 9, 21, 23, 25, 42};
+  const int lines[] = {1, 8, 26, 27, 28, 62};
+  for (int n = 1; n <= 6; ++n) {
+    CHECK(io::gmsh_triangle_type(n) == types[n - 1]);
+    CHECK(io::gmsh_line_type(n) == lines[n - 1]);
+  }
+}
+
+TEST_CASE("msh line elements carry the curve's nodes in the curve's direction") {
+  std::mt19937 rng(8);
+  const int n = 3;
+  const Mesh m = grid_mesh(rng, 2, n, 4);
+  const Mesh back = io::parse_msh(msh_text(m, 4), "l.msh");
+  const std::string text = msh_text(m, 2);
+  // Parse node coordinates and line elements of the 2.2 text; each line element's nodes
+  // must be the edge curve evaluated at t = 0, 1, 1/3, 2/3 along the input curve direction.
+  std::istringstream in(text);
+  std::string line;
+  std::map<long long, std::pair<Rational, Rational>> coords;
+  int checked = 0;
+  while (std::getline(in, line)) {
+    if (line == "$Nodes") {
+      std::size_t count;
+      in >> count;
+      for (std::size_t i = 0; i < count; ++i) {
+        long long id;
+        std::string x, y, z;
+        in >> id >> x >> y >> z;
+        coords[id] = {parse_rational(x), parse_rational(y)};
+      }
+    }
+    if (line == "$Elements") {
+      std::size_t count;
+      in >> count;
+      for (std::size_t e = 0; e < count; ++e) {
+        long long tag, type, ntags, phys, ent;
+        in >> tag >> type >> ntags >> phys >> ent;
+        std::vector<long long> ids(type == io::gmsh_line_type(n) ? n + 1 : triangle_net_size(n));
+        for (auto& id : ids) in >> id;
+        if (type != io::gmsh_line_type(n)) continue;
+        const CurveEdge& ce = m.curve_edges[static_cast<std::size_t>(tag) - m.triangles.size() - 1];
+        CHECK(phys == static_cast<long long>(ce.curve) + 1);
+        BezierCurve edge = edge_curve(m.element(ce.triangle), ce.edge);
+        if (ce.t1 < ce.t0) edge = reversed(edge);
+        const auto order = io::lagrange_line_order(n);
+        for (std::size_t q = 0; q < ids.size(); ++q) {
+          const Point2 expect = evaluate(edge, Rational(order[q], n));
+          CHECK(abs_of(coords[ids[q]].first - expect.x) < Rational(1, 1000000000000LL));
+          CHECK(abs_of(coords[ids[q]].second - expect.y) < Rational(1, 1000000000000LL));
+        }
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked == static_cast<int>(m.curve_edges.size()));
+  CHECK(back.triangles.size() == m.triangles.size());
+}
+
+TEST_CASE("msh reader: bad files give errors with the line") {
+  const std::string head41 = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  const std::string head22 = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  const std::string nodes22 = "$Nodes\n3\n1 0 0 0\n2 1 0 0\n3 0 1 0\n$EndNodes\n";
+  struct Bad {
+    std::string text;
+    std::vector<std::string> must_mention;
+  };
+  const std::vector<Bad> cases = {
+      {"$MeshFormat\n4.1 1 8\n$EndMeshFormat\n", {"b.msh:2:", "binary"}},
+      {"$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", {"b.msh:2:", "version 3.0"}},
+      {head22 + nodes22 + "$Elements\n1\n1 3 2 1 1 1 2 3 3\n$EndElements\n", {"b.msh:12:", "type 3"}},
+      {head22 + nodes22 + "$Elements\n1\n1 2 2 1 1 1 2 4\n$EndElements\n", {"b.msh:12:", "node 4"}},
+      {head22 + nodes22 + "$Elements\n1\n1 2 2 1 1 1 2\n$EndElements\n", {"b.msh:12:", "needs 3 nodes"}},
+      {head22 + "$Nodes\n1\n1 0 0 0.5\n$EndNodes\n", {"b.msh:6:", "z = 0.5"}},
+      {head22 + "$Nodes\n1\n1 0 zero 0\n$EndNodes\n", {"b.msh:6:", "y coordinate"}},
+      {head22 + "$Nodes\n2\n1 0 0 0\n", {"end of file"}},
+      {head22 + nodes22 +
+           "$Elements\n2\n1 2 2 1 1 1 2 3\n2 9 2 1 1 1 2 3 1 2 3\n$EndElements\n",
+       {"b.msh:13:", "one element order"}},
+      {head22 + nodes22 + "$Elements\n1\n1 1 2 1 1 1 2\n$EndElements\n", {"no triangle"}},
+      {head41 + "$Nodes\n1 1 1 1\n2 1 0 1\n1\n0 0\n$EndNodes\n", {"b.msh:9:", "z coordinate"}},
+      {head41 + "$Nodes\n1 1 1 1\n3 1 0 1\n1\n0 0 0\n$EndNodes\n$Elements\n1 1 1 1\n3 1 4 1\n1 1 1 1 1\n$EndElements\n",
+       {"b.msh:12:", "volume"}},
+  };
+  for (const Bad& c : cases) {
+    const std::string msg = input_error_of([&] { io::parse_msh(c.text, "b.msh"); });
+    INFO(c.text, " -> ", msg);
+    CHECK(!msg.empty());
+    for (const std::string& word : c.must_mention) CHECK(contains(msg, word));
+  }
+}
+
+TEST_CASE("msh reader accepts other programs' files: parametric nodes, extra sections") {
+  // A 4.1 file as Gmsh writes it for a second-order triangle (one node block on a curve
+  // with parametric coordinates, an unknown section, a point element).
+  const std::string text =
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+      "$Comment\nanything here\n$EndComment\n"
+      "$Entities\n1 0 1 0\n1 0 0 0 0\n7 0 0 0 1 1 0 1 3 0\n$EndEntities\n"
+      "$Nodes\n2 6 1 6\n"
+      "1 9 1 2\n1\n4\n0 0 0 0\n0.5 0 0 0.5\n"
+      "2 7 0 4\n2\n3\n5\n6\n1 0 0\n0 1 0\n0.5 0.5 0\n0 0.5 0\n$EndNodes\n"
+      "$Elements\n2 2 1 2\n0 1 15 1\n1 1\n2 7 9 1\n2 1 2 3 4 5 6\n$EndElements\n";
+  const Mesh m = io::parse_msh(text, "g.msh");
+  REQUIRE(m.triangles.size() == 1);
+  CHECK(m.order == 2);
+  CHECK(m.triangles[0].region == 3);
+  const BezierTriangle t = m.element(0);
+  // Straight-sided: the Bernstein net is the equispaced grid of the corners.
+  CHECK(t.net == linear_triangle(Point2{Rational(0), Rational(0)}, Point2{Rational(1), Rational(0)},
+                                 Point2{Rational(0), Rational(1)}, 2).net);
+}
+
+TEST_CASE("gmsh itself reads our msh files (skipped when gmsh is not installed)") {
+  if (std::system("command -v gmsh > /dev/null 2>&1") != 0) {
+    MESSAGE("gmsh is not installed: skipping the gmsh cross-check (Debian package gmsh)");
+    return;
+  }
+  const fs::path dir = scratch_dir("gmsh");
+  std::mt19937 rng(64);
+  for (int n = 1; n <= io::kMaxLagrangeOrder; ++n) {
+    for (int version : {4, 2}) {
+      const Mesh m = grid_mesh(rng, 3, n, 4);
+      const fs::path in = dir / ("in" + std::to_string(n) + "_" + std::to_string(version) + ".msh");
+      const fs::path out = dir / ("out" + std::to_string(n) + "_" + std::to_string(version) + ".msh");
+      io::MshWriteOptions options;
+      options.version = version;
+      io::write_msh_file(in.string(), m, options);
+      // gmsh re-saves the mesh it read (no meshing: -0) in the other format version.
+      const std::string command = "gmsh " + in.string() + " -0 -format " +
+                                  (version == 4 ? "msh22" : "msh41") + " -o " + out.string() +
+                                  " > " + (dir / "log.txt").string() + " 2>&1";
+      INFO("order ", n, " version ", version, ": ", slurp(dir / "log.txt"));
+      REQUIRE(std::system(command.c_str()) == 0);
+      const Mesh back = io::read_msh(out.string());
+      CHECK(back.triangles.size() == m.triangles.size());
+      // Same elements (same node order, so same orientation), up to the printed digits.
+      check_same_elements_any_order(m, back, Rational(1, 1000000000000LL));
+      // And gmsh kept exactly our node count (nodes are shared, written once).
+      const std::string text = slurp(out);
+      std::istringstream s(text.substr(text.find("$Nodes")));
+      std::string word;
+      std::size_t count = 0;
+      s >> word;
+      if (version == 4) {
+        s >> count;  // 2.2 output: first the node count
+      } else {
+        std::size_t blocks;
+        s >> blocks >> count;
+      }
+      CHECK(count == count_distinct_lagrange_nodes(m));
+    }
+  }
+  // Jacobian signs: gmsh's AnalyseMeshQuality (minJ/maxJ) on a mildly curved grid must be
+  // positive for every element; a wrong node order would fold the elements. Offsets are
+  // below 100/2^14 < 0.0062, under 1/25 of the control point spacing 1/6 (offsets up to
+  // 0.1 do fold some order-4 elements, and gmsh reports those as negative).
+  for (int n = 1; n <= io::kMaxLagrangeOrder; ++n) {
+    const Mesh m = grid_mesh(rng, 3, n, 14);
+    const fs::path in = dir / "valid.msh";
+    io::write_msh_file(in.string(), m);
+    const fs::path script = dir / "quality.geo";
+    {
+      std::ofstream geo(script);
+      geo << "Merge \"" << in.string() << "\";\n"
+          << "Plugin(AnalyseMeshQuality).JacobianDeterminant = 1;\n"
+          << "Plugin(AnalyseMeshQuality).CreateView = 1;\n"
+          << "Plugin(AnalyseMeshQuality).Run;\n"
+          << "Save View[0] \"" << (dir / "minj.pos").string() << "\";\n";
+    }
+    const std::string command = "cd " + dir.string() + " && gmsh " + script.string() +
+                                " -0 -nopopup > " + (dir / "log.txt").string() + " 2>&1";
+    INFO("order ", n, ": ", slurp(dir / "log.txt"));
+    REQUIRE(std::system(command.c_str()) == 0);
+    const std::string pos = slurp(dir / "minj.pos");
+    std::size_t elements = 0, positive = 0;
+    for (std::size_t at = pos.find("ST("); at != std::string::npos; at = pos.find("ST(", at + 1)) {
+      const std::size_t brace = pos.find('{', at);
+      const std::size_t end = pos.find_first_of(",}", brace);
+      ++elements;
+      if (parse_rational(pos.substr(brace + 1, end - brace - 1)) > 0) ++positive;
+    }
+    CHECK(elements == m.triangles.size());
+    CHECK(positive == elements);
+  }
+  fs::remove_all(dir);
 }

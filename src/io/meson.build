@@ -6,6 +6,8 @@ io_sources = files(
   'read_file.cpp',
   'curve_json.cpp',
   'mesh_json.cpp',
+  'lagrange_triangle.cpp',
+  'gmsh_msh.cpp',
   'triangle_files.cpp',
   'svg_xml.cpp',
   'svg_path.cpp',
