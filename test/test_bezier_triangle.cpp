@@ -233,6 +233,19 @@ TEST_CASE("det J and Q coefficients equal the pointwise values of the map's deri
         CHECK(evaluate(jp.q, u) == squared_length(a) - dot(a, b) + squared_length(b));
       }
     }
+  // large coordinates (beyond the __int128 fast path) give the same pointwise agreement
+  for (int n = 1; n <= 4; ++n) {
+    BezierTriangle p = rng.map(n);
+    const Rational big = Rational(pow(Integer(10), 25), pow(Integer(3), 40));
+    for (Point2& c : p.net) c = big * c + Point2(Rational(1, 7), Rational(0));
+    const JacobianPolynomials jp = jacobian_polynomials(p);
+    for (int s = 0; s < 4; ++s) {
+      const Bary u = rng.bary(s != 0);
+      const Point2 a = directional_derivative(p, u, du), b = directional_derivative(p, u, dv);
+      CHECK(evaluate(jp.det, u) == cross(a, b));
+      CHECK(evaluate(jp.q, u) == squared_length(a) - dot(a, b) + squared_length(b));
+    }
+  }
   // linear map: det J is the doubled area, 2 Q the sum of squared edge lengths
   const Point2 a(1, 2), b(Rational(7, 2), 1), c(2, 5);
   const JacobianPolynomials lin = jacobian_polynomials(linear_triangle(a, b, c, 3));
