@@ -6,7 +6,8 @@
 //                 the first case has no area bound.
 //
 // Each case runs in a child process (fork) so that its peak RSS is its own. Prints, per case:
-// time of mesh_pslg (CDT + regions + refinement + output collection), triangles, Steiner
+// CPU and wall time of mesh_pslg (CDT + regions + refinement + output collection; CPU time is
+// the meaningful one on a shared machine), triangles, Steiner
 // points, largest coordinate bit length, peak RSS; and, when `triangle` is on PATH, the
 // triangle count and time of `triangle -pq28.6 [-aA]` on the same file (one to one).
 // Targets (issue 3): 28.6° < 0.5 s and <= 1.2x Triangle's triangles; ~465k triangles < 60 s,
@@ -38,6 +39,14 @@ long long now_ms() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+// User + system CPU time of this process: the machine is shared, wall time is not.
+long long cpu_ms() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1000LL +
+         (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1000;
 }
 
 long peak_rss_mib() {
@@ -80,12 +89,12 @@ void run_case(const certmesh::Pslg& g, const std::string& in, const std::optiona
   certmesh::pipeline::PslgMeshOptions o;
   o.tan_min_angle = certmesh::tan_degrees_below(Rational(286, 10), 9);
   o.max_area = area;
-  const long long t0 = now_ms();
+  const long long t0 = now_ms(), c0 = cpu_ms();
   const auto mesh = certmesh::pipeline::mesh_pslg(g, o);
-  const long long ms = now_ms() - t0;
+  const long long ms = now_ms() - t0, cpu = cpu_ms() - c0;
   const auto [tri_count, tri_ms] = run_triangle(in, area);
   std::ostringstream line;
-  line << "| " << label << " | " << ms << " | " << mesh.triangles.size() << " | "
+  line << "| " << label << " | " << cpu << " | " << ms << " | " << mesh.triangles.size() << " | "
        << mesh.steiner_points << " | " << mesh.stats.max_coordinate_bits << " | "
        << peak_rss_mib() << " | ";
   if (tri_count >= 0) {
@@ -120,9 +129,9 @@ int main(int argc, char** argv) {
   std::cout << in << ": " << g.vertices.size() << " vertices, " << g.segments.size()
             << " segments, " << g.holes.size() << " holes, bounding box area "
             << certmesh::to_decimal(box, 6) << "; min angle 28.6 deg\n"
-            << "| case | certmesh ms | triangles | Steiner | max bits | peak RSS MiB | "
+            << "| case | certmesh CPU ms | wall ms | triangles | Steiner | max bits | peak RSS MiB | "
                "triangle -pq28.6 triangles | triangle ms | ratio |\n"
-            << "|---|---|---|---|---|---|---|---|---|" << std::endl;
+            << "|---|---|---|---|---|---|---|---|---|---|" << std::endl;
   std::vector<std::pair<std::string, std::optional<Rational>>> cases{{"28.6°", std::nullopt}};
   for (const std::string& f : fractions) {
     const Rational a = certmesh::parse_rational(f) * box;
