@@ -107,6 +107,8 @@ TEST_CASE("mu_g_lower brackets the paper's mu_g from below, tightly; nullopt bel
     CHECK(*low <= plus_inverse(x_lo));                             // a lower bound ...
     CHECK(plus_inverse(x_hi) - *low < Rational(1, 1000000));       // ... and a close one
     CHECK(*low > 2);
+    // The pipeline's per-element certificate with the worst linear triangle stays <= mu.
+    CHECK(composed_mips_upper(*low, worst_mips_squared_for_min_angle(t)) < mu);
   }
   CHECK_FALSE(mu_g_lower(Rational(34, 10), t).has_value());  // below mu_phi: termination guard
   CHECK_FALSE(mu_g_lower(Rational(2), t).has_value());

@@ -43,7 +43,17 @@ std::optional<Rational> mu_g_lower(const Rational& mu, const Rational& tan_phi) 
     if (x_low <= 1) continue;
     const Rational g = x_low + 1 / x_low;  // > 2
     const Rational rounded = round_down(g, kResultGrid);
-    return rounded > 2 ? rounded : g;
+    Rational low = rounded > 2 ? rounded : g;
+    // Keep the pipeline's per-element bound composed_mips_upper(low, lin^2) below mu for
+    // every linear triangle (lin <= mu_phi), despite its own upward rounding: shrink low
+    // towards 2 until the worst composite is below mu by a relative 2^-32.
+    const Rational target = mu - mu * power_of_two(-32);
+    // Geometrically growing steps 2^-34, 2^-33, ... of the distance to 2.
+    for (long i = 0; i < 34 && composed_mips_upper(low, mu_phi_sq) > target; ++i)
+      low -= (low - 2) * power_of_two(i - 34);
+    if (const Rational shorter = round_down(low, kResultGrid); shorter > 2) low = shorter;
+    if (composed_mips_upper(low, mu_phi_sq) > target) continue;
+    return low;
   }
   return std::nullopt;
 }

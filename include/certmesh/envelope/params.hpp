@@ -37,7 +37,9 @@ struct QualityParams {
 // (std::invalid_argument otherwise).
 Rational mu_phi_upper(const Rational& tan_phi);
 
-// Rational L <= mu_g(mu, phi) (Sec. 5.4.1), within about 2^-30 relative, L > 2.
+// Rational L <= mu_g(mu, phi) (Sec. 5.4.1), within about 2^-30 relative, L > 2, and
+// such that composed_mips_upper(L, mu_phi^2) < mu - 2^-32 mu (the per-element bound of an
+// output element stays below mu despite that function's own rounding).
 // nullopt when mu <= mu_phi (no warp limit can guarantee mu: the termination guard; the
 // pipeline rejects such mu) and also when mu exceeds mu_phi by so little (< ~2^-40) that
 // no rational lower bound above 2 was found.
