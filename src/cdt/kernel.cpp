@@ -2,6 +2,7 @@
 #include "certmesh/cdt/kernel.hpp"
 
 #include "certmesh/exact/bits.hpp"
+#include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/predicates.hpp"
 
 #include <algorithm>
@@ -97,6 +98,42 @@ int kernel_incircle(const KernelPoint& a, const KernelPoint& b, const KernelPoin
   const Integer det = l0 * (X[1] * Y[2] - Y[1] * X[2]) - l1 * (X[0] * Y[2] - Y[0] * X[2]) +
                       l2 * (X[0] * Y[1] - Y[0] * X[1]);
   return sign_of(det);
+}
+
+bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
+                                const Rational& tan_phi) {
+  const KernelPoint* const pts[3] = {&a, &b, &c};
+  std::int64_t x[3], y[3];
+  const Integer num = numerator_of(tan_phi), den = denominator_of(tan_phi);
+  if (tan_phi.sign() <= 0 || !align(pts, x, y) || bit_length(num) > 62 || bit_length(den) > 62)
+    return triangle_all_angles_at_least(a.p, b.p, c.p, tan_phi);
+  // Edge vectors fit in 64 bits; dot products and the doubled area in 127.
+  const i128 abx = i128(x[1]) - x[0], aby = i128(y[1]) - y[0];
+  const i128 bcx = i128(x[2]) - x[1], bcy = i128(y[2]) - y[1];
+  const i128 cax = i128(x[0]) - x[2], cay = i128(y[0]) - y[2];
+  const i128 area2 = abx * (-cay) - aby * (-cax);
+  if (area2 <= 0) return false;
+  const i128 da = -(abx * cax + aby * cay), db = -(bcx * abx + bcy * aby),
+             dc = -(cax * bcx + cay * bcy);
+  const i128 worst = std::max({da, db, dc});
+  const i128 p = static_cast<std::int64_t>(num), q = static_cast<std::int64_t>(den);
+  i128 lhs, rhs;
+  if (__builtin_mul_overflow(p, worst, &lhs) || __builtin_mul_overflow(q, area2, &rhs))
+    return triangle_all_angles_at_least(a.p, b.p, c.p, tan_phi);
+  return lhs <= rhs;
+}
+
+long kernel_floor_log2_squared_distance(const KernelPoint& a, const KernelPoint& b) {
+  const KernelPoint* const pts[2] = {&a, &b};
+  std::int64_t x[2], y[2];
+  if (align(pts, x, y)) {
+    const i128 dx = i128(x[1]) - x[0], dy = i128(y[1]) - y[0];
+    unsigned __int128 l = static_cast<unsigned __int128>(dx * dx + dy * dy);
+    long bits = 0;
+    while (l != 0) { ++bits; l >>= 1; }
+    if (bits > 0) return bits - 1 - 2L * std::max(a.e, b.e);
+  }
+  return floor_log2(squared_distance(a.p, b.p));
 }
 
 }  // namespace certmesh::cdt

@@ -10,7 +10,7 @@
 #include "certmesh/geom/segment.hpp"
 
 #include <algorithm>
-#include <deque>
+#include <queue>
 #include <sstream>
 
 namespace certmesh::cdt {
@@ -89,12 +89,18 @@ class Refiner {
     t_.set_journal(true);
     t_.for_each_triangle([&](TriangleId x) { consider(x); });
     while (!queue_.empty()) {
-      const Entry e = queue_.front();
-      queue_.pop_front();
+      const Entry e = queue_.top();
+      queue_.pop();
       if (!t_.is_triangle_live(e.t) || t_.vertices(e.t) != e.v) continue;
       process(e);
-      for (TriangleId x : t_.take_journal())
+      // Each changed triangle once, in the order of its first write.
+      ++stamp_;
+      if (seen_.size() < t_.triangle_capacity()) seen_.resize(t_.triangle_capacity(), 0);
+      for (TriangleId x : t_.take_journal()) {
+        if (seen_[x.value] == stamp_) continue;
+        seen_[x.value] = stamp_;
         if (t_.is_triangle_live(x)) consider(x);
+      }
     }
     t_.set_journal(false);
     t_.for_each_triangle([&](TriangleId x) {
@@ -113,6 +119,11 @@ class Refiner {
   struct Entry {
     TriangleId t;
     std::array<VertexId, 3> v;
+    long key;            // larger first
+    std::uint64_t serial;  // then first in, first out
+    friend bool operator<(const Entry& a, const Entry& b) {
+      return a.key != b.key ? a.key < b.key : a.serial > b.serial;
+    }
   };
 
   bool in_domain(TriangleId x) const {
@@ -123,8 +134,9 @@ class Refiner {
     return {t_.point(v[0]), t_.point(v[1]), t_.point(v[2])};
   }
   bool skinny(TriangleId x) const {
-    const auto p = points(x);
-    return !triangle_all_angles_at_least(p[0], p[1], p[2], o_.tan_min_angle);
+    const auto v = t_.vertices(x);
+    return !kernel_all_angles_at_least(t_.kernel_point(v[0]), t_.kernel_point(v[1]),
+                                       t_.kernel_point(v[2]), o_.tan_min_angle);
   }
   bool too_large(TriangleId x) const {
     if (!o_.max_area) return false;
@@ -167,7 +179,16 @@ class Refiner {
 
   void consider(TriangleId x) {
     if (!in_domain(x)) return;
-    if (too_large(x) || (skinny(x) && !exempt(x))) queue_.push_back({x, t_.vertices(x)});
+    if (too_large(x) || (skinny(x) && !exempt(x))) {
+      // Largest first (longest edge, by binary magnitude): fewer Steiner points than FIFO
+      // or worst-angle-first on the benchmark PSLG.
+      const auto v = t_.vertices(x);
+      long key = kernel_floor_log2_squared_distance(t_.kernel_point(v[0]), t_.kernel_point(v[1]));
+      for (int i = 1; i < 3; ++i)
+        key = std::max(key, kernel_floor_log2_squared_distance(t_.kernel_point(v[i]),
+                                                              t_.kernel_point(v[(i + 1) % 3])));
+      queue_.push({x, v, key, serial_++});
+    }
   }
 
   void count_insertion() {
@@ -183,7 +204,9 @@ class Refiner {
   void process(const Entry& e) {
     const auto p = points(e.t);
     Point2 c = rounded_circumcenter(p[0], p[1], p[2], o_.rounding_k).p;
-    if (incircle(p[0], p[1], p[2], c) <= 0) {
+    const auto tv = t_.vertices(e.t);
+    if (kernel_incircle(t_.kernel_point(tv[0]), t_.kernel_point(tv[1]), t_.kernel_point(tv[2]),
+                        make_kernel_point(c)) <= 0) {
       c = circumcenter(p[0], p[1], p[2]);
       ++stats_.exact_center_fallbacks;
     }
@@ -295,7 +318,10 @@ class Refiner {
   std::vector<char> sharp_;                            // original vertex is a sharp apex
   std::vector<std::optional<OnSegment>> on_segment_;   // by vertex id - original_count_
   std::vector<char> free_;                             // deletable circumcenter vertices
-  std::deque<Entry> queue_;
+  std::priority_queue<Entry> queue_;
+  std::uint64_t serial_ = 0;
+  std::vector<std::uint64_t> seen_;  // journal de-duplication stamps by triangle slot
+  std::uint64_t stamp_ = 0;
   std::size_t inserted_ = 0;
   RefineStats stats_;
 };

@@ -36,4 +36,13 @@ int kernel_orient(const KernelPoint& a, const KernelPoint& b, const KernelPoint&
 int kernel_incircle(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
                     const KernelPoint& d);
 
+// All angles of CCW triangle (a, b, c) are >= phi, tan(phi) = tan_num / tan_den > 0: the same
+// exact test as geom's triangle_all_angles_at_least (tan * max dot <= doubled area), done in
+// integers when the points allow it (the refinement's hottest predicate).
+bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
+                                const Rational& tan_phi);
+
+// floor(log2 |a - b|^2) for a != b (the refinement's size key).
+long kernel_floor_log2_squared_distance(const KernelPoint& a, const KernelPoint& b);
+
 }  // namespace certmesh::cdt
