@@ -12,6 +12,10 @@
 //        v0 = (2,0,0) -- (1,1,0) -- v1 = (0,2,0)
 //
 // Local edge l runs from v_l to v_{(l+1) mod 3}.
+//
+// Operations: triangle_ops.hpp (evaluate, elevate, edges), triangle_subdivision.hpp (1-to-3,
+// 1-to-4, sub-triangles), triangle_product.hpp, jacobian.hpp (det J, Q), and
+// barycentric_extension.hpp (Construction 3.1).
 #pragma once
 
 #include "certmesh/geom/point.hpp"
