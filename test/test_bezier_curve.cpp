@@ -643,6 +643,22 @@ TEST_CASE("intersection answers are consistent on random curve pairs") {
       CHECK_FALSE(boxes_disjoint(bounding_box(restrict_to(a, r.where.a0, r.where.a1).poles),
                                  bounding_box(restrict_to(b, r.where.b0, r.where.b1).poles)));
     }
+    // A second curve starting where the first ends: all orders agree, and Intersect
+    // results carry a valid witness.
+    BezierCurve d = random_curve(rng, deg(rng) + 1);
+    d.poles.front() = a.back();
+    if (is_constant(d)) d.poles.back().x += 1;
+    const CurveIntersection js[3] = {intersect(a, d, 14), intersect(d, a, 14), intersect(reversed(a), reversed(d), 14)};
+    for (const CurveIntersection& j : js) {
+      CHECK(j.kind != IntersectionKind::Disjoint);
+      if (j.kind == IntersectionKind::MeetAtSharedEndpoints) CHECK(j.joints == std::vector<Point2>{a.back()});
+      for (const CurveIntersection& q : js)
+        if (j.kind != IntersectionKind::Undecided && q.kind != IntersectionKind::Undecided) CHECK(q.kind == j.kind);
+    }
+    if (js[0].kind == IntersectionKind::Intersect && js[0].point) {
+      CHECK(evaluate(a, js[0].where.a0) == *js[0].point);
+      CHECK(evaluate(d, js[0].where.b0) == *js[0].point);
+    }
     // The two halves of a curve always meet at the split point.
     const auto [l, rr] = split(a, random_parameter(rng));
     CHECK(intersect(l, rr, 10).kind != IntersectionKind::Disjoint);
