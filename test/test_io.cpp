@@ -21,6 +21,7 @@
 #include "certmesh/io/json.hpp"
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/io/sha256.hpp"
+#include "certmesh/io/vtk_vtu.hpp"
 
 namespace fs = std::filesystem;
 using namespace certmesh;
@@ -873,4 +874,155 @@ TEST_CASE("gmsh itself reads our msh files (skipped when gmsh is not installed)"
     CHECK(positive == elements);
   }
   fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------------------
+// VTK .vtu
+
+namespace {
+
+// A minimal XML reader for the test: checks that tags nest, collects each DataArray's
+// attributes and whitespace-separated values, and the Piece attributes.
+struct XmlDoc {
+  std::map<std::string, std::vector<std::string>> arrays;  // DataArray Name -> values
+  std::map<std::string, std::map<std::string, std::string>> array_attributes;
+  std::map<std::string, std::string> piece;
+  bool well_formed = false;
+};
+
+std::map<std::string, std::string> xml_attributes(const std::string& tag) {
+  std::map<std::string, std::string> out;
+  std::size_t pos = tag.find(' ');
+  while (pos != std::string::npos && pos < tag.size()) {
+    const std::size_t eq = tag.find('=', pos);
+    if (eq == std::string::npos) break;
+    const std::size_t q1 = tag.find('"', eq), q2 = tag.find('"', q1 + 1);
+    std::string name = tag.substr(pos, eq - pos);
+    name.erase(0, name.find_first_not_of(' '));
+    out[name] = tag.substr(q1 + 1, q2 - q1 - 1);
+    pos = q2 + 1;
+  }
+  return out;
+}
+
+XmlDoc parse_xml(const std::string& text) {
+  XmlDoc doc;
+  std::vector<std::string> open;
+  std::string current_array;
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t lt = text.find('<', pos);
+    const std::string between = text.substr(pos, lt == std::string::npos ? std::string::npos : lt - pos);
+    if (!current_array.empty()) {
+      std::istringstream words(between);
+      std::string w;
+      while (words >> w) doc.arrays[current_array].push_back(w);
+    } else if (between.find_first_not_of(" \n\t") != std::string::npos) {
+      return doc;  // stray text outside arrays
+    }
+    if (lt == std::string::npos) break;
+    const std::size_t gt = text.find('>', lt);
+    if (gt == std::string::npos) return doc;
+    std::string tag = text.substr(lt + 1, gt - lt - 1);
+    pos = gt + 1;
+    if (tag.front() == '?') continue;
+    if (tag.front() == '/') {
+      if (open.empty() || open.back() != tag.substr(1)) return doc;
+      open.pop_back();
+      current_array.clear();
+      continue;
+    }
+    const bool self_closing = tag.back() == '/';
+    if (self_closing) tag.pop_back();
+    const std::string name = tag.substr(0, tag.find(' '));
+    const auto attributes = xml_attributes(tag);
+    if (name == "Piece") doc.piece = attributes;
+    if (!self_closing) {
+      open.push_back(name);
+      if (name == "DataArray") {
+        current_array = attributes.at("Name");
+        doc.array_attributes[current_array] = attributes;
+        doc.arrays[current_array];
+      }
+    }
+  }
+  doc.well_formed = open.empty();
+  return doc;
+}
+
+std::string vtu_text(const Mesh& m, io::VtkCellKind kind) {
+  std::ostringstream s;
+  io::write_vtu(s, m, kind);
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("vtu files are well-formed with the right counts and the exact geometry") {
+  std::mt19937 rng(76);
+  for (int n = 1; n <= io::kMaxLagrangeOrder; ++n) {
+    Mesh m = grid_mesh(rng, 2, n, 5);
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      m.triangles[t].tag = static_cast<ElementTag>(t % 3);
+      if (t % 2) m.triangles[t].sj_lower = Rational(1, 3);
+      if (t % 3) m.triangles[t].mips_upper = Rational(19, 4);
+    }
+    for (io::VtkCellKind kind : {io::VtkCellKind::Bezier, io::VtkCellKind::Lagrange}) {
+      INFO("order ", n, " kind ", kind == io::VtkCellKind::Bezier ? "bezier" : "lagrange");
+      const std::string text = vtu_text(m, kind);
+      CHECK(text == vtu_text(m, kind));
+      const XmlDoc doc = parse_xml(text);
+      REQUIRE(doc.well_formed);
+      const std::size_t cells = m.triangles.size(), per_cell = triangle_net_size(n);
+      const std::size_t points = kind == io::VtkCellKind::Bezier ? m.points.size()
+                                                                 : count_distinct_lagrange_nodes(m);
+      CHECK(doc.piece.at("NumberOfPoints") == std::to_string(points));
+      CHECK(doc.piece.at("NumberOfCells") == std::to_string(cells));
+      CHECK(doc.arrays.at("Points").size() == 3 * points);
+      CHECK(doc.array_attributes.at("Points").at("NumberOfComponents") == "3");
+      const auto& connectivity = doc.arrays.at("connectivity");
+      REQUIRE(connectivity.size() == cells * per_cell);
+      const auto& offsets = doc.arrays.at("offsets");
+      REQUIRE(offsets.size() == cells);
+      CHECK(offsets.back() == std::to_string(cells * per_cell));
+      const std::string type = std::to_string(kind == io::VtkCellKind::Bezier ? 76 : 69);
+      for (const auto& t : doc.arrays.at("types")) CHECK(t == type);
+      CHECK(doc.arrays.at("types").size() == cells);
+      for (const char* name : {"tag", "region", "sj_lower", "mips_upper"})
+        CHECK(doc.arrays.at(name).size() == cells);
+      CHECK(doc.arrays.at("tag")[1] == "1");
+      CHECK(doc.arrays.at("sj_lower")[0] == "-1");
+      CHECK(abs_of(parse_rational(doc.arrays.at("sj_lower")[1]) - Rational(1, 3)) < Rational(1, 1000000000000000LL));
+      CHECK(doc.arrays.at("mips_upper")[1] == "4.75");
+      if (kind == io::VtkCellKind::Bezier) {
+        CHECK(doc.arrays.at("RationalWeights").size() == points);
+        const auto& degrees = doc.arrays.at("HigherOrderDegrees");
+        CHECK(degrees.size() == 3 * cells);
+        for (const auto& d : degrees) CHECK(d == std::to_string(n));
+      } else {
+        CHECK(doc.arrays.count("RationalWeights") == 0);
+      }
+      // Geometry: cell c's p-th point is control point order[p] (Bezier) or the p-th
+      // equispaced node (Lagrange), up to the printed digits.
+      const auto order = io::lagrange_node_order(n);
+      const auto& xyz = doc.arrays.at("Points");
+      for (std::size_t c = 0; c < cells; ++c) {
+        const BezierTriangle b = m.element(c);
+        const auto nodes = io::lagrange_nodes(b);
+        for (std::size_t p = 0; p < per_cell; ++p) {
+          const std::size_t id = std::stoul(connectivity[c * per_cell + p]);
+          REQUIRE(id < points);
+          const Point2 expect = kind == io::VtkCellKind::Bezier
+                                    ? b.at(order[p][0], order[p][1], order[p][2])
+                                    : nodes[p];
+          CHECK(abs_of(parse_rational(xyz[3 * id]) - expect.x) < Rational(1, 1000000000000LL));
+          CHECK(abs_of(parse_rational(xyz[3 * id + 1]) - expect.y) < Rational(1, 1000000000000LL));
+          CHECK(xyz[3 * id + 2] == "0");
+        }
+      }
+    }
+  }
+  Mesh bad;
+  bad.order = 7;
+  CHECK_THROWS_AS(vtu_text(bad, io::VtkCellKind::Bezier), InputError);
 }

@@ -74,25 +74,15 @@ MshModel build_model(const Mesh& mesh) {
                             m.region_ids.begin()) + 1;
   };
 
-  // Distinct nodes by exact position, owned by the entity of the first element using them.
-  std::map<Point2, std::size_t> first_seen;
-  std::vector<Point2> points;
-  std::vector<int> owner;
-  std::vector<std::vector<std::size_t>> element_nodes;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const int entity = entity_of_region(mesh.triangles[t].region);
-    m.triangle_entity.push_back(entity);
-    std::vector<std::size_t> ids;
-    for (Point2& p : lagrange_nodes(mesh.element(t))) {
-      auto [it, fresh] = first_seen.emplace(p, points.size());
-      if (fresh) {
-        points.push_back(std::move(p));
-        owner.push_back(entity);
-      }
-      ids.push_back(it->second);
-    }
-    element_nodes.push_back(std::move(ids));
-  }
+  for (const MeshElement& e : mesh.triangles) m.triangle_entity.push_back(entity_of_region(e.region));
+  // Each node belongs to the entity of the first element using it.
+  LagrangeMesh lagrange = lagrange_mesh(mesh);
+  std::vector<Point2>& points = lagrange.nodes;
+  std::vector<std::vector<std::size_t>>& element_nodes = lagrange.elements;
+  std::vector<int> owner(points.size(), 0);
+  for (std::size_t t = 0; t < element_nodes.size(); ++t)
+    for (std::size_t id : element_nodes[t])
+      if (owner[id] == 0) owner[id] = m.triangle_entity[t];
   // Output numbering: by owning entity, then by first use (blocks of MSH 4.1 are contiguous).
   std::vector<std::size_t> order_of(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) order_of[i] = i;

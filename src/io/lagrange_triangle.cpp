@@ -121,4 +121,19 @@ BezierTriangle bernstein_from_lagrange(int n, const std::vector<Point2>& nodes) 
   return t;
 }
 
+LagrangeMesh lagrange_mesh(const Mesh& mesh) {
+  LagrangeMesh out;
+  std::map<Point2, std::size_t> first_seen;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    std::vector<std::size_t> ids;
+    for (Point2& p : lagrange_nodes(mesh.element(t))) {
+      auto [it, fresh] = first_seen.emplace(p, out.nodes.size());
+      if (fresh) out.nodes.push_back(std::move(p));
+      ids.push_back(it->second);
+    }
+    out.elements.push_back(std::move(ids));
+  }
+  return out;
+}
+
 }  // namespace certmesh::io

@@ -8,6 +8,7 @@ io_sources = files(
   'mesh_json.cpp',
   'lagrange_triangle.cpp',
   'gmsh_msh.cpp',
+  'vtk_vtu.cpp',
   'triangle_files.cpp',
   'svg_xml.cpp',
   'svg_path.cpp',

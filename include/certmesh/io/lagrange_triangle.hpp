@@ -35,6 +35,7 @@
 #pragma once
 
 #include "certmesh/bezier/triangle.hpp"
+#include "certmesh/model/mesh.hpp"
 
 #include <array>
 #include <vector>
@@ -56,5 +57,14 @@ std::vector<Point2> lagrange_nodes(const BezierTriangle& t);
 // The Bézier triangle of order n through the given nodes (Gmsh/VTK order); exact.
 // InputError when the node count does not match the order or the order is unsupported.
 BezierTriangle bernstein_from_lagrange(int n, const std::vector<Point2>& nodes);
+
+// The Lagrange view of a whole mesh: distinct node positions (exact; first use order) and,
+// per element, its node ids in Gmsh/VTK order. Shared edges share nodes because equal
+// edge control points give equal edge nodes.
+struct LagrangeMesh {
+  std::vector<Point2> nodes;
+  std::vector<std::vector<std::size_t>> elements;
+};
+LagrangeMesh lagrange_mesh(const Mesh& mesh);
 
 }  // namespace certmesh::io

@@ -1,0 +1,37 @@
+// certmesh/io/vtk_vtu.hpp — VTK XML UnstructuredGrid (.vtu, ASCII) for ParaView (issue 5).
+//
+// Two cell kinds, one order per file:
+//  - Bezier (default): VTK_BEZIER_TRIANGLE (76). The points are our exact Bernstein control
+//    points (printed as 17-digit decimals), with point data "RationalWeights" all 1 and
+//    cell data "HigherOrderDegrees" (n, n, n), which VTK needs to know the degree.
+//  - Lagrange: VTK_LAGRANGE_TRIANGLE (69), the equispaced nodes (io/lagrange_triangle.hpp).
+// Both use VTK's higher-order triangle point order, which for triangles is the Gmsh order
+// (corners, edge nodes edge by edge, interior recursively): VTK's vtkHigherOrderTriangle
+// ::BarycentricIndex gives point p the exponents (a, b, c) of (r, s, 1-r-s), i.e. our
+// multi-index (i, j, k) = (c, a, b); see io/lagrange_triangle.hpp for the sources.
+// Order 1 cells are written with the same types (VTK accepts degree-1 higher-order cells).
+//
+// Cell data: "tag" (0 corner, 1 curve, 2 free), "region", "sj_lower", "mips_upper" (the
+// certified bounds; where none is certified, sj_lower is -1, which is vacuously true, and
+// mips_upper is -1, which no MIPS value can be, MIPS >= 2 against the equilateral triangle).
+// Output is deterministic.
+#pragma once
+
+#include "certmesh/model/mesh.hpp"
+
+#include <iosfwd>
+#include <string>
+
+namespace certmesh::io {
+
+enum class VtkCellKind { Bezier, Lagrange };
+
+inline constexpr int kVtkLagrangeTriangle = 69;
+inline constexpr int kVtkBezierTriangle = 76;
+
+void write_vtu(std::ostream& out, const Mesh& mesh, VtkCellKind kind = VtkCellKind::Bezier);
+// Atomic (io/atomic_file.hpp); "-" is stdout.
+void write_vtu_file(const std::string& path, const Mesh& mesh,
+                    VtkCellKind kind = VtkCellKind::Bezier);
+
+}  // namespace certmesh::io
