@@ -643,14 +643,21 @@ TEST_CASE("closer_than_margin: near but apart, margin decides; on-curve vertex p
   const Triangle2 a{P(0, 0), P(4, 0), P(2, 1)};
   const std::array<bool, 3> a_on{true, true, false};
   const auto b_at = [](const Rational& gap) {
-    return Triangle2{P(Rational(1), 1 + gap), P(Rational(3), 1 + gap), P(2, 3)};
+    return Triangle2{P(Rational(1), 1 + gap), P(Rational(3), 1 + gap), P(Rational(2), 2 + gap)};
   };
   const std::array<bool, 3> b_off{false, false, false};
-  const Rational lambda(1, 5);  // L = 4, threshold distance 4/5
-  CHECK(closer_than_margin(a, a_on, b_at(Rational(1, 2)), b_off, lambda));
-  CHECK(closer_than_margin(a, a_on, b_at(Rational(79, 100)), b_off, lambda));
-  CHECK_FALSE(closer_than_margin(a, a_on, b_at(Rational(4, 5)), b_off, lambda));
-  CHECK_FALSE(closer_than_margin(a, a_on, b_at(Rational(1)), b_off, lambda));
+  // The margin is relative to the smaller element's longest edge (here b's: 2), so the
+  // threshold distance is 2/5.
+  const Rational lambda(1, 5);
+  CHECK(closer_than_margin(a, a_on, b_at(Rational(3, 10)), b_off, lambda));
+  CHECK(closer_than_margin(a, a_on, b_at(Rational(39, 100)), b_off, lambda));
+  CHECK_FALSE(closer_than_margin(a, a_on, b_at(Rational(2, 5)), b_off, lambda));
+  CHECK_FALSE(closer_than_margin(a, a_on, b_at(Rational(1, 2)), b_off, lambda));
+  // A tiny element near a big one: its own size sets the margin.
+  const Triangle2 tiny{P(Rational(2), Rational(11, 10)), P(Rational(21, 10), Rational(11, 10)),
+                       P(Rational(41, 20), Rational(6, 5))};
+  CHECK_FALSE(closer_than_margin(a, a_on, tiny, b_off, lambda));  // gap 1/10 > lambda L (about 0.022)
+  CHECK(closer_than_margin(a, a_on, tiny, b_off, Rational(2)));  // gap 1/10 < 2 L (about 0.22)
   CHECK(closer_than_margin(a, a_on, b_at(Rational(0)), b_off, lambda));  // touching
   // Two on-curve vertices close together (adjacent along a curve): exempt.
   const Triangle2 c{P(Rational(4) + Rational(1, 100), Rational(0)), P(8, 0), P(6, -1)};

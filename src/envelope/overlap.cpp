@@ -60,11 +60,17 @@ bool interiors_overlap(const Triangle2& a, const Triangle2& b) {
 bool closer_than_margin(const Triangle2& a, const std::array<bool, 3>& a_on_curve,
                         const Triangle2& b, const std::array<bool, 3>& b_on_curve,
                         const Rational& lambda) {
-  Rational longest(0);
-  for (const Triangle2* t : {&a, &b})
-    for (std::size_t k = 0; k < 3; ++k)
-      longest = std::max(longest, squared_distance((*t)[k], (*t)[(k + 1) % 3]));
-  const Rational threshold = lambda * lambda * longest;
+  // The margin is relative to the SMALLER of the two elements (each measured by its own
+  // longest edge): near a sharp corner a large corner-piece envelope sits at a distance
+  // proportional to the corner radius from the small envelopes beyond the other curve's q,
+  // and a margin relative to the larger one would shrink the corner forever (the ratio is
+  // scale invariant). Relative to the smaller one, bisection still removes every violation.
+  auto longest_edge = [](const Triangle2& t) {
+    Rational l(0);
+    for (std::size_t k = 0; k < 3; ++k) l = std::max(l, squared_distance(t[k], t[(k + 1) % 3]));
+    return l;
+  };
+  const Rational threshold = lambda * lambda * std::min(longest_edge(a), longest_edge(b));
   if (threshold.sign() <= 0) return false;  // nothing is nearer than distance 0
   if (interiors_overlap(a, b)) return true;
   // Distance 0 away from vertex pairs: crossing or collinear overlapping edges.

@@ -6,7 +6,7 @@
 //     /  \/  \           polygons have disjoint interiors iff an edge line of one of
 //    /___/\___\          them has the other in its closed outer half-plane.
 //
-//   closer_than_margin:  dist(a, b) < lambda * L with L the longest of the six edges,
+//   closer_than_margin:  dist(a, b) < lambda * L with L = min(longest edge of a, of b) (see overlap.cpp),
 //   ignoring the distance between two on-curve vertices (invariant under bisection:
 //   adjacent envelopes along a curve, envelopes meeting at a joint).
 // Triangles may be given in either orientation; degenerate ones have no interior.
@@ -25,7 +25,7 @@ Rational triangle_area2(const Triangle2& t);
 
 bool interiors_overlap(const Triangle2& a, const Triangle2& b);
 
-// True when the closed triangles are nearer than lambda * L, where the distance is the
+// True when the closed triangles are nearer than lambda * L (L as above), where the distance is the
 // minimum over point pairs (x in a, y in b) except pairs where x and y are both on-curve
 // vertices (on_curve flags per vertex). Candidates: edge crossings, collinear overlaps,
 // interior overlap (distance 0, never exempt) and every vertex-edge pair with its closest
