@@ -9,6 +9,7 @@
 #include "certmesh/geom/angle.hpp"
 
 #include <algorithm>
+#include <random>
 #include <vector>
 
 using namespace certmesh;
@@ -87,11 +88,13 @@ std::size_t check_refined(const Triangulation& t, const Pslg& g, const RefineOpt
   // Bit bound. A Steiner point of a triangle with circumradius r lies on the grid 2^-m with
   // m <= k + 1.5 - log2 r, and r >= l_min / 2 (l_min the shortest edge, which refinement
   // never undercuts by more than a constant: Chew's spacing argument). Its coordinates are
-  // bounded by the box, so bits <= log2(box) + k + log2(box / l_min) + a few; the input's bits
-  // enter through the shell points (input segment endpoints times a k-bit parameter).
+  // bounded by the box, so bits <= log2(box) + k + log2(box / l_min) + a few; shell points are
+  // input segment points A + tau (B - A) with tau of relative precision 2^-30, i.e. about
+  // 30 + log2(box / l_min) bits of tau on top of the input's bits.
   const long log_box = floor_log2(Rational(box)) + 1;
   const long log_ratio = (floor_log2(Rational(box) * box / shortest) + 2) / 2;
-  const std::size_t bound = input_bits(g) + static_cast<std::size_t>(log_box + o.rounding_k + log_ratio) + 8;
+  const long k = std::max(o.rounding_k, kShellPrecisionBits);
+  const std::size_t bound = input_bits(g) + static_cast<std::size_t>(log_box + k + log_ratio) + 8;
   CHECK(stats.max_coordinate_bits <= bound);
   return below;
 }
@@ -183,4 +186,33 @@ TEST_CASE("limit on inserted points") {
   CHECK_THROWS_AS(refine(t, o), LimitError);
   std::string why;
   CHECK(t.is_valid(&why));
+}
+
+TEST_CASE("random PSLGs: random corners of any angle, interior segments and points") {
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    CAPTURE(seed);
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<long> coord(1, 999);
+    Pslg g;
+    g.loop({ip(0, 0), ip(1000, 0), ip(1000, 1000), ip(0, 1000)});
+    for (int i = 0; i < 12; ++i) g.points.push_back(ip(coord(rng), coord(rng)));
+    Triangulation t(ip(-2048, -2048), ip(2048, 2048));
+    std::vector<VertexId> v;
+    for (const Point2& p : g.points) v.push_back(t.insert_point(p));
+    for (int i = 0; i < 4; ++i) REQUIRE(!t.insert_constraint(v[i], v[(i + 1) % 4], 0));
+    std::uniform_int_distribution<int> pick(4, static_cast<int>(g.points.size()) - 1);
+    for (int k = 0; k < 10; ++k) {
+      const int a = pick(rng), b = pick(rng);
+      if (a == b) continue;
+      // Conflicting segments (crossing, through a vertex) are simply not part of the PSLG.
+      if (!t.insert_constraint(v[a], v[b], 1 + k)) g.segments.push_back({a, b});
+    }
+    apply_region_tags(t, classify_regions(t, {}, HoleRule::SeedsOnly));
+    RefineOptions o;
+    o.max_inserted_points = 200000;
+    if (seed % 3 == 0) o.max_area = Rational(300);
+    if (seed % 4 == 0) o.rounding_k = 3;  // coarse rounding: exercises the exact fallback
+    const RefineStats s = refine(t, o);
+    check_refined(t, g, o, s, 2048);
+  }
 }

@@ -49,8 +49,7 @@ int shortest_edge(const std::array<Point2, 3>& p) {
   return best;
 }
 
-// Relative precision of shell radii: far below the 2^-10 equidistance tolerance, whatever k.
-constexpr long kShellBits = 30;
+constexpr long kShellBits = kShellPrecisionBits;
 
 // An input segment a vertex lies on: (A, B) with its parameter tau (point = A + tau (B - A)).
 struct OnSegment {

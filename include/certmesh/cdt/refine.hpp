@@ -38,6 +38,9 @@
 
 namespace certmesh::cdt {
 
+// Relative precision of shell radii: far below the 2^-10 equidistance tolerance, whatever k.
+inline constexpr int kShellPrecisionBits = 30;
+
 struct RefineOptions {
   Rational tan_min_angle = Rational(109, 200);  // phi = 28.59°, just below 28.6° (DESIGN.md)
   std::optional<Rational> max_area;             // optional area bound
