@@ -377,3 +377,69 @@ TEST_CASE("regions: holes and nested loops by parity, seeds, interfaces") {
   apply_region_tags(t, split);
   t.for_each_triangle([&](TriangleId x) { CHECK(t.region_tag(x) == split.region_of_triangle[x.value]); });
 }
+
+TEST_CASE("after removals the CDT equals a fresh one (general position)") {
+  std::mt19937 rng(4242);
+  std::uniform_int_distribution<long> coord(1, 999999);
+  std::vector<Point2> pts;
+  for (int i = 0; i < 150; ++i) pts.push_back(ip(coord(rng), coord(rng)));
+  Triangulation t(ip(0, 0), ip(1000000, 1000000));
+  std::vector<VertexId> v;
+  for (const Point2& p : pts) v.push_back(t.insert_point(p));
+  std::vector<std::array<int, 2>> accepted;
+  for (int i = 0; i + 1 < 40; i += 2)
+    if (!t.insert_constraint(v[i], v[i + 1], static_cast<ConstraintOwner>(i)))
+      accepted.push_back({i, i + 1});
+  REQUIRE(accepted.size() >= 4);
+  // Remove every other accepted constraint and some free vertices.
+  std::vector<std::array<int, 2>> kept;
+  for (std::size_t k = 0; k < accepted.size(); ++k) {
+    if (k % 2 == 0) {
+      REQUIRE(t.remove_constraint(v[accepted[k][1]], v[accepted[k][0]],
+                                  static_cast<ConstraintOwner>(accepted[k][0])));
+      require_valid(t);
+    } else {
+      kept.push_back(accepted[k]);
+    }
+  }
+  std::vector<char> removed(pts.size(), 0);
+  for (std::size_t i = 40; i < pts.size(); i += 3) {
+    t.remove_vertex(v[i]);
+    removed[i] = 1;
+    require_valid(t);
+  }
+  Triangulation fresh(ip(0, 0), ip(1000000, 1000000));
+  std::vector<VertexId> w(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (!removed[i]) w[i] = fresh.insert_point(pts[i]);
+  for (const auto& [a, b] : kept) REQUIRE(!fresh.insert_constraint(w[a], w[b], static_cast<ConstraintOwner>(a)));
+  CHECK(canonical(t) == canonical(fresh));
+}
+
+TEST_CASE("first_constraint_crossed: visibility behind a wall") {
+  Triangulation t(ip(0, 0), ip(100, 100));
+  const VertexId a = t.insert_point(ip(50, 10)), b = t.insert_point(ip(50, 90));
+  for (long y = 10; y <= 90; y += 20) t.insert_point(ip(20, y)), t.insert_point(ip(80, y));
+  REQUIRE(!t.insert_constraint(a, b, 5));
+  const VertexId free_vertex = t.insert_point(ip(30, 50));
+  require_valid(t);
+  // A triangle left of the wall.
+  TriangleId left = t.locate(Point2(Rational(25), Rational(101, 2)));
+  // Points on the same side are visible, behind the wall not, on the wall blocked too.
+  CHECK(!t.first_constraint_crossed(left, ip(10, 10)));
+  CHECK(!t.first_constraint_crossed(left, ip(45, 95)));
+  for (const Point2& behind : {ip(70, 50), ip(51, 11), ip(50, 30)}) {
+    const auto e = t.first_constraint_crossed(left, behind);
+    REQUIRE(e);
+    CHECK(t.is_constrained(e->t, e->edge));
+    CHECK(t.owners(e->t, e->edge) == std::vector<ConstraintOwner>{5});
+  }
+  // Outside the box: the box side is reported (not a constraint).
+  const auto out = t.first_constraint_crossed(left, ip(-5, 50));
+  REQUIRE(out);
+  CHECK(!t.is_constrained(out->t, out->edge));
+  // Through a free vertex exactly (30, 50) on the way from the left triangle: still visible.
+  const TriangleId near = t.locate(ip(22, 50));
+  CHECK(!t.first_constraint_crossed(near, ip(40, 50)));
+  (void)free_vertex;
+}

@@ -216,3 +216,20 @@ TEST_CASE("random PSLGs: random corners of any angle, interior segments and poin
     check_refined(t, g, o, s, 2048);
   }
 }
+
+TEST_CASE("refinement is deterministic") {
+  const Pslg g = dart(44);
+  std::vector<std::vector<Point2>> runs;
+  for (int r = 0; r < 2; ++r) {
+    Triangulation t = build(g, 2048);
+    RefineOptions o;
+    o.max_area = Rational(2000);
+    refine(t, o);
+    std::vector<Point2> out;
+    t.for_each_triangle([&](TriangleId x) {
+      for (VertexId v : t.vertices(x)) out.push_back(t.point(v));
+    });
+    runs.push_back(out);
+  }
+  CHECK(runs[0] == runs[1]);
+}
