@@ -4,6 +4,7 @@
 #include "certmesh/cdt/regions.hpp"
 #include "certmesh/cdt/triangulation.hpp"
 #include "certmesh/exact/bits.hpp"
+#include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/predicates.hpp"
 #include "certmesh/geom/segment.hpp"
 
@@ -442,4 +443,40 @@ TEST_CASE("first_constraint_crossed: visibility behind a wall") {
   const TriangleId near = t.locate(ip(22, 50));
   CHECK(!t.first_constraint_crossed(near, ip(40, 50)));
   (void)free_vertex;
+}
+
+TEST_CASE("kernel predicates agree with geom's Rational predicates on every path") {
+  std::mt19937 rng(66);
+  std::uniform_int_distribution<long long> small(-40, 40), big(-(1LL << 61), 1LL << 61);
+  std::uniform_int_distribution<int> kind(0, 3), expo(0, 70);
+  const auto random_point = [&]() {
+    switch (kind(rng)) {
+      case 0: return ip(small(rng), small(rng));  // tiny integers: many exact zeros
+      case 1: {                                    // dyadic, possibly not aligned in 62 bits
+        const Rational s = power_of_two(-expo(rng));
+        return Point2(Rational(big(rng)) * s, Rational(big(rng)) * s);
+      }
+      case 2: return Point2(Rational(small(rng), 3), Rational(small(rng), 7));  // not dyadic
+      default: return Point2(Rational(small(rng)) / 8, Rational(small(rng)) / 4);
+    }
+  };
+  const Rational tan_phi(109, 200);
+  for (int i = 0; i < 4000; ++i) {
+    const Point2 a = random_point(), b = random_point(), c = random_point(), d = random_point();
+    const KernelPoint ka = make_kernel_point(a), kb = make_kernel_point(b),
+                      kc = make_kernel_point(c), kd = make_kernel_point(d);
+    CHECK(kernel_orient(ka, kb, kc) == orient2d(a, b, c));
+    CHECK(kernel_incircle(ka, kb, kc, kd) == incircle(a, b, c, d));
+    CHECK(kernel_all_angles_at_least(ka, kb, kc, tan_phi) ==
+          triangle_all_angles_at_least(a, b, c, tan_phi));
+    if (a != b) CHECK(kernel_floor_log2_squared_distance(ka, kb) == floor_log2(squared_distance(a, b)));
+  }
+  // Cocircular and collinear exact zeros on large aligned coordinates.
+  const Rational s = power_of_two(-40);
+  const long long r = 1LL << 45;
+  const Point2 p0(Rational(r) * s, Rational(0)), p1(Rational(0), Rational(r) * s),
+      p2(Rational(-r) * s, Rational(0)), p3(Rational(0), Rational(-r) * s);
+  CHECK(kernel_incircle(make_kernel_point(p0), make_kernel_point(p1), make_kernel_point(p2),
+                        make_kernel_point(p3)) == 0);
+  CHECK(kernel_orient(make_kernel_point(p0), make_kernel_point(p2), make_kernel_point(ip(0, 0))) == 0);
 }
