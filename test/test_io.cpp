@@ -13,6 +13,7 @@
 #include "certmesh/exact/error.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/io/atomic_file.hpp"
+#include "certmesh/bezier/bernstein.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/io/curve_json.hpp"
@@ -799,6 +800,68 @@ TEST_CASE("msh reader accepts other programs' files: parametric nodes, extra sec
   // Straight-sided: the Bernstein net is the equispaced grid of the corners.
   CHECK(t.net == linear_triangle(Point2{Rational(0), Rational(0)}, Point2{Rational(1), Rational(0)},
                                  Point2{Rational(0), Rational(1)}, 2).net);
+}
+
+namespace {
+
+// Signed area enclosed by a Bézier triangle's boundary, by Green's theorem:
+// 1/2 sum over edges of int (x y' - y x') dt, with
+// int_0^1 B_i^n B_j^m dt = C(n,i) C(m,j) / (C(n+m, i+j) (n+m+1)).
+Rational bezier_triangle_area(const BezierTriangle& b) {
+  const int n = b.degree;
+  Rational twice_area = 0;
+  for (int l = 0; l < 3; ++l) {
+    const std::vector<Point2> p = edge_net(b, l);
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const Point2 d = Rational(n) * (p[static_cast<std::size_t>(j + 1)] - p[static_cast<std::size_t>(j)]);
+        const Rational w = Rational(binomial(n, i) * binomial(n - 1, j)) /
+                           Rational(binomial(2 * n - 1, i + j) * Integer(2 * n));
+        twice_area += w * (p[static_cast<std::size_t>(i)].x * d.y - p[static_cast<std::size_t>(i)].y * d.x);
+      }
+  }
+  return twice_area / 2;
+}
+
+}  // namespace
+
+TEST_CASE("our reader reads gmsh's own high-order meshes (skipped without gmsh)") {
+  if (std::system("command -v gmsh > /dev/null 2>&1") != 0) {
+    MESSAGE("gmsh is not installed: skipping (Debian package gmsh)");
+    return;
+  }
+  const fs::path dir = scratch_dir("gmsh_native");
+  {
+    std::ofstream geo(dir / "disc.geo");
+    geo << "SetFactory(\"OpenCASCADE\");\nDisk(1) = {0, 0, 0, 1};\nMesh.MeshSizeMax = 0.5;\n"
+        << "Physical Surface(7) = {1};\n";
+  }
+  for (const char* format : {"msh41", "msh22"}) {
+    for (int n : {2, 3, 5}) {
+      const fs::path out = dir / ("disc" + std::to_string(n) + format + ".msh");
+      const std::string command = "cd " + dir.string() + " && gmsh disc.geo -2 -order " +
+                                  std::to_string(n) + " -format " + format + " -o " +
+                                  out.string() + " > log.txt 2>&1";
+      INFO(format, " order ", n, ": ", slurp(dir / "log.txt"));
+      REQUIRE(std::system(command.c_str()) == 0);
+      const Mesh m = io::read_msh(out.string());
+      CHECK(m.order == n);
+      CHECK(m.triangles.size() > 4);
+      // Gmsh puts boundary edge nodes on the unit circle: the curved elements (read in
+      // Gmsh's node order and converted to Bernstein form) must tile the disc, every one
+      // counter-clockwise, with total area pi up to the order-n approximation error.
+      Rational total = 0;
+      for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        CHECK(m.triangles[t].region == 7);
+        const Rational a = bezier_triangle_area(m.element(t));
+        CHECK(a > 0);
+        total += a;
+      }
+      const Rational pi(314159265358979LL, 100000000000000LL);
+      CHECK(abs_of(total - pi) < Rational(1, 1000));
+    }
+  }
+  fs::remove_all(dir);
 }
 
 TEST_CASE("gmsh itself reads our msh files (skipped when gmsh is not installed)") {

@@ -5,6 +5,10 @@ cli_sources = files(
   'main.cpp',
   'cmd_certify.cpp',
   'cmd_pslg.cpp',
+  'mesh_quality.cpp',
+  'cmd_verify.cpp',
+  'cmd_render.cpp',
+  'cmd_stats.cpp',
 )
 certmesh_exe = executable('certmesh', cli_sources,
   cpp_args : ['-DCERTMESH_VERSION="' + meson.project_version() + '"'],

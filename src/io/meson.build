@@ -13,6 +13,8 @@ io_sources = files(
   'svg_xml.cpp',
   'svg_path.cpp',
   'svg_input.cpp',
+  'mesh_reader.cpp',
+  'svg_picture.cpp',
 )
 io_lib = static_library('certmesh_io', io_sources,
   include_directories : inc, dependencies : [model_dep, bezier_dep])
