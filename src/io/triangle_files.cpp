@@ -412,7 +412,14 @@ Pslg read_poly_file(const std::string& path) {
   // The .node file is only needed when the .poly's vertex count is 0; read it lazily.
   RecordReader probe(poly, path);
   const std::optional<Record> head = probe.next();
-  const bool separate = head && !head->fields.empty() && head->fields[0] == "0";
+  bool separate = false;
+  if (head) {
+    try {
+      separate = parse_integer(head->fields[0]).is_zero();
+    } catch (const InputError&) {
+      // parse_poly reports the malformed count with its line
+    }
+  }
   const std::string node = separate ? read_file_bytes(node_path) : std::string();
   return parse_poly(poly, path, node, separate ? node_path : std::string());
 }

@@ -254,6 +254,10 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
     if (out.vertices[k].marker != 0) continue;
     out.vertices[k].marker = segment_marker[k] ? *segment_marker[k] : (on_boundary[k] ? 1 : 0);
   }
+  if (mesh.triangles.empty()) {
+    mesh.warnings.push_back("no triangles: the segments enclose no region (Triangle's rule: the "
+                            "part connected to the outside and the hole-seeded parts are removed)");
+  }
   mesh.collect_ms = elapsed_ms(collect_start);
   return mesh;
 }
