@@ -10,6 +10,7 @@
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/io/mesh_reader.hpp"
 #include "certmesh/io/svg_input.hpp"
 
 namespace fs = std::filesystem;
@@ -344,4 +345,32 @@ TEST_CASE("svg: icons shipped with Debian packages parse or are refused cleanly"
   }
   MESSAGE("Debian icons: " << parsed << " parsed (" << curves << " curves), " << refused << " refused");
   CHECK(parsed > 0);
+}
+
+TEST_CASE("svg: the hand-written leaf drawing (nested translate / scale / rotate about a centre)") {
+  const auto r = io::read_svg(std::string(CERTMESH_TEST_DATA) + "/svg/leaf.svg");
+  const auto& c = r.curves.curves;
+  REQUIRE(c.size() == 3 + 4);
+  CHECK(c[1].curve == BezierCurve({P("90", "30"), P("110", "50"), P("110", "70"), P("90", "80")}));  // S reflects
+  CHECK(c[2].curve.back() == c[0].curve.front());  // Q ends at the start: Z adds nothing
+  // rotate(90, 2.5, 2.5) maps (0,0) to (5,0) and (5,0) to (5,5); then scale(2), translate(45 45).
+  CHECK(c[3].curve == BezierCurve({P("55", "45"), P("55", "55")}));
+  CHECK(r.labels[3].find("hole") != std::string::npos);
+  CHECK(io::svg_intersection_report(r).empty());
+}
+
+TEST_CASE("mesh_reader: the format comes from the content; JSON and MSH of one mesh agree exactly") {
+  const std::string dir = std::string(CERTMESH_TEST_DATA) + "/verify/";
+  const io::MeshFile j = io::read_mesh_any(dir + "good_p2.json");
+  const io::MeshFile m = io::read_mesh_any(dir + "good_p2.msh");
+  CHECK(j.format == io::MeshFormat::CertmeshJson);
+  CHECK(j.tags_known);
+  CHECK(m.format == io::MeshFormat::GmshMsh);
+  CHECK(!m.tags_known);
+  REQUIRE(j.mesh.triangles.size() == m.mesh.triangles.size());
+  // Lagrange node (1.1, 0.9) is exactly the Bézier control point (6/5, 4/5) of the shared edge.
+  for (std::size_t t = 0; t < j.mesh.triangles.size(); ++t) CHECK(j.mesh.element(t).net == m.mesh.element(t).net);
+  CHECK_THROWS_AS(io::parse_mesh_any("   hello", "x.txt"), InputError);
+  CHECK_THROWS_AS(io::parse_mesh_any("", "empty"), InputError);
+  CHECK_THROWS_AS(io::parse_mesh_any("$MeshFormat\n9.9 0 8\n", "v.msh"), InputError);
 }

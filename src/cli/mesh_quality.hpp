@@ -1,0 +1,43 @@
+// src/cli/mesh_quality.hpp — (internal to the CLI) the certified quality of each element of a
+// mesh read from a file: what `verify` reports and what `render` / `stats` colour and count.
+//
+// Per element (quality/element_certificate.hpp, quality/certified_tests.hpp):
+//   valid       det J > 0 everywhere: Holds, Fails (witness: a point of the domain, in
+//               barycentrics and mapped, with the exact det J there, which is <= 0) or
+//               Undecided at the subdivision depth;
+//   cert        certified enclosures of the scaled Jacobian and of max MIPS^2;
+//   rho / mu    the requested bounds, tested directly (sharper than the enclosures); mu is
+//               not required of elements tagged corner (FORMATS.md) when tags are known;
+//   claims      the file's own sj_lower / mips_upper (our JSON), re-proven: a refuted claim
+//               means the writer certified something false.
+// MIPS is relative to the equilateral triangle (2 = similar to it). Paper Sec. 3.3, 5.2.1.
+#pragma once
+
+#include "certmesh/model/mesh.hpp"
+#include "certmesh/quality/element_certificate.hpp"
+
+#include <optional>
+
+namespace certmesh::cli {
+
+struct QualityRequest {
+  std::optional<Rational> rho;
+  std::optional<Rational> mu;
+  bool check_claims = false;
+  bool tags_known = false;
+  int depth = 10;
+};
+
+struct ElementReport {
+  Certainty valid = Certainty::Undecided;
+  std::optional<Bary> witness;
+  std::optional<Point2> witness_point;
+  std::optional<Rational> witness_det;  // exact det J at the witness (<= 0)
+  ElementCertificate cert;
+  std::optional<Rational> mips_lower;   // a value of max MIPS actually approached from below
+  std::optional<Certainty> rho, mu, sj_claim, mips_claim;
+};
+
+ElementReport assess_element(const Mesh& mesh, std::size_t t, const QualityRequest& request);
+
+}  // namespace certmesh::cli
