@@ -15,9 +15,11 @@
 namespace certmesh::io {
 namespace {
 
-// Counts beyond this are refused before anything is allocated (a typo such as an extra
-// digit would otherwise reserve gigabytes).
+// Counts beyond this are refused. Storage is never reserved from a count alone (at most
+// kReserveCap items): a wrong count in a small file must end in "file ends before ...",
+// not in gigabytes of allocation.
 constexpr long long kMaxCount = 100'000'000;
+constexpr long long kReserveCap = 1LL << 16;
 
 struct Record {
   int line = 0;
@@ -147,7 +149,7 @@ bool read_vertex_section(RecordReader& in, Pslg& out) {
   out.has_vertex_markers = markers == 1;
   if (count == 0) return false;
   out.vertex_source = in.name();
-  out.vertices.reserve(static_cast<std::size_t>(count));
+  out.vertices.reserve(static_cast<std::size_t>(std::min(count, kReserveCap)));
   for (long long k = 0; k < count; ++k) {
     const Record r = in.expect("vertex " + std::to_string(k + out.first_index) + " (of " +
                                std::to_string(count) + " vertices)");
@@ -200,7 +202,7 @@ void read_segment_section(RecordReader& in, Pslg& out) {
       optional_integer_field(in, head, 1, "the number of segment boundary markers", 0, 1, 0);
   out.has_segment_markers = markers == 1;
   const long long nv = static_cast<long long>(out.vertices.size());
-  out.segments.reserve(static_cast<std::size_t>(count));
+  out.segments.reserve(static_cast<std::size_t>(std::min(count, kReserveCap)));
   for (long long k = 0; k < count; ++k) {
     std::string name;
     const Record r = expect_item(in, "segment", k, count, out.first_index, name);
