@@ -107,7 +107,7 @@ bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, cons
   const Integer num = numerator_of(tan_phi), den = denominator_of(tan_phi);
   if (tan_phi.sign() <= 0 || !align(pts, x, y) || bit_length(num) > 62 || bit_length(den) > 62)
     return triangle_all_angles_at_least(a.p, b.p, c.p, tan_phi);
-  // Edge vectors fit in 64 bits; dot products and the doubled area in 127.
+  // Edge vectors fit in 64 bits; dot products and the twice the area in 127.
   const i128 abx = i128(x[1]) - x[0], aby = i128(y[1]) - y[0];
   const i128 bcx = i128(x[2]) - x[1], bcy = i128(y[2]) - y[1];
   const i128 cax = i128(x[0]) - x[2], cay = i128(y[0]) - y[2];

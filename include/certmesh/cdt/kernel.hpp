@@ -37,7 +37,7 @@ int kernel_incircle(const KernelPoint& a, const KernelPoint& b, const KernelPoin
                     const KernelPoint& d);
 
 // All angles of CCW triangle (a, b, c) are >= phi, tan(phi) = tan_num / tan_den > 0: the same
-// exact test as geom's triangle_all_angles_at_least (tan * max dot <= doubled area), done in
+// exact test as geom's triangle_all_angles_at_least (tan * max dot <= twice the area), done in
 // integers when the points allow it (the refinement's hottest predicate).
 bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
                                 const Rational& tan_phi);

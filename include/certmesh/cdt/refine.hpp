@@ -5,13 +5,17 @@
 // "Delaunay refinement algorithms for triangular mesh generation".
 //
 // A triangle of the domain is bad when some angle is < phi (exact test tan(phi) * max dot <=
-// doubled area, geom/angle.hpp) or, with max_area, its area exceeds it. For a bad triangle t:
+// twice the area, geom/angle.hpp) or, with max_area, its area exceeds it. For a bad triangle t:
 //
 //     c = circumcenter(t) rounded to a dyadic grid within 2^-k r        (DESIGN.md: bit growth)
 //     c must still be strictly inside t's circumcircle, else the exact circumcenter is used
 //     walk from t to c:  visible      -> insert c (a deletable "free" vertex)
 //                        blocked by s -> split subsegment s, delete the free vertices strictly
 //                                        inside its diametral circle
+//
+// Visibility is decided for the rounded point: if rounding moved it behind (or onto) a segment,
+// that segment is split. The exact center is then within 2^-k r of the segment, so it nearly
+// encroaches it anyway; Chew's case analysis is unchanged up to that factor.
 //
 // Subsegment splits are dyadic: at the midpoint, or — for a subsegment with one end at a sharp
 // input corner (two input segments meeting at < 60°) — on a concentric shell around that

@@ -67,7 +67,8 @@ class Triangulation {
   // conflicts before anything is modified: on conflict the triangulation is unchanged.
   std::optional<Conflict> insert_constraint(VertexId a, VertexId b, ConstraintOwner owner);
   // Removes one ownership; with no owner left the edge is free and the Delaunay property is
-  // restored by flips. False if (a, b) is not a constrained edge with that owner.
+  // restored by flips. False if (a, b) is not a constrained edge with that owner (also when a
+  // point inserted on it has split it: remove the pieces then).
   bool remove_constraint(VertexId a, VertexId b, ConstraintOwner owner);
   // Removes a free vertex (not a box vertex, on no constrained edge); its cavity is
   // re-triangulated and made constrained Delaunay again. The id is never reused.
