@@ -202,13 +202,24 @@ class Refiner {
 
   void process(const Entry& e) {
     const auto p = points(e.t);
-    Point2 c = rounded_circumcenter(p[0], p[1], p[2], o_.rounding_k).p;
+    // The rounded center must stay strictly inside the circumcircle (it is at most 2^-k r
+    // from the center, so only small k can fail): retry finer grids, then the exact center.
     const auto tv = t_.vertices(e.t);
-    if (kernel_incircle(t_.kernel_point(tv[0]), t_.kernel_point(tv[1]), t_.kernel_point(tv[2]),
-                        make_kernel_point(c)) <= 0) {
-      c = circumcenter(p[0], p[1], p[2]);
+    const auto strictly_inside = [&](const Point2& q) {
+      return kernel_incircle(t_.kernel_point(tv[0]), t_.kernel_point(tv[1]),
+                             t_.kernel_point(tv[2]), make_kernel_point(q)) > 0;
+    };
+    std::optional<Point2> center;
+    for (int k = o_.rounding_k; k <= o_.rounding_k + 24 && !center; k += 8) {
+      Point2 q = rounded_circumcenter(p[0], p[1], p[2], k).p;
+      if (strictly_inside(q)) center = std::move(q);
+      else ++stats_.finer_rounding_retries;
+    }
+    if (!center) {
+      center = circumcenter(p[0], p[1], p[2]);
       ++stats_.exact_center_fallbacks;
     }
+    const Point2& c = *center;
     const auto blocked = t_.first_constraint_crossed(e.t, c);
     if (!blocked) {
       count_insertion();

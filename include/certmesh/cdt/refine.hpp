@@ -8,7 +8,8 @@
 // twice the area, geom/angle.hpp) or, with max_area, its area exceeds it. For a bad triangle t:
 //
 //     c = circumcenter(t) rounded to a dyadic grid within 2^-k r        (DESIGN.md: bit growth)
-//     c must still be strictly inside t's circumcircle, else the exact circumcenter is used
+//     c must still be strictly inside t's circumcircle, else finer grids k + 8, k + 16, k + 24
+//     are tried, and finally the exact circumcenter
 //     walk from t to c:  visible      -> insert c (a deletable "free" vertex)
 //                        blocked by s -> split subsegment s, delete the free vertices strictly
 //                                        inside its diametral circle
@@ -58,7 +59,8 @@ struct RefineStats {
   std::size_t inserted_circumcenters = 0;
   std::size_t split_segments = 0;
   std::size_t deleted_vertices = 0;
-  std::size_t exact_center_fallbacks = 0;  // rounded center left the circumcircle
+  std::size_t finer_rounding_retries = 0;  // rounded center left the circumcircle: k += 8
+  std::size_t exact_center_fallbacks = 0;  // ... even with k + 24: exact center used
   std::size_t exempt_triangles = 0;        // bad triangles kept at sharp input corners (at end)
   std::size_t max_coordinate_bits = 0;     // largest bit_length of a live vertex coordinate
 };
