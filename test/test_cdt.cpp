@@ -470,6 +470,9 @@ TEST_CASE("kernel predicates agree with geom's Rational predicates on every path
     CHECK(kernel_all_angles_at_least(ka, kb, kc, tan_phi) ==
           triangle_all_angles_at_least(a, b, c, tan_phi));
     if (a != b) CHECK(kernel_floor_log2_squared_distance(ka, kb) == floor_log2(squared_distance(a, b)));
+    const Rational twice_area = cross(b - a, c - a);
+    for (const Rational& bound : {twice_area, twice_area + Rational(1, 1024), Rational(3, 7)})
+      CHECK(kernel_compare_twice_area(ka, kb, kc, bound) == sign_of(twice_area - bound));
   }
   // Cocircular and collinear exact zeros on large aligned coordinates.
   const Rational s = power_of_two(-40);

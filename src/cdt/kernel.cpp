@@ -123,6 +123,24 @@ bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, cons
   return lhs <= rhs;
 }
 
+int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
+                              const Rational& bound) {
+  const KernelPoint* const pts[3] = {&a, &b, &c};
+  std::int64_t x[3], y[3];
+  if (!align(pts, x, y)) return sign_of(cross(b.p - a.p, c.p - a.p) - bound);
+  const i128 bx = i128(x[1]) - x[0], by = i128(y[1]) - y[0];
+  const i128 cx = i128(x[2]) - x[0], cy = i128(y[2]) - y[0];
+  const i128 d = bx * cy - by * cx;  // = twice the area * 2^(2e)
+  const int e = std::max({a.e, b.e, c.e});
+  Integer lhs = static_cast<std::int64_t>(d >> 64);
+  lhs <<= 64;
+  lhs += static_cast<std::uint64_t>(d & ~std::uint64_t{0});
+  lhs *= denominator_of(bound);
+  Integer rhs = numerator_of(bound);
+  rhs <<= static_cast<unsigned>(2 * e);
+  return lhs < rhs ? -1 : (lhs > rhs ? 1 : 0);
+}
+
 long kernel_floor_log2_squared_distance(const KernelPoint& a, const KernelPoint& b) {
   const KernelPoint* const pts[2] = {&a, &b};
   std::int64_t x[2], y[2];

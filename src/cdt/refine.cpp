@@ -66,6 +66,7 @@ class Refiner {
       throw std::invalid_argument("refine: max area must be positive");
     if (o_.rounding_k < 2 || o_.rounding_k > 200)
       throw std::invalid_argument("refine: rounding_k must be in [2, 200]");
+    if (o_.max_area) twice_max_area_ = 2 * *o_.max_area;
     original_count_ = t_.vertex_count();
     input_segments_.resize(original_count_);
     sharp_.assign(original_count_, 0);
@@ -139,8 +140,9 @@ class Refiner {
   }
   bool too_large(TriangleId x) const {
     if (!o_.max_area) return false;
-    const auto p = points(x);
-    return cross(p[1] - p[0], p[2] - p[0]) > 2 * *o_.max_area;
+    const auto v = t_.vertices(x);
+    return kernel_compare_twice_area(t_.kernel_point(v[0]), t_.kernel_point(v[1]),
+                                     t_.kernel_point(v[2]), twice_max_area_) > 0;
   }
 
   // Input segments through v: (A, B) pairs with v's parameter.
@@ -157,6 +159,10 @@ class Refiner {
 
   bool exempt(TriangleId x) const {
     const auto v = t_.vertices(x);
+    // Only vertices on input segments can be exempt; skip the rest cheaply.
+    int on_segments = 0;
+    for (VertexId y : v) on_segments += !segments_of(y).empty();
+    if (on_segments < 2) return false;
     const auto p = points(x);
     const int i = shortest_edge(p);
     const VertexId u = v[next(i)], w = v[prev(i)];
@@ -323,6 +329,7 @@ class Refiner {
 
   Triangulation& t_;
   const RefineOptions& o_;
+  Rational twice_max_area_;
   std::size_t original_count_ = 0;
   std::vector<std::vector<VertexId>> input_segments_;  // other ends of constrained edges
   std::vector<char> sharp_;                            // original vertex is a sharp apex

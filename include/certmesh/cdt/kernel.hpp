@@ -42,6 +42,10 @@ int kernel_incircle(const KernelPoint& a, const KernelPoint& b, const KernelPoin
 bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
                                 const Rational& tan_phi);
 
+// Sign of (twice the signed area of a, b, c) - bound (the refinement's max-area test).
+int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
+                              const Rational& bound);
+
 // floor(log2 |a - b|^2) for a != b (the refinement's size key).
 long kernel_floor_log2_squared_distance(const KernelPoint& a, const KernelPoint& b);
 
