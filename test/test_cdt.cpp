@@ -483,3 +483,18 @@ TEST_CASE("kernel predicates agree with geom's Rational predicates on every path
                         make_kernel_point(p3)) == 0);
   CHECK(kernel_orient(make_kernel_point(p0), make_kernel_point(p2), make_kernel_point(ip(0, 0))) == 0);
 }
+
+TEST_CASE("insert_points (Hilbert order) gives a valid Delaunay triangulation, ids in input order") {
+  std::mt19937 rng(1001);
+  std::uniform_int_distribution<long> coord(-999, 999);
+  std::vector<Point2> pts;
+  for (int i = 0; i < 400; ++i) pts.push_back(ip(coord(rng), coord(rng)));
+  pts.push_back(pts[7]);  // a duplicate
+  Triangulation t(ip(-1000, -1000), ip(1000, 1000));
+  const std::vector<VertexId> ids = t.insert_points(pts);
+  REQUIRE(ids.size() == pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) CHECK(t.point(ids[i]) == pts[i]);
+  CHECK(ids.back() == ids[7]);
+  require_valid(t);
+  CHECK(brute_force_delaunay(t));
+}

@@ -1,6 +1,7 @@
 // Storage, point location, point insertion (Lawson flips) and the validator of the CDT.
 #include "certmesh/cdt/triangulation.hpp"
 
+#include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/geom/predicates.hpp"
 
@@ -219,6 +220,51 @@ VertexId Triangulation::insert_point(const Point2& p, std::optional<VertexId> hi
   const VertexId v = zero_edges == 1 ? split_edge(t, edge, kp) : split_triangle(t, kp);
   last_ = vertex_tri_[v.value];
   return v;
+}
+
+namespace {
+
+// Position of cell (x, y) along the Hilbert curve of a 2^bits x 2^bits grid.
+std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, int bits) {
+  const std::uint32_t n = std::uint32_t{1} << bits;
+  std::uint64_t d = 0;
+  for (std::uint32_t s = n / 2; s > 0; s /= 2) {
+    const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += std::uint64_t{s} * s * ((3 * rx) ^ ry);
+    if (ry == 0) {  // rotate the quadrant so the curve stays continuous
+      if (rx == 1) {
+        x = n - 1 - x;
+        y = n - 1 - y;
+      }
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+std::vector<VertexId> Triangulation::insert_points(const std::vector<Point2>& pts) {
+  constexpr int kBits = 16;
+  const Rational cells = power_of_two(kBits) - 1;
+  const auto cell = [&](const Rational& v, const Rational& lo, const Rational& hi) {
+    Integer c = floor_to_integer((v - lo) / (hi - lo) * cells);
+    if (c < 0) c = 0;
+    if (c > cells) c = numerator_of(cells);
+    return static_cast<std::uint32_t>(c);
+  };
+  std::vector<std::pair<std::uint64_t, std::size_t>> order;
+  order.reserve(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    order.push_back({hilbert_index(cell(pts[i].x, lo_.x, hi_.x), cell(pts[i].y, lo_.y, hi_.y), kBits), i});
+  std::sort(order.begin(), order.end());
+  std::vector<VertexId> ids(pts.size());
+  std::optional<VertexId> hint;
+  for (const auto& [key, i] : order) {
+    ids[i] = insert_point(pts[i], hint);
+    hint = ids[i];
+  }
+  return ids;
 }
 
 VertexId Triangulation::split_triangle(TriangleId t, const KernelPoint& kp) {

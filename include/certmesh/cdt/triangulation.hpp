@@ -57,6 +57,12 @@ class Triangulation {
   // A point on a constrained edge splits it; both halves keep its owners.
   VertexId insert_point(const Point2& p, std::optional<VertexId> hint = std::nullopt);
 
+  // Inserts many points in a spatially coherent order (Hilbert curve on a 2^16 grid of the
+  // box), each located from the previous one: near-linear instead of O(n^1.5) walks for
+  // scattered input. Returns the ids in input order. Same result as inserting them one by one
+  // in that order (the order matters only for cocircular ties).
+  std::vector<VertexId> insert_points(const std::vector<Point2>& points);
+
   struct Conflict {
     enum class Kind { CrossesConstraint, PassesThroughVertex } kind;
     VertexId a, b;                        // CrossesConstraint: the constrained edge crossed
