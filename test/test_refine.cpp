@@ -233,3 +233,15 @@ TEST_CASE("refinement is deterministic") {
   }
   CHECK(runs[0] == runs[1]);
 }
+
+TEST_CASE("a domain that is not enclosed by constraints is reported, not meshed forever") {
+  Triangulation t(ip(0, 0), ip(64, 64));
+  t.insert_point(ip(10, 10));
+  t.insert_point(ip(50, 13));
+  // No region tags applied: every triangle (up to the box) counts as domain.
+  RefineOptions o;
+  o.max_area = Rational(4);
+  CHECK_THROWS_AS(refine(t, o), InputError);
+  std::string why;
+  CHECK(t.is_valid(&why));
+}

@@ -30,6 +30,7 @@
 //   of the triangle they replace; classify_regions() (regions.hpp) writes region ids into them,
 //   and refinement uses them to know which new triangles belong to the domain.
 //
+// Not thread-safe, not even for queries: locate() remembers its last triangle and a seed.
 // All predicates are exact (cdt/kernel.hpp). Misuse by the caller (points outside the box,
 // removing a constrained vertex) throws std::invalid_argument naming the item.
 #pragma once
