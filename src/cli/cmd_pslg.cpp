@@ -96,7 +96,11 @@ int run(const std::vector<std::string>& argv) {
                                    .count();
     for (const std::string& w : mesh.warnings) std::cerr << "certmesh pslg: warning: " << w << '\n';
     if (!quiet) {
+      const auto certify_start = std::chrono::steady_clock::now();
       const Rational degrees = pipeline::certified_min_angle_degrees(mesh);
+      const long long certify_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                                       std::chrono::steady_clock::now() - certify_start)
+                                       .count();
       const long long total_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
                                      std::chrono::steady_clock::now() - start)
                                      .count();
@@ -115,7 +119,8 @@ int run(const std::vector<std::string>& argv) {
                 << mesh.stats.split_segments << " segment splits, "
                 << mesh.stats.deleted_vertices << " deleted vertices\n"
                 << "  time ms: triangulate " << mesh.triangulate_ms << ", refine "
-                << mesh.refine_ms << ", output " << mesh.collect_ms + write_ms << ", total "
+                << mesh.refine_ms << ", collect " << mesh.collect_ms << ", write " << write_ms
+                << ", angle certificate " << certify_ms << ", total "
                 << total_ms << '\n';
     }
     return kOk;

@@ -216,7 +216,6 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
   // Triangles, output segments and markers.
   std::vector<std::optional<long long>> segment_marker(out.vertices.size());
   std::vector<bool> on_boundary(out.vertices.size(), false);
-  bool first_triangle = true;
   t.for_each_triangle([&](TriangleId x) {
     const int tag = t.region_tag(x);
     if (tag < 0) return;
@@ -226,9 +225,6 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
       const auto& attr = region_attribute[static_cast<std::size_t>(tag)];
       mesh.triangle_attributes.push_back(attr ? *attr : Rational(0));
     }
-    const Rational tan_x = smallest_angle_tan(t.point(v[0]), t.point(v[1]), t.point(v[2]));
-    if (first_triangle || tan_x < mesh.min_angle_tan) mesh.min_angle_tan = tan_x;
-    first_triangle = false;
     const auto n = t.neighbours(x);
     for (int i = 0; i < 3; ++i) {
       if (!t.is_constrained(x, i)) continue;
@@ -264,9 +260,15 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
 
 Rational certified_min_angle_degrees(const PslgMesh& mesh) {
   if (mesh.triangles.empty()) return Rational(0);
+  const auto& p = mesh.output.vertices;
+  Rational min_tan = smallest_angle_tan(p[mesh.triangles[0][0]].p, p[mesh.triangles[0][1]].p,
+                                        p[mesh.triangles[0][2]].p);
+  for (const auto& tri : mesh.triangles) {
+    min_tan = std::min(min_tan, smallest_angle_tan(p[tri[0]].p, p[tri[1]].p, p[tri[2]].p));
+  }
   // tan is increasing: find the largest tenth d in (0, 60) with upper(tan d) <= min tan.
   auto proven = [&](int tenths) {
-    return tan_degrees_bounds(Rational(tenths, 10), 40).upper <= mesh.min_angle_tan;
+    return tan_degrees_bounds(Rational(tenths, 10), 40).upper <= min_tan;
   };
   int lo = 0, hi = 599;  // invariant: lo proven (0 trivially), hi+1 not
   while (lo < hi) {
@@ -277,7 +279,6 @@ Rational certified_min_angle_degrees(const PslgMesh& mesh) {
   // The exact per-triangle test on the result (geom/angle.hpp), so that the printed value
   // comes from the certificate itself.
   const Rational t = tan_degrees_bounds(Rational(lo, 10), 40).upper;
-  const auto& p = mesh.output.vertices;
   for (const auto& tri : mesh.triangles) {
     if (!triangle_all_angles_at_least(p[tri[0]].p, p[tri[1]].p, p[tri[2]].p, t)) {
       return Rational(0);

@@ -58,7 +58,6 @@ struct PslgMesh {
   cdt::RefineStats stats;
   std::size_t steiner_points = 0;
   Rational scale;                     // the similarity factor s
-  Rational min_angle_tan;             // exact tan of the smallest angle of all triangles
   std::vector<std::string> warnings;  // e.g. ignored regional area constraints
   long long triangulate_ms = 0, refine_ms = 0, collect_ms = 0;
 };
@@ -70,6 +69,7 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options);
 // The largest d in tenths of a degree such that every triangle of `mesh` passes the exact
 // test "all angles >= d" with a rational tan bound above tan(d) (so the printed d is <= the
 // true smallest angle). Returns d (a multiple of 1/10, 0 when nothing better is proven).
+// Two exact passes over the triangles (the exact smallest tan, then the certificate).
 Rational certified_min_angle_degrees(const PslgMesh& mesh);
 
 }  // namespace certmesh::pipeline
