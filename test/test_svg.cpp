@@ -230,6 +230,24 @@ TEST_CASE("svg arc flags: the large-arc flag picks the long way, the sweep flag 
   CHECK(large[1].curve.back() == P("-1", "0"));
 }
 
+TEST_CASE("svg arcs: radii too small are scaled up, x-axis-rotation 90 swaps the axes") {
+  SvgOptions o;
+  o.arcs_to_cubics = true;
+  // Radius 1 cannot span (0,0)-(4,0): scaled to 2 (spec F.6.6), a half circle about (2,0),
+  // counter-clockwise (sweep 1) through the axis point (2,-2).
+  const auto half = parse_svg(svg("<path d='M0 0 A1 1 0 0 1 4 0'/>"), "t.svg", o).curves.curves;
+  REQUIRE(half.size() == 2);
+  CHECK(half[0].curve.back() == P("2", "-2"));
+  CHECK(half[1].curve.back() == P("4", "0"));
+  // rx = 1 along y, ry = 2 along x after rotate 90: half ellipse about (2,0) through (2,-1).
+  const auto ell = parse_svg(svg("<path d='M0 0 A1 2 90 0 1 4 0'/>"), "t.svg", o).curves.curves;
+  REQUIRE(ell.size() == 2);
+  CHECK(ell[0].curve.back() == P("2", "-1"));
+  // Any rotation is fine for circles; not for ellipses.
+  CHECK(parse_svg(svg("<path d='M0 0 A1 1 33 0 1 1 1'/>"), "t.svg", o).approximated);
+  CHECK(message_of(svg("<path id='e' d='M0 0 A1 2 33 0 1 1 1'/>"), true).find("x-axis-rotation 33") != std::string::npos);
+}
+
 TEST_CASE("svg: skipped elements are listed, hidden ones ignored, nested svg is a group") {
   const auto r = parse_svg(svg("<defs><path d='M0 0 L9 9'/></defs><text>hi</text>"
                                "<path d='M0 0 L1 0' style='display: none'/><svg><path d='M0 0 L2 0'/></svg>"

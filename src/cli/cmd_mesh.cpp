@@ -1,6 +1,7 @@
 // `certmesh mesh`: curve JSON in, certified higher-order mesh out (paper Sec. 5.2).
 #include "args.hpp"
 #include "command.hpp"
+#include "input_domain.hpp"  // .svg input (issue 5 §2)
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
@@ -24,7 +25,8 @@ const char* kUsage =
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box] [--quiet]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
     "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu away from corners sharper\n"
-    "than phi. -o - writes the exact JSON to stdout. Exit: 0 done, 2 bad input, 3 limit.\n";
+    "than phi. -o - writes the exact JSON to stdout. Exit: 0 done, 2 bad input, 3 limit.\n"
+    "IN may be an SVG drawing (IN.svg); --arcs-to-cubics approximates its arcs and circles.\n";
 
 std::string dec(const std::optional<Rational>& r) { return r ? to_decimal(*r, 6) : std::string("none"); }
 
@@ -94,7 +96,7 @@ int run(const std::vector<std::string>& argv) {
     const Args args(argv,
                     {"-o", "--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer", "--tan-phi-linear",
                      "--lambda", "--max-elements", "--max-bisections", "--stats"},
-                    {"--quiet", "--box", "--no-box", "--help"});
+                    {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -125,8 +127,9 @@ int run(const std::vector<std::string>& argv) {
     const bool quiet = args.flag("--quiet");
     if (!quiet) opt.progress = [](const std::string& s) { std::cerr << "  .. " << s << '\n'; };
 
-    const CurveInput input = io::read_curve_json(in);
-    pipeline::MeshResult r = pipeline::mesh_curves(input, opt);
+    // IN.svg: read by io/svg_input.hpp (--arcs-to-cubics approximates arcs; refusals name SVG elements).
+    const InputDomain input = read_input_domain(in, args.flag("--arcs-to-cubics"));
+    pipeline::MeshResult r = mesh_input_domain(input, opt);
     io::record_input_provenance(r.mesh, in);
     for (const auto& o : outs) write_output(o, r.mesh);
     if (auto s = args.value("--stats")) write_stats(*s, in, r);

@@ -1,6 +1,6 @@
 // src/cli/cmd_render.cpp — `certmesh render`: an SVG picture of a mesh (issue 5 §4).
 //
-//   certmesh render MESH -o pic.svg [--color mips|sj|tag] [--envelopes] [--curves IN.json] [--depth D]
+//   certmesh render MESH -o pic.svg [--color mips|sj|tag] [--envelopes] [--curves IN.json|IN.svg [--arcs-to-cubics]] [--depth D]
 //
 // Elements are drawn with their exact edges (io/svg_picture.hpp) and filled by the certified
 // quality (src/cli/mesh_quality.hpp): --color mips by the MIPS upper bound (2 green, the
@@ -11,6 +11,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "guarded.hpp"
+#include "input_domain.hpp"
 #include "mesh_quality.hpp"
 
 #include "certmesh/exact/decimal.hpp"
@@ -26,7 +27,7 @@ namespace certmesh::cli {
 namespace {
 
 const char* kUsage =
-    "usage: certmesh render MESH -o pic.svg [--color mips|sj|tag] [--envelopes] [--curves IN.json] [--depth D]\n"
+    "usage: certmesh render MESH -o pic.svg [--color mips|sj|tag] [--envelopes] [--curves IN.json|IN.svg [--arcs-to-cubics]] [--depth D]\n"
     "Draws MESH (certmesh JSON or Gmsh MSH) with exact curved edges, coloured by certified\n"
     "MIPS, scaled Jacobian or tag; --envelopes outlines envelope elements; --curves draws the\n"
     "input curves on top. Exit: 0 written, 2 bad input.\n";
@@ -42,7 +43,7 @@ const char* tag_color(ElementTag t) {
 
 int run(const std::vector<std::string>& argv) {
   return run_guarded("render", kUsage, [&]() -> int {
-    const Args args(argv, {"-o", "--color", "--curves", "--depth"}, {"--envelopes", "--help"});
+    const Args args(argv, {"-o", "--color", "--curves", "--depth"}, {"--envelopes", "--help", "--arcs-to-cubics"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -61,7 +62,7 @@ int run(const std::vector<std::string>& argv) {
     QualityRequest req;
     if (auto d = args.integer("--depth", 0, 24)) req.depth = static_cast<int>(*d);
     std::optional<CurveInput> curves;
-    if (auto c = args.value("--curves")) curves = io::read_curve_json(*c);
+    if (auto c = args.value("--curves")) curves = read_input_domain(*c, args.flag("--arcs-to-cubics")).curves;
 
     io::MeshPicture pic;
     pic.fill.resize(mesh.triangles.size());

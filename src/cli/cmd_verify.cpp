@@ -1,7 +1,7 @@
 // src/cli/cmd_verify.cpp — `certmesh verify`: the reference oracle for anyone's high-order
 // triangle mesh (issue 5 §3).
 //
-//   certmesh verify MESH [--curves IN.json] [--rho R] [--mu M] [--depth D] [--json]
+//   certmesh verify MESH [--curves IN.json|IN.svg [--arcs-to-cubics]] [--rho R] [--mu M] [--depth D] [--json]
 //
 // MESH is our exact JSON or Gmsh MSH 2.2/4.1 (io/mesh_reader.hpp). Certified per element
 // (src/cli/mesh_quality.hpp): validity with a witness point where det J <= 0, enclosures of
@@ -14,6 +14,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "guarded.hpp"
+#include "input_domain.hpp"
 #include "mesh_quality.hpp"
 
 #include "certmesh/bezier/curve_ops.hpp"
@@ -33,7 +34,7 @@ namespace certmesh::cli {
 namespace {
 
 const char* kUsage =
-    "usage: certmesh verify MESH [--curves IN.json] [--rho R] [--mu M] [--depth D] [--json]\n"
+    "usage: certmesh verify MESH [--curves IN.json|IN.svg [--arcs-to-cubics]] [--rho R] [--mu M] [--depth D] [--json]\n"
     "Certifies every element of MESH (certmesh JSON or Gmsh MSH 2.2/4.1): validity (with a\n"
     "witness point where det J <= 0), enclosures of its scaled Jacobian and max MIPS (relative\n"
     "to the equilateral triangle), scaled Jacobian >= R and MIPS <= M (not required of corner\n"
@@ -184,7 +185,7 @@ std::string bary_text(const Bary& b) { return "(" + frac(b[0]) + ", " + frac(b[1
 
 int run(const std::vector<std::string>& argv) {
   return run_guarded("verify", kUsage, [&]() -> int {
-    const Args args(argv, {"--curves", "--rho", "--mu", "--depth"}, {"--json", "--help"});
+    const Args args(argv, {"--curves", "--rho", "--mu", "--depth"}, {"--json", "--help", "--arcs-to-cubics"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -205,7 +206,7 @@ int run(const std::vector<std::string>& argv) {
     if (auto c = args.value("--curves")) {
       if (file.format != io::MeshFormat::CertmeshJson)
         throw InputError(path + ": --curves needs curve_edges, which only certmesh JSON meshes carry");
-      curves = io::read_curve_json(*c);
+      curves = read_input_domain(*c, args.flag("--arcs-to-cubics")).curves;
     }
 
     std::map<std::string, TagSummary> per_tag;

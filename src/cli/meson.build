@@ -9,6 +9,7 @@ cli_sources = files(
   'cmd_verify.cpp',
   'cmd_render.cpp',
   'cmd_stats.cpp',
+  'input_domain.cpp',
 )
 certmesh_exe = executable('certmesh', cli_sources,
   cpp_args : ['-DCERTMESH_VERSION="' + meson.project_version() + '"'],

@@ -92,6 +92,13 @@ if "$BIN" mesh --help 2>&1 | grep -q -- "--arcs-to-cubics"; then
   expect 2 "arcs-to-cubics" "$BIN" mesh "$S/circle.svg" -o "$TMP/c.json" --quiet
   expect 2 "rotate(33)" "$BIN" mesh "$S/bad_rotate.svg" -o "$TMP/r.json" --quiet
   expect 2 "bowtie" "$BIN" mesh "$S/bowtie.svg" -o "$TMP/b.json" --quiet
+  # a drawing meshed, then checked by verify against the drawing itself (exact conformity)
+  expect 0 "" "$BIN" mesh "$S/leaf.svg" -o "$TMP/leaf.json" --order 3 --quiet
+  expect 0 "curves not fully covered" "$BIN" verify "$TMP/leaf.json" --curves "$S/leaf.svg" --rho 0.5 --mu 5
+  expect 0 "" "$BIN" render "$TMP/leaf.json" -o "$TMP/leaf.svg" --envelopes --curves "$S/leaf.svg"
+  # approximated circles: said on stderr and recorded in the mesh's provenance
+  expect 0 "APPROXIMATED" "$BIN" mesh "$S/circle.svg" --arcs-to-cubics -o "$TMP/circle.json" --quiet
+  grep -q "svg_approximated" "$TMP/circle.json" && pass || fail "approximation not recorded in the mesh provenance"
 else
   echo "skip: certmesh mesh does not read SVG yet"
 fi

@@ -1,0 +1,44 @@
+// Implementation of src/cli/input_domain.hpp.
+#include "input_domain.hpp"
+
+#include "certmesh/exact/error.hpp"
+#include "certmesh/io/curve_json.hpp"
+
+#include <iostream>
+
+namespace certmesh::cli {
+
+InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics) {
+  InputDomain d;
+  const bool svg = path.size() > 4 && (path.substr(path.size() - 4) == ".svg" || path.substr(path.size() - 4) == ".SVG");
+  if (!svg) {
+    d.curves = io::read_curve_json(path);
+    return d;
+  }
+  io::SvgOptions options;
+  options.arcs_to_cubics = arcs_to_cubics;
+  d.svg = io::read_svg(path, options);
+  for (const auto& note : d.svg->notes) std::cerr << "certmesh mesh: " << path << ": " << note << '\n';
+  d.curves = d.svg->curves;
+  return d;
+}
+
+pipeline::MeshResult mesh_input_domain(const InputDomain& input, const pipeline::MeshOptions& options) {
+  try {
+    pipeline::MeshResult r = pipeline::mesh_curves(input.curves, options);
+    if (input.svg && input.svg->approximated)
+      r.mesh.provenance["options.svg_approximated"] = "elliptical arcs/circles replaced by cubic Beziers (--arcs-to-cubics)";
+    return r;
+  } catch (const InputError& e) {
+    if (!input.svg) throw;
+    std::string message = e.what();
+    const std::vector<std::string> report = io::svg_intersection_report(*input.svg);
+    if (!report.empty()) {
+      message += "\n  SVG elements that intersect:";
+      for (const auto& line : report) message += "\n    " + line;
+    }
+    throw InputError(message);
+  }
+}
+
+}  // namespace certmesh::cli

@@ -1,0 +1,28 @@
+// src/cli/input_domain.hpp — (internal to the CLI) the input of `certmesh mesh`: a curve JSON
+// file, or an SVG drawing when the name ends in .svg (io/svg_input.hpp, issue 5 §2).
+//
+// For SVG: the reader's notes (skipped elements, approximations) go to stderr; when arcs were
+// approximated (--arcs-to-cubics) the mesh's provenance says so ("options.svg_approximated"),
+// because the meshed domain is then not exactly the drawing's; when the mesher refuses the
+// domain (crossing or touching curves), its message is followed by the intersection report
+// naming the SVG elements concerned.
+#pragma once
+
+#include "certmesh/io/svg_input.hpp"
+#include "certmesh/pipeline/mesher.hpp"
+
+#include <optional>
+#include <string>
+
+namespace certmesh::cli {
+
+struct InputDomain {
+  CurveInput curves;
+  std::optional<io::SvgReadResult> svg;  // set for .svg input
+};
+
+InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics);
+
+pipeline::MeshResult mesh_input_domain(const InputDomain& input, const pipeline::MeshOptions& options);
+
+}  // namespace certmesh::cli
