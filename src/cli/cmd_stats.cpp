@@ -61,6 +61,7 @@ Binning mips_binning(const Rational& max_value) {
       w = s;
       break;
     }
+  if (span / w > 24) w = Rational(ceil_to_integer(span / 24));  // huge bounds: still 24 bins
   Integer n = ceil_to_integer(span / w);
   if (n * w == span) n += 1;  // the maximum itself gets a bin
   return {Rational(2), w, std::max<std::size_t>(1, n.convert_to<std::size_t>()), true};
