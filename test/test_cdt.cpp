@@ -5,6 +5,7 @@
 #include "certmesh/cdt/triangulation.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/geom/angle.hpp"
+#include "certmesh/geom/circumcenter.hpp"
 #include "certmesh/geom/predicates.hpp"
 #include "certmesh/geom/segment.hpp"
 
@@ -497,4 +498,37 @@ TEST_CASE("insert_points (Hilbert order) gives a valid Delaunay triangulation, i
   CHECK(ids.back() == ids[7]);
   require_valid(t);
   CHECK(brute_force_delaunay(t));
+}
+
+TEST_CASE("circumradius key orders triangles like their exact circumradii") {
+  std::mt19937 rng(515);
+  std::uniform_int_distribution<long long> c(-(1LL << 40), 1LL << 40);
+  std::uniform_int_distribution<int> expo(0, 30);
+  const auto tri = [&]() {
+    const Rational s = power_of_two(-expo(rng));
+    std::array<Point2, 3> p;
+    for (Point2& q : p) q = Point2(Rational(c(rng)) * s, Rational(c(rng)) * s);
+    return p;
+  };
+  int compared = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const auto p = tri(), q = tri();
+    if (orient2d(p[0], p[1], p[2]) == 0 || orient2d(q[0], q[1], q[2]) == 0) continue;
+    const Rational rp = circumradius_squared(p[0], p[1], p[2]),
+                   rq = circumradius_squared(q[0], q[1], q[2]);
+    const auto kp = kernel_circumradius_key(make_kernel_point(p[0]), make_kernel_point(p[1]),
+                                            make_kernel_point(p[2]));
+    const auto kq = kernel_circumradius_key(make_kernel_point(q[0]), make_kernel_point(q[1]),
+                                            make_kernel_point(q[2]));
+    // Keys resolve ratios of R^2 beyond 2^-18 (granularity 2^-20 in log2, plus truncation).
+    if (rp > rq * (1 + power_of_two(-18))) {
+      CHECK(kp > kq);
+      ++compared;
+    }
+    if (rq > rp * (1 + power_of_two(-18))) {
+      CHECK(kq > kp);
+      ++compared;
+    }
+  }
+  CHECK(compared > 2000);
 }

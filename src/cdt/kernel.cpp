@@ -6,6 +6,7 @@
 #include "certmesh/geom/predicates.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace certmesh::cdt {
 namespace {
@@ -139,6 +140,70 @@ int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const 
   Integer rhs = numerator_of(bound);
   rhs <<= static_cast<unsigned>(2 * e);
   return lhs < rhs ? -1 : (lhs > rhs ? 1 : 0);
+}
+
+namespace {
+
+// A positive number as m * 2^e with 2^62 <= m < 2^63 (truncating: keys only need monotone,
+// reproducible values).
+struct Scaled {
+  std::uint64_t m;
+  long e;
+};
+
+Scaled scaled_of(unsigned __int128 v) {
+  int bits = 0;
+  for (unsigned __int128 w = v; w != 0; w >>= 1) ++bits;
+  if (bits > 63) return {static_cast<std::uint64_t>(v >> (bits - 63)), bits - 63};
+  return {static_cast<std::uint64_t>(v << (63 - bits)), bits - 63};
+}
+
+Scaled times(Scaled a, Scaled b) {
+  const unsigned __int128 p = static_cast<unsigned __int128>(a.m) * b.m;  // in [2^124, 2^126)
+  Scaled r = scaled_of(p);
+  r.e += a.e + b.e;
+  return r;
+}
+
+Scaled divided(Scaled a, Scaled b) {
+  const unsigned __int128 q = (static_cast<unsigned __int128>(a.m) << 64) / b.m;  // ~2^64
+  Scaled r = scaled_of(q);
+  r.e += a.e - b.e - 64;
+  return r;
+}
+
+}  // namespace
+
+std::int64_t kernel_circumradius_key(const KernelPoint& a, const KernelPoint& b,
+                                     const KernelPoint& c) {
+  constexpr int kFraction = 20;
+  const KernelPoint* const pts[3] = {&a, &b, &c};
+  std::int64_t x[3], y[3];
+  if (!align(pts, x, y)) {
+    const Rational d = cross(b.p - a.p, c.p - a.p);
+    if (d.sign() == 0) return std::numeric_limits<std::int64_t>::min();
+    const Rational r2 = squared_distance(a.p, b.p) * squared_distance(b.p, c.p) *
+                        squared_distance(c.p, a.p) / (d * d);
+    return static_cast<std::int64_t>(floor_log2(r2)) << kFraction;
+  }
+  const auto sq = [](i128 dx, i128 dy) {
+    return static_cast<unsigned __int128>(dx * dx) + static_cast<unsigned __int128>(dy * dy);
+  };
+  const i128 bx = i128(x[1]) - x[0], by = i128(y[1]) - y[0];
+  const i128 cx = i128(x[2]) - x[0], cy = i128(y[2]) - y[0];
+  const i128 d = bx * cy - by * cx;
+  if (d == 0) return std::numeric_limits<std::int64_t>::min();
+  const unsigned __int128 ad = static_cast<unsigned __int128>(d < 0 ? -d : d);
+  const Scaled dd = times(scaled_of(ad), scaled_of(ad));
+  const Scaled num = times(times(scaled_of(sq(bx, by)), scaled_of(sq(cx, cy))),
+                           scaled_of(sq(cx - bx, cy - by)));
+  const Scaled r2 = divided(num, dd);
+  // r2.m in [2^62, 2^63): log2 R^2 = r2.e + 62 + log2(m / 2^62) - 2 e_align; the fraction
+  // is taken from the mantissa's leading bits (monotone in R^2).
+  const long exponent = r2.e + 62 - 2L * std::max({a.e, b.e, c.e});
+  const std::int64_t fraction = static_cast<std::int64_t>((r2.m >> (62 - kFraction)) &
+                                                          ((std::uint64_t{1} << kFraction) - 1));
+  return (static_cast<std::int64_t>(exponent) << kFraction) + fraction;
 }
 
 long kernel_floor_log2_squared_distance(const KernelPoint& a, const KernelPoint& b) {

@@ -46,6 +46,13 @@ bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, cons
 int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
                               const Rational& bound);
 
+// A key that grows with the circumradius of triangle (a, b, c): 2^20 * floor(log2 R^2) plus
+// the 20 mantissa bits of R^2 after its leading one (a monotone piecewise-linear stand-in
+// for 2^20 log2 R^2; truncating integer arithmetic, so reproducible everywhere). Orders the
+// refinement queue. Degenerate triangles get the minimum key.
+std::int64_t kernel_circumradius_key(const KernelPoint& a, const KernelPoint& b,
+                                     const KernelPoint& c);
+
 // floor(log2 |a - b|^2) for a != b (the refinement's size key).
 long kernel_floor_log2_squared_distance(const KernelPoint& a, const KernelPoint& b);
 

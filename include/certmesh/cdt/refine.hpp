@@ -29,8 +29,8 @@
 //
 // Coordinates: every inserted point is dyadic relative to its neighbourhood: bit lengths are
 // bounded by about log2(box / shortest edge) + k + the input's bits (RefineStats reports the max).
-// Order: largest triangles first (binary magnitude of the longest edge), first-in-first-out
-// within a magnitude; fed in triangle-id order, so no pointer or hash order anywhere.
+// Order: largest circumradius first (kernel_circumradius_key), first-in-first-out among equal
+// keys; fed in triangle-id order, so no pointer or hash order anywhere.
 #pragma once
 
 #include "certmesh/cdt/triangulation.hpp"
