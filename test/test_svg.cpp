@@ -392,3 +392,30 @@ TEST_CASE("mesh_reader: the format comes from the content; JSON and MSH of one m
   CHECK_THROWS_AS(io::parse_mesh_any("", "empty"), InputError);
   CHECK_THROWS_AS(io::parse_mesh_any("$MeshFormat\n9.9 0 8\n", "v.msh"), InputError);
 }
+
+TEST_CASE("svg: seeded random byte mutations of a drawing give a result or an InputError") {
+  const std::string good = svg(
+      "<g transform='translate(1 2) scale(2)'><path id='p' d='M0 0 C1 2 3 2 4 0 S7 -2 8 0 Q9 3 6 4 T2 5 Z "
+      "m1 1 h2 v1 a1 1 0 0 1 -1 1 z'/><rect x='0' y='0' width='2' height='3' rx='0.5'/>"
+      "<polygon points='10,10 12,10 11,12'/><circle cx='5' cy='5' r='1'/></g>");
+  SvgOptions o;
+  o.arcs_to_cubics = true;
+  REQUIRE_NOTHROW(parse_svg(good, "m.svg", o));
+  std::mt19937 rng(4242);
+  const std::string alphabet = "<>/='\" \n-+.,e0123456789MLHVCSQTZAmlhvcsqtzagpr()&;#x";
+  std::uniform_int_distribution<std::size_t> pos(0, good.size() - 1), pick(0, alphabet.size() - 1), edits(1, 4);
+  std::size_t accepted = 0, refused = 0;
+  for (int round = 0; round < 400; ++round) {
+    std::string t = good;
+    for (std::size_t k = edits(rng); k > 0; --k) t[pos(rng)] = alphabet[pick(rng)];
+    try {
+      const auto r = parse_svg(t, "m.svg", o);
+      ++accepted;
+      for (const auto& c : r.curves.curves) CHECK(!is_constant(c.curve));  // no zero-length curves
+      CHECK(r.labels.size() == r.curves.curves.size());
+    } catch (const InputError&) {
+      ++refused;
+    }
+  }
+  MESSAGE("mutations: " << accepted << " accepted, " << refused << " refused with a message");
+}
