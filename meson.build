@@ -11,6 +11,13 @@ gmp_dep = dependency('gmp')
 boost_dep = dependency('boost')
 number_deps = [gmp_dep, boost_dep]
 
+cxx = meson.get_compiler('cpp')
+# GCC 12 at -O3 reports -Wrestrict false positives inside std::string's operator+
+# (GCC bug 105329); they are not in our code, so that one warning is off for GCC 12.
+if cxx.get_id() == 'gcc' and cxx.version().version_compare('>=12') and cxx.version().version_compare('<13')
+  add_project_arguments('-Wno-restrict', language : 'cpp')
+endif
+
 inc = include_directories('include')
 
 # Each module has its own static library; the subdir order is the include

@@ -22,7 +22,7 @@ suites = {
   'svg' : io_dep,
   'triangle_files' : io_dep,
   'pslg_mesher' : pipeline_dep,
-  'pipeline' : pipeline_dep,
+  'pipeline' : [pipeline_dep, io_dep],
 }
 foreach name, dep : suites
   src = 'test_' + name + '.cpp'

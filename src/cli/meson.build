@@ -3,8 +3,9 @@
 # a library) so that the static registrations are never dropped by the linker.
 cli_sources = files(
   'main.cpp',
-  'cmd_certify.cpp',
   'cmd_pslg.cpp',
+  'cmd_certify.cpp',
+  'cmd_mesh.cpp',
   'mesh_quality.cpp',
   'cmd_verify.cpp',
   'cmd_render.cpp',

@@ -17,6 +17,7 @@ namespace certmesh::envelope {
 
 namespace {
 
+constexpr int kTighteningsBeforeLine1 = 8;  // bracket width <= 2^-8
 constexpr int kMaxTighteningsPerRadius = 64;
 
 std::string joint_name(const Point2& p0) {
@@ -143,8 +144,11 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
     bool hopeless = tightenings >= kMaxTighteningsPerRadius;
     for (std::size_t i = 0; i < m && !hopeless; ++i)
       if (in_sector[i] && br[i].t_s >= Rational(1, 2)) hopeless = true;  // t_q < 1/2 unreachable
+    // Line 1 judges the radius from the bracket [s_i, q_i]; that is only meaningful once the
+    // bracket is narrow: for a curved c_i a far q_i (the initial t_q = 1) says nothing about
+    // alpha at the circle, and testing it there would halve the radius forever.
     for (const Sector& s : sectors) {
-      if (hopeless) break;
+      if (hopeless || tightenings < kTighteningsBeforeLine1) break;
       hopeless = radius_hopeless(br[s.i], br[s.j], phi) || radius_hopeless(br[s.j], br[s.i], phi);
     }
     if (hopeless) {  // lines 2-4

@@ -46,6 +46,8 @@ struct JointCorners {
   std::vector<std::size_t> corner_ids; // per entry of `sectors`, index in EnvelopeSet::corners
   std::vector<bool> end_in_corner;     // per end of the joint
   std::vector<Rational> s_q;           // per end: network parameter of q (if in a corner)
+  // per end: Algorithm 1 searches q on the curve (oriented from the joint) over [0, limit]
+  std::vector<Rational> limit;
   Rational r_squared;
 };
 
@@ -168,6 +170,7 @@ class Builder {
       JointCorners& jc = joints_[ji];
       jc.end_in_corner.assign(j.ends.size(), false);
       jc.s_q.assign(j.ends.size(), Rational(0));
+      jc.limit.assign(j.ends.size(), Rational(1));
       if (j.ends.size() < 2) continue;
       for (std::size_t k = 0; k < j.ends.size(); ++k)
         if (sector_below(j, k, four_phi_)) jc.sectors.push_back(static_cast<int>(k));
@@ -179,7 +182,7 @@ class Builder {
       }
       for (int k : jc.sectors) {
         jc.corner_ids.push_back(set_.corners.size());
-        set_.corners.push_back({ji, static_cast<std::size_t>(k), {}, false});
+        set_.corners.push_back({ji, static_cast<std::size_t>(k), {}, false, {}});
       }
       compute_corner(ji, r2);
     }
@@ -190,7 +193,11 @@ class Builder {
     const Joint& j = net_.joints[ji];
     JointCorners& jc = joints_[ji];
     std::vector<BezierCurve> oriented;
-    for (const CurveEnd& e : j.ends) oriented.push_back(net_.oriented_from(e));
+    for (std::size_t k = 0; k < j.ends.size(); ++k) {
+      BezierCurve c = net_.oriented_from(j.ends[k]);
+      if (jc.limit[k] != 1) c = restrict_to(c, Rational(0), jc.limit[k]);
+      oriented.push_back(std::move(c));
+    }
     for (int attempt = 0;; ++attempt) {
       if (attempt > 200)
         throw LimitError("corner envelope at the joint " + approx(j.point) +
@@ -218,8 +225,10 @@ class Builder {
           ct.sharp = envelope::corner_is_sharp(ct.tri, opt_.tan_phi);
         }
         for (std::size_t k = 0; k < j.ends.size(); ++k)
-          if (jc.end_in_corner[k])
-            jc.s_q[k] = j.ends[k].at_start ? res.t_q[k] : Rational(1) - res.t_q[k];
+          if (jc.end_in_corner[k]) {
+            const Rational tau = res.t_q[k] * jc.limit[k];  // parameter on the whole curve
+            jc.s_q[k] = j.ends[k].at_start ? tau : Rational(1) - tau;
+          }
         for (std::size_t s = 0; s < jc.sectors.size(); ++s) {
           const std::size_t i = static_cast<std::size_t>(jc.sectors[s]);
           const std::size_t k = (i + 1) % j.ends.size();
@@ -314,6 +323,11 @@ class Builder {
     JointCorners& jc = joints_[ji];
     const std::vector<Rational> old_s = jc.s_q;
     const std::vector<bool> old_in = jc.end_in_corner;
+    // Algorithm 1 may keep a q that is still outside the smaller circle, so the search is
+    // also confined to the current corner pieces: corner_envelopes accepts only t_q < 1/2
+    // of the curves it is given, hence every corner piece at least halves.
+    for (std::size_t k = 0; k < j.ends.size(); ++k)
+      if (old_in[k]) jc.limit[k] = j.ends[k].at_start ? old_s[k] : Rational(1) - old_s[k];
     compute_corner(ji, jc.r_squared / 2);
     for (std::size_t k = 0; k < j.ends.size(); ++k) {
       if (!old_in[k]) continue;
@@ -330,9 +344,6 @@ class Builder {
       }
       if (pi == kNone) throw std::logic_error("corner piece lost at joint " + approx(j.point));
       const Rational s_new = jc.s_q[k];
-      const bool shrank = e.at_start ? s_new < old_s[k] : s_new > old_s[k];
-      if (!shrank)
-        throw std::logic_error("corner radius halving did not shrink the corner at " + approx(j.point));
       set_.pieces[pi].alive = false;
       if (e.at_start) {
         add_piece(e.curve, 0, s_new);
@@ -503,8 +514,12 @@ class Builder {
                    std::to_string(set_.stats.bisections) + " bisections");
           return;
         }
+        const EnvelopeStats& st = set_.stats;
         progress("step 2: " + std::to_string(tris.size()) + " envelope triangles, " +
-                 std::to_string(m.pieces.size() + m.joints.size()) + " to refine");
+                 std::to_string(m.pieces.size()) + " to bisect, " + std::to_string(m.joints.size()) +
+                 " corners to shrink (so far: no apex " + std::to_string(st.fail_apex) + ", sj " +
+                 std::to_string(st.fail_sj) + ", mips " + std::to_string(st.fail_mips) + ", outer angle " +
+                 std::to_string(st.fail_outer_angle) + ", overlap " + std::to_string(st.fail_overlap) + ")");
       }
       apply(m);
     }

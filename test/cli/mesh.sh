@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# `certmesh mesh` end to end: outputs, determinism, exit codes, no partial files.
+set -u
+bin=$1; data=$2; root=$3
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# the README example: a notched disc with a hole
+"$bin" mesh "$data/domains/notched_disc.json" -o "$tmp/a.json" -o "$tmp/a.msh" --stats "$tmp/s.json" --quiet \
+  || fail "mesh notched_disc exited $?"
+[ -s "$tmp/a.json" ] && [ -s "$tmp/a.msh" ] && [ -s "$tmp/s.json" ] || fail "missing outputs"
+grep -q '"format": "certmesh-mesh"' "$tmp/a.json" || fail "not a certmesh mesh"
+grep -q '"elements"' "$tmp/s.json" || fail "stats without elements"
+
+# byte-identical across runs, also to stdout
+"$bin" mesh "$data/domains/notched_disc.json" -o - --quiet > "$tmp/b.json" || fail "mesh to stdout"
+cmp -s "$tmp/a.json" "$tmp/b.json" || fail "output differs between runs"
+
+# summary printed without --quiet
+"$bin" mesh "$data/domains/disc4.json" -o "$tmp/d.json" > "$tmp/summary.txt" 2>/dev/null || fail "disc4"
+grep -q "certified: min scaled Jacobian" "$tmp/summary.txt" || fail "no summary"
+
+# bad input: exit 2, message names the problem, no output file
+echo '[{"type": "BezierCurve", "degree": 2, "poles": [[0,0],[1,1]]}]' > "$tmp/bad.json"
+"$bin" mesh "$tmp/bad.json" -o "$tmp/out.json" 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "bad degree: exit $rc, expected 2"
+grep -qi "degree" "$tmp/err.txt" || fail "bad degree: message does not name the degree"
+[ ! -e "$tmp/out.json" ] || fail "partial output written for bad input"
+
+# crossing curves are reported, not meshed
+cat > "$tmp/cross.json" <<'J'
+[{"type": "Line", "start": [0,0], "end": [2,2], "curve_id": 10},
+ {"type": "Line", "start": [0,2], "end": [2,0], "curve_id": 11}]
+J
+"$bin" mesh "$tmp/cross.json" -o "$tmp/out.json" 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "crossing: exit $rc"
+grep -q "curve_id 10" "$tmp/err.txt" && grep -q "curve_id 11" "$tmp/err.txt" || fail "crossing: curves not named"
+
+# mu below mu_phi: refused (termination guard)
+"$bin" mesh "$data/domains/disc4.json" -o "$tmp/out.json" --mu 3.4 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "mu 3.4: exit $rc"
+grep -q "mu_phi" "$tmp/err.txt" || fail "mu 3.4: message"
+
+# a limit: exit 3
+"$bin" mesh "$data/domains/disc4.json" -o "$tmp/out.json" --max-elements 3 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 3 ] || fail "limit: exit $rc"
+[ ! -e "$tmp/out.json" ] || fail "partial output written at a limit"
+
+# usage errors
+"$bin" mesh 2>/dev/null; [ $? -eq 2 ] || fail "no args should exit 2"
+"$bin" mesh "$data/domains/disc4.json" -o x.txt 2>/dev/null; [ $? -eq 2 ] || fail "unknown extension should exit 2"
+echo "mesh CLI ok"
