@@ -175,8 +175,12 @@ class Refiner {
           if (sw.a != apex && sw.b != apex) continue;
           const VertexId e2 = apex == sw.a ? sw.b : sw.a;
           if (e1 == e2) continue;
-          if (is_sharp_corner_pair(t_.point(apex), t_.point(e1), t_.point(e2), t_.point(u),
-                                   t_.point(w)))
+          if (!is_sharp_corner_pair(t_.point(apex), t_.point(e1), t_.point(e2), t_.point(u),
+                                    t_.point(w)))
+            continue;
+          if (!o_.tan_exempt_corner_below ||
+              !angle_at_least(t_.point(e1) - t_.point(apex), t_.point(e2) - t_.point(apex),
+                              angle_from_tan(*o_.tan_exempt_corner_below)))
             return true;
         }
     return false;

@@ -214,6 +214,7 @@ class Assembler {
   void refine() {
     cdt::RefineOptions ro;
     ro.tan_min_angle = opt_.tan_phi_linear.value_or(opt_.tan_phi);
+    ro.tan_exempt_corner_below = ro.tan_min_angle;  // only input corners sharper than phi
     ro.rounding_k = opt_.rounding_k;
     ro.max_inserted_points = opt_.max_elements;
     ro.in_domain = [this](cdt::TriangleId t) { return cdt_->region_tag(t) > 0; };

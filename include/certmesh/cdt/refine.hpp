@@ -53,6 +53,11 @@ struct RefineOptions {
   int rounding_k = 20;                           // Steiner points within 2^-k r of the center
   // Which live triangles to refine; empty means region_tag(t) >= 0 (see apply_region_tags).
   std::function<bool(TriangleId)> in_domain;
+  // With a value t, the sharp-corner exemption applies only at input corners whose angle is
+  // below atan(t) (the curved mesher passes tan(phi): its envelope segments meet at >= phi,
+  // so only real input corners sharper than phi may keep small angles); without, at every
+  // input corner below 60° as in Triangle. Concentric shells are used below 60° either way.
+  std::optional<Rational> tan_exempt_corner_below;
 };
 
 struct RefineStats {
