@@ -203,3 +203,81 @@ TEST_CASE("termination guard: mu below mu_phi is rejected") {
   opt.mu = Rational(34, 10);
   CHECK_THROWS_AS(run("disc4.json", opt), InputError);
 }
+
+TEST_CASE("Bézier Guarding examples: example1 (closed C0 domain) and example2 (open curves)") {
+  const std::string dir = std::string(CERTMESH_TEST_DATA) + "/bezier-guarding/";
+  {
+    const CurveInput in = io::read_curve_json(dir + "example1.json");
+    pipeline::MeshOptions opt;
+    const auto r = pipeline::mesh_curves(in, opt);
+    const CheckReport rep = check_mesh(in, r.mesh, opt);
+    CHECK(rep.area == loop_area(in, range(0, in.curves.size())));
+  }
+  {
+    const CurveInput in = io::read_curve_json(dir + "example2.json");
+    pipeline::MeshOptions opt;
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(r.stats.box_mode);
+    check_mesh(in, r.mesh, opt);
+  }
+}
+
+TEST_CASE("smooth C1 domain, mixed degrees 1 to 5, isolated open curves") {
+  for (const char* f : {"smooth5.json", "degrees1to5.json"}) {
+    CAPTURE(f);
+    const CurveInput in = load(f);
+    pipeline::MeshOptions opt;
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(r.mesh.order == (std::string(f) == "smooth5.json" ? 3 : 5));
+    const CheckReport rep = check_mesh(in, r.mesh, opt);
+    CHECK(rep.area == loop_area(in, range(0, in.curves.size())));
+  }
+  const CurveInput open = load("open_curves.json");
+  pipeline::MeshOptions opt;
+  const auto r = pipeline::mesh_curves(open, opt);
+  CHECK(r.stats.box_mode);
+  check_mesh(open, r.mesh, opt);
+  opt.box = pipeline::BoxMode::Refuse;
+  CHECK_THROWS_AS(pipeline::mesh_curves(open, opt), InputError);
+}
+
+TEST_CASE("curve network with joints of 3 to 6 curves: interface curves make regions") {
+  const CurveInput in = load("network6.json");
+  pipeline::MeshOptions opt;
+  const auto r = pipeline::mesh_curves(in, opt);
+  const CheckReport rep = check_mesh(in, r.mesh, opt);
+  CHECK(rep.area == 4);  // the 2 x 2 square
+  std::set<int> regions;
+  for (const MeshElement& e : r.mesh.triangles) regions.insert(e.region);
+  CHECK(regions.size() == 6);  // six spokes cut the square into six faces
+}
+
+TEST_CASE("quality parameters: mu in {4, 10, 50}, rho in {0, 0.7}, order up to 5") {
+  const CurveInput in = load("disc4.json");
+  for (const Rational& mu : {Rational(4), Rational(10), Rational(50)}) {
+    CAPTURE(mu);
+    pipeline::MeshOptions opt;
+    opt.mu = mu;
+    const auto r = pipeline::mesh_curves(in, opt);
+    const CheckReport rep = check_mesh(in, r.mesh, opt);
+    CHECK(rep.area == loop_area(in, range(0, 4)));
+  }
+  for (const Rational& rho : {Rational(0), Rational(7, 10)}) {
+    CAPTURE(rho);
+    pipeline::MeshOptions opt;
+    opt.rho = rho;
+    check_mesh(in, pipeline::mesh_curves(in, opt).mesh, opt);
+  }
+  for (int n : {4, 5}) {
+    CAPTURE(n);
+    pipeline::MeshOptions opt;
+    opt.order = n;
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(r.mesh.order == n);
+    const CheckReport rep = check_mesh(in, r.mesh, opt);
+    CHECK(rep.area == loop_area(in, range(0, 4)));
+  }
+  pipeline::MeshOptions opt;
+  opt.order = 2;  // below the input degree 3
+  CHECK_THROWS_AS(pipeline::mesh_curves(in, opt), InputError);
+}
