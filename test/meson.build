@@ -21,7 +21,7 @@ suites = {
   'io' : io_dep,
   'svg' : io_dep,
   'triangle_files' : io_dep,
-  'pslg_mesher' : pipeline_dep,
+  'pslg_mesher' : [pipeline_dep, io_dep],
   'pipeline' : [pipeline_dep, io_dep],
 }
 foreach name, dep : suites
