@@ -187,8 +187,8 @@ TEST_CASE("notched disc with a hole: the README example") {
   CHECK(rep.area == loop_area(in, range(0, outer)) - loop_area(in, range(outer, in.curves.size())));
 }
 
-TEST_CASE("C0 domains with corners of 10, 30 and 90 degrees") {
-  for (const char* f : {"corner90.json", "corner30.json", "corner10.json"}) {
+TEST_CASE("C0 domains with corners of 1, 10, 30 and 90 degrees") {
+  for (const char* f : {"corner90.json", "corner30.json", "corner10.json", "corner1.json"}) {
     CAPTURE(f);
     const CurveInput in = load(f);
     pipeline::MeshOptions opt;

@@ -372,6 +372,11 @@ class Builder {
     else mark_piece(m, t.index);
   }
 
+  // A corner triangle, or the curve envelope of a corner piece (neither can be bisected).
+  bool is_corner_element(const TriRef& t) const {
+    return t.is_corner || set_.pieces[t.index].corner_joint.has_value();
+  }
+
   void apply(const Marks& m) {
     for (std::size_t pi : m.pieces) bisect(pi);
     for (std::size_t ji : m.joints) halve_joint(ji);
@@ -481,12 +486,21 @@ class Builder {
         bool adjacent = false;
         for (const Point2& a : tris[i].v)
           for (const Point2& b : tris[j].v) adjacent = adjacent || a == b;
-        bool bad = envelope::interiors_overlap(tris[i].v, tris[j].v);
-        if (!bad && !adjacent)
-          bad = envelope::closer_than_margin(tris[i].v, tris[i].on_curve, tris[j].v,
-                                             tris[j].on_curve, opt_.lambda);
-        if (!bad) continue;
+        const bool overlap = envelope::interiors_overlap(tris[i].v, tris[j].v);
+        const bool too_close = !overlap && !adjacent &&
+                               envelope::closer_than_margin(tris[i].v, tris[i].on_curve, tris[j].v,
+                                                            tris[j].on_curve, opt_.lambda);
+        if (!overlap && !too_close) continue;
         ++set_.stats.fail_overlap;
+        // A margin violation next to a corner is resolved by bisecting the ordinary envelope:
+        // corner elements are the largest near their joint, and shrinking the corner for a
+        // margin would bring the same configuration back at half the scale, forever (seen
+        // at a 1° corner). Overlaps keep the paper's rule: the larger one is refined.
+        const bool ci = is_corner_element(tris[i]), cj = is_corner_element(tris[j]);
+        if (too_close && ci != cj) {
+          mark_tri(m, ci ? tris[j] : tris[i]);
+          continue;
+        }
         const int c = area[i].compare(area[j]);
         if (c >= 0) mark_tri(m, tris[i]);
         if (c <= 0) mark_tri(m, tris[j]);
