@@ -1,0 +1,85 @@
+// Benchmark of `certmesh mesh` (issue 4 "Speed"): per-step times of the whole pipeline on
+// example1 (mu = 5, rho = 1/2) and on seeded random 10-curve C0 domains (mu = 10), like the
+// paper's Table 2 (dataset A: random C0 domains). Prints one line per run; results are
+// recorded in bench/README.md. Usage: bench_mesh [PROJECT_ROOT] [RANDOM_DOMAINS]
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/io/curve_json.hpp"
+#include "certmesh/pipeline/mesher.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <string>
+
+using namespace certmesh;
+
+namespace {
+
+// A star-shaped C0 domain: 10 cubic curves between points at radius 3..5 around the origin,
+// inner control points pushed in or out by up to 40% of the chord; corners are whatever the
+// tangents make (random, including sharp ones).
+CurveInput random_domain(unsigned seed) {
+  std::mt19937 rng(seed);
+  auto uniform = [&](int lo, int hi) { return Rational(lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1)), 100); };
+  // rational points on the circle via t -> ((1-t^2)/(1+t^2), 2t/(1+t^2)), t = tan(angle/2)
+  const int n = 10;
+  std::vector<Point2> corners;
+  for (int k = 0; k < n; ++k) {
+    // angles 2 pi k / n approximated by rational tangents of the half angle (fixed table
+    // of tan(pi k / 10) to 3 decimals for k = 0..9, negative half for the lower circle)
+    static const int tan_milli[10] = {0, 325, 727, 1376, 3078, -3078, -1376, -727, -325, 0};
+    const Rational t = k == 5 ? Rational(0) : Rational(tan_milli[k], 1000);
+    Point2 unit = k == 5 ? Point2(Rational(-1), Rational(0))
+                         : Point2((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t));
+    if (k == 0) unit = Point2(Rational(1), Rational(0));
+    corners.push_back(uniform(300, 500) * unit);
+  }
+  CurveInput in;
+  in.source_name = "random-" + std::to_string(seed);
+  for (int k = 0; k < n; ++k) {
+    const Point2& a = corners[k];
+    const Point2& b = corners[(k + 1) % n];
+    const Point2 d = b - a;
+    const Point2 normal(-d.y, d.x);
+    const Point2 p1 = a + Rational(1, 3) * d + (uniform(-40, 40) / 1) * normal;
+    const Point2 p2 = a + Rational(2, 3) * d + (uniform(-40, 40) / 1) * normal;
+    InputCurve c;
+    c.id = k;
+    c.curve = BezierCurve({a, p1, p2, b});
+    in.curves.push_back(std::move(c));
+  }
+  return in;
+}
+
+void report(const std::string& name, const pipeline::MeshOptions& opt, const CurveInput& in) {
+  try {
+    const auto r = pipeline::mesh_curves(in, opt);
+    const auto& s = r.stats;
+    std::printf("%-22s mu %-3s elements %6zu  ms: validate %5lld  step1 %5lld  2a-d %6lld  2b %5lld  2e %6lld  3 cdt %5lld  3 refine %6lld  4 warp %6lld  total %6lld\n",
+                name.c_str(), to_decimal(opt.mu, 4).c_str(), r.mesh.triangles.size(), s.ms_validate,
+                s.envelopes.ms_step1, s.envelopes.ms_2ad, s.envelopes.ms_2b, s.envelopes.ms_2e, s.assemble.ms_cdt,
+                s.assemble.ms_refine, s.assemble.ms_warp, s.ms_total);
+  } catch (const std::exception& e) {
+    std::printf("%-22s mu %-3s refused: %s\n", name.c_str(), to_decimal(opt.mu, 4).c_str(), e.what());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string root = argc > 1 ? argv[1] : ".";
+  const int randoms = argc > 2 ? std::stoi(argv[2]) : 10;
+  const CurveInput ex1 = io::read_curve_json(root + "/test/data/bezier-guarding/example1.json");
+  for (const Rational& mu : {Rational(5), Rational(10)}) {
+    pipeline::MeshOptions opt;
+    opt.mu = mu;
+    report("example1", opt, ex1);
+  }
+  for (int s = 1; s <= randoms; ++s) {
+    pipeline::MeshOptions opt;
+    opt.mu = 10;
+    report("random C0 #" + std::to_string(s), opt, random_domain(static_cast<unsigned>(s)));
+  }
+  return 0;
+}
