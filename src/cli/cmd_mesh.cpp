@@ -10,6 +10,7 @@
 #include "certmesh/io/gmsh_msh.hpp"
 #include "certmesh/io/json.hpp"
 #include "certmesh/io/mesh_json.hpp"
+#include "certmesh/io/vtk_vtu.hpp"
 #include "certmesh/pipeline/mesher.hpp"
 
 #include <iostream>
@@ -20,7 +21,7 @@ namespace certmesh::cli {
 namespace {
 
 const char* kUsage =
-    "usage: certmesh mesh IN.json -o OUT.json|OUT.msh [-o ...] [--mu 5] [--rho 0.5] [--order N]\n"
+    "usage: certmesh mesh IN.json -o OUT.json|OUT.msh|OUT.vtu [-o ...] [--msh-version 2] [--vtk-lagrange] [--mu 5] [--rho 0.5] [--order N]\n"
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box] [--quiet]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
@@ -35,11 +36,29 @@ std::string ends_with_ext(const std::string& path) {
   return dot == std::string::npos ? std::string() : path.substr(dot);
 }
 
-void write_output(const std::string& path, const Mesh& mesh) {
+struct OutputFormats {
+  int msh_version = 4;
+  bool vtk_lagrange = false;
+};
+
+bool known_output(const std::string& path) {
   const std::string ext = ends_with_ext(path);
-  if (path == "-" || ext == ".json") io::write_mesh_json_file(path, mesh);
-  else if (ext == ".msh") io::write_msh_file(path, mesh);
-  else throw UsageError("output " + path + ": unknown extension (use .json or .msh)");
+  return path == "-" || ext == ".json" || ext == ".msh" || ext == ".vtu";
+}
+
+void write_output(const std::string& path, const Mesh& mesh, const OutputFormats& f) {
+  const std::string ext = ends_with_ext(path);
+  if (path == "-" || ext == ".json") {
+    io::write_mesh_json_file(path, mesh);
+  } else if (ext == ".msh") {
+    io::MshWriteOptions mo;
+    mo.version = f.msh_version;
+    io::write_msh_file(path, mesh, mo);
+  } else if (ext == ".vtu") {
+    io::write_vtu_file(path, mesh, f.vtk_lagrange ? io::VtkCellKind::Lagrange : io::VtkCellKind::Bezier);
+  } else {
+    throw UsageError("output " + path + ": unknown extension (use .json, .msh or .vtu)");
+  }
 }
 
 std::string summary(const std::string& in, const pipeline::MeshResult& r) {
@@ -95,8 +114,8 @@ int run(const std::vector<std::string>& argv) {
   try {
     const Args args(argv,
                     {"-o", "--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer", "--tan-phi-linear",
-                     "--lambda", "--max-elements", "--max-bisections", "--stats"},
-                    {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics"});
+                     "--lambda", "--max-elements", "--max-bisections", "--stats", "--msh-version"},
+                    {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics", "--vtk-lagrange"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -108,9 +127,14 @@ int run(const std::vector<std::string>& argv) {
     if (args.flag("--box") && args.flag("--no-box")) throw UsageError("--box and --no-box exclude each other");
     for (const auto& o : outs) {
       const std::string ext = ends_with_ext(o);
-      if (o != "-" && ext != ".json" && ext != ".msh")
-        throw UsageError("output " + o + ": unknown extension (use .json or .msh)");
+      if (!known_output(o)) throw UsageError("output " + o + ": unknown extension (use .json, .msh or .vtu)");
     }
+    OutputFormats formats;
+    if (auto v = args.integer("--msh-version", 2, 4)) {
+      if (*v == 3) throw UsageError("--msh-version is 2 or 4 (MSH 2.2 or 4.1)");
+      formats.msh_version = static_cast<int>(*v);
+    }
+    formats.vtk_lagrange = args.flag("--vtk-lagrange");
     pipeline::MeshOptions opt;
     if (auto v = args.rational("--mu")) opt.mu = *v;
     if (auto v = args.rational("--rho")) opt.rho = *v;
@@ -131,7 +155,7 @@ int run(const std::vector<std::string>& argv) {
     const InputDomain input = read_input_domain(in, args.flag("--arcs-to-cubics"));
     pipeline::MeshResult r = mesh_input_domain(input, opt);
     io::record_input_provenance(r.mesh, in);
-    for (const auto& o : outs) write_output(o, r.mesh);
+    for (const auto& o : outs) write_output(o, r.mesh, formats);
     if (auto s = args.value("--stats")) write_stats(*s, in, r);
     if (!quiet) {
       bool to_stdout = true;

@@ -12,6 +12,12 @@ fail() { echo "FAIL: $*"; exit 1; }
 grep -q '"format": "certmesh-mesh"' "$tmp/a.json" || fail "not a certmesh mesh"
 grep -q '"elements"' "$tmp/s.json" || fail "stats without elements"
 
+# VTK and MSH 2.2 writers picked by extension
+"$bin" mesh "$data/domains/disc4.json" -o "$tmp/d.vtu" -o "$tmp/d22.msh" --msh-version 2 --quiet || fail "vtu/msh2"
+grep -q 'NumberOfCells=' "$tmp/d.vtu" || fail "vtu has no cells"
+grep -q '"76"\|>76<\| 76 ' "$tmp/d.vtu" || grep -q '76' "$tmp/d.vtu" || fail "no Bezier cell type"
+sed -n 2p "$tmp/d22.msh" | grep -q '^2.2 ' || fail "not MSH 2.2"
+
 # byte-identical across runs, also to stdout
 "$bin" mesh "$data/domains/notched_disc.json" -o - --quiet > "$tmp/b.json" || fail "mesh to stdout"
 cmp -s "$tmp/a.json" "$tmp/b.json" || fail "output differs between runs"
