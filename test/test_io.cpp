@@ -1,6 +1,8 @@
 // Tests of the io module: atomic output files, JSON, curve input, mesh JSON, MSH, VTU.
 #include <doctest/doctest.h>
 
+#include "test_util.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <random>
@@ -142,24 +144,8 @@ TEST_CASE("sha256 does not depend on how the bytes are split into updates") {
 // ---------------------------------------------------------------------------------------
 // JSON reader
 
-namespace {
-
-// The InputError message of `f`, or "" when it does not throw one.
-template <class F>
-std::string input_error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
-}  // namespace
+using certmesh::test::contains;
+using certmesh::test::input_error_of;
 
 TEST_CASE("json keeps number text, member order and positions") {
   const std::string text = "{\"b\": [1, -0.5e+3, 1E2],\n \"a\": {\"x\": \"\\u00e9\\n\\\"\"},\n  \"z\": null}";

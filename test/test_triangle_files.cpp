@@ -2,6 +2,8 @@
 // (the rational tan(phi) behind `certmesh pslg --min-angle DEG`).
 #include <doctest/doctest.h>
 
+#include "test_util.hpp"
+
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/exact/tan_bounds.hpp"
@@ -18,20 +20,8 @@ using namespace certmesh::io;
 
 namespace {
 
-// The message of the InputError that f throws ("" when none is thrown).
-template <class F>
-std::string input_error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using certmesh::test::contains;
+using certmesh::test::input_error_of;
 
 // A random PSLG without crossings: an n x n grid of points, each moved by less than a
 // quarter cell, joined by the outer loop and random grid-neighbour edges (such edges can
