@@ -5,6 +5,7 @@
 #include "certmesh/bezier/control_hull.hpp"
 #include "certmesh/bezier/curve_intersection.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/curve_ray.hpp"
 #include "certmesh/bezier/curve_regularity.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/direction_cone.hpp"
@@ -735,4 +736,53 @@ TEST_CASE("exact segment/curve intersection agrees with the subdivision method")
   CHECK(compared > 40);
   // A curve on the segment's line is left to the general method.
   CHECK_FALSE(intersect_segment_curve(P(0, 0), P(1, 0), BezierCurve({P(2, 0), P(5, 0), P(3, 0)})));
+}
+
+TEST_CASE("ray crossings: transversal ones counted, end points, tangents and overlaps degenerate") {
+  const Point2 right(1, 0);
+  const BezierCurve vertical(std::vector<Point2>{Point2(0, -1), Point2(0, 1)});
+  CHECK(ray_crossings(Point2(-1, 0), right, vertical) == 1);
+  CHECK(ray_crossings(Point2(-1, 0), Point2(-1, 0), vertical) == 0);  // behind
+  CHECK(ray_crossings(Point2(1, 0), right, vertical) == 0);
+  CHECK(ray_crossings(Point2(-1, 1), right, vertical) == std::nullopt);    // through the end (0, 1)
+  CHECK(ray_crossings(Point2(0, 0), right, vertical) == std::nullopt);     // p on the curve
+  const BezierCurve horizontal(std::vector<Point2>{Point2(2, 0), Point2(3, 0)});
+  CHECK(ray_crossings(Point2(0, 0), right, horizontal) == std::nullopt);   // along the ray
+  CHECK(ray_crossings(Point2(0, 1), right, horizontal) == 0);
+  // the parabola y = (1 - 2t)^2, x = 2t - 1 touches y = 0 at (0, 0)
+  const BezierCurve parabola(std::vector<Point2>{Point2(-1, 1), Point2(0, -1), Point2(1, 1)});
+  CHECK(ray_crossings(Point2(-2, 0), right, parabola) == std::nullopt);
+  CHECK(ray_crossings(Point2(-2, Rational(1, 10)), right, parabola) == 2);  // irrational crossings
+  CHECK(ray_crossings(Point2(0, Rational(1, 10)), right, parabola) == 1);
+  CHECK(ray_crossings(Point2(0, Rational(1, 10)), Point2(0, 1), parabola) == 0);  // inside, up: misses
+  // elevation changes nothing
+  CHECK(ray_crossings(Point2(-2, Rational(1, 10)), right, elevate(parabola, 5)) == 2);
+  // a cubic inflection tangent (y = x^3 shape): a triple root is degenerate too
+  const BezierCurve cubic(std::vector<Point2>{Point2(-3, -1), Point2(-1, 1), Point2(1, -1), Point2(3, 1)});
+  CHECK(ray_crossings(Point2(-5, 0), right, cubic) == std::nullopt);
+  CHECK(ray_crossings(Point2(-5, Rational(1, 100)), right, cubic) == 1);
+}
+
+TEST_CASE("x dy integral: Green's theorem gives the exact enclosed area") {
+  auto seg = [](int x0, int y0, int x1, int y1) {
+    return BezierCurve(std::vector<Point2>{Point2(x0, y0), Point2(x1, y1)});
+  };
+  Rational square = 0;
+  for (const BezierCurve& c : {seg(0, 0, 1, 0), seg(1, 0, 1, 1), seg(1, 1, 0, 1), seg(0, 1, 0, 0)})
+    square += x_dy_integral(c);
+  CHECK(square == 1);
+  // between y = x^2 (as x = 2t - 1, y = (1 - 2t)^2) and y = 1: 4/3, CCW
+  const BezierCurve parabola(std::vector<Point2>{Point2(-1, 1), Point2(0, -1), Point2(1, 1)});
+  CHECK(x_dy_integral(parabola) + x_dy_integral(seg(1, 1, -1, 1)) == Rational(4, 3));
+  CHECK(x_dy_integral(elevate(parabola, 6)) == x_dy_integral(parabola));
+  CHECK(x_dy_integral(reversed(parabola)) == -x_dy_integral(parabola));
+  std::mt19937 rng(7);
+  for (int k = 0; k < 20; ++k) {  // additive under splitting
+    std::vector<Point2> poles;
+    for (int i = 0; i <= 1 + k % 5; ++i) poles.emplace_back(random_rational(rng), random_rational(rng));
+    const BezierCurve c(poles);
+    const Rational t = random_parameter(rng);
+    auto [a, b] = split(c, t);
+    CHECK(x_dy_integral(a) + x_dy_integral(b) == x_dy_integral(c));
+  }
 }

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/jacobian.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/exact/error.hpp"
@@ -34,29 +35,9 @@ Rational element_area(const BezierTriangle& t) {
   return sum / Rational(static_cast<long>(jp.det.net.size())) / 2;
 }
 
-// Exact signed area enclosed by a closed chain of curves: Green, sum of the integrals of
-// x dy over each curve (product of Bernstein polynomials integrates exactly).
-Rational green_x_dy(const BezierCurve& c) {
-  const int n = c.degree();
-  Rational total = 0;
-  // integral_0^1 B_i^n(t) B_j^(n-1)(t) dt = C(n,i) C(n-1,j) / (C(2n-1, i+j) * 2n)
-  auto binom = [](int a, int b) {
-    Integer r = 1;
-    for (int k = 1; k <= b; ++k) r = r * (a - b + k) / k;
-    return r;
-  };
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const Rational dy = Rational(n) * (c.poles[j + 1].y - c.poles[j].y);
-      total += c.poles[i].x * dy * Rational(binom(n, i) * binom(n - 1, j)) /
-               Rational(binom(2 * n - 1, i + j) * (2 * n));
-    }
-  return total;
-}
-
 Rational loop_area(const CurveInput& in, const std::vector<std::size_t>& curves) {
   Rational a = 0;
-  for (std::size_t c : curves) a += green_x_dy(in.curves[c].curve);
+  for (std::size_t c : curves) a += x_dy_integral(in.curves[c].curve);  // Green
   return abs(a);
 }
 
@@ -68,6 +49,7 @@ std::vector<std::size_t> range(std::size_t a, std::size_t b) {
 
 struct CheckReport {
   std::size_t elements = 0, curve_edges = 0, interior_edges = 0;
+  std::size_t covered_sides = 0;  // (curve, side) pairs covered by element edges
   Rational area;
 };
 
@@ -107,26 +89,29 @@ CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipeline::Mesh
     rep.area += element_area(net);
   }
   // 2. curve edges: control points are exactly the input curve's restriction, elevated.
-  std::map<std::size_t, std::vector<std::pair<Rational, Rational>>> covered;
+  // Elements are CCW, so an edge running along the curve (t0 < t1) has its element on the
+  // curve's Left (side 0).
+  std::map<std::pair<std::size_t, int>, std::vector<std::pair<Rational, Rational>>> covered;
   for (const CurveEdge& ce : m.curve_edges) {
     const BezierTriangle net = m.element(ce.triangle);
     const std::vector<Point2> edge = edge_net(net, ce.edge);
     const BezierCurve expect = elevate(restrict_to(in.curves.at(ce.curve).curve, ce.t0, ce.t1), n);
     CHECK(edge == expect.poles);
-    covered[ce.curve].push_back({std::min(ce.t0, ce.t1), std::max(ce.t0, ce.t1)});
+    covered[{ce.curve, ce.t0 < ce.t1 ? 0 : 1}].push_back({std::min(ce.t0, ce.t1), std::max(ce.t0, ce.t1)});
     ++rep.curve_edges;
   }
-  // every input curve covered over [0, 1] (from at least one side)
-  for (std::size_t c = 0; c < in.curves.size(); ++c) {
-    auto iv = covered[c];
+  // every side that borders the domain anywhere is covered over all of [0, 1]
+  for (auto& [key, iv] : covered) {
+    CAPTURE(key.first);
     std::sort(iv.begin(), iv.end());
     Rational reach = 0;
     for (const auto& [a, b] : iv) {
-      CHECK(a <= reach);
+      CHECK(a == reach);  // no gaps, no double cover
       reach = std::max(reach, b);
     }
     CHECK(reach == 1);
   }
+  rep.covered_sides = covered.size();
   // 3. conformity: an edge shared by two elements has identical control points.
   std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> edges;
   std::size_t shared = 0;
@@ -169,6 +154,15 @@ TEST_CASE("disc of 4 cubic arcs: certified, conforming, exact area") {
   CHECK(rep.area == loop_area(in, range(0, 4)));
   CHECK(r.stats.box_mode == false);
   CHECK(r.mesh.order == 3);
+  // envelopes on the inner side only; --box meshes the box around it, so both sides
+  CHECK(rep.covered_sides == 4);
+  CHECK(r.stats.exterior_sides == 4);
+  CHECK_FALSE(r.stats.both_sides_fallback);
+  opt.box = pipeline::BoxMode::Force;
+  const auto boxed = pipeline::mesh_curves(in, opt);
+  CHECK(check_mesh(in, boxed.mesh, opt).covered_sides == 8);
+  CHECK(boxed.stats.exterior_sides == 0);
+  CHECK(boxed.stats.curve_envelopes > r.stats.curve_envelopes);
 }
 
 TEST_CASE("output is byte-identical across runs") {
@@ -185,6 +179,8 @@ TEST_CASE("notched disc with a hole: the README example") {
   const CheckReport rep = check_mesh(in, r.mesh, opt);
   const std::size_t outer = in.curves.size() - 4;
   CHECK(rep.area == loop_area(in, range(0, outer)) - loop_area(in, range(outer, in.curves.size())));
+  CHECK(rep.covered_sides == in.curves.size());
+  CHECK(r.stats.bounded_faces == 2);
 }
 
 TEST_CASE("C0 domains with corners of 1, 10, 30 and 90 degrees") {
@@ -195,6 +191,7 @@ TEST_CASE("C0 domains with corners of 1, 10, 30 and 90 degrees") {
     const auto r = pipeline::mesh_curves(in, opt);
     const CheckReport rep = check_mesh(in, r.mesh, opt);
     CHECK(rep.area == loop_area(in, range(0, 3)));
+    CHECK(rep.covered_sides == 3);
   }
 }
 
@@ -212,13 +209,14 @@ TEST_CASE("Bézier Guarding examples: example1 (closed C0 domain) and example2 (
     const auto r = pipeline::mesh_curves(in, opt);
     const CheckReport rep = check_mesh(in, r.mesh, opt);
     CHECK(rep.area == loop_area(in, range(0, in.curves.size())));
+    CHECK(rep.covered_sides == in.curves.size());
   }
   {
     const CurveInput in = io::read_curve_json(dir + "example2.json");
     pipeline::MeshOptions opt;
     const auto r = pipeline::mesh_curves(in, opt);
     CHECK(r.stats.box_mode);
-    check_mesh(in, r.mesh, opt);
+    CHECK(check_mesh(in, r.mesh, opt).covered_sides == 2 * in.curves.size());
   }
 }
 
@@ -236,7 +234,7 @@ TEST_CASE("smooth C1 domain, mixed degrees 1 to 5, isolated open curves") {
   pipeline::MeshOptions opt;
   const auto r = pipeline::mesh_curves(open, opt);
   CHECK(r.stats.box_mode);
-  check_mesh(open, r.mesh, opt);
+  CHECK(check_mesh(open, r.mesh, opt).covered_sides == 2 * open.curves.size());
   opt.box = pipeline::BoxMode::Refuse;
   CHECK_THROWS_AS(pipeline::mesh_curves(open, opt), InputError);
 }
@@ -247,6 +245,7 @@ TEST_CASE("curve network with joints of 3 to 6 curves: interface curves make reg
   const auto r = pipeline::mesh_curves(in, opt);
   const CheckReport rep = check_mesh(in, r.mesh, opt);
   CHECK(rep.area == 4);  // the 2 x 2 square
+  CHECK(rep.covered_sides == 6 + 2 * 6);  // the boundary from inside, the spokes from both sides
   std::set<int> regions;
   for (const MeshElement& e : r.mesh.triangles) regions.insert(e.region);
   CHECK(regions.size() == 6);  // six spokes cut the square into six faces
@@ -280,4 +279,81 @@ TEST_CASE("quality parameters: mu in {4, 10, 50}, rho in {0, 0.7}, order up to 5
   pipeline::MeshOptions opt;
   opt.order = 2;  // below the input degree 3
   CHECK_THROWS_AS(pipeline::mesh_curves(in, opt), InputError);
+}
+
+namespace {
+
+InputCurve segment(long long id, Rational x0, Rational y0, Rational x1, Rational y1) {
+  return InputCurve{id, BezierCurve(std::vector<Point2>{Point2(x0, y0), Point2(x1, y1)}), 0};
+}
+
+// A closed polygon as segments through the given corners in order.
+void add_polygon(CurveInput& in, const std::vector<std::pair<int, int>>& corners, int scale = 1) {
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const auto [x0, y0] = corners[k];
+    const auto [x1, y1] = corners[(k + 1) % corners.size()];
+    in.curves.push_back(segment(static_cast<long long>(in.curves.size()), Rational(x0, scale), Rational(y0, scale),
+                                Rational(x1, scale), Rational(y1, scale)));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("domain sides: holes, islands in holes, feature curves, stray curves, curved loops") {
+  CurveInput in;
+  in.source_name = "synthetic";
+  add_polygon(in, {{0, 0}, {10, 0}, {10, 10}, {0, 10}});            // 0-3 outer, CCW
+  add_polygon(in, {{5, 3}, {7, 5}, {5, 7}, {3, 5}});                // 4-7 hole, CCW
+  add_polygon(in, {{9, 10}, {11, 10}, {10, 11}}, 2);                // 8-10 island in the hole, CCW
+  in.curves.push_back(segment(11, 1, 1, 2, 1));                       // feature curve in the domain
+  in.curves.push_back(segment(12, 20, 0, 21, 0));                     // stray curve outside
+  // a curved hole (CW, two cubic halves) in the domain
+  in.curves.push_back({13, BezierCurve(std::vector<Point2>{Point2(1, 7), Point2(1, 9), Point2(3, 9), Point2(3, 7)}), 0});
+  in.curves.push_back({14, BezierCurve(std::vector<Point2>{Point2(3, 7), Point2(3, 5), Point2(1, 5), Point2(1, 7)}), 0});
+  // the island starts at (9/2, 5), level with the hole's corner (7, 5): the first ray
+  // from it runs through that joint and must be replaced
+  const pipeline::CurveNetwork net = pipeline::build_network(in, 0);
+  const pipeline::DomainSides ds = pipeline::classify_domain_sides(net);
+  REQUIRE(ds.side.size() == net.curves.size());
+  using Sides = std::array<bool, 2>;
+  auto sides_of_input = [&](std::size_t input) {
+    std::set<Sides> out;
+    for (std::size_t c = 0; c < net.curves.size(); ++c)
+      if (net.curves[c].input_index == input) out.insert(ds.side[c]);
+    REQUIRE(out.size() == 1);
+    return *out.begin();
+  };
+  for (std::size_t c = 0; c < 4; ++c) CHECK(sides_of_input(c) == Sides{true, false});    // inside on the Left
+  for (std::size_t c = 4; c < 8; ++c) CHECK(sides_of_input(c) == Sides{false, true});    // domain outside the hole
+  for (std::size_t c = 8; c < 11; ++c) CHECK(sides_of_input(c) == Sides{true, false});   // the island inside
+  CHECK(sides_of_input(11) == Sides{true, true});
+  CHECK(sides_of_input(12) == Sides{false, false});
+  for (std::size_t c = 13; c < 15; ++c) CHECK(sides_of_input(c) == Sides{true, false});  // CW hole: outside is Left
+  CHECK(ds.bounded_faces == 4);
+  CHECK(ds.exterior_sides == 4 + 4 + 3 + 2 + 2);
+
+  // and the whole mesh: every kept side covered, exact area of the domain
+  pipeline::MeshOptions opt;
+  opt.mu = 10;
+  const auto r = pipeline::mesh_curves(in, opt);
+  const CheckReport rep = check_mesh(in, r.mesh, opt);
+  CHECK_FALSE(r.stats.both_sides_fallback);
+  CHECK(rep.covered_sides == 4 + 4 + 3 + 2 + 2);
+  CHECK(rep.area == 100 - 8 + Rational(1, 4) - abs(loop_area(in, {13, 14})));
+}
+
+TEST_CASE("a hole hidden between a bulging arc and its chord: the face check envelopes both sides") {
+  const CurveInput in = load("lens_hole.json");
+  pipeline::MeshOptions opt;
+  opt.mu = 50;
+  opt.rho = 0;
+  const auto r = pipeline::mesh_curves(in, opt);
+  CHECK(r.stats.both_sides_fallback);
+  const CheckReport rep = check_mesh(in, r.mesh, opt);
+  CHECK(rep.covered_sides == 8);
+  CHECK(rep.area == loop_area(in, range(0, 4)) - loop_area(in, range(4, 8)));
+  opt.mu = 5;  // here the arc is bisected for MIPS and one-sided envelopes suffice
+  const auto r5 = pipeline::mesh_curves(in, opt);
+  CHECK_FALSE(r5.stats.both_sides_fallback);
+  CHECK(check_mesh(in, r5.mesh, opt).area == rep.area);
 }

@@ -13,6 +13,7 @@ bezier_sources = files(
   'curve_intersection.cpp',
   'polynomial.cpp',
   'segment_curve_intersection.cpp',
+  'curve_ray.cpp',
 )
 bezier_lib = static_library('certmesh_bezier', bezier_sources,
   include_directories : inc, dependencies : [geom_dep])

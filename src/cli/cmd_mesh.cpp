@@ -69,6 +69,8 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
   o << "certmesh mesh " << in << ": order " << r.mesh.order << (s.box_mode ? ", padded box" : ", closed domain") << '\n'
     << "  curves " << s.input_curves << " (network " << s.network_curves << ", joints " << s.joints
     << ", virtual bisectors " << e.virtual_curves << ")\n"
+    << "  faces " << s.bounded_faces << " bounded; curve sides outside the domain (no envelope) " << s.exterior_sides
+    << (s.both_sides_fallback ? " (fallback: both sides enveloped)" : "") << '\n'
     << "  envelopes: " << s.curve_envelopes << " curve, " << s.corner_envelopes << " corner; bisections "
     << e.bisections << ", corner radius halvings " << e.radius_halvings << ", iterations " << e.iterations << '\n'
     << "  bisection causes: no apex " << e.fail_apex << ", scaled Jacobian " << e.fail_sj << ", MIPS "
@@ -96,6 +98,8 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << ", \"box_mode\": " << (s.box_mode ? "true" : "false") << ",\n"
       << " \"curves\": " << s.input_curves << ", \"network_curves\": " << s.network_curves
       << ", \"joints\": " << s.joints << ", \"virtual_bisectors\": " << e.virtual_curves << ",\n"
+      << " \"bounded_faces\": " << s.bounded_faces << ", \"exterior_sides\": " << s.exterior_sides
+      << ", \"both_sides_fallback\": " << (s.both_sides_fallback ? "true" : "false") << ",\n"
       << " \"curve_envelopes\": " << s.curve_envelopes << ", \"corner_envelopes\": " << s.corner_envelopes
       << ", \"bisections\": " << e.bisections << ", \"radius_halvings\": " << e.radius_halvings << ",\n"
       << " \"elements\": " << r.mesh.triangles.size() << ", \"corner_elements\": " << a.corner_elements

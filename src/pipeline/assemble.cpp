@@ -47,7 +47,7 @@ std::vector<Element> collect_elements(const EnvelopeSet& env) {
       if (!p.env[s]) continue;
       Element e;
       e.tri = &*p.env[s];
-      e.on_curve[0] = s == 0 ? EdgeOnCurve{p.curve, p.s0, p.s1} : EdgeOnCurve{p.curve, p.s1, p.s0};
+      e.on_curve[0] = base_edge(p, s);
       out.push_back(std::move(e));
     }
   for (const CornerTriangle& c : env.corners) {
@@ -77,7 +77,7 @@ class Assembler {
  public:
   Assembler(const CurveNetwork& net, const EnvelopeSet& env, const MeshOptions& o, bool box_mode,
             AssembleStats& st)
-      : net_(net), opt_(o), box_mode_(box_mode), st_(st), elements_(collect_elements(env)) {
+      : net_(net), sides_(env.sides), opt_(o), box_mode_(box_mode), st_(st), elements_(collect_elements(env)) {
     mu_g_ = envelope::mu_g_lower(o.mu, o.tan_phi).value();
   }
 
@@ -97,6 +97,7 @@ class Assembler {
 
  private:
   const CurveNetwork& net_;
+  const DomainSides& sides_;
   const MeshOptions& opt_;
   bool box_mode_;
   AssembleStats& st_;
@@ -209,6 +210,30 @@ class Assembler {
       cdt_->set_region_tag(t, keep ? region[c] + 1 : 0);
     }
     if (next == 0) throw std::logic_error("no domain face found");
+    check_domain_sides(order);
+  }
+
+  void check_domain_sides(const std::vector<cdt::TriangleId>& order) const {
+    if (sides_.exterior_sides == 0) return;  // both sides enveloped: depth alone decides
+    for (cdt::TriangleId t : order) {
+      const auto v = cdt_->vertices(t);
+      for (int i = 0; i < 3; ++i) {
+        if (!cdt_->is_constrained(t, i)) continue;
+        for (cdt::ConstraintOwner o : cdt_->owners(t, i)) {
+          if (o >= kBoxOwner) continue;
+          const Element& e = elements_[o / 4];
+          const int l = static_cast<int>(o % 4);
+          const auto& oc = e.on_curve[l];
+          if (!oc || net_.curves[oc->curve].is_virtual) continue;
+          const auto& d = e.tri->domain;
+          const bool inner = orient2d(d[l], d[(l + 1) % 3], cdt_->point(v[i])) > 0;  // domain is CCW
+          const bool expected = inner || sides_.borders_domain(oc->curve, side_beyond(*oc));
+          if (expected != (cdt_->region_tag(t) > 0))
+            throw SideMismatch("the straight edges of the envelopes of " + net_.describe(oc->curve) +
+                               " do not separate its sides as the curve does");
+        }
+      }
+    }
   }
 
   void refine() {

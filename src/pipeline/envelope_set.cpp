@@ -55,6 +55,7 @@ struct JointCorners {
 struct TriRef {
   std::array<Point2, 3> v;
   std::array<bool, 3> on_curve;
+  std::array<bool, 3> exterior_beyond;  // edge l (v_l -> v_l+1) is a curve with the exterior beyond
   bool is_corner;
   std::size_t index;  // piece index (curve envelope) or corner index
   int side;           // curve envelope side
@@ -62,7 +63,8 @@ struct TriRef {
 
 class Builder {
  public:
-  Builder(CurveNetwork& net, const MeshOptions& o) : net_(net), opt_(o) {
+  Builder(CurveNetwork& net, const MeshOptions& o, const DomainSides& sides) : net_(net), opt_(o) {
+    set_.sides = sides;
     params_.tan_phi = o.tan_phi;
     params_.rho = o.rho;
     params_.mu = o.mu;
@@ -95,6 +97,7 @@ class Builder {
     });
     out.corners = std::move(set_.corners);
     out.stats = set_.stats;
+    out.sides = std::move(set_.sides);
     return out;
   }
 
@@ -109,6 +112,15 @@ class Builder {
 
   void progress(const std::string& s) const {
     if (opt_.progress) opt_.progress(s);
+  }
+
+  // Sector k of a joint lies Left of end k's outgoing direction.
+  bool sector_in_domain(const Joint& j, std::size_t k) const {
+    return set_.sides.borders_domain(j.ends[k].curve, j.ends[k].at_start ? 0 : 1);
+  }
+
+  bool exterior_beyond(const std::optional<EdgeOnCurve>& oc) const {
+    return oc && !set_.sides.borders_domain(oc->curve, side_beyond(*oc));
   }
 
   bool sector_below(const Joint& j, std::size_t k, const RationalAngle& a) const {
@@ -131,7 +143,7 @@ class Builder {
         if (w2_min < 0 || w2 < w2_min) w2_min = w2;
       }
       for (std::size_t k = 0; k < j.ends.size(); ++k) {
-        if (!sector_below(j, k, four_phi_) || sector_below(j, k, wide)) continue;
+        if (!sector_in_domain(j, k) || !sector_below(j, k, four_phi_) || sector_below(j, k, wide)) continue;
         const Point2 u = net_.outgoing_tangent(j.ends[k]);
         const Point2 v = net_.outgoing_tangent(j.ends[(k + 1) % j.ends.size()]);
         auto w = envelope::virtual_bisector(u, v, opt_.tan_phi);
@@ -173,7 +185,7 @@ class Builder {
       jc.limit.assign(j.ends.size(), Rational(1));
       if (j.ends.size() < 2) continue;
       for (std::size_t k = 0; k < j.ends.size(); ++k)
-        if (sector_below(j, k, four_phi_)) jc.sectors.push_back(static_cast<int>(k));
+        if (sector_in_domain(j, k) && sector_below(j, k, four_phi_)) jc.sectors.push_back(static_cast<int>(k));
       if (jc.sectors.empty()) continue;
       Rational r2 = -1;
       for (const CurveEnd& e : j.ends) {
@@ -388,7 +400,7 @@ class Builder {
       Piece& p = set_.pieces[pi];
       if (!p.alive) continue;
       for (int s = 0; s < 2; ++s) {
-        if (p.corner_side[s] || p.env[s]) continue;
+        if (p.corner_side[s] || p.env[s] || !set_.sides.borders_domain(p.curve, s)) continue;
         auto o = envelope::apex(p.bez, side_of(s), params_);
         if (!o) {
           ++set_.stats.fail_apex;
@@ -413,24 +425,38 @@ class Builder {
     for (std::size_t pi = 0; pi < set_.pieces.size(); ++pi) {
       const Piece& p = set_.pieces[pi];
       if (!p.alive) continue;
-      for (int s = 0; s < 2; ++s)
-        if (p.env[s]) out.push_back({p.env[s]->domain, {true, true, false}, false, pi, s});
+      for (int s = 0; s < 2; ++s) {
+        if (!p.env[s]) continue;
+        out.push_back({p.env[s]->domain, {true, true, false}, {exterior_beyond(base_edge(p, s)), false, false}, false, pi, s});
+      }
     }
-    for (std::size_t ci = 0; ci < set_.corners.size(); ++ci)
-      out.push_back({set_.corners[ci].tri.domain, {true, true, true}, true, ci, 0});
+    for (std::size_t ci = 0; ci < set_.corners.size(); ++ci) {
+      const CornerTriangle& c = set_.corners[ci];
+      out.push_back({c.tri.domain,
+                     {true, true, true},
+                     {exterior_beyond(c.on_curve[0]), exterior_beyond(c.on_curve[1]), exterior_beyond(c.on_curve[2])},
+                     true,
+                     ci,
+                     0});
+    }
     return out;
   }
 
   // Step 2b: around every on-curve vertex, the gaps between envelope triangles are >= phi
   // (or exactly zero where two triangles share an edge).
   void check_outer_angles(const std::vector<TriRef>& tris, Marks& m) {
-    struct Wedge { Point2 from, to; std::size_t tri; };
+    struct Wedge {
+      Point2 from, to;
+      std::size_t tri;
+      bool opens_onto_exterior;  // the gap after `to` (CCW) is outside the domain
+    };
     std::map<Point2, std::vector<Wedge>> at;
     for (std::size_t t = 0; t < tris.size(); ++t)
       for (int i = 0; i < 3; ++i) {
         if (!tris[t].on_curve[i]) continue;
         const Point2& v = tris[t].v[i];
-        at[v].push_back({tris[t].v[(i + 1) % 3] - v, tris[t].v[(i + 2) % 3] - v, t});
+        at[v].push_back({tris[t].v[(i + 1) % 3] - v, tris[t].v[(i + 2) % 3] - v, t,
+                         tris[t].exterior_beyond[static_cast<std::size_t>((i + 2) % 3)]});
       }
     for (auto& [v, wedges] : at) {
       if (wedges.size() < 2) continue;
@@ -439,6 +465,7 @@ class Builder {
       for (std::size_t w = 0; w < wedges.size(); ++w) {
         const Wedge& a = wedges[w];
         const Wedge& b = wedges[(w + 1) % wedges.size()];
+        if (a.opens_onto_exterior) continue;
         if (compare_directions(a.to, b.from) == 0) {
           if (a.to == b.from) continue;  // a shared edge
           // collinear edges of different lengths: a vertex on the other's edge
@@ -542,8 +569,8 @@ class Builder {
 
 }  // namespace
 
-EnvelopeSet build_envelopes(CurveNetwork& net, const MeshOptions& options) {
-  return Builder(net, options).run();
+EnvelopeSet build_envelopes(CurveNetwork& net, const MeshOptions& options, const DomainSides& sides) {
+  return Builder(net, options, sides).run();
 }
 
 }  // namespace certmesh::pipeline

@@ -59,18 +59,36 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   progress("validated " + std::to_string(input.curves.size()) + " curves" +
            (st.box_mode ? "; meshing a padded bounding box" : "; meshing the closed domain"));
 
-  auto t = std::chrono::steady_clock::now();
-  EnvelopeSet env = build_envelopes(net, options);
-  st.ms_step2 = ms_since(t);  // includes step 1 (corner envelopes), reported separately below
-  st.network_curves = net.curves.size();
-  st.joints = net.joints.size();
-  st.envelopes = env.stats;
-  for (const Piece& p : env.pieces) st.curve_envelopes += p.env[0].has_value() + p.env[1].has_value();
-  st.corner_envelopes = env.corners.size();
-  progress("step 2: " + std::to_string(st.curve_envelopes) + " curve envelopes, " +
-           std::to_string(st.corner_envelopes) + " corner envelopes");
-
-  result.mesh = assemble_mesh(net, env, options, st.box_mode, st.assemble);
+  const CurveNetwork input_net = net;
+  auto envelope_and_assemble = [&](const DomainSides& sides) {
+    net = input_net;
+    auto t = std::chrono::steady_clock::now();
+    EnvelopeSet env = build_envelopes(net, options, sides);
+    st.ms_step2 = ms_since(t);  // includes step 1 (corner envelopes), reported separately below
+    st.network_curves = net.curves.size();
+    st.joints = net.joints.size();
+    st.envelopes = env.stats;
+    st.curve_envelopes = 0;
+    for (const Piece& p : env.pieces) st.curve_envelopes += p.env[0].has_value() + p.env[1].has_value();
+    st.corner_envelopes = env.corners.size();
+    progress("step 2: " + std::to_string(st.curve_envelopes) + " curve envelopes, " +
+             std::to_string(st.corner_envelopes) + " corner envelopes");
+    st.assemble = {};
+    result.mesh = assemble_mesh(net, env, options, st.box_mode, st.assemble);
+  };
+  const DomainSides sides = st.box_mode ? all_sides_domain(net) : classify_domain_sides(net);
+  st.bounded_faces = sides.bounded_faces;
+  st.exterior_sides = sides.exterior_sides;
+  try {
+    envelope_and_assemble(sides);
+  } catch (const SideMismatch& e) {
+    // The degree argument behind one-sided envelopes needs the straight envelope edges to
+    // bound the same faces as the curves; enveloping both sides always does.
+    progress(std::string(e.what()) + "; enveloping both sides of every curve instead");
+    st.both_sides_fallback = true;
+    st.exterior_sides = 0;
+    envelope_and_assemble(all_sides_domain(input_net));
+  }
   if (result.mesh.triangles.size() > options.max_elements)
     throw LimitError("the mesh has " + std::to_string(result.mesh.triangles.size()) +
                      " elements, above --max-elements " + std::to_string(options.max_elements));

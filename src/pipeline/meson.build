@@ -1,6 +1,7 @@
 # Module 'pipeline' (see README Architecture). Add this module's .cpp files here.
 pipeline_sources = files(
   'network.cpp',
+  'domain_sides.cpp',
   'validate.cpp',
   'envelope_set.cpp',
   'assemble.cpp',

@@ -38,4 +38,9 @@ RationalAngle control_angle(const BezierCurve& c);
 // control angle <= atan(tan_theta); tan_theta >= 0 (InputError otherwise).
 bool control_angle_at_most(const BezierCurve& c, const Rational& tan_theta);
 
+// The integral of x dy along c, exact (a product of Bernstein polynomials integrates in
+// closed form). Summed over a closed chain of curves it is the signed area enclosed by
+// the chain (Green's theorem): positive when the chain runs counter-clockwise.
+Rational x_dy_integral(const BezierCurve& c);
+
 }  // namespace certmesh

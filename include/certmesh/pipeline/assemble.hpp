@@ -8,6 +8,10 @@
 //    Face depth = fewest input curves crossed from the outside; loop mode keeps odd depths
 //    (nesting gives holes), box mode keeps everything inside the padded box. Each kept
 //    face is a region.
+//  - With envelopes on the domain side only, the kept faces must be exactly the domain sides
+//    of the curves (domain_sides.hpp): every envelope triangle kept, and beyond a curve edge
+//    whose other side is exterior nothing kept. Otherwise (a curve bulging past its straight
+//    edge around another part of the input) SideMismatch is thrown before anything else.
 //  - Chew refinement inside the kept faces (min angle tan_phi_linear).
 //  - Each triangle inside an envelope triangle E becomes the Bézier triangle of E's warp map
 //    over it (Appendix C sub-triangle extraction); the others are linear, elevated to n.
@@ -20,6 +24,7 @@
 #include "certmesh/pipeline/envelope_set.hpp"
 
 #include <optional>
+#include <stdexcept>
 
 namespace certmesh::pipeline {
 
@@ -30,6 +35,10 @@ struct AssembleStats {
   std::size_t max_bits = 0;     // largest coordinate bit length in the linear mesh
   std::optional<Rational> min_sj, max_mips_away_from_corners, max_mips_sharp_corners;
   long long ms_cdt = 0, ms_refine = 0, ms_warp = 0;
+};
+
+struct SideMismatch : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 Mesh assemble_mesh(const CurveNetwork& net, const EnvelopeSet& env, const MeshOptions& options,

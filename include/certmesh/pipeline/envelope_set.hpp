@@ -19,9 +19,13 @@
 // angle is bisected), (c) warp MIPS > mu_g, (d) warp scaled Jacobian < rho, (e) two
 // envelope triangles overlap, or non-adjacent ones come closer than lambda times their
 // longest edge (Sec. 5.2.3; the larger one is bisected).
+// Only sides that border the domain (domain_sides.hpp) get envelopes, corner envelopes and
+// virtual bisectors; a gap between envelope triangles that opens onto the exterior is not
+// subject to the outer-angle bound (nothing is meshed there).
 #pragma once
 
 #include "certmesh/envelope/warp.hpp"
+#include "certmesh/pipeline/domain_sides.hpp"
 #include "certmesh/pipeline/network.hpp"
 #include "certmesh/pipeline/options.hpp"
 
@@ -52,6 +56,16 @@ struct EdgeOnCurve {
   Rational s_from, s_to;
 };
 
+// The side of the curve (0 Left, 1 Right) opposite the triangle that has this edge: the
+// triangle is CCW, so it lies Left of the edge's direction.
+inline int side_beyond(const EdgeOnCurve& e) { return e.s_from < e.s_to ? 1 : 0; }
+
+// The base edge (domain vertices 0 -> 1) of a piece's envelope on side s: Left envelopes
+// run along the curve, Right ones against it, so that the domain triangle is CCW.
+inline EdgeOnCurve base_edge(const Piece& p, int side) {
+  return side == 0 ? EdgeOnCurve{p.curve, p.s0, p.s1} : EdgeOnCurve{p.curve, p.s1, p.s0};
+}
+
 struct CornerTriangle {
   std::size_t joint = 0;
   std::size_t sector = 0;     // sector index at the joint
@@ -71,10 +85,12 @@ struct EnvelopeSet {
   std::vector<Piece> pieces;          // alive ones are the current cover of the network
   std::vector<CornerTriangle> corners;
   EnvelopeStats stats;
+  DomainSides sides;                  // as given, extended to the virtual curves
 };
 
-// Adds virtual bisectors to `net` (Fig. 10), builds corner envelopes and runs the loop.
-// Throws LimitError when options.max_bisections is exceeded.
-EnvelopeSet build_envelopes(CurveNetwork& net, const MeshOptions& options);
+// Adds virtual bisectors to `net` (Fig. 10), builds corner envelopes and runs the loop on
+// the sides that border the domain. Throws LimitError when options.max_bisections is
+// exceeded.
+EnvelopeSet build_envelopes(CurveNetwork& net, const MeshOptions& options, const DomainSides& sides);
 
 }  // namespace certmesh::pipeline

@@ -11,6 +11,7 @@
 #include "certmesh/model/curve_input.hpp"
 #include "certmesh/model/mesh.hpp"
 #include "certmesh/pipeline/assemble.hpp"
+#include "certmesh/pipeline/domain_sides.hpp"
 #include "certmesh/pipeline/envelope_set.hpp"
 #include "certmesh/pipeline/options.hpp"
 
@@ -20,6 +21,9 @@ struct MeshStats {
   std::size_t input_curves = 0, network_curves = 0, joints = 0;
   std::size_t curve_envelopes = 0, corner_envelopes = 0;
   bool box_mode = false;
+  std::size_t bounded_faces = 0;   // of the curve arrangement (loop mode)
+  std::size_t exterior_sides = 0;  // curve sides outside the domain: no envelope built
+  bool both_sides_fallback = false;  // domain-side envelopes failed the face check
   EnvelopeStats envelopes;
   AssembleStats assemble;
   long long ms_validate = 0, ms_step1 = 0, ms_step2 = 0, ms_total = 0;

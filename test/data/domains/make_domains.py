@@ -117,3 +117,13 @@ write("degrees1to5.json", [
     bez([(0.6, 2.3), (0.2, 2.1), (-0.3, 1.8), (-0.4, 1.2), (-0.2, 0.8)], 3),
     bez([(-0.2, 0.8), (-0.1, 0.6), (-0.2, 0.45), (0.05, 0.3), (-0.05, 0.15), (0, 0)], 4),
 ])
+
+# A hole inside the lens between a bulging boundary arc and its straight chord: with
+# domain-side envelopes only, the chord hides the hole from the face classification (at mu
+# 50 nothing bisects the arc), so the mesher must notice and envelope both sides.
+write("lens_hole.json", [
+    bez([(0, 0), (2, -2), (4, 0)], 0),
+    line((4, 0), (4, 3), 1), line((4, 3), (0, 3), 2), line((0, 3), (0, 0), 3),
+    line((1.9, -0.8), (1.9, -0.6), 4), line((1.9, -0.6), (2.1, -0.6), 5),
+    line((2.1, -0.6), (2.1, -0.8), 6), line((2.1, -0.8), (1.9, -0.8), 7),
+])
