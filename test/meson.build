@@ -23,6 +23,7 @@ suites = {
   'triangle_files' : io_dep,
   'pslg_mesher' : [pipeline_dep, io_dep],
   'pipeline' : [pipeline_dep, io_dep],
+  'split_crossings' : [pipeline_dep, io_dep],
 }
 foreach name, dep : suites
   src = 'test_' + name + '.cpp'

@@ -68,7 +68,7 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
   std::ostringstream o;
   o << "certmesh mesh " << in << ": order " << r.mesh.order << (s.box_mode ? ", padded box" : ", closed domain") << '\n'
     << "  curves " << s.input_curves << " (network " << s.network_curves << ", joints " << s.joints
-    << ", virtual bisectors " << e.virtual_curves << ")\n"
+    << ", virtual bisectors " << e.virtual_curves << ", crossings split " << s.split_points << ")\n"
     << "  faces " << s.bounded_faces << " bounded; curve sides outside the domain (no envelope) " << s.exterior_sides
     << (s.both_sides_fallback ? " (fallback: both sides enveloped)" : "") << '\n'
     << "  envelopes: " << s.curve_envelopes << " curve, " << s.corner_envelopes << " corner; bisections "
@@ -97,7 +97,8 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
     o << "{\"input\": " << io::json_quote(in) << ", \"order\": " << r.mesh.order
       << ", \"box_mode\": " << (s.box_mode ? "true" : "false") << ",\n"
       << " \"curves\": " << s.input_curves << ", \"network_curves\": " << s.network_curves
-      << ", \"joints\": " << s.joints << ", \"virtual_bisectors\": " << e.virtual_curves << ",\n"
+      << ", \"joints\": " << s.joints << ", \"virtual_bisectors\": " << e.virtual_curves
+      << ", \"split_points\": " << s.split_points << ",\n"
       << " \"bounded_faces\": " << s.bounded_faces << ", \"exterior_sides\": " << s.exterior_sides
       << ", \"both_sides_fallback\": " << (s.both_sides_fallback ? "true" : "false") << ",\n"
       << " \"curve_envelopes\": " << s.curve_envelopes << ", \"corner_envelopes\": " << s.corner_envelopes

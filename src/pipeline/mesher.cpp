@@ -3,6 +3,7 @@
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/pipeline/split_crossings.hpp"
 #include "certmesh/pipeline/validate.hpp"
 
 #include <chrono>
@@ -48,6 +49,7 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   };
 
   CurveNetwork net = build_network(input, options.order);
+  st.split_points = split_straight_crossings(net);
   validate_network(net, input.source_name);
   st.input_curves = input.curves.size();
   st.ms_validate = ms_since(start);

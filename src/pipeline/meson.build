@@ -7,6 +7,7 @@ pipeline_sources = files(
   'assemble.cpp',
   'mesher.cpp',
   'pslg_mesher.cpp',
+  'split_crossings.cpp',
 )
 pipeline_lib = static_library('certmesh_pipeline', pipeline_sources,
   include_directories : inc, dependencies : [envelope_dep, cdt_dep, quality_dep, model_dep])

@@ -19,6 +19,7 @@ namespace certmesh::pipeline {
 
 struct MeshStats {
   std::size_t input_curves = 0, network_curves = 0, joints = 0;
+  std::size_t split_points = 0;  // where straight input segments crossed (split_crossings.hpp)
   std::size_t curve_envelopes = 0, corner_envelopes = 0;
   bool box_mode = false;
   std::size_t bounded_faces = 0;   // of the curve arrangement (loop mode)

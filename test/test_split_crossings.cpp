@@ -1,0 +1,298 @@
+// Straight input segments split exactly at their crossings (pipeline/split_crossings.hpp).
+#include <doctest/doctest.h>
+
+#include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/jacobian.hpp"
+#include "certmesh/geom/segment.hpp"
+#include "certmesh/pipeline/mesher.hpp"
+#include "certmesh/pipeline/split_crossings.hpp"
+#include "certmesh/pipeline/validate.hpp"
+#include "test_util.hpp"
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+
+using namespace certmesh;
+using namespace certmesh::pipeline;
+using certmesh::test::contains;
+using certmesh::test::input_error_of;
+
+namespace {
+
+void add(CurveInput& in, std::vector<Point2> poles) {
+  const auto id = static_cast<long long>(100 + in.curves.size());
+  in.curves.push_back(InputCurve{id, BezierCurve(std::move(poles)), 0});
+}
+
+void add_line(CurveInput& in, Rational x0, Rational y0, Rational x1, Rational y1) {
+  add(in, {Point2(std::move(x0), std::move(y0)), Point2(std::move(x1), std::move(y1))});
+}
+
+const Joint* joint_at(const CurveNetwork& net, const Point2& p) {
+  for (const Joint& j : net.joints)
+    if (j.point == p) return &j;
+  return nullptr;
+}
+
+// Every network curve is its input curve restricted to its range, the ranges of each input
+// curve tile [0, 1] without gaps, and no two straight curves cross or form a T-junction.
+void check_split_network(const CurveInput& in, const CurveNetwork& net) {
+  std::map<std::size_t, std::vector<std::pair<Rational, Rational>>> ranges;
+  for (const NetworkCurve& nc : net.curves) {
+    REQUIRE(nc.input_index < in.curves.size());
+    REQUIRE(nc.input_t0 < nc.input_t1);
+    const BezierCurve expect = elevate(restrict_to(in.curves[nc.input_index].curve, nc.input_t0, nc.input_t1), net.order);
+    CHECK(nc.curve.poles == expect.poles);
+    CHECK(nc.id == in.curves[nc.input_index].id);
+    CHECK_FALSE(nc.is_virtual);
+    ranges[nc.input_index].push_back({nc.input_t0, nc.input_t1});
+  }
+  CHECK(ranges.size() == in.curves.size());
+  for (auto& [index, r] : ranges) {
+    std::sort(r.begin(), r.end());
+    CHECK(r.front().first == 0);
+    CHECK(r.back().second == 1);
+    for (std::size_t k = 1; k < r.size(); ++k) CHECK(r[k - 1].second == r[k].first);
+  }
+  std::vector<std::size_t> straight;
+  for (std::size_t i = 0; i < net.curves.size(); ++i)
+    if (is_straight(net.curves[i].curve)) straight.push_back(i);
+  std::size_t crossings = 0, t_junctions = 0;
+  for (std::size_t x = 0; x < straight.size(); ++x) {
+    const BezierCurve& a = net.curves[straight[x]].curve;
+    for (std::size_t y = x + 1; y < straight.size(); ++y) {
+      const BezierCurve& b = net.curves[straight[y]].curve;
+      const SegmentRelation rel = segment_relation(a.front(), a.back(), b.front(), b.back());
+      if (rel == SegmentRelation::Crossing) ++crossings;
+      if (rel == SegmentRelation::TouchAtEndpoint) {
+        const Point2 p = *segment_intersection_point(a.front(), a.back(), b.front(), b.back());
+        if (p != a.front() && p != a.back()) ++t_junctions;
+        if (p != b.front() && p != b.back()) ++t_junctions;
+      }
+    }
+  }
+  CHECK(crossings == 0);
+  CHECK(t_junctions == 0);
+}
+
+// Distinct points interior to some straight input segment where another one crosses or
+// ends: all pairs, no sweep (the reference count).
+std::size_t brute_force_split_points(const CurveInput& in) {
+  std::set<Point2> pts;
+  for (std::size_t i = 0; i < in.curves.size(); ++i) {
+    for (std::size_t j = i + 1; j < in.curves.size(); ++j) {
+      const BezierCurve& a = in.curves[i].curve;
+      const BezierCurve& b = in.curves[j].curve;
+      const auto p = segment_intersection_point(a.front(), a.back(), b.front(), b.back());
+      if (!p) continue;
+      const bool end_of_a = *p == a.front() || *p == a.back();
+      const bool end_of_b = *p == b.front() || *p == b.back();
+      if (!end_of_a || !end_of_b) pts.insert(*p);
+    }
+  }
+  return pts.size();
+}
+
+Rational element_area(const BezierTriangle& t) {
+  const auto jp = jacobian_polynomials(t);
+  Rational sum = 0;
+  for (const Rational& c : jp.det.net) sum += c;
+  return sum / Rational(static_cast<long>(jp.det.net.size())) / 2;
+}
+
+}  // namespace
+
+TEST_CASE("is_straight: exactly an elevated segment") {
+  const BezierCurve seg({Point2(0, 0), Point2(3, 1)});
+  CHECK(is_straight(seg));
+  CHECK(is_straight(elevate(seg, 4)));
+  CHECK_FALSE(is_straight(BezierCurve({Point2(0, 0), Point2(1, 0), Point2(3, 0)})));  // uneven
+  CHECK_FALSE(is_straight(BezierCurve({Point2(0, 0), Point2(1, 1), Point2(2, 0)})));  // bent
+  CHECK_FALSE(is_straight(BezierCurve({Point2(1, 1), Point2(1, 1)})));                // a point
+}
+
+TEST_CASE("a # grid: four crossings, every segment in three pieces") {
+  CurveInput in;
+  add_line(in, 0, 1, 3, 1);
+  add_line(in, 0, 2, 3, 2);
+  add_line(in, 1, 0, 1, 3);
+  add_line(in, 2, 0, 2, 3);
+  CurveNetwork net = build_network(in, 0);
+  CHECK(split_straight_crossings(net) == 4);
+  CHECK(net.curves.size() == 12);
+  CHECK(net.joints.size() == 12);
+  for (int x = 1; x <= 2; ++x)
+    for (int y = 1; y <= 2; ++y) {
+      const Joint* j = joint_at(net, Point2(x, y));
+      REQUIRE(j != nullptr);
+      CHECK(j->ends.size() == 4);
+    }
+  // pieces replace their curve in place, in parameter order
+  for (std::size_t k = 0; k < 12; ++k) {
+    CHECK(net.curves[k].input_index == k / 3);
+    CHECK(net.curves[k].input_t0 == Rational(static_cast<long>(k % 3), 3));
+  }
+  check_split_network(in, net);
+  validate_network(net, "grid");
+  CHECK(split_straight_crossings(net) == 0);  // idempotent
+}
+
+TEST_CASE("three segments through one rational point: one joint with six ends") {
+  CurveInput in;
+  const Point2 c(Rational(1, 3), Rational(2, 7));
+  const Point2 dirs[3] = {Point2(1, 0), Point2(Rational(1, 5), 1), Point2(-2, 3)};
+  for (const Point2& d : dirs) add(in, {c - d * Rational(2, 3), c + d * Rational(3, 4)});
+  CurveNetwork net = build_network(in, 0);
+  CHECK(split_straight_crossings(net) == 1);
+  CHECK(net.curves.size() == 6);
+  const Joint* j = joint_at(net, c);
+  REQUIRE(j != nullptr);
+  CHECK(j->ends.size() == 6);
+  for (const NetworkCurve& nc : net.curves)
+    CHECK((nc.input_t0 == Rational(8, 17) || nc.input_t1 == Rational(8, 17)));  // (2/3) / (2/3 + 3/4)
+  check_split_network(in, net);
+  validate_network(net, "star");
+}
+
+TEST_CASE("T-junctions split only the curve touched in its interior") {
+  CurveInput in;
+  add_line(in, 0, 0, 3, 0);  // touched at (1, 0) and (2, 0)
+  add_line(in, 1, 0, 1, 2);  // ends on curve 0
+  add_line(in, 2, -1, 2, 0);  // ends on curve 0 from below
+  add_line(in, 3, 0, 5, 1);  // shares curve 0's end: no split
+  CurveNetwork net = build_network(in, 0);
+  CHECK(split_straight_crossings(net) == 2);
+  REQUIRE(net.curves.size() == 6);
+  CHECK(net.curves[0].input_t1 == Rational(1, 3));
+  CHECK(net.curves[1].input_t1 == Rational(2, 3));
+  const Joint* j = joint_at(net, Point2(1, 0));
+  REQUIRE(j != nullptr);
+  CHECK(j->ends.size() == 3);
+  check_split_network(in, net);
+}
+
+TEST_CASE("a crossing at a non-dyadic parameter, also with curves elevated to order 3") {
+  CurveInput in;
+  add_line(in, 0, 0, 7, 0);
+  add_line(in, 2, -1, 2, 4);  // crosses curve 0 at s = 2/7, itself at s = 1/5
+  add_line(in, Rational(-1, 3), Rational(10, 3), Rational(20, 3), Rational(-1, 3));
+  for (int order : {0, 3}) {
+    CAPTURE(order);
+    CurveNetwork net = build_network(in, order);
+    const std::size_t added = split_straight_crossings(net);
+    CHECK(added == 3);
+    CHECK(added == brute_force_split_points(in));
+    CHECK(net.curves[0].input_t1 == Rational(2, 7));
+    CHECK(net.curves[0].curve.degree() == (order == 0 ? 1 : 3));
+    for (const NetworkCurve& nc : net.curves) CHECK(is_straight(nc.curve));
+    check_split_network(in, net);
+    validate_network(net, "elevated");
+  }
+}
+
+TEST_CASE("not split: uneven collinear poles, overlaps, straight against curved") {
+  SUBCASE("uneven collinear poles") {
+    CurveInput in;
+    add(in, {Point2(0, 0), Point2(1, 0), Point2(4, 0)});
+    add_line(in, 2, -1, 2, 1);
+    CurveNetwork net = build_network(in, 0);
+    CHECK(split_straight_crossings(net) == 0);
+    CHECK(net.curves.size() == 2);
+    const std::string msg = input_error_of([&] { validate_network(net, "uneven"); });
+    CHECK(contains(msg, "curve_id 100"));
+    CHECK(contains(msg, "curve_id 101"));
+  }
+  SUBCASE("collinear overlap") {
+    CurveInput in;
+    add_line(in, 0, 0, 2, 0);
+    add_line(in, 1, 0, 3, 0);
+    CurveNetwork net = build_network(in, 0);
+    CHECK(split_straight_crossings(net) == 0);
+    CHECK(contains(input_error_of([&] { validate_network(net, "overlap"); }), "overlap"));
+  }
+  SUBCASE("straight crossing curved") {
+    CurveInput in;
+    add(in, {Point2(0, 0), Point2(1, 2), Point2(2, 0)});
+    add_line(in, 0, Rational(1, 2), 2, Rational(1, 2));
+    CurveNetwork net = build_network(in, 0);
+    CHECK(split_straight_crossings(net) == 0);
+    const std::string msg = input_error_of([&] { validate_network(net, "curved"); });
+    CHECK(contains(msg, "curve_id 100"));
+    CHECK(contains(msg, "curve_id 101"));
+  }
+}
+
+TEST_CASE("seeded random segment sets: no crossings left, exact restrictions, tiled ranges") {
+  std::mt19937 rng(4242);
+  for (int round = 0; round < 12; ++round) {
+    CAPTURE(round);
+    // small rounds: long segments on a coarse grid (many shared points, T-junctions and
+    // overlaps); large rounds: many short segments (the sweep prunes most pairs)
+    const bool large = round >= 10;
+    const int grid = large ? 3000 : (round % 2 == 0 ? 12 : 1000);
+    std::uniform_int_distribution<int> coord(0, grid), offset(-60, 60);
+    CurveInput in;
+    const int count = large ? 1000 : 40;
+    while (static_cast<int>(in.curves.size()) < count) {
+      const Point2 a(Rational(coord(rng), 3), coord(rng));
+      const Point2 b = large ? a + Point2(Rational(offset(rng), 3), offset(rng))
+                             : Point2(Rational(coord(rng), 3), coord(rng));
+      if (a == b) continue;
+      in.curves.push_back(InputCurve{static_cast<long long>(in.curves.size()), BezierCurve({a, b}), 0});
+    }
+    const int order = round % 3 == 0 ? 2 : 0;
+    CurveNetwork net = build_network(in, order);
+    const std::size_t added = split_straight_crossings(net);
+    CHECK(added == brute_force_split_points(in));
+    CHECK(added > 0);
+    check_split_network(in, net);
+    CHECK(split_straight_crossings(net) == 0);
+  }
+}
+
+namespace {
+
+// The mesh of the input: element areas sum to `area`, `regions` distinct regions, and no
+// curve edge on input curve `first_inner` or later spans one of `cuts` (its split points).
+void check_meshed(const CurveInput& in, const Rational& area, std::size_t regions, std::size_t split_points,
+                  std::size_t first_inner, const std::vector<std::vector<Rational>>& cuts) {
+  const MeshResult r = mesh_curves(in, MeshOptions{});
+  CHECK(r.stats.split_points == split_points);
+  Rational sum = 0;
+  std::set<int> seen;
+  for (std::size_t t = 0; t < r.mesh.triangles.size(); ++t) {
+    sum += element_area(r.mesh.element(t));
+    seen.insert(r.mesh.triangles[t].region);
+  }
+  CHECK(sum == area);
+  CHECK(seen.size() == regions);
+  for (const CurveEdge& e : r.mesh.curve_edges) {
+    if (e.curve < first_inner) continue;
+    const Rational lo = std::min(e.t0, e.t1), hi = std::max(e.t0, e.t1);
+    for (const Rational& c : cuts[e.curve - first_inner]) CHECK((hi <= c || lo >= c));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("end to end: a square with both diagonals, or with a \"+\", meshes into four regions") {
+  CurveInput in;
+  in.source_name = "square";
+  add_line(in, 0, 0, 4, 0);
+  add_line(in, 4, 0, 4, 4);
+  add_line(in, 4, 4, 0, 4);
+  add_line(in, 0, 4, 0, 0);
+  add_line(in, 0, 0, 4, 4);
+  add_line(in, 4, 0, 0, 4);
+  const Rational half(1, 2);
+  check_meshed(in, 16, 4, 1, 4, {{half}, {half}});
+  // a "+" whose four ends are T-junctions on the sides, crossing at a non-dyadic point:
+  // 5 split points, 4 regions (every face touches the outer side: see the report about
+  // faces enclosed by interface curves, which domain_sides treats as holes)
+  in.curves.resize(4);
+  add_line(in, 1, 0, 1, 4);
+  add_line(in, 0, Rational(1, 3), 4, Rational(1, 3));
+  check_meshed(in, 16, 4, 5, 4, {{Rational(1, 12)}, {Rational(1, 4)}});
+}
