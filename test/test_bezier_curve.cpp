@@ -10,6 +10,7 @@
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/direction_cone.hpp"
 #include "certmesh/bezier/polynomial.hpp"
+#include "certmesh/bezier/tangent_joint.hpp"
 #include "certmesh/exact/error.hpp"
 
 #include <doctest/doctest.h>
@@ -785,4 +786,52 @@ TEST_CASE("x dy integral: Green's theorem gives the exact enclosed area") {
     auto [a, b] = split(c, t);
     CHECK(x_dy_integral(a) + x_dy_integral(b) == x_dy_integral(c));
   }
+}
+
+TEST_CASE("tangent joints: bending order and a certified neighbourhood where the curves meet only there") {
+  // y = k x^2 as the quadratic with poles (0,0), (1,0), (2, 4k): x = 2t, y = 4k t^2, so in
+  // the frame u = (1, 0) K = 4k / 2^2 = k
+  auto parabola = [](const Rational& k) {
+    return BezierCurve(std::vector<Point2>{Point2(0, 0), Point2(1, 0), Point2(2, 4 * k)});
+  };
+  const Point2 u(1, 0);
+  CHECK(bending_at_start(parabola(Rational(3, 2)), u) == Rational(3, 2));
+  CHECK(bending_at_start(elevate(parabola(Rational(-1, 3)), 5), u) == Rational(-1, 3));
+  CHECK(bending_at_start(parabola(Rational(1)), Point2(7, 0)) == Rational(1, 7));  // K scales with 1/|u|
+  CHECK_THROWS(bending_at_start(parabola(1), Point2(0, 1)));                   // not along u
+  std::mt19937 rng(11);
+  int separated = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    // two random cubics leaving (0, 0) along +x
+    auto random_tangent_cubic = [&]() {
+      std::uniform_int_distribution<int> len(1, 6);
+      return BezierCurve(std::vector<Point2>{Point2(0, 0), Point2(Rational(len(rng), 3), 0),
+                                             Point2(random_rational(rng, 6), random_rational(rng, 6)),
+                                             Point2(random_rational(rng, 6), random_rational(rng, 6))});
+    };
+    const BezierCurve a = random_tangent_cubic(), b = random_tangent_cubic();
+    const auto sep = separate_at_tangent_start(a, b);
+    if (bending_at_start(a, u) == bending_at_start(b, u)) {
+      CHECK_FALSE(sep.has_value());
+      continue;
+    }
+    REQUIRE(sep.has_value());
+    ++separated;
+    CHECK(sep->ha <= Rational(1, 4));
+    // what the certificate rests on: Y / X^2 over a's piece and over b's piece keep apart,
+    // in the order of K (a common point (X, Y) would give equal values)
+    const int order = bending_at_start(a, u).compare(bending_at_start(b, u));
+    auto g = [](const BezierCurve& c, const Rational& t) {
+      const Point2 p = evaluate(c, t);
+      return p.y / (p.x * p.x);
+    };
+    for (int i = 1; i <= 8; ++i)
+      for (int k = 1; k <= 8; ++k) {
+        const Rational ga = g(a, sep->ha * Rational(i, 8)), gb = g(b, sep->hb * Rational(k, 8));
+        CHECK(ga.compare(gb) == order);
+      }
+  }
+  CHECK(separated > 20);
+  // equal bending: no certificate
+  CHECK_FALSE(separate_at_tangent_start(parabola(1), elevate(parabola(1), 3)).has_value());
 }

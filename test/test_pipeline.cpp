@@ -11,6 +11,7 @@
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/pipeline/mesher.hpp"
 #include "certmesh/quality/certified_tests.hpp"
+#include "test_util.hpp"
 
 #include <map>
 #include <random>
@@ -19,6 +20,8 @@
 #include <string>
 
 using namespace certmesh;
+using certmesh::test::contains;
+using certmesh::test::input_error_of;
 
 namespace {
 
@@ -356,4 +359,93 @@ TEST_CASE("a hole hidden between a bulging arc and its chord: the face check env
   const auto r5 = pipeline::mesh_curves(in, opt);
   CHECK_FALSE(r5.stats.both_sides_fallback);
   CHECK(check_mesh(in, r5.mesh, opt).area == rep.area);
+}
+
+TEST_CASE("zero angles at joints: allowed outside the domain, refused inside it and in box mode") {
+  const CurveInput out = load("cusp_outside.json");
+  pipeline::MeshOptions opt;
+  const auto r = pipeline::mesh_curves(out, opt);
+  CHECK(r.stats.zero_angles == 1);
+  const CheckReport rep = check_mesh(out, r.mesh, opt);
+  CHECK(rep.covered_sides == out.curves.size());
+  CHECK(rep.area == loop_area(out, range(0, out.curves.size())));
+
+  const std::string in_msg = input_error_of([] { pipeline::mesh_curves(load("cusp_inside.json"), {}); });
+  CHECK(contains(in_msg, "zero angle"));
+  CHECK(contains(in_msg, "inside the domain"));
+  CHECK(contains(in_msg, "curve_id 0"));
+  CHECK(contains(in_msg, "curve_id 4"));
+  opt.box = pipeline::BoxMode::Force;  // everything around the curves is domain
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(out, opt); }), "zero angle"));
+}
+
+TEST_CASE("joint order: ends leaving in one direction are sorted by their bending") {
+  // three curves leave (0, 0) along +x (the start of direction_less): bending down, straight,
+  // bending up; and one along -y. CCW order from -y: down, straight, up (a run at +x).
+  CurveInput in;
+  in.source_name = "fan";
+  auto cubic = [](long long id, std::vector<Point2> p) { return InputCurve{id, BezierCurve(std::move(p)), 0}; };
+  in.curves.push_back(cubic(0, {Point2(0, 0), Point2(1, 0), Point2(2, 1), Point2(3, 3)}));
+  in.curves.push_back(cubic(1, {Point2(0, 0), Point2(1, 0), Point2(2, 0), Point2(3, 0)}));
+  in.curves.push_back(cubic(2, {Point2(0, 0), Point2(1, 0), Point2(2, -1), Point2(3, -3)}));
+  in.curves.push_back(cubic(3, {Point2(0, 0), Point2(0, -1), Point2(1, -2), Point2(1, -3)}));
+  const pipeline::CurveNetwork net = pipeline::build_network(in, 0);
+  const pipeline::Joint& j = net.joints[net.start_joint[0]];
+  REQUIRE(j.ends.size() == 4);
+  std::vector<long long> ids;
+  for (const pipeline::CurveEnd& e : j.ends) ids.push_back(net.curves[e.curve].id);
+  // cyclic order down(2), straight(1), up(0), then -y(3): a rotation of {2, 1, 0, 3}
+  const std::vector<long long> want{2, 1, 0, 3};
+  bool rotation = false;
+  for (std::size_t k = 0; k < 4; ++k) {
+    bool same = true;
+    for (std::size_t i = 0; i < 4; ++i) same = same && ids[(k + i) % 4] == want[i];
+    rotation = rotation || same;
+  }
+  CHECK(rotation);
+  std::size_t zero = 0, full = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    zero += net.sector_is_zero(j, k);
+    full += net.sector_is_full_turn(j, k);
+  }
+  CHECK(zero == 2);  // down -> straight, straight -> up
+  CHECK(full == 0);
+}
+
+TEST_CASE("faces enclosed only by interface curves are regions, not holes") {
+  // the square [0,4]^2 with both diagonals, x = 1 and y = 1/3: 11 faces, several touching
+  // no side of the square; holes come only from nesting of separate loops
+  CurveInput in;
+  in.source_name = "grid";
+  add_polygon(in, {{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  in.curves.push_back(segment(4, 0, 0, 4, 4));
+  in.curves.push_back(segment(5, 4, 0, 0, 4));
+  in.curves.push_back(segment(6, 1, 0, 1, 4));
+  in.curves.push_back(segment(7, 0, Rational(1, 3), 4, Rational(1, 3)));
+  pipeline::MeshOptions opt;
+  const auto r = pipeline::mesh_curves(in, opt);
+  CHECK(r.stats.bounded_faces == 11);
+  const CheckReport rep = check_mesh(in, r.mesh, opt);
+  CHECK(rep.area == 16);
+  std::set<int> regions;
+  for (const MeshElement& e : r.mesh.triangles) regions.insert(e.region);
+  CHECK(regions.size() == 11);
+  CHECK(rep.covered_sides == 4 + 2 * 4);  // the sides from inside, the interface curves from both
+}
+
+TEST_CASE("a single closed cubic with a 90 degree corner between strongly curved arcs") {
+  // Algorithm 1 accepts the first q passing its angle tests at any radius; the corner warp
+  // failed there at every radius until the search was confined to the failed corner piece
+  for (const std::vector<Point2>& poles : {std::vector<Point2>{Point2(0, 0), Point2(3, 3), Point2(-3, 3), Point2(0, 0)},
+                                           std::vector<Point2>{Point2(0, 0), Point2(3, 0), Point2(0, 3), Point2(0, 0)}}) {
+    CurveInput in;
+    in.source_name = "teardrop";
+    in.curves.push_back({0, BezierCurve(poles), 0});
+    pipeline::MeshOptions opt;
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(r.stats.corner_envelopes == 1);
+    const CheckReport rep = check_mesh(in, r.mesh, opt);
+    CHECK(rep.area == abs(x_dy_integral(in.curves[0].curve)));
+    CHECK(rep.covered_sides == 1);
+  }
 }

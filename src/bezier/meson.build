@@ -14,6 +14,7 @@ bezier_sources = files(
   'polynomial.cpp',
   'segment_curve_intersection.cpp',
   'curve_ray.cpp',
+  'tangent_joint.cpp',
 )
 bezier_lib = static_library('certmesh_bezier', bezier_sources,
   include_directories : inc, dependencies : [geom_dep])

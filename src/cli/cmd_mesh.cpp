@@ -70,7 +70,8 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << "  curves " << s.input_curves << " (network " << s.network_curves << ", joints " << s.joints
     << ", virtual bisectors " << e.virtual_curves << ", crossings split " << s.split_points << ")\n"
     << "  faces " << s.bounded_faces << " bounded; curve sides outside the domain (no envelope) " << s.exterior_sides
-    << (s.both_sides_fallback ? " (fallback: both sides enveloped)" : "") << '\n'
+    << (s.both_sides_fallback ? " (fallback: both sides enveloped)" : "") << "; zero angles outside " << s.zero_angles
+    << '\n'
     << "  envelopes: " << s.curve_envelopes << " curve, " << s.corner_envelopes << " corner; bisections "
     << e.bisections << ", corner radius halvings " << e.radius_halvings << ", iterations " << e.iterations << '\n'
     << "  bisection causes: no apex " << e.fail_apex << ", scaled Jacobian " << e.fail_sj << ", MIPS "
@@ -100,7 +101,8 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << ", \"joints\": " << s.joints << ", \"virtual_bisectors\": " << e.virtual_curves
       << ", \"split_points\": " << s.split_points << ",\n"
       << " \"bounded_faces\": " << s.bounded_faces << ", \"exterior_sides\": " << s.exterior_sides
-      << ", \"both_sides_fallback\": " << (s.both_sides_fallback ? "true" : "false") << ",\n"
+      << ", \"both_sides_fallback\": " << (s.both_sides_fallback ? "true" : "false")
+      << ", \"zero_angles\": " << s.zero_angles << ",\n"
       << " \"curve_envelopes\": " << s.curve_envelopes << ", \"corner_envelopes\": " << s.corner_envelopes
       << ", \"bisections\": " << e.bisections << ", \"radius_halvings\": " << e.radius_halvings << ",\n"
       << " \"elements\": " << r.mesh.triangles.size() << ", \"corner_elements\": " << a.corner_elements
@@ -160,8 +162,10 @@ int run(const std::vector<std::string>& argv) {
     const InputDomain input = read_input_domain(in, args.flag("--arcs-to-cubics"));
     pipeline::MeshResult r = mesh_input_domain(input, opt);
     io::record_input_provenance(r.mesh, in);
+    io::OutputGroup all_outputs;  // every -o and --stats file, or none
     for (const auto& o : outs) write_output(o, r.mesh, formats);
     if (auto s = args.value("--stats")) write_stats(*s, in, r);
+    all_outputs.commit();
     if (!quiet) {
       bool to_stdout = true;
       for (const auto& o : outs) to_stdout = to_stdout && o != "-";

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <random>
+#include <stdexcept>
 
 #include "certmesh/exact/error.hpp"
 
@@ -36,7 +37,33 @@ void remove_quietly(const std::filesystem::path& p) {
   std::filesystem::remove(p, ec);
 }
 
+OutputGroup* open_group = nullptr;
+
+void rename_into_place(const std::filesystem::path& temporary, const std::filesystem::path& target) {
+  std::error_code ec;
+  std::filesystem::rename(temporary, target, ec);
+  if (ec) throw InputError("cannot rename temporary file to '" + target.string() + "': " + ec.message());
+}
+
 }  // namespace
+
+OutputGroup::OutputGroup() {
+  if (open_group) throw std::logic_error("OutputGroup: a group is already open");
+  open_group = this;
+}
+
+OutputGroup::~OutputGroup() {
+  for (const auto& [temporary, target] : pending_) remove_quietly(temporary);
+  open_group = nullptr;
+}
+
+void OutputGroup::commit() {
+  open_group = nullptr;
+  while (!pending_.empty()) {
+    rename_into_place(pending_.front().first, pending_.front().second);
+    pending_.erase(pending_.begin());
+  }
+}
 
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write) {
@@ -61,11 +88,8 @@ void write_file_atomically(const std::string& path,
       out.close();
       if (!out) throw InputError("error closing output file '" + path + "'");
     }
-    std::error_code ec;
-    std::filesystem::rename(temporary, target, ec);
-    if (ec) {
-      throw InputError("cannot rename temporary file to '" + path + "': " + ec.message());
-    }
+    if (open_group) open_group->pending_.push_back({temporary, target});
+    else rename_into_place(temporary, target);
   } catch (...) {
     remove_quietly(temporary);
     throw;

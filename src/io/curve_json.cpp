@@ -2,6 +2,7 @@
 #include "certmesh/io/curve_json.hpp"
 
 #include <limits>
+#include <map>
 
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/json.hpp"
@@ -91,8 +92,16 @@ CurveInput parse_curve_json(std::string_view text, const std::string& source_nam
                      kind_name(doc.kind));
   CurveInput input;
   input.source_name = source_name;
-  for (std::size_t i = 0; i < doc.items.size(); ++i)
+  std::map<long long, std::size_t> explicit_ids;  // curve_id names a curve: no two the same
+  for (std::size_t i = 0; i < doc.items.size(); ++i) {
     input.curves.push_back(read_curve(doc.items[i], i, source_name));
+    if (doc.items[i].find("curve_id") == nullptr) continue;
+    const auto [it, fresh] = explicit_ids.emplace(input.curves.back().id, i);
+    if (!fresh)
+      throw InputError(json_location(source_name, doc.items[i]) + "curve " + std::to_string(i) +
+                       " has the same curve_id " + std::to_string(it->first) + " as curve " +
+                       std::to_string(it->second) + " (curve_id names a curve in messages and output)");
+  }
   if (input.curves.empty())
     throw InputError(json_location(source_name, doc) + "the curve list is empty");
   return input;

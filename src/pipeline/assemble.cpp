@@ -75,9 +75,15 @@ Box padded(const Box& b, const Rational& fraction) {
 
 class Assembler {
  public:
-  Assembler(const CurveNetwork& net, const EnvelopeSet& env, const MeshOptions& o, bool box_mode,
-            AssembleStats& st)
-      : net_(net), sides_(env.sides), opt_(o), box_mode_(box_mode), st_(st), elements_(collect_elements(env)) {
+  Assembler(const CurveNetwork& net, const EnvelopeSet& env, const DomainSides& domain, const MeshOptions& o,
+            bool box_mode, AssembleStats& st)
+      : net_(net),
+        domain_(domain),
+        one_sided_(env.sides.exterior_sides > 0),
+        opt_(o),
+        box_mode_(box_mode),
+        st_(st),
+        elements_(collect_elements(env)) {
     mu_g_ = envelope::mu_g_lower(o.mu, o.tan_phi).value();
   }
 
@@ -97,13 +103,15 @@ class Assembler {
 
  private:
   const CurveNetwork& net_;
-  const DomainSides& sides_;
+  const DomainSides& domain_;
+  bool one_sided_;  // envelopes on domain sides only
   const MeshOptions& opt_;
   bool box_mode_;
   AssembleStats& st_;
   std::vector<Element> elements_;
   Rational mu_g_;
   std::optional<cdt::Triangulation> cdt_;
+  std::array<Point2, 4> box_;  // box mode: the padded box, CCW
 
   bool blocks_faces(cdt::TriangleId t, int i) const {
     if (!cdt_->is_constrained(t, i)) return false;
@@ -145,9 +153,9 @@ class Assembler {
       }
     }
     if (box_mode_) {
-      const std::array<Point2, 4> c{inner.lo, Point2(inner.hi.x, inner.lo.y), inner.hi, Point2(inner.lo.x, inner.hi.y)};
+      box_ = {inner.lo, Point2(inner.hi.x, inner.lo.y), inner.hi, Point2(inner.lo.x, inner.hi.y)};
       std::array<cdt::VertexId, 4> v;
-      for (int k = 0; k < 4; ++k) v[k] = vertex(c[k]);
+      for (int k = 0; k < 4; ++k) v[k] = vertex(box_[k]);
       for (int k = 0; k < 4; ++k)
         if (cdt_->insert_constraint(v[k], v[(k + 1) % 4], kBoxOwner + static_cast<cdt::ConstraintOwner>(k)))
           throw std::logic_error("box side conflicts with an envelope (a bug)");
@@ -155,17 +163,17 @@ class Assembler {
     st_.cdt_vertices = cdt_->live_vertex_count();
   }
 
-  // Faces of the curve arrangement and their depth (fewest curves crossed from outside).
+  // Faces of the linear arrangement (components of triangles between curve edges and box
+  // sides), each kept iff the curve sides around it are domain sides (domain_sides.hpp);
+  // the box sides vote for their inner side. Each kept face is a region.
   void classify_faces() {
     const std::size_t cap = cdt_->triangle_capacity();
     std::vector<std::size_t> comp(cap, kNone);
     std::size_t ncomp = 0;
-    std::vector<std::set<std::size_t>> adj;
     std::vector<cdt::TriangleId> order;
     cdt_->for_each_triangle([&](cdt::TriangleId t) { order.push_back(t); });
     for (cdt::TriangleId seed : order) {
       if (comp[seed.value] != kNone) continue;
-      adj.emplace_back();
       std::deque<cdt::TriangleId> q{seed};
       comp[seed.value] = ncomp;
       while (!q.empty()) {
@@ -183,57 +191,54 @@ class Assembler {
       }
       ++ncomp;
     }
+    std::vector<int> vote(ncomp, -1);  // -1 none yet, else 0 / 1
     for (cdt::TriangleId t : order) {
-      const auto nb = cdt_->neighbours(t);
-      for (int i = 0; i < 3; ++i)
-        if (nb[i].valid() && comp[nb[i].value] != comp[t.value]) adj[comp[t.value]].insert(comp[nb[i].value]);
-    }
-    const std::size_t outside = comp[cdt_->star(cdt::VertexId{0}).front().value];
-    std::vector<long> depth(ncomp, -1);
-    std::deque<std::size_t> q{outside};
-    depth[outside] = 0;
-    while (!q.empty()) {
-      const std::size_t c = q.front();
-      q.pop_front();
-      for (std::size_t d : adj[c])
-        if (depth[d] < 0) {
-          depth[d] = depth[c] + 1;
-          q.push_back(d);
+      const auto v = cdt_->vertices(t);
+      for (int i = 0; i < 3; ++i) {
+        if (!blocks_faces(t, i)) continue;
+        for (cdt::ConstraintOwner o : cdt_->owners(t, i)) {
+          const std::optional<bool> d = domain_side_vote(o, cdt_->point(v[i]));
+          if (!d) continue;
+          int& w = vote[comp[t.value]];
+          if (w >= 0 && w != *d) face_mismatch(o);
+          w = *d;
         }
+      }
     }
     std::vector<int> region(ncomp, -1);
     int next = 0;
     for (cdt::TriangleId t : order) {
       const std::size_t c = comp[t.value];
-      const bool keep = box_mode_ ? depth[c] >= 1 : depth[c] % 2 == 1;
+      const bool keep = vote[c] == 1;
       if (keep && region[c] < 0) region[c] = next++;
       cdt_->set_region_tag(t, keep ? region[c] + 1 : 0);
     }
     if (next == 0) throw std::logic_error("no domain face found");
-    check_domain_sides(order);
   }
 
-  void check_domain_sides(const std::vector<cdt::TriangleId>& order) const {
-    if (sides_.exterior_sides == 0) return;  // both sides enveloped: depth alone decides
-    for (cdt::TriangleId t : order) {
-      const auto v = cdt_->vertices(t);
-      for (int i = 0; i < 3; ++i) {
-        if (!cdt_->is_constrained(t, i)) continue;
-        for (cdt::ConstraintOwner o : cdt_->owners(t, i)) {
-          if (o >= kBoxOwner) continue;
-          const Element& e = elements_[o / 4];
-          const int l = static_cast<int>(o % 4);
-          const auto& oc = e.on_curve[l];
-          if (!oc || net_.curves[oc->curve].is_virtual) continue;
-          const auto& d = e.tri->domain;
-          const bool inner = orient2d(d[l], d[(l + 1) % 3], cdt_->point(v[i])) > 0;  // domain is CCW
-          const bool expected = inner || sides_.borders_domain(oc->curve, side_beyond(*oc));
-          if (expected != (cdt_->region_tag(t) > 0))
-            throw SideMismatch("the straight edges of the envelopes of " + net_.describe(oc->curve) +
-                               " do not separate its sides as the curve does");
-        }
-      }
+  // Whether the side of constraint owner o's edge where `opposite` lies (the vertex of a
+  // triangle across from that edge) is domain; nullopt for virtual curves and apex edges.
+  std::optional<bool> domain_side_vote(cdt::ConstraintOwner o, const Point2& opposite) const {
+    if (o >= kBoxOwner) {
+      const std::size_t k = o - kBoxOwner;
+      return orient2d(box_[k], box_[(k + 1) % 4], opposite) > 0;  // box corners CCW
     }
+    const Element& e = elements_[o / 4];
+    const int l = static_cast<int>(o % 4);
+    const auto& oc = e.on_curve[l];
+    if (!oc || net_.curves[oc->curve].is_virtual) return std::nullopt;
+    const auto& d = e.tri->domain;
+    const bool inner = orient2d(d[l], d[(l + 1) % 3], opposite) > 0;  // the element is CCW
+    const int beyond = side_beyond(*oc);
+    return domain_.borders_domain(oc->curve, inner ? 1 - beyond : beyond);
+  }
+
+  [[noreturn]] void face_mismatch(cdt::ConstraintOwner o) const {
+    const std::string what = o >= kBoxOwner ? std::string("the padded box")
+                                            : net_.describe(elements_[o / 4].on_curve[o % 4]->curve);
+    // With both sides enveloped the straight edges are isotopic to the curves: a bug.
+    if (one_sided_) throw SideMismatch("the straight envelope edges of " + what + " do not separate the faces as the curves do");
+    throw std::logic_error("face classification disagrees at " + what + " with both sides enveloped (a bug)");
   }
 
   void refine() {
@@ -371,9 +376,9 @@ class Assembler {
 
 }  // namespace
 
-Mesh assemble_mesh(const CurveNetwork& net, const EnvelopeSet& env, const MeshOptions& options,
-                   bool box_mode, AssembleStats& stats) {
-  return Assembler(net, env, options, box_mode, stats).run();
+Mesh assemble_mesh(const CurveNetwork& net, const EnvelopeSet& env, const DomainSides& domain,
+                   const MeshOptions& options, bool box_mode, AssembleStats& stats) {
+  return Assembler(net, env, domain, options, box_mode, stats).run();
 }
 
 }  // namespace certmesh::pipeline

@@ -5,7 +5,6 @@
 #include "certmesh/bezier/curve_ray.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 
-#include <deque>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -31,14 +30,14 @@ class FaceFinder {
     trace_cycles();
     find_components();
     const std::vector<std::size_t> face = faces_of_cycles();
-    const std::vector<long> depth = face_depths(face);
+    const std::vector<bool> domain = domain_faces(face);
     DomainSides out;
     out.side.resize(net_.curves.size());
     for (std::size_t c = 0; c < net_.curves.size(); ++c)
       for (int s = 0; s < 2; ++s) {
-        const bool domain = depth[face[cycle_of_[2 * c + static_cast<std::size_t>(s)]]] % 2 == 1;
-        out.side[c][static_cast<std::size_t>(s)] = domain;
-        out.exterior_sides += !domain;
+        const bool d = domain[face[cycle_of_[2 * c + static_cast<std::size_t>(s)]]];
+        out.side[c][static_cast<std::size_t>(s)] = d;
+        out.exterior_sides += !d;
       }
     out.bounded_faces = bounded_count_;
     return out;
@@ -161,27 +160,24 @@ class FaceFinder {
     return face;
   }
 
-  std::vector<long> face_depths(const std::vector<std::size_t>& face) const {
-    std::vector<std::vector<std::size_t>> adj(bounded_count_ + 1);
-    for (std::size_t c = 0; c < net_.curves.size(); ++c) {
-      const std::size_t a = face[cycle_of_[2 * c]], b = face[cycle_of_[2 * c + 1]];
-      if (a == b) continue;
-      adj[a].push_back(b);
-      adj[b].push_back(a);
-    }
-    std::vector<long> depth(adj.size(), -1);
-    std::deque<std::size_t> q{0};
-    depth[0] = 0;
-    while (!q.empty()) {
-      const std::size_t f = q.front();
-      q.pop_front();
-      for (std::size_t g : adj[f])
-        if (depth[g] < 0) {
-          depth[g] = depth[f] + 1;
-          q.push_back(g);
-        }
-    }
-    return depth;
+  // The bounded faces of a component are domain unless the face that holds the component
+  // is: the unbounded face holds the outermost loops, a domain face holds holes, a hole
+  // holds islands. Faces are indexed as in faces_of_cycles.
+  std::vector<bool> domain_faces(const std::vector<std::size_t>& face) const {
+    std::vector<std::size_t> component_of_face(bounded_count_ + 1, kNone);
+    for (std::size_t i = 0; i < cycles_.size(); ++i)
+      if (cycles_[i].area > 0) component_of_face[face[i]] = cycles_[i].component;
+    std::vector<int> state(outer_of_.size(), -1);  // per component: its faces are domain (1) or not (0)
+    auto inside_domain = [&](std::size_t comp, auto&& self) -> bool {
+      if (state[comp] < 0) {
+        const std::size_t holder = face[outer_of_[comp]];
+        state[comp] = holder == 0 ? 1 : !self(component_of_face[holder], self);
+      }
+      return state[comp] == 1;
+    };
+    std::vector<bool> domain(bounded_count_ + 1, false);
+    for (std::size_t f = 1; f < domain.size(); ++f) domain[f] = inside_domain(component_of_face[f], inside_domain);
+    return domain;
   }
 };
 

@@ -15,6 +15,7 @@
 #include "certmesh/exact/error.hpp"
 #include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/direction_order.hpp"
+#include "certmesh/geom/predicates.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -59,6 +60,7 @@ struct TriRef {
   bool is_corner;
   std::size_t index;  // piece index (curve envelope) or corner index
   int side;           // curve envelope side
+  std::size_t generation = 0;  // of a corner triangle
 };
 
 class Builder {
@@ -85,6 +87,7 @@ class Builder {
   EnvelopeSet run() {
     const auto t0 = Clock::now();
     add_virtual_bisectors();
+    cusps_ = exterior_cusps();
     setup_corners();
     make_pieces();
     set_.stats.ms_step1 = ms_since(t0);
@@ -109,6 +112,14 @@ class Builder {
   RationalAngle phi_, phi_outer_, four_phi_;
   EnvelopeSet set_;
   std::vector<JointCorners> joints_;
+  std::vector<std::pair<CurveEnd, CurveEnd>> cusps_;
+  // Step 2e is incremental: envelope triangles never change once built (a bisection makes
+  // new pieces, a radius halving new corner generations), and every pair of triangles
+  // that survived a completed 2e pass is disjoint with margin, so later passes test only
+  // pairs with a triangle that is new since then.
+  std::vector<std::size_t> corner_generation_;
+  std::vector<bool> checked_piece_side_;                   // per piece * 2 + side
+  std::vector<std::optional<std::size_t>> checked_corner_;  // generation seen by the last pass
 
   void progress(const std::string& s) const {
     if (opt_.progress) opt_.progress(s);
@@ -124,6 +135,7 @@ class Builder {
   }
 
   bool sector_below(const Joint& j, std::size_t k, const RationalAngle& a) const {
+    if (net_.sector_is_full_turn(j, k)) return false;
     const Point2 u = net_.outgoing_tangent(j.ends[k]);
     const Point2 v = net_.outgoing_tangent(j.ends[(k + 1) % j.ends.size()]);
     return compare_ccw_angle(u, v, a) < 0;
@@ -194,6 +206,7 @@ class Builder {
       }
       for (int k : jc.sectors) {
         jc.corner_ids.push_back(set_.corners.size());
+        corner_generation_.push_back(0);
         set_.corners.push_back({ji, static_cast<std::size_t>(k), {}, false, {}});
       }
       compute_corner(ji, r2);
@@ -234,6 +247,7 @@ class Builder {
           jc.end_in_corner[k] = jc.end_in_corner[k1] = true;
           CornerTriangle& ct = set_.corners[jc.corner_ids[s]];
           ct.tri = res.triangles[s];
+          ++corner_generation_[jc.corner_ids[s]];
           ct.sharp = envelope::corner_is_sharp(ct.tri, opt_.tan_phi);
         }
         for (std::size_t k = 0; k < j.ends.size(); ++k)
@@ -251,6 +265,14 @@ class Builder {
           ct.on_curve[2] = EdgeOnCurve{j.ends[k].curve, jc.s_q[k], at_joint(k)};
         }
         return;
+      }
+      // Algorithm 1 takes the first q that passes its angle tests, whatever the radius, so
+      // a smaller radius alone can return the same q (seen at a 90° corner of strongly
+      // curved arcs); confining the search to the failed corner pieces halves them at least.
+      for (std::size_t k = 0; k < j.ends.size(); ++k) {
+        if (res.t_q[k] >= 1) continue;  // not in a corner sector
+        jc.limit[k] *= res.t_q[k];
+        oriented[k] = restrict_to(net_.oriented_from(j.ends[k]), Rational(0), jc.limit[k]);
       }
       r2_start = res.r_squared / 2;
       ++set_.stats.radius_halvings;
@@ -437,7 +459,8 @@ class Builder {
                      {exterior_beyond(c.on_curve[0]), exterior_beyond(c.on_curve[1]), exterior_beyond(c.on_curve[2])},
                      true,
                      ci,
-                     0});
+                     0,
+                     corner_generation_[ci]});
     }
     return out;
   }
@@ -487,7 +510,46 @@ class Builder {
     }
   }
 
+  // Whether some edge of a with the exterior beyond it has all of b in its closed outer
+  // half-plane (a is CCW: outer is the right side).
+  static bool beyond_exterior_edge(const TriRef& a, const TriRef& b) {
+    for (int l = 0; l < 3; ++l) {
+      if (!a.exterior_beyond[static_cast<std::size_t>(l)]) continue;
+      bool all = true;
+      for (const Point2& q : b.v) all = all && orient2d(a.v[l], a.v[(l + 1) % 3], q) <= 0;
+      if (all) return true;
+    }
+    return false;
+  }
+
+  // Curve ends that bound a zero-angle sector outside the domain, in pairs (end k, end k+1).
+  std::vector<std::pair<CurveEnd, CurveEnd>> exterior_cusps() const {
+    std::vector<std::pair<CurveEnd, CurveEnd>> out;
+    for (const Joint& j : net_.joints)
+      for (std::size_t k = 0; k < j.ends.size(); ++k)
+        if (net_.sector_is_zero(j, k) && !sector_in_domain(j, k))
+          out.push_back({j.ends[k], j.ends[(k + 1) % j.ends.size()]});
+    return out;
+  }
+
+  // Both envelopes lie on the first quarter of the two curves of an exterior cusp: the
+  // sliver between them is outside the domain and narrows to zero, so no margin can hold.
+  bool across_cusp(const TriRef& a, const TriRef& b) const {
+    if (a.is_corner || b.is_corner) return false;
+    const Piece& p = set_.pieces[a.index];
+    const Piece& q = set_.pieces[b.index];
+    auto near = [](const Piece& x, const CurveEnd& e) {
+      return x.curve == e.curve && (e.at_start ? x.s1 <= Rational(1, 4) : x.s0 >= Rational(3, 4));
+    };
+    for (const auto& [e0, e1] : cusps_)
+      if ((near(p, e0) && near(q, e1)) || (near(p, e1) && near(q, e0))) return true;
+    return false;
+  }
+
   // Step 2e with the margin of Sec. 5.2.3: sweep over bounding boxes grown by the margin.
+  // The margin leaves room for the linear mesh between envelopes; two envelopes that face
+  // each other across their exterior sides have nothing to be meshed between them (and at
+  // a zero angle outside the domain no margin could ever be met), so only overlap counts.
   void check_overlaps(const std::vector<TriRef>& tris, Marks& m) {
     struct Box { Rational lo_x, lo_y, hi_x, hi_y; };
     std::vector<Box> boxes;
@@ -499,6 +561,8 @@ class Builder {
       boxes.push_back({b.lo.x - grow, b.lo.y - grow, b.hi.x + grow, b.hi.y + grow});
       area.push_back(abs(envelope::triangle_area2(t.v)));
     }
+    std::vector<bool> checked(tris.size());
+    for (std::size_t i = 0; i < tris.size(); ++i) checked[i] = was_checked(tris[i]);
     std::vector<std::size_t> order(tris.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -509,12 +573,15 @@ class Builder {
       for (std::size_t y = x + 1; y < order.size(); ++y) {
         const std::size_t j = order[y];
         if (boxes[j].lo_x > boxes[i].hi_x) break;
+        if (checked[i] && checked[j]) continue;
         if (boxes[j].lo_y > boxes[i].hi_y || boxes[i].lo_y > boxes[j].hi_y) continue;
         bool adjacent = false;
         for (const Point2& a : tris[i].v)
           for (const Point2& b : tris[j].v) adjacent = adjacent || a == b;
         const bool overlap = envelope::interiors_overlap(tris[i].v, tris[j].v);
         const bool too_close = !overlap && !adjacent &&
+                               !(beyond_exterior_edge(tris[i], tris[j]) && beyond_exterior_edge(tris[j], tris[i])) &&
+                               !across_cusp(tris[i], tris[j]) &&
                                envelope::closer_than_margin(tris[i].v, tris[i].on_curve, tris[j].v,
                                                             tris[j].on_curve, opt_.lambda);
         if (!overlap && !too_close) continue;
@@ -533,6 +600,25 @@ class Builder {
         if (c <= 0) mark_tri(m, tris[j]);
       }
     }
+    for (const TriRef& t : tris) record_checked(t);
+  }
+
+  bool was_checked(const TriRef& t) const {
+    if (t.is_corner)
+      return t.index < checked_corner_.size() && checked_corner_[t.index] == t.generation;
+    const std::size_t k = 2 * t.index + static_cast<std::size_t>(t.side);
+    return k < checked_piece_side_.size() && checked_piece_side_[k];
+  }
+
+  void record_checked(const TriRef& t) {
+    if (t.is_corner) {
+      if (checked_corner_.size() <= t.index) checked_corner_.resize(t.index + 1);
+      checked_corner_[t.index] = t.generation;
+      return;
+    }
+    const std::size_t k = 2 * t.index + static_cast<std::size_t>(t.side);
+    if (checked_piece_side_.size() <= k) checked_piece_side_.resize(k + 1, false);
+    checked_piece_side_[k] = true;
   }
 
   void loop() {

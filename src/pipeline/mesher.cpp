@@ -41,7 +41,10 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   if (options.rho < 0 || options.rho >= 1)
     throw InputError("rho must be in [0, 1), got " + to_decimal(options.rho, 8));
   if (options.tan_phi <= 0) throw InputError("tan(phi) must be positive");
-  if (options.lambda < 0) throw InputError("lambda must be >= 0");
+  // Envelopes two apart along a curve are about one envelope apart: a margin of more than
+  // one element could never be met, and the bisections would multiply without end.
+  if (options.lambda < 0 || options.lambda > 1)
+    throw InputError("lambda must be in [0, 1] (the margin in element sizes), got " + to_decimal(options.lambda, 8));
   MeshResult result;
   MeshStats& st = result.stats;
   auto progress = [&](const std::string& s) {
@@ -50,7 +53,7 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
 
   CurveNetwork net = build_network(input, options.order);
   st.split_points = split_straight_crossings(net);
-  validate_network(net, input.source_name);
+  const std::vector<ZeroAngle> zero_angles = validate_network(net, input.source_name);
   st.input_curves = input.curves.size();
   st.ms_validate = ms_since(start);
 
@@ -62,10 +65,10 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
            (st.box_mode ? "; meshing a padded bounding box" : "; meshing the closed domain"));
 
   const CurveNetwork input_net = net;
-  auto envelope_and_assemble = [&](const DomainSides& sides) {
+  auto envelope_and_assemble = [&](const DomainSides& envelope_sides, const DomainSides& domain) {
     net = input_net;
     auto t = std::chrono::steady_clock::now();
-    EnvelopeSet env = build_envelopes(net, options, sides);
+    EnvelopeSet env = build_envelopes(net, options, envelope_sides);
     st.ms_step2 = ms_since(t);  // includes step 1 (corner envelopes), reported separately below
     st.network_curves = net.curves.size();
     st.joints = net.joints.size();
@@ -76,20 +79,22 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
     progress("step 2: " + std::to_string(st.curve_envelopes) + " curve envelopes, " +
              std::to_string(st.corner_envelopes) + " corner envelopes");
     st.assemble = {};
-    result.mesh = assemble_mesh(net, env, options, st.box_mode, st.assemble);
+    result.mesh = assemble_mesh(net, env, domain, options, st.box_mode, st.assemble);
   };
   const DomainSides sides = st.box_mode ? all_sides_domain(net) : classify_domain_sides(net);
+  refuse_zero_angles_in_domain(net, zero_angles, sides, input.source_name);
+  st.zero_angles = zero_angles.size();
   st.bounded_faces = sides.bounded_faces;
   st.exterior_sides = sides.exterior_sides;
   try {
-    envelope_and_assemble(sides);
+    envelope_and_assemble(sides, sides);
   } catch (const SideMismatch& e) {
     // The degree argument behind one-sided envelopes needs the straight envelope edges to
     // bound the same faces as the curves; enveloping both sides always does.
     progress(std::string(e.what()) + "; enveloping both sides of every curve instead");
     st.both_sides_fallback = true;
     st.exterior_sides = 0;
-    envelope_and_assemble(all_sides_domain(input_net));
+    envelope_and_assemble(all_sides_domain(input_net), sides);
   }
   if (result.mesh.triangles.size() > options.max_elements)
     throw LimitError("the mesh has " + std::to_string(result.mesh.triangles.size()) +

@@ -3,6 +3,7 @@
 
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
+#include "certmesh/bezier/tangent_joint.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/geom/direction_order.hpp"
 
@@ -27,6 +28,31 @@ std::string CurveNetwork::describe(std::size_t curve) const {
   return "curve " + std::to_string(c.input_index) + " (curve_id " + std::to_string(c.id) + ")";
 }
 
+namespace {
+
+// Sign of K(end k) - K(end l) for two ends leaving in the same direction.
+int compare_bending(const CurveNetwork& net, const CurveEnd& k, const CurveEnd& l) {
+  const Point2 u = net.outgoing_tangent(k);
+  return bending_at_start(net.oriented_from(k), u).compare(bending_at_start(net.oriented_from(l), u));
+}
+
+}  // namespace
+
+bool CurveNetwork::sector_is_zero(const Joint& j, std::size_t k) const {
+  const std::size_t m = j.ends.size();
+  if (m < 2) return false;
+  const CurveEnd& a = j.ends[k];
+  const CurveEnd& b = j.ends[(k + 1) % m];
+  return compare_directions(outgoing_tangent(a), outgoing_tangent(b)) == 0 && compare_bending(*this, a, b) <= 0;
+}
+
+bool CurveNetwork::sector_is_full_turn(const Joint& j, std::size_t k) const {
+  const std::size_t m = j.ends.size();
+  if (m < 2) return true;
+  return compare_directions(outgoing_tangent(j.ends[k]), outgoing_tangent(j.ends[(k + 1) % m])) == 0 &&
+         !sector_is_zero(j, k);
+}
+
 void CurveNetwork::rebuild_joints() {
   std::map<Point2, std::size_t> index;
   joints.clear();
@@ -47,6 +73,15 @@ void CurveNetwork::rebuild_joints() {
     std::stable_sort(j.ends.begin(), j.ends.end(), [&](const CurveEnd& a, const CurveEnd& b) {
       return direction_less(outgoing_tangent(a), outgoing_tangent(b));
     });
+    // Runs of one direction are contiguous; ordered by bending they are in CCW order
+    // (also at the +x axis, where direction_less starts: the run stays contiguous).
+    for (auto run = j.ends.begin(); run != j.ends.end();) {
+      auto end = run + 1;
+      while (end != j.ends.end() && compare_directions(outgoing_tangent(*run), outgoing_tangent(*end)) == 0) ++end;
+      if (end - run > 1)
+        std::stable_sort(run, end, [&](const CurveEnd& a, const CurveEnd& b) { return compare_bending(*this, a, b) < 0; });
+      run = end;
+    }
   }
 }
 

@@ -5,6 +5,8 @@
 #include "certmesh/bezier/curve_intersection.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_regularity.hpp"
+#include "certmesh/bezier/curve_shape.hpp"
+#include "certmesh/bezier/tangent_joint.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/geom/direction_order.hpp"
@@ -35,8 +37,8 @@ void check_curve(const CurveNetwork& net, std::size_t i, const std::string& src)
     throw InputError(src + ": " + net.describe(i) + ": self-intersection undecided at the depth limit");
 }
 
-void check_pair(const CurveNetwork& net, std::size_t i, std::size_t j, const std::string& src) {
-  const CurveIntersection x = intersect(net.curves[i].curve, net.curves[j].curve, 28);
+void report(const CurveNetwork& net, std::size_t i, std::size_t j, const CurveIntersection& x,
+            const BezierCurve& piece_i, const std::string& src) {
   const std::string both = net.describe(i) + " and " + net.describe(j);
   switch (x.kind) {
     case IntersectionKind::Disjoint:
@@ -45,34 +47,75 @@ void check_pair(const CurveNetwork& net, std::size_t i, std::size_t j, const std
     case IntersectionKind::Intersect:
       if (x.overlap) throw InputError(src + ": " + both + " overlap (duplicate or coincident curves)");
       throw InputError(src + ": " + both + " intersect other than at shared end points" +
-                       (x.point ? " at " + approx(*x.point)
-                                : " near " + approx(evaluate(net.curves[i].curve, x.where.a0))) +
+                       (x.point ? " at " + approx(*x.point) : " near " + approx(evaluate(piece_i, x.where.a0))) +
                        " (split them there)");
     case IntersectionKind::Undecided:
       throw InputError(src + ": " + both +
                        (x.tangent_at_joint ? " meet at a zero angle at a joint"
                                            : " come too close to decide whether they intersect") +
-                       " near " + approx(evaluate(net.curves[i].curve, x.where.a0)));
+                       " near " + approx(evaluate(piece_i, x.where.a0)));
   }
+}
+
+// Curves meeting at a zero angle: near each such joint J the pieces a[J, ha] and b[J, hb]
+// are proven to share only J (tangent_joint.hpp); every other pair of pieces goes through
+// the general test again.
+void check_tangent_pair(const CurveNetwork& net, std::size_t i, std::size_t j, const CurveIntersection& first,
+                        const std::string& src) {
+  const BezierCurve& a = net.curves[i].curve;
+  const BezierCurve& b = net.curves[j].curve;
+  struct Cut {
+    bool a_start, b_start;
+    Rational ha, hb;
+  };
+  std::vector<Cut> cuts;
+  for (bool a_start : {true, false})
+    for (bool b_start : {true, false}) {
+      const Point2& p = a_start ? a.front() : a.back();
+      if (p != (b_start ? b.front() : b.back())) continue;
+      if (compare_directions(a_start ? start_tangent(a) : end_tangent(a), b_start ? start_tangent(b) : end_tangent(b)) != 0)
+        continue;
+      const auto sep = separate_at_tangent_start(a_start ? a : reversed(a), b_start ? b : reversed(b));
+      if (!sep)
+        throw InputError(src + ": " + net.describe(i) + " and " + net.describe(j) + " meet at a zero angle at " +
+                         approx(p) + " with the same curvature there: not supported");
+      cuts.push_back({a_start, b_start, sep->ha, sep->hb});
+    }
+  if (cuts.empty()) report(net, i, j, first, a, src);
+  // pieces: [0] the middle, then one per cut
+  auto pieces = [&](const BezierCurve& c, bool of_a) {
+    Rational lo = 0, hi = 1;
+    std::vector<BezierCurve> out(1);
+    for (const Cut& cut : cuts) {
+      const bool at_start = of_a ? cut.a_start : cut.b_start;
+      const Rational& h = of_a ? cut.ha : cut.hb;
+      (at_start ? lo : hi) = at_start ? h : Rational(1) - h;
+      out.push_back(at_start ? restrict_to(c, Rational(0), h) : restrict_to(c, Rational(1) - h, Rational(1)));
+    }
+    out[0] = restrict_to(c, lo, hi);
+    return out;
+  };
+  const std::vector<BezierCurve> pa = pieces(a, true), pb = pieces(b, false);
+  for (std::size_t x = 0; x < pa.size(); ++x)
+    for (std::size_t y = 0; y < pb.size(); ++y)
+      if (x == 0 || x != y) report(net, i, j, intersect(pa[x], pb[y], 28), pa[x], src);
+}
+
+void check_pair(const CurveNetwork& net, std::size_t i, std::size_t j, const std::string& src) {
+  const CurveIntersection x = intersect(net.curves[i].curve, net.curves[j].curve, 28);
+  if (x.kind == IntersectionKind::Undecided && x.tangent_at_joint) check_tangent_pair(net, i, j, x, src);
+  else report(net, i, j, x, net.curves[i].curve, src);
 }
 
 }  // namespace
 
-void validate_network(const CurveNetwork& net, const std::string& src) {
+std::vector<ZeroAngle> validate_network(const CurveNetwork& net, const std::string& src) {
   const std::size_t n = net.curves.size();
   for (std::size_t i = 0; i < n; ++i) check_curve(net, i, src);
-
-  // Zero angles at joints: two ends leaving in the same direction.
-  for (const Joint& j : net.joints) {
-    if (j.ends.size() < 2) continue;
-    for (std::size_t a = 0; a < j.ends.size(); ++a) {
-      const CurveEnd& e0 = j.ends[a];
-      const CurveEnd& e1 = j.ends[(a + 1) % j.ends.size()];
-      if (compare_directions(net.outgoing_tangent(e0), net.outgoing_tangent(e1)) == 0)
-        throw InputError(src + ": " + net.describe(e0.curve) + " and " + net.describe(e1.curve) +
-                         " form a zero angle at the joint " + approx(j.point));
-    }
-  }
+  std::vector<ZeroAngle> zero;
+  for (std::size_t ji = 0; ji < net.joints.size(); ++ji)
+    for (std::size_t k = 0; k < net.joints[ji].ends.size(); ++k)
+      if (net.sector_is_zero(net.joints[ji], k)) zero.push_back({ji, k});
 
   // Pairs, pruned by the bounding boxes of the control polygons (sweep on x).
   std::vector<BoundingBox> boxes;
@@ -90,6 +133,21 @@ void validate_network(const CurveNetwork& net, const std::string& src) {
       if (boxes_disjoint(boxes[i], boxes[j])) continue;
       check_pair(net, std::min(i, j), std::max(i, j), src);
     }
+  }
+  return zero;
+}
+
+void refuse_zero_angles_in_domain(const CurveNetwork& net, const std::vector<ZeroAngle>& zero_angles,
+                                  const DomainSides& sides, const std::string& src) {
+  for (const ZeroAngle& z : zero_angles) {
+    const Joint& j = net.joints[z.joint];
+    const CurveEnd& e0 = j.ends[z.sector];
+    const CurveEnd& e1 = j.ends[(z.sector + 1) % j.ends.size()];
+    // the sector lies Left of end e0's outgoing direction
+    if (sides.borders_domain(e0.curve, e0.at_start ? 0 : 1))
+      throw InputError(src + ": " + net.describe(e0.curve) + " and " + net.describe(e1.curve) +
+                       " form a zero angle at the joint " + approx(j.point) +
+                       " inside the domain (allowed only outside it)");
   }
 }
 

@@ -33,14 +33,24 @@ echo '[{"type": "BezierCurve", "degree": 2, "poles": [[0,0],[1,1]]}]' > "$tmp/ba
 grep -qi "degree" "$tmp/err.txt" || fail "bad degree: message does not name the degree"
 [ ! -e "$tmp/out.json" ] || fail "partial output written for bad input"
 
-# crossing curves are reported, not meshed
+# crossing curves are reported, not meshed (straight ones are split: test/cli/split.sh)
 cat > "$tmp/cross.json" <<'J'
-[{"type": "Line", "start": [0,0], "end": [2,2], "curve_id": 10},
- {"type": "Line", "start": [0,2], "end": [2,0], "curve_id": 11}]
+[{"type": "BezierCurve", "degree": 2, "poles": [[0,0],[1,0.5],[2,2]], "curve_id": 10},
+ {"type": "BezierCurve", "degree": 2, "poles": [[0,2],[1,1.5],[2,0]], "curve_id": 11}]
 J
 "$bin" mesh "$tmp/cross.json" -o "$tmp/out.json" 2> "$tmp/err.txt"; rc=$?
 [ $rc -eq 2 ] || fail "crossing: exit $rc"
 grep -q "curve_id 10" "$tmp/err.txt" && grep -q "curve_id 11" "$tmp/err.txt" || fail "crossing: curves not named"
+[ ! -e "$tmp/out.json" ] || fail "partial output written for crossing curves"
+
+# a zero angle at a joint: meshed outside the domain, refused inside it
+"$bin" mesh "$data/domains/cusp_outside.json" -o "$tmp/cusp.json" > "$tmp/cusp.txt" 2>&1 || fail "cusp outside: exit $?"
+grep -q "zero angles outside 1" "$tmp/cusp.txt" || fail "cusp outside: summary does not count the zero angle"
+"$bin" verify "$tmp/cusp.json" --curves "$data/domains/cusp_outside.json" > /dev/null || fail "cusp outside: verify failed"
+"$bin" mesh "$data/domains/cusp_inside.json" -o "$tmp/cusp_in.json" 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "cusp inside: exit $rc"
+grep -q "zero angle at the joint (0, 0) inside the domain" "$tmp/err.txt" || fail "cusp inside: message: $(cat "$tmp/err.txt")"
+[ ! -e "$tmp/cusp_in.json" ] || fail "partial output written for a zero angle inside"
 
 # mu below mu_phi: refused (termination guard)
 "$bin" mesh "$data/domains/disc4.json" -o "$tmp/out.json" --mu 3.4 2> "$tmp/err.txt"; rc=$?

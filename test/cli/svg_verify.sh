@@ -91,7 +91,10 @@ expect 2 "truncated.json" "$BIN" stats "$V/truncated.json"
 if "$BIN" mesh --help 2>&1 | grep -q -- "--arcs-to-cubics"; then
   expect 2 "arcs-to-cubics" "$BIN" mesh "$S/circle.svg" -o "$TMP/c.json" --quiet
   expect 2 "rotate(33)" "$BIN" mesh "$S/bad_rotate.svg" -o "$TMP/r.json" --quiet
-  expect 2 "bowtie" "$BIN" mesh "$S/bowtie.svg" -o "$TMP/b.json" --quiet
+  # straight sides crossing: split exactly at (1, 1), two triangles; curved ones are refused
+  expect 0 "" "$BIN" mesh "$S/bowtie.svg" -o "$TMP/b.json" --quiet
+  expect 0 "curves not fully covered" "$BIN" verify "$TMP/b.json" --curves "$S/bowtie.svg"
+  expect 2 "curved_bowtie" "$BIN" mesh "$S/curved_bowtie.svg" -o "$TMP/cb.json" --quiet
   # a drawing meshed, then checked by verify against the drawing itself (exact conformity)
   expect 0 "" "$BIN" mesh "$S/leaf.svg" -o "$TMP/leaf.json" --order 3 --quiet
   expect 0 "curves not fully covered" "$BIN" verify "$TMP/leaf.json" --curves "$S/leaf.svg" --rho 0.5 --mu 5

@@ -5,13 +5,11 @@
 //    envelope index * 4 + local edge); envelopes are disjoint by step 2, so a conflict
 //    here is a bug and is reported as such.
 //  - Faces: flood fill across all edges except those on input curves (and the box sides).
-//    Face depth = fewest input curves crossed from the outside; loop mode keeps odd depths
-//    (nesting gives holes), box mode keeps everything inside the padded box. Each kept
-//    face is a region.
-//  - With envelopes on the domain side only, the kept faces must be exactly the domain sides
-//    of the curves (domain_sides.hpp): every envelope triangle kept, and beyond a curve edge
-//    whose other side is exterior nothing kept. Otherwise (a curve bulging past its straight
-//    edge around another part of the input) SideMismatch is thrown before anything else.
+//    A face is kept iff the curve sides around it are domain sides (`domain`, from
+//    domain_sides.hpp; box sides count their inner side); each kept face is a region.
+//    Every face must get one answer: with envelopes on the domain side only, a curve that
+//    bulges past its straight edge around another part of the input can break that, and
+//    SideMismatch is thrown (the caller then envelopes both sides, which cannot).
 //  - Chew refinement inside the kept faces (min angle tan_phi_linear).
 //  - Each triangle inside an envelope triangle E becomes the Bézier triangle of E's warp map
 //    over it (Appendix C sub-triangle extraction); the others are linear, elevated to n.
@@ -41,7 +39,7 @@ struct SideMismatch : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-Mesh assemble_mesh(const CurveNetwork& net, const EnvelopeSet& env, const MeshOptions& options,
-                   bool box_mode, AssembleStats& stats);
+Mesh assemble_mesh(const CurveNetwork& net, const EnvelopeSet& env, const DomainSides& domain,
+                   const MeshOptions& options, bool box_mode, AssembleStats& stats);
 
 }  // namespace certmesh::pipeline

@@ -12,8 +12,10 @@
 //           J                                 outside, which lies in the smallest bounded
 //                                             cycle of another component containing one of its
 // joints (exact ray parity, bezier/curve_ray.hpp), or in the unbounded face.
-// Depth = fewest curves crossed from the unbounded face (BFS over faces); in loop mode the
-// odd depths are the domain (nesting gives holes), in box mode every side is.
+// Holes come from nesting, regions from interface curves: the bounded faces of a connected
+// component are all domain (each its own region) unless the face holding the component
+// is domain, then they are holes (and islands in a hole are domain again). In box mode
+// every side is domain.
 // Sides are 0 = Left, 1 = Right of the curve's direction p0 -> pn.
 #pragma once
 

@@ -25,6 +25,7 @@ struct MeshStats {
   std::size_t bounded_faces = 0;   // of the curve arrangement (loop mode)
   std::size_t exterior_sides = 0;  // curve sides outside the domain: no envelope built
   bool both_sides_fallback = false;  // domain-side envelopes failed the face check
+  std::size_t zero_angles = 0;       // at joints, all outside the domain
   EnvelopeStats envelopes;
   AssembleStats assemble;
   long long ms_validate = 0, ms_step1 = 0, ms_step2 = 0, ms_total = 0;

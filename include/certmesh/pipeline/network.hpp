@@ -12,6 +12,10 @@
 //             /   sector 2
 //            end 2
 //
+// Ends leaving in the same direction (a zero angle, allowed outside the domain) are ordered
+// by their bending K (bezier/tangent_joint.hpp), smaller K first: the sector between two
+// such neighbours is then of angle zero, except the sector that wraps around from the
+// last to the first when all ends of the joint leave in one direction (a full turn).
 // Closed single curves (p_0 == p_n) are split at t = 1/2 first, so that every curve has
 // a base line. Virtual curves (Fig. 10) are straight segments added later by step 1; they
 // are constraints, not input curves (no curve_edges, never a region boundary).
@@ -57,6 +61,10 @@ struct CurveNetwork {
   // The curve oriented away from the joint at that end (c(0) == joint).
   BezierCurve oriented_from(const CurveEnd& e) const;
   std::string describe(std::size_t curve) const;  // "curve 3 (curve_id 7)"
+  // Sector k of joint j (from end k CCW to end k+1) has angle zero.
+  bool sector_is_zero(const Joint& j, std::size_t k) const;
+  // Sector k is the full turn (360°): its two ends leave in one direction and it is not zero.
+  bool sector_is_full_turn(const Joint& j, std::size_t k) const;
   // Recomputes joints (after adding virtual curves); sorted ends, deterministic order.
   void rebuild_joints();
 };

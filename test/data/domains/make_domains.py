@@ -127,3 +127,11 @@ write("lens_hole.json", [
     line((1.9, -0.8), (1.9, -0.6), 4), line((1.9, -0.6), (2.1, -0.6), 5),
     line((2.1, -0.6), (2.1, -0.8), 6), line((2.1, -0.8), (1.9, -0.8), 7),
 ])
+
+# Zero angles at a joint (Sec. 3.1): allowed outside the domain (the sliver between two
+# cubics leaving (0, 0) along +x is exterior), refused inside it.
+up = bez([(0, 0), (2, 0), (3, 1), (4, 4)], 0)
+down = bez([(4, -4), (3, -1), (2, 0), (0, 0)], 4)
+write("cusp_outside.json", [up, line((4, 4), (-4, 4), 1), line((-4, 4), (-4, -4), 2),
+                            line((-4, -4), (4, -4), 3), down])
+write("cusp_inside.json", [up, line((4, 4), (4, -4), 1), down])
