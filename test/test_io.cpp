@@ -1075,3 +1075,46 @@ TEST_CASE("vtu files are well-formed with the right counts and the exact geometr
   bad.order = 7;
   CHECK_THROWS_AS(vtu_text(bad, io::VtkCellKind::Bezier), InputError);
 }
+
+TEST_CASE("curve JSON writer: read back exactly (the failure dumps of certmesh mesh)") {
+  std::mt19937 rng(2026);
+  CurveInput in;
+  in.source_name = "random";
+  for (int c = 0; c < 12; ++c) {
+    std::vector<Point2> poles;
+    for (int k = 0; k <= 1 + c % 5; ++k) {
+      const auto num = [&] { return Rational(static_cast<long>(rng() % 2001) - 1000, static_cast<long>(1 + rng() % 97)); };
+      poles.emplace_back(num(), num());
+    }
+    in.curves.push_back({static_cast<long long>(c * 7 - 20), BezierCurve(poles), 0});
+  }
+  std::ostringstream out;
+  io::write_curve_json(out, in);
+  const CurveInput back = io::parse_curve_json(out.str(), "written");
+  REQUIRE(back.curves.size() == in.curves.size());
+  for (std::size_t c = 0; c < in.curves.size(); ++c) {
+    CHECK(back.curves[c].id == in.curves[c].id);
+    CHECK(back.curves[c].curve.poles == in.curves[c].curve.poles);
+  }
+}
+
+TEST_CASE("output groups: all files of a command appear together or not at all") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "certmesh-group-test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string a = (dir / "a.txt").string(), b = (dir / "missing" / "b.txt").string();
+  {
+    io::OutputGroup group;
+    io::write_file_atomically(a, [](std::ostream& o) { o << "a"; });
+    CHECK_FALSE(std::filesystem::exists(a));  // held back until commit
+    CHECK_THROWS_AS(io::write_file_atomically(b, [](std::ostream& o) { o << "b"; }), InputError);
+  }  // not committed: the temporary of a is removed
+  CHECK(std::filesystem::is_empty(dir));
+  {
+    io::OutputGroup group;
+    io::write_file_atomically(a, [](std::ostream& o) { o << "a"; });
+    group.commit();
+  }
+  CHECK(std::filesystem::exists(a));
+  std::filesystem::remove_all(dir);
+}

@@ -1,6 +1,7 @@
 // `certmesh mesh`: curve JSON in, certified higher-order mesh out (paper Sec. 5.2).
 #include "args.hpp"
 #include "command.hpp"
+#include "failure_dump.hpp"
 #include "input_domain.hpp"  // .svg input (issue 5 §2)
 
 #include "certmesh/exact/decimal.hpp"
@@ -117,6 +118,11 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
   });
 }
 
+const pipeline::FailureState* state_of(const LimitError& e) {
+  const auto* m = dynamic_cast<const pipeline::MeshLimitError*>(&e);
+  return m ? &m->state() : nullptr;
+}
+
 int run(const std::vector<std::string>& argv) {
   try {
     const Args args(argv,
@@ -160,7 +166,16 @@ int run(const std::vector<std::string>& argv) {
 
     // IN.svg: read by io/svg_input.hpp (--arcs-to-cubics approximates arcs; refusals name SVG elements).
     const InputDomain input = read_input_domain(in, args.flag("--arcs-to-cubics"));
-    pipeline::MeshResult r = mesh_input_domain(input, opt);
+    pipeline::MeshResult r;
+    try {
+      r = mesh_input_domain(input, opt);
+    } catch (const LimitError& e) {
+      dump_failure(outs, input.curves, e.what(), state_of(e));
+      throw;
+    } catch (const std::logic_error& e) {  // an internal error: exit 4 from main.cpp
+      dump_failure(outs, input.curves, e.what(), nullptr);
+      throw;
+    }
     io::record_input_provenance(r.mesh, in);
     io::OutputGroup all_outputs;  // every -o and --stats file, or none
     for (const auto& o : outs) write_output(o, r.mesh, formats);

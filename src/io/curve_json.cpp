@@ -4,6 +4,7 @@
 #include <limits>
 #include <map>
 
+#include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/json.hpp"
 #include "certmesh/io/read_file.hpp"
@@ -105,6 +106,23 @@ CurveInput parse_curve_json(std::string_view text, const std::string& source_nam
   if (input.curves.empty())
     throw InputError(json_location(source_name, doc) + "the curve list is empty");
   return input;
+}
+
+void write_curve_json(std::ostream& out, const CurveInput& input) {
+  auto number = [](const Rational& r) {
+    const std::string f = to_fraction_string(r);
+    return f.find('/') == std::string::npos ? f : "\"" + f + "\"";
+  };
+  out << "[\n";
+  for (std::size_t i = 0; i < input.curves.size(); ++i) {
+    const InputCurve& c = input.curves[i];
+    out << " {\"type\": \"BezierCurve\", \"curve_id\": " << c.id << ", \"degree\": " << c.curve.degree()
+        << ", \"poles\": [";
+    for (std::size_t k = 0; k < c.curve.poles.size(); ++k)
+      out << (k ? ", " : "") << "[" << number(c.curve.poles[k].x) << ", " << number(c.curve.poles[k].y) << "]";
+    out << "]}" << (i + 1 < input.curves.size() ? "," : "") << "\n";
+  }
+  out << "]\n";
 }
 
 CurveInput read_curve_json(const std::string& path) {

@@ -16,6 +16,7 @@
 #include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/direction_order.hpp"
 #include "certmesh/geom/predicates.hpp"
+#include "certmesh/pipeline/failure.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -88,10 +89,20 @@ class Builder {
     const auto t0 = Clock::now();
     add_virtual_bisectors();
     cusps_ = exterior_cusps();
-    setup_corners();
-    make_pieces();
-    set_.stats.ms_step1 = ms_since(t0);
-    loop();
+    try {
+      setup_corners();
+      make_pieces();
+      set_.stats.ms_step1 = ms_since(t0);
+      loop();
+    } catch (const LimitError& e) {
+      FailureState state;
+      state.step = "steps 1-2 (envelopes)";
+      for (const TriRef& t : triangles()) {
+        state.triangles.push_back(t.v);
+        state.corner.push_back(t.is_corner);
+      }
+      throw MeshLimitError(e.what(), std::move(state));
+    }
     EnvelopeSet out;
     for (Piece& p : set_.pieces)
       if (p.alive) out.pieces.push_back(std::move(p));

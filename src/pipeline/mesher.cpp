@@ -3,6 +3,7 @@
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/pipeline/failure.hpp"
 #include "certmesh/pipeline/split_crossings.hpp"
 #include "certmesh/pipeline/validate.hpp"
 
@@ -79,7 +80,23 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
     progress("step 2: " + std::to_string(st.curve_envelopes) + " curve envelopes, " +
              std::to_string(st.corner_envelopes) + " corner envelopes");
     st.assemble = {};
-    result.mesh = assemble_mesh(net, env, domain, options, st.box_mode, st.assemble);
+    try {
+      result.mesh = assemble_mesh(net, env, domain, options, st.box_mode, st.assemble);
+    } catch (const LimitError& e) {
+      FailureState state;
+      state.step = "steps 3-4 (linear mesh, warping)";
+      for (const Piece& p : env.pieces)
+        for (const auto& e_side : p.env)
+          if (e_side) {
+            state.triangles.push_back(e_side->domain);
+            state.corner.push_back(false);
+          }
+      for (const CornerTriangle& c : env.corners) {
+        state.triangles.push_back(c.tri.domain);
+        state.corner.push_back(true);
+      }
+      throw MeshLimitError(e.what(), std::move(state));
+    }
   };
   const DomainSides sides = st.box_mode ? all_sides_domain(net) : classify_domain_sides(net);
   refuse_zero_angles_in_domain(net, zero_angles, sides, input.source_name);

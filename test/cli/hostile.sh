@@ -46,6 +46,14 @@ expect() {
   for p in "${patterns[@]}"; do
     grep -qF -- "$p" "$tmp/stderr" || { report_fail "$name" "stderr does not name '$p'" "$@"; return; }
   done
+  # a reached limit (exit 3) leaves exactly the failure dump beside the first output: the
+  # input, re-runnable, and a picture (src/cli/failure_dump.hpp); never the output itself
+  if [ $rc -eq 3 ] && [ -e "$outdir/o.failure.json" ]; then
+    "$bin" mesh "$outdir/o.failure.json" -o "$tmp/rerun.json" --quiet --max-elements 1 >/dev/null 2>&1
+    [ $? -eq 3 ] || { report_fail "$name" "failure dump o.failure.json does not re-run" "$@"; return; }
+    grep -q "<svg" "$outdir/o.failure.svg" || { report_fail "$name" "no failure picture" "$@"; return; }
+    rm -f "$outdir/o.failure.json" "$outdir/o.failure.svg"
+  fi
   if [ -n "$(ls -A "$outdir")" ]; then
     report_fail "$name" "left output behind: $(ls -A "$outdir" | tr '\n' ' ')" "$@"; return
   fi

@@ -66,3 +66,17 @@ grep -q "mu_phi" "$tmp/err.txt" || fail "mu 3.4: message"
 "$bin" mesh 2>/dev/null; [ $? -eq 2 ] || fail "no args should exit 2"
 "$bin" mesh "$data/domains/disc4.json" -o x.txt 2>/dev/null; [ $? -eq 2 ] || fail "unknown extension should exit 2"
 echo "mesh CLI ok"
+
+# a reached limit: exit 3, no output, a failure dump beside it that re-runs to the same mesh
+# as the original input
+"$bin" mesh "$data/domains/corner1.json" -o "$tmp/lim.json" --max-bisections 20 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 3 ] || fail "limit: exit $rc, want 3"
+[ ! -e "$tmp/lim.json" ] || fail "limit: output written"
+grep -q "failure dump" "$tmp/err.txt" || fail "limit: no failure dump named"
+grep -q "<svg" "$tmp/lim.failure.svg" || fail "limit: no failure picture"
+grep -q "steps 1-2" "$tmp/lim.failure.svg" || fail "limit: the picture does not say the step"
+"$bin" mesh "$tmp/lim.failure.json" -o "$tmp/rerun.json" --quiet || fail "limit: the dump does not re-run"
+"$bin" mesh "$data/domains/corner1.json" -o "$tmp/orig.json" --quiet
+# the meshes agree except for the provenance (input name and hash)
+grep -v '"input' "$tmp/rerun.json" > "$tmp/a.txt"; grep -v '"input' "$tmp/orig.json" > "$tmp/b.txt"
+cmp -s "$tmp/a.txt" "$tmp/b.txt" || fail "limit: the re-run dump does not give the same mesh"

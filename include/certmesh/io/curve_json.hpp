@@ -13,6 +13,7 @@
 
 #include "certmesh/model/curve_input.hpp"
 
+#include <ostream>
 #include <string>
 #include <string_view>
 
@@ -22,5 +23,9 @@ CurveInput read_curve_json(const std::string& path);
 
 // Same, from text already in memory; `source_name` names it in messages.
 CurveInput parse_curve_json(std::string_view text, const std::string& source_name);
+
+// Writes curves so that read_curve_json gives them back exactly: every curve as a
+// "BezierCurve" with its curve_id, integers as numbers, other rationals as "p/q" strings.
+void write_curve_json(std::ostream& out, const CurveInput& input);
 
 }  // namespace certmesh::io
