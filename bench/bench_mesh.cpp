@@ -1,11 +1,13 @@
 // Benchmark of `certmesh mesh` (issue 4 "Speed"): per-step times of the whole pipeline on
 // example1 (mu = 5, rho = 1/2) and on seeded random 10-curve C0 domains (mu = 10), like the
 // paper's Table 2 (dataset A: random C0 domains). Prints one line per run; results are
-// recorded in bench/README.md. Usage: bench_mesh [PROJECT_ROOT] [RANDOM_DOMAINS]
+// recorded in bench/README.md. Usage: bench_mesh [PROJECT_ROOT] [RANDOM_DOMAINS] [HOLES]
+// (HOLES = N: also the N x N holes domains for 4, 8, ... up to N, mu = 5).
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/pipeline/mesher.hpp"
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -52,6 +54,30 @@ CurveInput random_domain(unsigned seed) {
   return in;
 }
 
+// Scaling: the square [0, 2N]^2 with N x N round holes of radius 1/2 (4 cubic quarter arcs
+// each, handle 5523/10000 of the radius), 4 N^2 + 4 curves.
+CurveInput holes_domain(int n) {
+  CurveInput in;
+  in.source_name = "holes-" + std::to_string(n);
+  const Rational side(2 * n);
+  const std::array<Point2, 4> sq{Point2(0, 0), Point2(side, 0), Point2(side, side), Point2(0, side)};
+  for (int k = 0; k < 4; ++k) in.curves.push_back({k, BezierCurve({sq[k], sq[(k + 1) % 4]}), 0});
+  const Rational r(1, 2), h = Rational(5523, 10000) * r;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Point2 c(2 * i + 1, 2 * j + 1);
+      // quarter k runs CCW from direction e_k to e_(k+1)
+      const std::array<Point2, 4> e{Point2(1, 0), Point2(0, 1), Point2(-1, 0), Point2(0, -1)};
+      for (int k = 0; k < 4; ++k) {
+        const Point2& u = e[k];
+        const Point2& v = e[(k + 1) % 4];
+        in.curves.push_back({static_cast<long long>(in.curves.size()),
+                             BezierCurve({c + r * u, c + r * u + h * v, c + r * v + h * u, c + r * v}), 0});
+      }
+    }
+  return in;
+}
+
 void report(const std::string& name, const pipeline::MeshOptions& opt, const CurveInput& in) {
   try {
     const auto r = pipeline::mesh_curves(in, opt);
@@ -80,6 +106,11 @@ int main(int argc, char** argv) {
     pipeline::MeshOptions opt;
     opt.mu = 10;
     report("random C0 #" + std::to_string(s), opt, random_domain(static_cast<unsigned>(s)));
+  }
+  const int holes = argc > 3 ? std::stoi(argv[3]) : 0;
+  for (int n = 4; n <= holes; n *= 2) {
+    pipeline::MeshOptions opt;
+    report("holes " + std::to_string(n) + "x" + std::to_string(n), opt, holes_domain(n));
   }
   return 0;
 }
