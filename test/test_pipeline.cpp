@@ -449,3 +449,45 @@ TEST_CASE("a single closed cubic with a 90 degree corner between strongly curved
     CHECK(rep.covered_sides == 1);
   }
 }
+
+TEST_CASE("domain sides of random nested rectangles match their nesting depth") {
+  // Laminar families of axis-parallel rectangles on a small integer grid: many joints share
+  // x or y coordinates, so rays through joints (degenerate, replaced) are common. A
+  // rectangle at nesting depth d (outermost 1) has the domain inside iff d is odd.
+  std::mt19937 rng(4242);
+  for (int trial = 0; trial < 25; ++trial) {
+    CAPTURE(trial);
+    CurveInput in;
+    in.source_name = "rectangles";
+    std::vector<std::pair<std::size_t, bool>> loop_of_curve;  // (depth, counter-clockwise)
+    // split the box [x0, x1] x [y0, y1] into a grid of cells and maybe put a rectangle in each
+    auto fill = [&](auto&& self, int x0, int y0, int x1, int y1, std::size_t depth) -> void {
+      if (x1 - x0 < 4 || y1 - y0 < 4 || depth > 4) return;
+      const int nx = 1 + static_cast<int>(rng() % 2), ny = 1 + static_cast<int>(rng() % 2);
+      for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j) {
+          const int cx0 = x0 + (x1 - x0) * i / nx, cx1 = x0 + (x1 - x0) * (i + 1) / nx;
+          const int cy0 = y0 + (y1 - y0) * j / ny, cy1 = y0 + (y1 - y0) * (j + 1) / ny;
+          if (cx1 - cx0 < 4 || cy1 - cy0 < 4 || rng() % 4 == 0) continue;
+          const int ax = cx0 + 1, ay = cy0 + 1, bx = cx1 - 1, by = cy1 - 1;
+          const bool ccw = rng() % 2 == 0;
+          std::vector<std::pair<int, int>> c{{ax, ay}, {bx, ay}, {bx, by}, {ax, by}};
+          if (!ccw) std::reverse(c.begin(), c.end());
+          add_polygon(in, c);
+          for (int k = 0; k < 4; ++k) loop_of_curve.push_back({depth, ccw});
+          self(self, ax, ay, bx, by, depth + 1);
+        }
+    };
+    fill(fill, 0, 0, 64, 64, 1);
+    if (in.curves.empty()) continue;
+    const pipeline::CurveNetwork net = pipeline::build_network(in, 0);
+    const pipeline::DomainSides ds = pipeline::classify_domain_sides(net);
+    for (std::size_t c = 0; c < net.curves.size(); ++c) {
+      const auto [depth, ccw] = loop_of_curve[net.curves[c].input_index];
+      const bool inside_domain = depth % 2 == 1;
+      // Left is inside for a counter-clockwise loop
+      CHECK(ds.side[c][0] == (ccw ? inside_domain : !inside_domain));
+      CHECK(ds.side[c][1] == (ccw ? !inside_domain : inside_domain));
+    }
+  }
+}
