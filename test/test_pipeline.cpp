@@ -491,3 +491,22 @@ TEST_CASE("domain sides of random nested rectangles match their nesting depth") 
     }
   }
 }
+
+TEST_CASE("separate angles (Fig. 26): outer and linear-mesh angles; the MIPS bound stays honest") {
+  const CurveInput in = load("notched_disc.json");
+  pipeline::MeshOptions opt;
+  opt.tan_phi_linear = Rational(1, 4);  // about 14 degrees: mu_phi = 7.07 > 5
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "mu_phi"));
+  opt.mu = 10;
+  const auto coarse = pipeline::mesh_curves(in, opt);
+  check_mesh(in, coarse.mesh, opt);  // every claimed bound re-checked, MIPS <= 10
+  CHECK(*coarse.stats.assemble.max_mips_away_from_corners <= 10);
+  pipeline::MeshOptions outer;
+  outer.tan_phi_outer = Rational(1, 4);
+  check_mesh(in, pipeline::mesh_curves(in, outer).mesh, outer);
+  pipeline::MeshOptions wide;
+  wide.tan_phi = Rational(3, 5);  // envelopes at 31 degrees: Chew needs its own angle
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, wide); }), "109/200"));
+  wide.tan_phi_linear = Rational(1, 2);
+  check_mesh(in, pipeline::mesh_curves(in, wide).mesh, wide);
+}

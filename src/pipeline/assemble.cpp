@@ -84,7 +84,7 @@ class Assembler {
         box_mode_(box_mode),
         st_(st),
         elements_(collect_elements(env)) {
-    mu_g_ = envelope::mu_g_lower(o.mu, o.tan_phi).value();
+    mu_g_ = envelope::mu_g_lower(o.mu, tan_smallest_angle(o)).value();
   }
 
   Mesh run() {
@@ -243,7 +243,7 @@ class Assembler {
 
   void refine() {
     cdt::RefineOptions ro;
-    ro.tan_min_angle = opt_.tan_phi_linear.value_or(opt_.tan_phi);
+    ro.tan_min_angle = tan_linear(opt_);
     ro.tan_exempt_corner_below = ro.tan_min_angle;  // only input corners sharper than phi
     ro.rounding_k = opt_.rounding_k;
     ro.max_inserted_points = opt_.max_elements;

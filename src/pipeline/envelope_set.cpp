@@ -73,12 +73,13 @@ class Builder {
     params_.mu = o.mu;
     params_.quality_depth = o.quality_depth;
     params_.rounding_k = o.rounding_k;
-    auto mu_g = envelope::mu_g_lower(o.mu, o.tan_phi);
+    auto mu_g = envelope::mu_g_lower(o.mu, tan_smallest_angle(o));
     if (!mu_g)
       throw InputError("mu = " + to_decimal(o.mu, 8) + " is not above mu_phi = " +
-                       to_decimal(envelope::mu_phi_upper(o.tan_phi), 8) +
-                       " (the worst linear triangle with angles >= phi, Appendix B): no mesh can"
-                       " guarantee it; choose a larger --mu or a larger --tan-phi");
+                       to_decimal(envelope::mu_phi_upper(tan_smallest_angle(o)), 8) +
+                       " (the worst linear triangle with angles >= phi, Appendix B; phi the smaller of the"
+                       " envelope and linear-mesh angles): no mesh can guarantee it; choose a larger --mu"
+                       " or larger angles (--tan-phi, --tan-phi-linear)");
     mu_g_ = *mu_g;
     phi_ = angle_from_tan(o.tan_phi);
     phi_outer_ = angle_from_tan(o.tan_phi_outer.value_or(o.tan_phi));

@@ -42,6 +42,12 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   if (options.rho < 0 || options.rho >= 1)
     throw InputError("rho must be in [0, 1), got " + to_decimal(options.rho, 8));
   if (options.tan_phi <= 0) throw InputError("tan(phi) must be positive");
+  if (options.tan_phi_outer && *options.tan_phi_outer <= 0) throw InputError("--tan-phi-outer must be positive");
+  if (tan_linear(options) <= 0) throw InputError("--tan-phi-linear must be positive");
+  if (tan_linear(options) > kMaxTanLinear)
+    throw InputError("the linear mesh angle tan = " + to_decimal(tan_linear(options), 8) +
+                     " is above 109/200 (28.6 degrees), where Chew's refinement (step 3) is no longer"
+                     " known to terminate; give --tan-phi-linear 109/200 or less (Fig. 26 angles)");
   // Envelopes two apart along a curve are about one envelope apart: a margin of more than
   // one element could never be met, and the bisections would multiply without end.
   if (options.lambda < 0 || options.lambda > 1)

@@ -9,6 +9,7 @@
 
 #include "certmesh/exact/number.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -38,5 +39,15 @@ struct MeshOptions {
   // Receives progress lines ("step 2: 120 envelopes, 3 violations"); may be empty.
   std::function<void(const std::string&)> progress;
 };
+
+// Chew's bound of step 3, and the smallest angle of any linear triangle that is warped or
+// kept (inner envelope angles are >= phi): mu_g and the mu_phi guard are computed from the
+// latter, so that mu_g * MIPS(linear) <= mu holds for every element (Sec. 5.4.1).
+inline Rational tan_linear(const MeshOptions& o) { return o.tan_phi_linear.value_or(o.tan_phi); }
+inline Rational tan_smallest_angle(const MeshOptions& o) { return std::min(o.tan_phi, tan_linear(o)); }
+
+// Chew's second refinement terminates for minimum angles up to 28.6 degrees; 109/200 is the
+// rational just below (the default tan_phi).
+inline const Rational kMaxTanLinear{109, 200};
 
 }  // namespace certmesh::pipeline
