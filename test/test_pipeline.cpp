@@ -341,6 +341,7 @@ TEST_CASE("domain sides: holes, islands in holes, feature curves, stray curves, 
   const auto r = pipeline::mesh_curves(in, opt);
   const CheckReport rep = check_mesh(in, r.mesh, opt);
   CHECK_FALSE(r.stats.both_sides_fallback);
+  CHECK(r.stats.curves_outside == 1);  // the stray segment
   CHECK(rep.covered_sides == 4 + 4 + 3 + 2 + 2);
   CHECK(rep.area == 100 - 8 + Rational(1, 4) - abs(loop_area(in, {13, 14})));
 }

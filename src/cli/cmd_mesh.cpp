@@ -72,6 +72,7 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << ", virtual bisectors " << e.virtual_curves << ", crossings split " << s.split_points << ")\n"
     << "  faces " << s.bounded_faces << " bounded; curve sides outside the domain (no envelope) " << s.exterior_sides
     << (s.both_sides_fallback ? " (fallback: both sides enveloped)" : "") << "; zero angles outside " << s.zero_angles
+    << "; curves outside the domain " << s.curves_outside
     << '\n'
     << "  envelopes: " << s.curve_envelopes << " curve, " << s.corner_envelopes << " corner; bisections "
     << e.bisections << ", corner radius halvings " << e.radius_halvings << ", iterations " << e.iterations << '\n'
@@ -103,7 +104,7 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << ", \"split_points\": " << s.split_points << ",\n"
       << " \"bounded_faces\": " << s.bounded_faces << ", \"exterior_sides\": " << s.exterior_sides
       << ", \"both_sides_fallback\": " << (s.both_sides_fallback ? "true" : "false")
-      << ", \"zero_angles\": " << s.zero_angles << ",\n"
+      << ", \"zero_angles\": " << s.zero_angles << ", \"curves_outside\": " << s.curves_outside << ",\n"
       << " \"curve_envelopes\": " << s.curve_envelopes << ", \"corner_envelopes\": " << s.corner_envelopes
       << ", \"bisections\": " << e.bisections << ", \"radius_halvings\": " << e.radius_halvings << ",\n"
       << " \"elements\": " << r.mesh.triangles.size() << ", \"corner_elements\": " << a.corner_elements

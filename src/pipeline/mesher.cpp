@@ -108,6 +108,9 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   refuse_zero_angles_in_domain(net, zero_angles, sides, input.source_name);
   st.zero_angles = zero_angles.size();
   st.bounded_faces = sides.bounded_faces;
+  for (const auto& sd : sides.side) st.curves_outside += !sd[0] && !sd[1];
+  if (st.curves_outside > 0)
+    progress(std::to_string(st.curves_outside) + " curve pieces lie outside the domain (both sides): not meshed");
   st.exterior_sides = sides.exterior_sides;
   try {
     envelope_and_assemble(sides, sides);
