@@ -3,15 +3,15 @@
 #include "certmesh/bezier/jacobian.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/bezier/triangle_product.hpp"
-#include "certmesh/bezier/triangle_subdivision.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
-#include "certmesh/quality/jacobian_subnet.hpp"
+#include "certmesh/quality/certified_tests.hpp"
+#include "certmesh/quality/enclosures.hpp"
 
 #include <boost/multiprecision/integer.hpp>
 
 #include <algorithm>
-#include <queue>
+#include <limits>
 #include <vector>
 
 namespace certmesh::envelope {
@@ -42,7 +42,7 @@ struct IntVec {
 };
 
 // N and det X as Integer nets with quality/'s scale convention (exact = entry / scale, the
-// same scale for both), so that quality/jacobian_subnet.hpp subdivides them: the map is
+// same scale for both), so that quality/'s subdivision code handles them: the map is
 // scaled to integer control points first (an exact similarity, as in bezier/jacobian).
 IntegerJacobianNets integer_mips_nets(const BezierTriangle& g, const IntegerMetric& m) {
   require_triangle_net(g, "warp MIPS");
@@ -95,37 +95,6 @@ Rational domain_det(const std::array<Point2, 3>& domain) {
   return det_e;
 }
 
-bool is_corner_index(int degree, std::size_t idx) {
-  for (int l = 0; l < 3; ++l)
-    if (triangle_corner_index(degree, l) == idx) return true;
-  return false;
-}
-
-enum class Verdict { Holds, Fails, Split };
-
-// Termwise decision on one sub-net: b N <= a det_e D with mu = a / b, D > 0 (entries
-// share one positive scale, so it cancels).
-Verdict decide(const JacobianSubnet& s, const Integer& a_det_e, const Integer& b) {
-  bool holds = true;
-  for (std::size_t k = 0; k < s.det.net.size(); ++k) {
-    if (s.det.net[k].sign() > 0 && b * s.q.net[k] <= a_det_e * s.det.net[k]) continue;
-    // Corner coefficients are exact values of the polynomials: a counterexample.
-    if (is_corner_index(s.det.degree, k)) return Verdict::Fails;
-    holds = false;
-  }
-  return holds ? Verdict::Holds : Verdict::Split;
-}
-
-// Smallest c with N <= c D termwise (entries of one sub-net), nullopt unless D > 0.
-std::optional<Rational> termwise_ratio(const JacobianSubnet& s) {
-  Rational worst(0);
-  for (std::size_t k = 0; k < s.det.net.size(); ++k) {
-    if (s.det.net[k].sign() <= 0) return std::nullopt;
-    worst = std::max(worst, Rational(s.q.net[k], s.det.net[k]));
-  }
-  return worst;
-}
-
 }  // namespace
 
 DomainMetric domain_metric(const std::array<Point2, 3>& domain) {
@@ -161,67 +130,31 @@ std::optional<Rational> warp_mips_at(const BezierTriangle& g, const std::array<P
   return evaluate(nets.numerator, u) / (nets.det_e * d);
 }
 
+// MIPS <= mu  <=>  N <= mu det_e det X; with mu = a / b that is b N <= a det_e D termwise
+// (the entries share one positive scale, so it cancels). Only the depth limits the search.
 Certainty warp_mips_at_most(const BezierTriangle& g, const std::array<Point2, 3>& domain,
                             const Rational& mu, int depth) {
   const IntegerMetric m = integer_metric(domain_metric(domain), domain_det(domain));
-  const IntegerJacobianNets nets = integer_mips_nets(g, m);
   const Integer a_det_e = numerator_of(mu) * m.det_e;
   const Integer b = denominator_of(mu);
-  std::vector<JacobianSubnet> todo{root_subnet(nets, true)};
-  bool undecided = false;
-  while (!todo.empty()) {
-    JacobianSubnet s = std::move(todo.back());
-    todo.pop_back();
-    const Verdict v = decide(s, a_det_e, b);
-    if (v == Verdict::Fails) return Certainty::Fails;
-    if (v == Verdict::Holds) continue;
-    if (s.level >= depth) {
-      undecided = true;  // keep looking: another piece may still give an exact Fails
-      continue;
-    }
-    for (JacobianSubnet& child : split_subnet(s)) todo.push_back(std::move(child));
-  }
-  return undecided ? Certainty::Undecided : Certainty::Holds;
+  const SubdivisionLimits limits{depth, std::numeric_limits<std::size_t>::max()};
+  return quotient_at_most(integer_mips_nets(g, m), [&](const Integer& q, const Integer& det) {
+    return b * q <= a_det_e * det;
+  }, limits).answer;
 }
 
+// The worst piece is refined until its bound is within 2^-12 of the largest exact corner
+// value, at the depth limit, or after 16 * depth splits (keeps the statistics cheap).
 std::optional<Rational> warp_mips_upper(const BezierTriangle& g, const std::array<Point2, 3>& domain,
                                         int depth) {
   const IntegerMetric m = integer_metric(domain_metric(domain), domain_det(domain));
-  const IntegerJacobianNets nets = integer_mips_nets(g, m);
-  struct Ranked {
-    Rational bound;  // of N / D on the piece, when finite
-    bool finite;
-    JacobianSubnet piece;
-  };
-  const auto worse = [](const Ranked& x, const Ranked& y) {  // max-heap, infinite on top
-    if (x.finite != y.finite) return x.finite;
-    return x.finite && x.bound < y.bound;
-  };
-  std::priority_queue<Ranked, std::vector<Ranked>, decltype(worse)> heap(worse);
-  // Exact values at the corners of the pieces give a lower bound of the true maximum.
-  Rational lower(0);
-  const auto push = [&](JacobianSubnet s) {
-    for (int l = 0; l < 3; ++l) {
-      const std::size_t k = triangle_corner_index(s.det.degree, l);
-      if (s.det.net[k].sign() > 0) lower = std::max(lower, Rational(s.q.net[k], s.det.net[k]));
-    }
-    const auto r = termwise_ratio(s);
-    heap.push({r ? *r : Rational(0), r.has_value(), std::move(s)});
-  };
-  push(root_subnet(nets, true));
-  // Refine the worst piece until it is within 2^-12 of the lower bound, at its depth
-  // limit, or a budget of splits is spent (keeps the statistics cheap).
-  const int budget = 16 * std::max(depth, 1);
-  for (int splits = 0; splits < budget; ++splits) {
-    const Ranked& top = heap.top();
-    if (top.finite && top.bound <= lower * Rational(4097, 4096)) break;
-    if (top.piece.level >= depth) break;
-    const JacobianSubnet s = top.piece;
-    heap.pop();
-    for (JacobianSubnet& child : split_subnet(s)) push(std::move(child));
-  }
-  if (!heap.top().finite) return std::nullopt;
-  const Rational bound = heap.top().bound / Rational(m.det_e);
+  const std::size_t splits = 16 * static_cast<std::size_t>(std::max(depth, 1));
+  const QuotientEnclosure e = max_quotient_enclosure(
+      integer_mips_nets(g, m),
+      [](const Rational& lower, const Rational& upper) { return upper <= lower * Rational(4097, 4096); },
+      SubdivisionLimits{depth, 1 + 4 * splits});
+  if (!e.valid_corners || !e.upper) return std::nullopt;
+  const Rational bound = *e.upper / Rational(m.det_e);
   const long grid = 40;  // round up: short numbers in the statistics
   return Rational(ceil_to_integer(bound * power_of_two(grid))) * power_of_two(-grid);
 }

@@ -83,9 +83,14 @@ CertifiedAnswer mips_at_most(const IntegerJacobianNets& nets, const Rational& mu
   // 4 Q^2 <= 3 mu^2 det^2 with mu = a / b:  (4 b^2) Q^2 <= (3 a^2) det^2.
   const Integer lhs_factor = 4 * denominator_of(mu) * denominator_of(mu);
   const Integer rhs_factor = 3 * numerator_of(mu) * numerator_of(mu);
-  const auto within = [&](const Integer& q, const Integer& det) {
+  return quotient_at_most(nets, [&](const Integer& q, const Integer& det) {
     return q.sign() <= 0 || lhs_factor * q * q <= rhs_factor * det * det;
-  };
+  }, limits);
+}
+
+CertifiedAnswer quotient_at_most(const IntegerJacobianNets& nets, const QuotientWithin& within,
+                                 const SubdivisionLimits& limits) {
+  require_q(nets, "quotient_at_most");
   return local_test(nets, true, limits, [&](const JacobianSubnet& s) {
     bool holds = true;
     for (std::size_t g = 0; g < s.det.net.size() && holds; ++g)

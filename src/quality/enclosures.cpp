@@ -90,11 +90,12 @@ Enclosure scaled_jacobian_enclosure(const IntegerJacobianNets& nets, const Enclo
   return out;
 }
 
-MipsSquaredEnclosure max_mips_squared_enclosure(const IntegerJacobianNets& nets, const EnclosureOptions& options) {
+QuotientEnclosure max_quotient_enclosure(const IntegerJacobianNets& nets, const QuotientTolerance& close_enough,
+                                         const SubdivisionLimits& limits) {
   if (nets.q.net.size() != nets.det.net.size())
-    throw InputError("max_mips_squared_enclosure: the Jacobian nets carry no Q polynomial");
+    throw InputError("max_quotient_enclosure: the Jacobian nets carry no Q polynomial");
   struct Item {
-    std::optional<Rational> bound;  // upper bound of MIPS^2 on the sub-net; nullopt: none
+    std::optional<Rational> bound;  // upper bound of Q / det on the sub-net; nullopt: none
     JacobianSubnet net;
   };
   const auto earlier = [](const Item& a, const Item& b) {  // unbounded first, then largest bound
@@ -103,17 +104,15 @@ MipsSquaredEnclosure max_mips_squared_enclosure(const IntegerJacobianNets& nets,
     return *a.bound < *b.bound;
   };
   std::priority_queue<Item, std::vector<Item>, decltype(earlier)> heap(earlier);
-  MipsSquaredEnclosure out;
+  QuotientEnclosure out;
   bool have_exact = false;
-  const Rational four_thirds(4, 3);
-  // Returns false when a corner has det <= 0 (MIPS unbounded there: stop).
+  // Returns false when a corner has det <= 0 (the quotient is unbounded there: stop).
   const auto push = [&](JacobianSubnet net) {
     const int d = net.det.degree;
     for (int l = 0; l < 3; ++l) {
       const std::size_t c = triangle_corner_index(d, l);
       if (net.det.net[c].sign() <= 0) return false;
-      const Rational r(net.q.net[c], net.det.net[c]);  // the common scale cancels
-      const Rational v = four_thirds * r * r;
+      const Rational v(net.q.net[c], net.det.net[c]);  // the common scale cancels
       if (!have_exact || v > out.lower) out.lower = v;
       have_exact = true;
     }
@@ -127,7 +126,7 @@ MipsSquaredEnclosure max_mips_squared_enclosure(const IntegerJacobianNets& nets,
     if (positive) {
       Rational r(net.q.net[best], net.det.net[best]);
       if (r.sign() < 0) r = 0;
-      bound = four_thirds * r * r;
+      bound = std::move(r);
     }
     if (net.level > out.depth) out.depth = net.level;
     heap.push({std::move(bound), std::move(net)});
@@ -139,12 +138,12 @@ MipsSquaredEnclosure max_mips_squared_enclosure(const IntegerJacobianNets& nets,
   }
   for (;;) {
     const Item& top = heap.top();
-    if (top.bound && within_tolerance(out.lower, *top.bound, options)) {
+    if (top.bound && close_enough(out.lower, *top.bound)) {
       out.upper = top.bound;
       out.converged = true;
       return out;
     }
-    if (!may_split(top.net.level, out.subnets, options.limits)) {
+    if (!may_split(top.net.level, out.subnets, limits)) {
       out.upper = top.bound;
       return out;
     }
@@ -158,6 +157,27 @@ MipsSquaredEnclosure max_mips_squared_enclosure(const IntegerJacobianNets& nets,
       }
     out.subnets += 4;
   }
+}
+
+// MIPS^2 = (4/3) r^2 is increasing in r >= 0 (Q >= 0 at every exact point), so the
+// quotient's bounds square to MIPS^2 bounds and the tolerance is judged on the squares.
+MipsSquaredEnclosure max_mips_squared_enclosure(const IntegerJacobianNets& nets, const EnclosureOptions& options) {
+  if (nets.q.net.size() != nets.det.net.size())
+    throw InputError("max_mips_squared_enclosure: the Jacobian nets carry no Q polynomial");
+  const Rational four_thirds(4, 3);
+  const auto squared = [&](const Rational& r) { return four_thirds * r * r; };
+  const QuotientEnclosure e = max_quotient_enclosure(
+      nets, [&](const Rational& lower, const Rational& upper) {
+        return within_tolerance(squared(lower), squared(upper), options);
+      }, options.limits);
+  MipsSquaredEnclosure out;
+  out.valid_corners = e.valid_corners;
+  out.lower = squared(e.lower);
+  if (e.upper) out.upper = squared(*e.upper);
+  out.converged = e.converged;
+  out.depth = e.depth;
+  out.subnets = e.subnets;
+  return out;
 }
 
 }  // namespace certmesh

@@ -20,7 +20,8 @@
 // refined by 1-to-4 subdivision of the domain (Leroy 2008) up to `depth` levels.
 // Implementation: map and domain are scaled to integers (MIPS is invariant under both
 // scalings), N and det X become Integer nets with quality/'s scale convention
-// (IntegerJacobianNets with q := N) and are subdivided by quality/jacobian_subnet.hpp;
+// (IntegerJacobianNets with q := N), tested and bounded by quality/'s quotient_at_most and
+// max_quotient_enclosure (certified_tests.hpp, enclosures.hpp: one subdivision code for both);
 // the quality module's own tests are the equilateral special case of this one. Corner
 // coefficients of each piece are exact values: one of them with N > mu detE detX (or
 // det X <= 0) is an exact counterexample (Fails).

@@ -24,6 +24,7 @@
 #include "certmesh/bezier/certainty.hpp"
 #include "certmesh/bezier/jacobian.hpp"
 
+#include <functional>
 #include <optional>
 
 namespace certmesh {
@@ -49,6 +50,16 @@ CertifiedAnswer scaled_jacobian_at_least(const IntegerJacobianNets& nets, const 
                                          const SubdivisionLimits& limits = {});
 CertifiedAnswer scaled_jacobian_at_least(const BezierTriangle& map, const Rational& rho,
                                          const SubdivisionLimits& limits = {});
+
+// The termwise test behind mips_at_most, for any measure Q / det that must stay <= c for a
+// constant c (Q may be another polynomial in the nets' q slot: envelope/warp_quality.hpp
+// puts the MIPS numerator relative to a general domain there). `within(q, det)` is called
+// with det > 0 and must decide exactly q <= c det: a half-plane through the origin, so a
+// convex combination of passing coefficient pairs passes (convex hull property). Holds:
+// det > 0 and Q <= c det everywhere; Fails: a corner coefficient pair violates it.
+using QuotientWithin = std::function<bool(const Integer& q, const Integer& det)>;
+CertifiedAnswer quotient_at_most(const IntegerJacobianNets& nets, const QuotientWithin& within,
+                                 const SubdivisionLimits& limits = {});
 
 // mu < 2 never holds (MIPS >= 2 everywhere); needs nets with Q (integer_jacobian_nets).
 CertifiedAnswer mips_at_most(const IntegerJacobianNets& nets, const Rational& mu, const SubdivisionLimits& limits = {});

@@ -15,6 +15,8 @@
 
 #include "certmesh/quality/certified_tests.hpp"
 
+#include <functional>
+
 namespace certmesh {
 
 struct EnclosureOptions {
@@ -47,5 +49,22 @@ struct MipsSquaredEnclosure {
 };
 
 MipsSquaredEnclosure max_mips_squared_enclosure(const IntegerJacobianNets& nets, const EnclosureOptions& options = {});
+
+// The branch and bound behind max_mips_squared_enclosure, on the quotient r = Q / det itself
+// (any Q in the nets' q slot that is >= 0 where det > 0, e.g. the MIPS numerator relative
+// to a general domain, envelope/warp_quality.hpp): lower = the largest exact corner value,
+// upper from max_g max(0, Q_g / Det_g) over sub-nets with all Det_g > 0. The worst sub-net is
+// split until close_enough(lower, upper) or the limits. Fields as in MipsSquaredEnclosure.
+using QuotientTolerance = std::function<bool(const Rational& lower, const Rational& upper)>;
+struct QuotientEnclosure {
+  bool valid_corners = true;
+  Rational lower;
+  std::optional<Rational> upper;
+  bool converged = false;
+  int depth = 0;
+  std::size_t subnets = 1;
+};
+QuotientEnclosure max_quotient_enclosure(const IntegerJacobianNets& nets, const QuotientTolerance& close_enough,
+                                         const SubdivisionLimits& limits);
 
 }  // namespace certmesh
