@@ -12,6 +12,7 @@
 // Defaults rho = 1/2, mu = 5 (the parameters of FORMATS.md's example), depth 10 (Sec. 5.2.1).
 #include "args.hpp"
 #include "command.hpp"
+#include "guarded.hpp"
 
 #include "certmesh/bezier/barycentric_extension.hpp"
 #include "certmesh/exact/decimal.hpp"
@@ -26,6 +27,7 @@ namespace certmesh::cli {
 namespace {
 
 constexpr int kMaxDegree = 40;
+const char* kUsage = "usage: certmesh certify [FILE.json] [--rho R] [--mu M] [--depth D]\n";
 
 BezierTriangle bundled_triangle() {
   const Point2 v0(0, 0), v1(4, 0), apex(2, 3);
@@ -58,7 +60,7 @@ std::string interval(const Rational& lo, const Rational& hi) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  try {
+  return run_guarded("certify", kUsage, [&]() -> int {
     const Args args(argv, {"--rho", "--mu", "--depth"}, {});
     if (args.positional().size() > 1) throw UsageError("expected at most one input file");
     const Rational rho = args.rational("--rho").value_or(Rational(1, 2));
@@ -93,14 +95,7 @@ int run(const std::vector<std::string>& argv) {
               << "scaled Jacobian >= " << to_fraction_string(rho) << ": " << to_string(sj.answer) << '\n'
               << "MIPS <= " << to_fraction_string(mu) << ": " << to_string(mips.answer) << '\n';
     return sj.answer == Certainty::Holds && mips.answer == Certainty::Holds ? kOk : kCheckFailed;
-  } catch (const UsageError& e) {
-    std::cerr << "certmesh certify: " << e.what()
-              << "\nusage: certmesh certify [FILE.json] [--rho R] [--mu M] [--depth D]\n";
-    return kBadInput;
-  } catch (const InputError& e) {
-    std::cerr << "certmesh certify: " << e.what() << '\n';
-    return kBadInput;
-  }
+  }, "");
 }
 
 const Registration reg{"certify", "certified scaled Jacobian / MIPS bounds of one Bézier triangle", &run};

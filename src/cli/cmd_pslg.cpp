@@ -2,9 +2,9 @@
 // Sec. 5.2 steps 2e and 3 on their own), for one-to-one comparison with `triangle -pq28.6`.
 #include "args.hpp"
 #include "command.hpp"
+#include "guarded.hpp"
 
 #include "certmesh/exact/decimal.hpp"
-#include "certmesh/exact/error.hpp"
 #include "certmesh/exact/tan_bounds.hpp"
 #include "certmesh/io/triangle_files.hpp"
 #include "certmesh/pipeline/pslg_mesher.hpp"
@@ -60,7 +60,7 @@ Rational tan_from_options(const Args& args) {
 
 int run(const std::vector<std::string>& argv) {
   const auto start = std::chrono::steady_clock::now();
-  try {
+  return run_guarded("pslg", kUsage, [&]() -> int {
     const Args args(argv, {"--min-angle-tan", "--min-angle", "--max-area", "-o", "--max-points"},
                     {"--exact", "--quiet", "--help"});
     if (args.flag("--help")) {
@@ -124,16 +124,7 @@ int run(const std::vector<std::string>& argv) {
                 << total_ms << '\n';
     }
     return kOk;
-  } catch (const UsageError& e) {
-    std::cerr << "certmesh pslg: " << e.what() << "\n" << kUsage;
-    return kBadInput;
-  } catch (const InputError& e) {
-    std::cerr << "certmesh pslg: " << e.what() << '\n';
-    return kBadInput;
-  } catch (const LimitError& e) {
-    std::cerr << "certmesh pslg: limit reached: " << e.what() << '\n';
-    return kLimitReached;
-  }
+  }, "");
 }
 
 const Registration reg{"pslg", "quality mesh of a Triangle .poly file (like triangle -pq)", &run};
