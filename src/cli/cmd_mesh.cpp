@@ -2,6 +2,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "failure_dump.hpp"
+#include "guarded.hpp"
 #include "input_domain.hpp"  // .svg input (issue 5 §2)
 
 #include "certmesh/exact/decimal.hpp"
@@ -125,7 +126,7 @@ const pipeline::FailureState* state_of(const LimitError& e) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  try {
+  return run_guarded("mesh", kUsage, [&]() -> int {
     const Args args(argv,
                     {"-o", "--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer", "--tan-phi-linear",
                      "--lambda", "--max-elements", "--max-bisections", "--stats", "--msh-version"},
@@ -188,16 +189,7 @@ int run(const std::vector<std::string>& argv) {
       (to_stdout ? std::cout : std::cerr) << summary(in, r);
     }
     return kOk;
-  } catch (const UsageError& e) {
-    std::cerr << "certmesh mesh: " << e.what() << "\n" << kUsage;
-    return kBadInput;
-  } catch (const InputError& e) {
-    std::cerr << "certmesh mesh: error: " << e.what() << '\n';
-    return kBadInput;
-  } catch (const LimitError& e) {
-    std::cerr << "certmesh mesh: limit reached: " << e.what() << '\n';
-    return kLimitReached;
-  }
+  });
 }
 
 const Registration reg{"mesh", "mesh a curve domain with certified higher-order triangles", &run};
