@@ -378,6 +378,22 @@ TEST_CASE("zero angles at joints: allowed outside the domain, refused inside it 
   CHECK(contains(in_msg, "curve_id 4"));
   opt.box = pipeline::BoxMode::Force;  // everything around the curves is domain
   CHECK(contains(input_error_of([&] { pipeline::mesh_curves(out, opt); }), "zero angle"));
+
+  // a third curve at the cusp joint, leaving along -x to the left side: two regions, the
+  // zero sector still outside
+  CurveInput three = out;
+  three.curves[2] = segment(2, -4, 4, -4, 0);
+  three.curves.push_back(segment(5, -4, 0, -4, -4));
+  three.curves.push_back(segment(6, 0, 0, -4, 0));
+  pipeline::MeshOptions o3;
+  const auto r3 = pipeline::mesh_curves(three, o3);
+  CHECK(r3.stats.zero_angles == 1);
+  const CheckReport rep3 = check_mesh(three, r3.mesh, o3);
+  CHECK(rep3.area == rep.area);
+  CHECK(rep3.covered_sides == 6 + 2);
+  std::set<int> regions;
+  for (const MeshElement& e : r3.mesh.triangles) regions.insert(e.region);
+  CHECK(regions.size() == 2);
 }
 
 TEST_CASE("joint order: ends leaving in one direction are sorted by their bending") {
