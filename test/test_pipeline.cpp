@@ -316,7 +316,7 @@ TEST_CASE("domain sides: holes, islands in holes, feature curves, stray curves, 
   // the island starts at (9/2, 5), level with the hole's corner (7, 5): the first ray
   // from it runs through that joint and must be replaced
   const pipeline::CurveNetwork net = pipeline::build_network(in, 0);
-  const pipeline::DomainSides ds = pipeline::classify_domain_sides(net);
+  const pipeline::DomainSides ds = pipeline::classify_domain_sides(net, pipeline::loop_curves(in));
   REQUIRE(ds.side.size() == net.curves.size());
   using Sides = std::array<bool, 2>;
   auto sides_of_input = [&](std::size_t input) {
@@ -334,10 +334,13 @@ TEST_CASE("domain sides: holes, islands in holes, feature curves, stray curves, 
   for (std::size_t c = 13; c < 15; ++c) CHECK(sides_of_input(c) == Sides{true, false});  // CW hole: outside is Left
   CHECK(ds.bounded_faces == 4);
   CHECK(ds.exterior_sides == 4 + 4 + 3 + 2 + 2);
+  CHECK(ds.unenclosed == 1);  // the stray segment
 
-  // and the whole mesh: every kept side covered, exact area of the domain
+  // and the whole mesh: every kept side covered, exact area of the domain (--no-box: the
+  // stray segment would otherwise ask for a padded box, see below)
   pipeline::MeshOptions opt;
   opt.mu = 10;
+  opt.box = pipeline::BoxMode::Refuse;
   const auto r = pipeline::mesh_curves(in, opt);
   const CheckReport rep = check_mesh(in, r.mesh, opt);
   CHECK_FALSE(r.stats.both_sides_fallback);
@@ -356,6 +359,14 @@ TEST_CASE("a hole hidden between a bulging arc and its chord: the face check env
   const CheckReport rep = check_mesh(in, r.mesh, opt);
   CHECK(rep.covered_sides == 8);
   CHECK(rep.area == loop_area(in, range(0, 4)) - loop_area(in, range(4, 8)));
+  // the same with a disc kissing the top side from outside (a second domain, two zero angles
+  // outside): the fallback leaves the two sides facing each zero sector without envelopes
+  const CurveInput kissed = load("lens_cusp.json");
+  const auto rk = pipeline::mesh_curves(kissed, opt);
+  CHECK(rk.stats.both_sides_fallback);
+  CHECK(rk.stats.zero_angles == 2);
+  const CheckReport rep_k = check_mesh(kissed, rk.mesh, opt);
+  CHECK(rep_k.area == rep.area + loop_area(kissed, range(kissed.curves.size() - 4, kissed.curves.size())));
   opt.mu = 5;  // here the arc is bisected for MIPS and one-sided envelopes suffice
   const auto r5 = pipeline::mesh_curves(in, opt);
   CHECK_FALSE(r5.stats.both_sides_fallback);
@@ -431,7 +442,8 @@ TEST_CASE("joint order: ends leaving in one direction are sorted by their bendin
 
 TEST_CASE("faces enclosed only by interface curves are regions, not holes") {
   // the square [0,4]^2 with both diagonals, x = 1 and y = 1/3: 11 faces, several touching
-  // no side of the square; holes come only from nesting of separate loops
+  // no side of the square; x = 1 and y = 1/3 end on the sides (T-contacts, split there):
+  // feature curves, they make regions but no holes
   CurveInput in;
   in.source_name = "grid";
   add_polygon(in, {{0, 0}, {4, 0}, {4, 4}, {0, 4}});
@@ -441,7 +453,7 @@ TEST_CASE("faces enclosed only by interface curves are regions, not holes") {
   in.curves.push_back(segment(7, 0, Rational(1, 3), 4, Rational(1, 3)));
   pipeline::MeshOptions opt;
   const auto r = pipeline::mesh_curves(in, opt);
-  CHECK(r.stats.bounded_faces == 11);
+  CHECK(r.stats.bounded_faces == 4);  // of the loop curves: the square and its diagonals
   const CheckReport rep = check_mesh(in, r.mesh, opt);
   CHECK(rep.area == 16);
   std::set<int> regions;
@@ -498,7 +510,7 @@ TEST_CASE("domain sides of random nested rectangles match their nesting depth") 
     fill(fill, 0, 0, 64, 64, 1);
     if (in.curves.empty()) continue;
     const pipeline::CurveNetwork net = pipeline::build_network(in, 0);
-    const pipeline::DomainSides ds = pipeline::classify_domain_sides(net);
+    const pipeline::DomainSides ds = pipeline::classify_domain_sides(net, pipeline::loop_curves(in));
     for (std::size_t c = 0; c < net.curves.size(); ++c) {
       const auto [depth, ccw] = loop_of_curve[net.curves[c].input_index];
       const bool inside_domain = depth % 2 == 1;
@@ -526,4 +538,55 @@ TEST_CASE("separate angles (Fig. 26): outer and linear-mesh angles; the MIPS bou
   CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, wide); }), "109/200"));
   wide.tan_phi_linear = Rational(1, 2);
   check_mesh(in, pipeline::mesh_curves(in, wide).mesh, wide);
+}
+
+TEST_CASE("what is a hole: nesting of loops, not touching; feature curves never make one") {
+  pipeline::MeshOptions opt;
+  auto regions_of = [](const Mesh& m) {
+    std::set<int> r;
+    for (const MeshElement& e : m.triangles) r.insert(e.region);
+    return r.size();
+  };
+  {  // a grid of crossing feature lines inside a square: 16 cells and the ring, no hole
+    CurveInput in;
+    in.source_name = "feature grid";
+    add_polygon(in, {{0, 0}, {12, 0}, {12, 12}, {0, 12}});
+    for (int i = 1; i <= 5; ++i) {
+      in.curves.push_back(segment(static_cast<long long>(in.curves.size()), 2 * i, 1, 2 * i, 11));
+      in.curves.push_back(segment(static_cast<long long>(in.curves.size()), 1, 2 * i, 11, 2 * i));
+    }
+    const auto r = pipeline::mesh_curves(in, opt);
+    const CheckReport rep = check_mesh(in, r.mesh, opt);
+    CHECK(rep.area == 144);
+    CHECK(r.stats.curves_outside == 0);
+    CHECK(regions_of(r.mesh) == 16 + 1);
+  }
+  {  // a diamond hole whose corner lies on the outer side (a T-contact, split): still a hole
+    CurveInput in;
+    in.source_name = "touching hole";
+    add_polygon(in, {{0, 0}, {8, 0}, {8, 8}, {0, 8}});
+    add_polygon(in, {{0, 4}, {2, 2}, {4, 4}, {2, 6}});
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(check_mesh(in, r.mesh, opt).area == 64 - 8);
+    CHECK(regions_of(r.mesh) == 1);
+  }
+  {  // an island in a hole, touching the hole's boundary at a corner: domain again
+    CurveInput in;
+    in.source_name = "touching island";
+    add_polygon(in, {{0, 0}, {12, 0}, {12, 12}, {0, 12}});
+    add_polygon(in, {{2, 2}, {10, 2}, {10, 10}, {2, 10}});
+    add_polygon(in, {{2, 2}, {6, 4}, {4, 6}});  // shares the hole's corner (2, 2)
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(check_mesh(in, r.mesh, opt).area == 144 - 64 + 6);
+    CHECK(regions_of(r.mesh) == 2);
+  }
+  {  // a curve enclosed by no loop: the padded box is meshed (everything becomes domain)
+    CurveInput in;
+    in.source_name = "stray";
+    add_polygon(in, {{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+    in.curves.push_back({4, BezierCurve(std::vector<Point2>{Point2(7, 0), Point2(8, 1), Point2(9, 0)}), 0});
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(r.stats.box_mode);
+    CHECK(check_mesh(in, r.mesh, opt).covered_sides == 2 * in.curves.size());
+  }
 }

@@ -3,8 +3,11 @@
 
 #include "certmesh/bezier/control_hull.hpp"
 #include "certmesh/bezier/curve_ray.hpp"
+#include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 
+#include <deque>
+#include <map>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -26,21 +29,33 @@ class FaceFinder {
  public:
   explicit FaceFinder(const CurveNetwork& net) : net_(net) {}
 
+  // Faces and their domain flags; then side[c] for every curve of the network.
   DomainSides run() {
     trace_cycles();
     find_components();
-    const std::vector<std::size_t> face = faces_of_cycles();
-    const std::vector<bool> domain = domain_faces(face);
+    face_ = faces_of_cycles();
+    domain_ = face_depths_odd();
     DomainSides out;
     out.side.resize(net_.curves.size());
     for (std::size_t c = 0; c < net_.curves.size(); ++c)
-      for (int s = 0; s < 2; ++s) {
-        const bool d = domain[face[cycle_of_[2 * c + static_cast<std::size_t>(s)]]];
-        out.side[c][static_cast<std::size_t>(s)] = d;
-        out.exterior_sides += !d;
-      }
+      for (int s = 0; s < 2; ++s)
+        out.side[c][static_cast<std::size_t>(s)] = domain_[face_[cycle_of_[2 * c + static_cast<std::size_t>(s)]]];
     out.bounded_faces = bounded_count_;
     return out;
+  }
+
+  // The face (0: unbounded) holding a point on no curve: the innermost bounded cycle that
+  // contains it (cycles are nested or apart), and whether that face is domain.
+  std::pair<std::size_t, bool> face_at(const Point2& p) const {
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < cycles_.size(); ++i) {
+      const Cycle& cy = cycles_[i];
+      if (cy.area <= 0 || !in_box(p, cy.box)) continue;
+      if (best && cycles_[*best].area <= cy.area) continue;
+      if (inside(p, cy)) best = i;
+    }
+    const std::size_t f = best ? face_[*best] : 0;
+    return {f, domain_[f]};
   }
 
  private:
@@ -49,6 +64,8 @@ class FaceFinder {
   std::vector<std::size_t> cycle_of_;        // per dart
   std::vector<std::size_t> outer_of_;        // per component: its outer cycle
   std::size_t bounded_count_ = 0;
+  std::vector<std::size_t> face_;            // per cycle
+  std::vector<bool> domain_;                 // per face
 
   std::size_t end_position(std::size_t joint, std::size_t curve, bool at_start) const {
     const Joint& j = net_.joints[joint];
@@ -160,24 +177,31 @@ class FaceFinder {
     return face;
   }
 
-  // The bounded faces of a component are domain unless the face that holds the component
-  // is: the unbounded face holds the outermost loops, a domain face holds holes, a hole
-  // holds islands. Faces are indexed as in faces_of_cycles.
-  std::vector<bool> domain_faces(const std::vector<std::size_t>& face) const {
-    std::vector<std::size_t> component_of_face(bounded_count_ + 1, kNone);
-    for (std::size_t i = 0; i < cycles_.size(); ++i)
-      if (cycles_[i].area > 0) component_of_face[face[i]] = cycles_[i].component;
-    std::vector<int> state(outer_of_.size(), -1);  // per component: its faces are domain (1) or not (0)
-    auto inside_domain = [&](std::size_t comp, auto&& self) -> bool {
-      if (state[comp] < 0) {
-        const std::size_t holder = face[outer_of_[comp]];
-        state[comp] = holder == 0 ? 1 : !self(component_of_face[holder], self);
-      }
-      return state[comp] == 1;
-    };
-    std::vector<bool> domain(bounded_count_ + 1, false);
-    for (std::size_t f = 1; f < domain.size(); ++f) domain[f] = inside_domain(component_of_face[f], inside_domain);
-    return domain;
+  // Depth = fewest curves crossed from the unbounded face (BFS over faces); odd depths are
+  // the domain. Faces are indexed as in faces_of_cycles.
+  std::vector<bool> face_depths_odd() const {
+    std::vector<std::vector<std::size_t>> adj(bounded_count_ + 1);
+    for (std::size_t c = 0; c < net_.curves.size(); ++c) {
+      const std::size_t a = face_[cycle_of_[2 * c]], b = face_[cycle_of_[2 * c + 1]];
+      if (a == b) continue;
+      adj[a].push_back(b);
+      adj[b].push_back(a);
+    }
+    std::vector<long> depth(adj.size(), -1);
+    std::deque<std::size_t> q{0};
+    depth[0] = 0;
+    while (!q.empty()) {
+      const std::size_t f = q.front();
+      q.pop_front();
+      for (std::size_t g : adj[f])
+        if (depth[g] < 0) {
+          depth[g] = depth[f] + 1;
+          q.push_back(g);
+        }
+    }
+    std::vector<bool> odd(depth.size());
+    for (std::size_t f = 0; f < depth.size(); ++f) odd[f] = depth[f] % 2 == 1;
+    return odd;
   }
 };
 
@@ -189,6 +213,70 @@ DomainSides all_sides_domain(const CurveNetwork& net) {
   return out;
 }
 
-DomainSides classify_domain_sides(const CurveNetwork& net) { return FaceFinder(net).run(); }
+std::vector<bool> loop_curves(const CurveInput& input) {
+  // vertices: distinct end points; edges: curves (a closed curve is a loop at one vertex)
+  std::map<Point2, std::size_t> vertex;
+  std::vector<std::array<std::size_t, 2>> ends;
+  for (const InputCurve& c : input.curves) {
+    std::array<std::size_t, 2> e{};
+    for (int k = 0; k < 2; ++k) {
+      const Point2& p = k == 0 ? c.curve.poles.front() : c.curve.poles.back();
+      e[static_cast<std::size_t>(k)] = vertex.emplace(p, vertex.size()).first->second;
+    }
+    ends.push_back(e);
+  }
+  std::vector<std::vector<std::size_t>> incident(vertex.size());
+  std::vector<std::size_t> degree(vertex.size(), 0);
+  for (std::size_t c = 0; c < ends.size(); ++c)
+    for (std::size_t v : ends[c]) {
+      incident[v].push_back(c);
+      ++degree[v];
+    }
+  std::vector<bool> alive(ends.size(), true);
+  std::deque<std::size_t> leaves;
+  for (std::size_t v = 0; v < degree.size(); ++v)
+    if (degree[v] == 1) leaves.push_back(v);
+  while (!leaves.empty()) {
+    const std::size_t v = leaves.front();
+    leaves.pop_front();
+    for (std::size_t c : incident[v]) {
+      if (!alive[c]) continue;
+      alive[c] = false;
+      for (std::size_t w : ends[c])
+        if (--degree[w] == 1) leaves.push_back(w);
+    }
+  }
+  return alive;
+}
+
+DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<bool>& loop_input) {
+  CurveNetwork loops;
+  loops.order = net.order;
+  std::vector<std::size_t> in_loops(net.curves.size(), kNone);
+  for (std::size_t c = 0; c < net.curves.size(); ++c) {
+    const NetworkCurve& nc = net.curves[c];
+    if (nc.is_virtual || !loop_input.at(nc.input_index)) continue;
+    in_loops[c] = loops.curves.size();
+    loops.curves.push_back(nc);
+  }
+  loops.rebuild_joints();
+  FaceFinder faces(loops);
+  const DomainSides of_loops = faces.run();
+  DomainSides out;
+  out.bounded_faces = of_loops.bounded_faces;
+  out.side.resize(net.curves.size());
+  for (std::size_t c = 0; c < net.curves.size(); ++c) {
+    if (in_loops[c] != kNone) {
+      out.side[c] = of_loops.side[in_loops[c]];
+    } else {
+      // a feature curve touches loop curves at most at its ends: its middle lies in a face
+      const auto [face, domain] = faces.face_at(evaluate(net.curves[c].curve, Rational(1, 2)));
+      out.side[c] = {domain, domain};
+      out.unenclosed += face == 0;
+    }
+    out.exterior_sides += !out.side[c][0] + !out.side[c][1];
+  }
+  return out;
+}
 
 }  // namespace certmesh::pipeline

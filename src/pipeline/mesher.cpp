@@ -8,7 +8,7 @@
 #include "certmesh/pipeline/validate.hpp"
 
 #include <chrono>
-#include <numeric>
+#include <algorithm>
 
 namespace certmesh::pipeline {
 
@@ -19,22 +19,6 @@ long long ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
-
-bool has_closed_loop(const CurveNetwork& net) {
-  std::vector<std::size_t> parent(net.joints.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (std::size_t c = 0; c < net.curves.size(); ++c) {
-    if (net.curves[c].is_virtual) continue;
-    const std::size_t a = find(net.start_joint[c]), b = find(net.end_joint[c]);
-    if (a == b) return true;
-    parent[a] = b;
-  }
-  return false;
-}
 
 MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -64,10 +48,21 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   st.input_curves = input.curves.size();
   st.ms_validate = ms_since(start);
 
-  const bool loops = has_closed_loop(net);
+  const std::vector<bool> loop_input = loop_curves(input);
+  const bool loops = std::find(loop_input.begin(), loop_input.end(), true) != loop_input.end();
   if (!loops && options.box == BoxMode::Refuse)
     throw InputError(input.source_name + ": the curves bound no closed domain (--no-box)");
   st.box_mode = options.box == BoxMode::Force || !loops;
+  DomainSides sides;
+  if (!st.box_mode) {
+    sides = classify_domain_sides(net, loop_input);
+    if (sides.unenclosed > 0 && options.box == BoxMode::Auto) {
+      // "curves not enclosed by any loop get a padded bounding box"
+      progress(std::to_string(sides.unenclosed) + " curve pieces are enclosed by no loop");
+      st.box_mode = true;
+    }
+  }
+  if (st.box_mode) sides = all_sides_domain(net);
   progress("validated " + std::to_string(input.curves.size()) + " curves" +
            (st.box_mode ? "; meshing a padded bounding box" : "; meshing the closed domain"));
 
@@ -104,8 +99,13 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
       throw MeshLimitError(e.what(), std::move(state));
     }
   };
-  const DomainSides sides = st.box_mode ? all_sides_domain(net) : classify_domain_sides(net);
-  refuse_zero_angles_in_domain(net, zero_angles, sides, input.source_name);
+  try {
+    refuse_zero_angles_in_domain(net, zero_angles, sides, input.source_name);
+  } catch (const InputError& e) {
+    if (!loops || options.box == BoxMode::Force) throw;
+    throw InputError(std::string(e.what()) + "; the padded box is meshed because some curves are enclosed by no"
+                     " loop (--no-box meshes the loops only)");
+  }
   st.zero_angles = zero_angles.size();
   st.bounded_faces = sides.bounded_faces;
   for (const auto& sd : sides.side) st.curves_outside += !sd[0] && !sd[1];
@@ -119,8 +119,23 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
     // bound the same faces as the curves; enveloping both sides always does.
     progress(std::string(e.what()) + "; enveloping both sides of every curve instead");
     st.both_sides_fallback = true;
-    st.exterior_sides = 0;
-    envelope_and_assemble(all_sides_domain(input_net), sides);
+    // except the two sides facing a zero-angle sector outside the domain: no envelope
+    // fits into a sector of angle zero
+    DomainSides both = all_sides_domain(input_net);
+    for (const ZeroAngle& z : zero_angles) {
+      const Joint& j = input_net.joints[z.joint];
+      const CurveEnd& e0 = j.ends[z.sector];
+      const CurveEnd& e1 = j.ends[(z.sector + 1) % j.ends.size()];
+      both.side[e0.curve][e0.at_start ? 0 : 1] = false;  // the sector is Left of e0, Right of e1
+      both.side[e1.curve][e1.at_start ? 1 : 0] = false;
+    }
+    for (const auto& sd : both.side) both.exterior_sides += !sd[0] + !sd[1];
+    st.exterior_sides = both.exterior_sides;
+    try {
+      envelope_and_assemble(both, sides);
+    } catch (const SideMismatch& again) {
+      throw LimitError(std::string(again.what()) + ", also with envelopes on both sides (next to a zero angle)");
+    }
   }
   if (result.mesh.triangles.size() > options.max_elements)
     throw LimitError("the mesh has " + std::to_string(result.mesh.triangles.size()) +

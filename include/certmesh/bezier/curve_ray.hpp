@@ -1,5 +1,5 @@
 // certmesh/bezier/curve_ray.hpp — exact crossings of a ray with a Bézier curve, for
-// point-in-loop decisions (pipeline/faces.hpp: which side of a curve is the domain).
+// point-in-loop decisions (pipeline/domain_sides.hpp: which side of a curve is the domain).
 //
 //        p ------------------------>  dir          crossings are the roots t in [0, 1] of
 //                 \        /                          f(t) = cross(dir, c(t) - p)

@@ -12,13 +12,17 @@
 //           J                                 outside, which lies in the smallest bounded
 //                                             cycle of another component containing one of its
 // joints (exact ray parity, bezier/curve_ray.hpp), or in the unbounded face.
-// Holes come from nesting, regions from interface curves: the bounded faces of a connected
-// component are all domain (each its own region) unless the face holding the component
-// is domain, then they are holes (and islands in a hole are domain again). In box mode
-// every side is domain.
-// Sides are 0 = Left, 1 = Right of the curve's direction p0 -> pn.
+// Only loop curves bound faces: input curves that lie on a cycle of the input (curves
+// joined at equal end points; dangling chains are pruned). The others are feature curves:
+// they lie inside one face (located by a point in their middle) and separate regions of the
+// mesh, but never make a hole, also when crossings split them into cycles (a grid of
+// feature lines). Depth = fewest loop curves crossed from the unbounded face; odd depths
+// are the domain: nesting gives holes (and islands in holes), and curves that cut a face
+// of a loop into pieces (network6, a square's diagonals) make regions of equal depth.
+// In box mode every side is domain.
 #pragma once
 
+#include "certmesh/model/curve_input.hpp"
 #include "certmesh/pipeline/network.hpp"
 
 #include <array>
@@ -31,6 +35,7 @@ struct DomainSides {
   std::vector<std::array<bool, 2>> side;  // per network curve; curves added later: both
   std::size_t bounded_faces = 0;
   std::size_t exterior_sides = 0;         // sides that get no envelope
+  std::size_t unenclosed = 0;             // feature curves in the unbounded face
 
   bool borders_domain(std::size_t curve, int s) const {
     return curve >= side.size() || side[curve][static_cast<std::size_t>(s)];
@@ -40,7 +45,11 @@ struct DomainSides {
 // Every side of every curve (box mode, and the fallback of mesher.cpp).
 DomainSides all_sides_domain(const CurveNetwork& net);
 
-// Loop mode. The curves must be valid (validate.hpp): no intersections, no zero angles.
-DomainSides classify_domain_sides(const CurveNetwork& net);
+// Per input curve: it lies on a cycle of the input curves (before any splitting).
+std::vector<bool> loop_curves(const CurveInput& input);
+
+// Loop mode. The curves must be valid (validate.hpp): no intersections; zero angles at
+// joints are fine (the order of tangent ends is decided in network.hpp).
+DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<bool>& loop_input);
 
 }  // namespace certmesh::pipeline

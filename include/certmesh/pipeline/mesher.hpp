@@ -40,7 +40,4 @@ struct MeshResult {
 // InputError for invalid input (named curves/joints), LimitError when a limit is reached.
 MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options);
 
-// True iff the input curves contain a closed loop (then they bound a domain).
-bool has_closed_loop(const CurveNetwork& net);
-
 }  // namespace certmesh::pipeline

@@ -135,3 +135,16 @@ down = bez([(4, -4), (3, -1), (2, 0), (0, 0)], 4)
 write("cusp_outside.json", [up, line((4, 4), (-4, 4), 1), line((-4, 4), (-4, -4), 2),
                             line((-4, -4), (4, -4), 3), down])
 write("cusp_inside.json", [up, line((4, 4), (4, -4), 1), down])
+
+# The lens hole again, with a disc of 4 cubics (centre (2, 4), radius 1) kissing the top side
+# at (2, 3): two zero-angle sectors outside the domain at that joint. At mu 50 the one-sided
+# envelopes fail the face check; the fallback envelopes both sides except the cusp sides.
+k = 0.552  # handle of the cubic quarter circle
+kiss = [bez([(2, 3), (2 + k, 3), (3, 4 - k), (3, 4)], 8), bez([(3, 4), (3, 4 + k), (2 + k, 5), (2, 5)], 9),
+        bez([(2, 5), (2 - k, 5), (1, 4 + k), (1, 4)], 10), bez([(1, 4), (1, 4 - k), (2 - k, 3), (2, 3)], 11)]
+write("lens_cusp.json", [
+    bez([(0, 0), (2, -2), (4, 0)], 0),
+    line((4, 0), (4, 3), 1), line((4, 3), (2, 3), 2), line((2, 3), (0, 3), 3), line((0, 3), (0, 0), 4),
+    line((1.9, -0.8), (1.9, -0.6), 5), line((1.9, -0.6), (2.1, -0.6), 6),
+    line((2.1, -0.6), (2.1, -0.8), 7), line((2.1, -0.8), (1.9, -0.8), 12),
+] + kiss)
