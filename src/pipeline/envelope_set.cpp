@@ -417,6 +417,11 @@ class Builder {
     if (t.is_corner) m.joints.insert(set_.corners[t.index].joint);
     else mark_piece(m, t.index);
   }
+  bool is_marked(const Marks& m, const TriRef& t) const {
+    if (t.is_corner) return m.joints.count(set_.corners[t.index].joint) > 0;
+    const Piece& p = set_.pieces[t.index];
+    return p.corner_joint ? m.joints.count(*p.corner_joint) > 0 : m.pieces.count(t.index) > 0;
+  }
 
   // A corner triangle, or the curve envelope of a corner piece (neither can be bisected).
   bool is_corner_element(const TriRef& t) const {
@@ -563,56 +568,124 @@ class Builder {
   // each other across their exterior sides have nothing to be meshed between them (and at
   // a zero angle outside the domain no margin could ever be met), so only overlap counts.
   void check_overlaps(const std::vector<TriRef>& tris, Marks& m) {
-    struct Box { Rational lo_x, lo_y, hi_x, hi_y; };
-    std::vector<Box> boxes;
-    std::vector<Rational> area;
+    std::vector<BoundingBox> boxes, tight;
+    std::vector<Rational> area, longest2;
     for (const TriRef& t : tris) {
       BoundingBox b = bounding_box(std::vector<Point2>(t.v.begin(), t.v.end()));
+      tight.push_back(b);
+      longest2.push_back(std::max({squared_length(t.v[1] - t.v[0]), squared_length(t.v[2] - t.v[1]),
+                                   squared_length(t.v[0] - t.v[2])}));
       // every edge is at most width + height long, so this covers lambda * longest edge
       const Rational grow = opt_.lambda * ((b.hi.x - b.lo.x) + (b.hi.y - b.lo.y));
-      boxes.push_back({b.lo.x - grow, b.lo.y - grow, b.hi.x + grow, b.hi.y + grow});
+      boxes.push_back({Point2(b.lo.x - grow, b.lo.y - grow), Point2(b.hi.x + grow, b.hi.y + grow)});
       area.push_back(abs(envelope::triangle_area2(t.v)));
     }
     std::vector<bool> checked(tris.size());
     for (std::size_t i = 0; i < tris.size(); ++i) checked[i] = was_checked(tris[i]);
-    std::vector<std::size_t> order(tris.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return boxes[a].lo_x < boxes[b].lo_x || (boxes[a].lo_x == boxes[b].lo_x && a < b);
-    });
-    for (std::size_t x = 0; x < order.size(); ++x) {
-      const std::size_t i = order[x];
-      for (std::size_t y = x + 1; y < order.size(); ++y) {
-        const std::size_t j = order[y];
-        if (boxes[j].lo_x > boxes[i].hi_x) break;
-        if (checked[i] && checked[j]) continue;
-        if (boxes[j].lo_y > boxes[i].hi_y || boxes[i].lo_y > boxes[j].hi_y) continue;
-        bool adjacent = false;
-        for (const Point2& a : tris[i].v)
-          for (const Point2& b : tris[j].v) adjacent = adjacent || a == b;
-        const bool overlap = envelope::interiors_overlap(tris[i].v, tris[j].v);
-        const bool too_close = !overlap && !adjacent &&
-                               !(beyond_exterior_edge(tris[i], tris[j]) && beyond_exterior_edge(tris[j], tris[i])) &&
-                               !across_cusp(tris[i], tris[j]) &&
-                               envelope::closer_than_margin(tris[i].v, tris[i].on_curve, tris[j].v,
-                                                            tris[j].on_curve, opt_.lambda);
-        if (!overlap && !too_close) continue;
-        ++set_.stats.fail_overlap;
-        // A margin violation next to a corner is resolved by bisecting the ordinary envelope:
-        // corner elements are the largest near their joint, and shrinking the corner for a
-        // margin would bring the same configuration back at half the scale, forever (seen
-        // at a 1° corner). Overlaps keep the paper's rule: the larger one is refined.
-        const bool ci = is_corner_element(tris[i]), cj = is_corner_element(tris[j]);
-        if (too_close && ci != cj) {
-          mark_tri(m, ci ? tris[j] : tris[i]);
-          continue;
-        }
-        const int c = area[i].compare(area[j]);
-        if (c >= 0) mark_tri(m, tris[i]);
-        if (c <= 0) mark_tri(m, tris[j]);
-      }
+    const Rational lambda2 = opt_.lambda * opt_.lambda;
+    for (const auto& [i, j] : candidate_pairs(boxes, checked)) {
+      // boxes at least the margin apart: neither overlap nor too close, without the exact
+      // triangle tests (the expensive part of step 2e)
+      const Rational dx = std::max({Rational(0), tight[j].lo.x - tight[i].hi.x, tight[i].lo.x - tight[j].hi.x});
+      const Rational dy = std::max({Rational(0), tight[j].lo.y - tight[i].hi.y, tight[i].lo.y - tight[j].hi.y});
+      if (dx * dx + dy * dy >= lambda2 * std::min(longest2[i], longest2[j]) && (dx > 0 || dy > 0)) continue;
+      test_pair(tris, area, i, j, m);
     }
     for (const TriRef& t : tris) record_checked(t);
+  }
+
+  // Pairs (i < j) with overlapping boxes and at least one triangle not checked before, from
+  // a hierarchy of uniform grids: a box lives at the level whose cell side (a power of two)
+  // is the first >= its size, so it touches at most 2 x 2 cells there, and looks for
+  // partners at its own and all coarser levels (a finer partner finds it from its side).
+  // A sweep along one axis degenerates on long parallel boundaries (nested squares).
+  std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vector<BoundingBox>& boxes,
+                                                                   const std::vector<bool>& checked) const {
+    using Cell = std::pair<long long, long long>;
+    using Grids = std::map<int, std::map<Cell, std::vector<std::size_t>>>;
+    const std::size_t n = boxes.size();
+    std::vector<int> level(n);
+    int finest = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Rational size = std::max(boxes[i].hi.x - boxes[i].lo.x, boxes[i].hi.y - boxes[i].lo.y);
+      level[i] = size > 0 ? floor_log2(size) + 1 : 0;
+      finest = i == 0 ? level[i] : std::min(finest, level[i]);
+    }
+    // box corners in units of the finest cell, so that coarser cells are shifts; far apart
+    // scales (more than 2^60) coarsen the unit instead of overflowing
+    std::vector<std::array<Integer, 4>> units(n);
+    Integer widest = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Rational unit = power_of_two(finest);
+      units[i] = {floor_to_integer(boxes[i].lo.x / unit), floor_to_integer(boxes[i].lo.y / unit),
+                  floor_to_integer(boxes[i].hi.x / unit), floor_to_integer(boxes[i].hi.y / unit)};
+      for (const Integer& u : units[i]) widest = std::max(widest, abs(u));
+    }
+    const int excess = std::max(0, static_cast<int>(bit_length(widest)) - 60);
+    std::vector<std::array<long long, 4>> base(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 4; ++k) base[i][k] = static_cast<long long>(units[i][k] >> excess);
+    finest += excess;
+    auto for_cells = [&](std::size_t i, int lev, auto&& f) {
+      const int shift = std::max(0, lev - finest);
+      const auto& b = base[i];
+      for (long long x = b[0] >> shift; x <= b[2] >> shift; ++x)
+        for (long long y = b[1] >> shift; y <= b[3] >> shift; ++y) f(Cell{x, y});
+    };
+    Grids all, fresh;  // every box / the boxes not checked before, each at its level
+    for (std::size_t i = 0; i < n; ++i) {
+      const int lev = std::max(level[i], finest);
+      for_cells(i, lev, [&](const Cell& c) { all[lev][c].push_back(i); });
+      if (!checked[i]) for_cells(i, lev, [&](const Cell& c) { fresh[lev][c].push_back(i); });
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    auto query = [&](std::size_t i, const Grids& grids) {
+      for (auto it = grids.lower_bound(std::max(level[i], finest)); it != grids.end(); ++it)
+        for_cells(i, it->first, [&](const Cell& c) {
+          const auto cell = it->second.find(c);
+          if (cell == it->second.end()) return;
+          for (std::size_t j : cell->second)
+            if (j != i && !(checked[i] && checked[j]) && !boxes_disjoint(boxes[i], boxes[j]))
+              out.push_back({std::min(i, j), std::max(i, j)});
+        });
+    };
+    // a pair is found from its finer box: new boxes look among all, old ones among the new
+    for (std::size_t i = 0; i < n; ++i) query(i, checked[i] ? fresh : all);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  void test_pair(const std::vector<TriRef>& tris, const std::vector<Rational>& area, std::size_t i, std::size_t j,
+                 Marks& m) {
+    // Skip the exact tests when every triangle a violation could refine is refined anyway
+    // (a long envelope beside many small ones): the marks, hence the result, are the same.
+    const int c = area[i].compare(area[j]);
+    const bool ci = is_corner_element(tris[i]), cj = is_corner_element(tris[j]);
+    const bool useful = (c >= 0 && !is_marked(m, tris[i])) || (c <= 0 && !is_marked(m, tris[j])) ||
+                        (ci != cj && !is_marked(m, ci ? tris[j] : tris[i]));
+    if (!useful) return;
+    bool adjacent = false;
+    for (const Point2& a : tris[i].v)
+      for (const Point2& b : tris[j].v) adjacent = adjacent || a == b;
+    const bool overlap = envelope::interiors_overlap(tris[i].v, tris[j].v);
+    const bool too_close = !overlap && !adjacent &&
+                           !(beyond_exterior_edge(tris[i], tris[j]) && beyond_exterior_edge(tris[j], tris[i])) &&
+                           !across_cusp(tris[i], tris[j]) &&
+                           envelope::closer_than_margin(tris[i].v, tris[i].on_curve, tris[j].v, tris[j].on_curve,
+                                                        opt_.lambda);
+    if (!overlap && !too_close) return;
+    ++set_.stats.fail_overlap;
+    // A margin violation next to a corner is resolved by bisecting the ordinary envelope:
+    // corner elements are the largest near their joint, and shrinking the corner for a
+    // margin would bring the same configuration back at half the scale, forever (seen
+    // at a 1° corner). Overlaps keep the paper's rule: the larger one is refined.
+    if (too_close && ci != cj) {
+      mark_tri(m, ci ? tris[j] : tris[i]);
+      return;
+    }
+    if (c >= 0) mark_tri(m, tris[i]);
+    if (c <= 0) mark_tri(m, tris[j]);
   }
 
   bool was_checked(const TriRef& t) const {
