@@ -1,8 +1,9 @@
 // Benchmark of `certmesh mesh` (issue 4 "Speed"): per-step times of the whole pipeline on
 // example1 (mu = 5, rho = 1/2) and on seeded random 10-curve C0 domains (mu = 10), like the
 // paper's Table 2 (dataset A: random C0 domains). Prints one line per run; results are
-// recorded in bench/README.md. Usage: bench_mesh [PROJECT_ROOT] [RANDOM_DOMAINS] [HOLES]
-// (HOLES = N: also the N x N holes domains for 4, 8, ... up to N, mu = 5).
+// recorded in bench/README.md. Usage: bench_mesh [PROJECT_ROOT] [RANDOM_DOMAINS] [HOLES] [NESTED]
+// (HOLES = N: also the N x N holes domains for 4, 8, ... up to N, mu = 5; NESTED = K: k
+// concentric squares for k = 25, 50, ... up to K).
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/pipeline/mesher.hpp"
@@ -78,6 +79,19 @@ CurveInput holes_domain(int n) {
   return in;
 }
 
+// Long close boundaries: k concentric squares 1 apart (sides 2, 4, ..., 2k), 4k curves.
+CurveInput nested_squares(int k) {
+  CurveInput in;
+  in.source_name = "nested-" + std::to_string(k);
+  for (int s = 1; s <= k; ++s) {
+    const Rational a(-s), b(s);
+    const std::array<Point2, 4> c{Point2(a, a), Point2(b, a), Point2(b, b), Point2(a, b)};
+    for (int e = 0; e < 4; ++e)
+      in.curves.push_back({static_cast<long long>(in.curves.size()), BezierCurve({c[e], c[(e + 1) % 4]}), 0});
+  }
+  return in;
+}
+
 void report(const std::string& name, const pipeline::MeshOptions& opt, const CurveInput& in) {
   try {
     const auto r = pipeline::mesh_curves(in, opt);
@@ -111,6 +125,11 @@ int main(int argc, char** argv) {
   for (int n = 4; n <= holes; n *= 2) {
     pipeline::MeshOptions opt;
     report("holes " + std::to_string(n) + "x" + std::to_string(n), opt, holes_domain(n));
+  }
+  const int nested = argc > 4 ? std::stoi(argv[4]) : 0;
+  for (int k = 25; k <= nested; k *= 2) {
+    pipeline::MeshOptions opt;
+    report("nested squares " + std::to_string(k), opt, nested_squares(k));
   }
   return 0;
 }
