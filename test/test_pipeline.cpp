@@ -336,17 +336,20 @@ TEST_CASE("domain sides: holes, islands in holes, feature curves, stray curves, 
   CHECK(ds.exterior_sides == 4 + 4 + 3 + 2 + 2);
   CHECK(ds.unenclosed == 1);  // the stray segment
 
-  // and the whole mesh: every kept side covered, exact area of the domain (--no-box: the
-  // stray segment would otherwise ask for a padded box, see below)
+  // and the whole mesh. With --no-box the stray segment is refused, named (it would vanish);
+  // without it, every kept side covered, exact area of the domain.
   pipeline::MeshOptions opt;
   opt.mu = 10;
   opt.box = pipeline::BoxMode::Refuse;
-  const auto r = pipeline::mesh_curves(in, opt);
-  const CheckReport rep = check_mesh(in, r.mesh, opt);
+  const std::string stray = input_error_of([&] { pipeline::mesh_curves(in, opt); });
+  CHECK(contains(stray, "curve 12 (curve_id 12) lies outside the domain"));
+  CurveInput kept = in;
+  kept.curves.erase(kept.curves.begin() + 12);
+  const auto r = pipeline::mesh_curves(kept, opt);
+  const CheckReport rep = check_mesh(kept, r.mesh, opt);
   CHECK_FALSE(r.stats.both_sides_fallback);
-  CHECK(r.stats.curves_outside == 1);  // the stray segment
   CHECK(rep.covered_sides == 4 + 4 + 3 + 2 + 2);
-  CHECK(rep.area == 100 - 8 + Rational(1, 4) - abs(loop_area(in, {13, 14})));
+  CHECK(rep.area == 100 - 8 + Rational(1, 4) - abs(loop_area(kept, {12, 13})));
 }
 
 TEST_CASE("a hole hidden between a bulging arc and its chord: the face check envelopes both sides") {
@@ -589,4 +592,18 @@ TEST_CASE("what is a hole: nesting of loops, not touching; feature curves never 
     CHECK(r.stats.box_mode);
     CHECK(check_mesh(in, r.mesh, opt).covered_sides == 2 * in.curves.size());
   }
+}
+
+TEST_CASE("a curved curve ending inside a straight side: the side is split at that end point") {
+  CurveInput in;
+  in.source_name = "tail";
+  add_polygon(in, {{0, 0}, {6, 0}, {6, 6}, {0, 6}});
+  // from (3, 0), a point inside the bottom side, into the domain
+  in.curves.push_back({4, BezierCurve(std::vector<Point2>{Point2(3, 0), Point2(Rational(7, 2), 2), Point2(3, 3)}), 0});
+  pipeline::MeshOptions opt;
+  const auto r = pipeline::mesh_curves(in, opt);
+  CHECK(r.stats.split_points == 1);
+  const CheckReport rep = check_mesh(in, r.mesh, opt);
+  CHECK(rep.area == 36);
+  CHECK(rep.covered_sides == 4 + 2);  // the sides from inside, the tail from both sides
 }

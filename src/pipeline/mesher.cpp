@@ -108,9 +108,17 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   }
   st.zero_angles = zero_angles.size();
   st.bounded_faces = sides.bounded_faces;
-  for (const auto& sd : sides.side) st.curves_outside += !sd[0] && !sd[1];
+  // A curve with the exterior on both sides (in a hole, or outside with --no-box) would
+  // silently vanish from the mesh: refuse it, naming it.
+  std::string outside;
+  for (std::size_t c = 0; c < sides.side.size(); ++c) {
+    if (sides.side[c][0] || sides.side[c][1]) continue;
+    if (++st.curves_outside <= 3) outside += (outside.empty() ? "" : ", ") + net.describe(c);
+  }
   if (st.curves_outside > 0)
-    progress(std::to_string(st.curves_outside) + " curve pieces lie outside the domain (both sides): not meshed");
+    throw InputError(input.source_name + ": " + outside + (st.curves_outside > 3 ? " and others" : "") +
+                     (st.curves_outside == 1 ? " lies" : " lie") + " outside the domain (in a hole, or outside every loop with --no-box): nothing"
+                     " to mesh there; remove them, or mesh the padded box (--box)");
   st.exterior_sides = sides.exterior_sides;
   try {
     envelope_and_assemble(sides, sides);

@@ -3,6 +3,7 @@
 
 #include "certmesh/bezier/control_hull.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/geom/predicates.hpp"
 #include "certmesh/geom/segment.hpp"
 
 #include <algorithm>
@@ -98,6 +99,21 @@ std::size_t split_straight_crossings(CurveNetwork& net) {
       if (boxes_disjoint(boxes[i], boxes[j])) continue;
       rec.consider(std::min(i, j), std::max(i, j));
     }
+  }
+  // An end point of a curved curve inside a straight one: a T-contact at a rational point.
+  std::vector<Point2> curved_ends;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!net.curves[i].is_virtual && !is_straight(net.curves[i].curve)) {
+      curved_ends.push_back(net.curves[i].curve.front());
+      curved_ends.push_back(net.curves[i].curve.back());
+    }
+  std::sort(curved_ends.begin(), curved_ends.end());  // by x, then y
+  for (std::size_t i : straight) {
+    const BezierCurve& c = net.curves[i].curve;
+    auto first = std::lower_bound(curved_ends.begin(), curved_ends.end(), Point2(boxes[i].lo.x, boxes[i].lo.y));
+    for (auto it = first; it != curved_ends.end() && it->x <= boxes[i].hi.x; ++it)
+      if (it->y >= boxes[i].lo.y && it->y <= boxes[i].hi.y && orient2d(c.front(), c.back(), *it) == 0)
+        rec.add_if_interior(i, *it);
   }
   if (rec.points.empty()) return 0;
 

@@ -14,8 +14,9 @@
 //          |              (B1, B2 below/above)                (B untouched)
 //
 // Split: both curves at a proper crossing; at a T-junction only the curve touched in its
-// interior. Not split (left to validate_network, which reports them): collinear overlaps,
-// and anything involving a curved curve (such crossings are generally irrational).
+// interior, also when the touching end belongs to a curved curve (an end point is rational).
+// Not split (left to validate_network, which reports them): collinear overlaps, and
+// crossings involving a curved curve (generally irrational).
 // The pieces of a curve replace it in place, in parameter order; each keeps id and
 // input_index and gets the input range [t0 + s_k (t1 - t0), t0 + s_{k+1} (t1 - t0)].
 #pragma once
