@@ -536,6 +536,8 @@ TEST_CASE("separate angles (Fig. 26): outer and linear-mesh angles; the MIPS bou
   pipeline::MeshOptions outer;
   outer.tan_phi_outer = Rational(1, 4);
   check_mesh(in, pipeline::mesh_curves(in, outer).mesh, outer);
+  outer.tan_phi_outer = Rational(10);  // above tan(phi): bisection cannot promise it
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, outer); }), "--tan-phi-outer"));
   pipeline::MeshOptions wide;
   wide.tan_phi = Rational(3, 5);  // envelopes at 31 degrees: Chew needs its own angle
   CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, wide); }), "109/200"));

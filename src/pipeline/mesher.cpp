@@ -26,7 +26,9 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   if (options.rho < 0 || options.rho >= 1)
     throw InputError("rho must be in [0, 1), got " + to_decimal(options.rho, 8));
   if (options.tan_phi <= 0) throw InputError("tan(phi) must be positive");
-  if (options.tan_phi_outer && *options.tan_phi_outer <= 0) throw InputError("--tan-phi-outer must be positive");
+  if (options.tan_phi_outer && (*options.tan_phi_outer <= 0 || *options.tan_phi_outer > options.tan_phi))
+    throw InputError("--tan-phi-outer must be in (0, tan(phi)] = (0, " + to_decimal(options.tan_phi, 8) +
+                     "]: bisection only drives the outer angles towards phi and above (Sec. 4.1)");
   if (tan_linear(options) <= 0) throw InputError("--tan-phi-linear must be positive");
   if (tan_linear(options) > kMaxTanLinear)
     throw InputError("the linear mesh angle tan = " + to_decimal(tan_linear(options), 8) +
