@@ -609,3 +609,36 @@ TEST_CASE("a curved curve ending inside a straight side: the side is split at th
   CHECK(rep.area == 36);
   CHECK(rep.covered_sides == 4 + 2);  // the sides from inside, the tail from both sides
 }
+
+TEST_CASE("inclusions and explicit holes: --all-faces and --hole") {
+  CurveInput in;
+  in.source_name = "inclusions";
+  add_polygon(in, {{0, 0}, {8, 0}, {8, 8}, {0, 8}});
+  add_polygon(in, {{2, 2}, {4, 2}, {4, 4}, {2, 4}});
+  add_polygon(in, {{5, 5}, {7, 5}, {7, 7}, {5, 7}});
+  auto regions_of = [](const Mesh& m) {
+    std::set<int> r;
+    for (const MeshElement& e : m.triangles) r.insert(e.region);
+    return r.size();
+  };
+  pipeline::MeshOptions opt;
+  const auto parity = pipeline::mesh_curves(in, opt);
+  CHECK(check_mesh(in, parity.mesh, opt).area == 64 - 4 - 4);  // nesting: two holes
+  opt.all_faces = true;  // FEM inclusions: every face a region
+  const auto all = pipeline::mesh_curves(in, opt);
+  const CheckReport rep = check_mesh(in, all.mesh, opt);
+  CHECK(rep.area == 64);
+  CHECK(regions_of(all.mesh) == 3);
+  CHECK(rep.covered_sides == 4 + 8 + 8);
+  opt.hole_points = {Point2(6, 6)};  // and one of them a hole after all
+  const auto one = pipeline::mesh_curves(in, opt);
+  CHECK(check_mesh(in, one.mesh, opt).area == 64 - 4);
+  CHECK(regions_of(one.mesh) == 2);
+  opt.hole_points = {Point2(2, 3)};
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "lies on curve 7"));
+  opt.hole_points = {Point2(9, 9)};
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "outside every loop"));
+  opt.hole_points.clear();
+  opt.box = pipeline::BoxMode::Force;
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "--all-faces"));
+}

@@ -36,4 +36,18 @@ std::optional<int> ray_crossings(const Point2& p, const Point2& dir, const Bezie
   return count;
 }
 
+bool point_on_curve(const Point2& p, const BezierCurve& c) {
+  std::vector<Rational> xb, yb;
+  for (const Point2& q : c.poles) {
+    xb.push_back(q.x - p.x);
+    yb.push_back(q.y - p.y);
+  }
+  const PowerPolynomial x = power_from_bernstein(xb), y = power_from_bernstein(yb);
+  if (x.empty() && y.empty()) return true;  // a constant curve at p
+  const PowerPolynomial g = polynomial_gcd(x, y);
+  if (g.empty()) return false;
+  if (g.size() == 1) return false;  // a nonzero constant: no common root
+  return count_roots(g, Rational(0), Rational(1)) > 0 || sign_of(evaluate_power(g, Rational(0))) == 0;
+}
+
 }  // namespace certmesh

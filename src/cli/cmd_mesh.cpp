@@ -25,11 +25,15 @@ namespace {
 const char* kUsage =
     "usage: certmesh mesh IN.json -o OUT.json|OUT.msh|OUT.vtu [-o ...] [--msh-version 2] [--vtk-lagrange] [--mu 5] [--rho 0.5] [--order N]\n"
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
-    "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box] [--quiet]\n"
+    "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
+    "         [--all-faces] [--hole X,Y ...] [--quiet]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
     "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu away from corners sharper\n"
     "than phi. -o - writes the exact JSON to stdout. Exit: 0 done, 2 bad input, 3 limit.\n"
-    "IN may be an SVG drawing (IN.svg); --arcs-to-cubics approximates its arcs and circles.\n";
+    "IN may be an SVG drawing (IN.svg); --arcs-to-cubics approximates its arcs and circles.\n"
+    "The domain: faces behind an odd number of loops (nesting gives holes); --all-faces meshes\n"
+    "every face inside the loops (inclusions become regions); --hole X,Y makes the face\n"
+    "holding (X, Y) a hole (repeatable).\n";
 
 std::string dec(const std::optional<Rational>& r) { return r ? to_decimal(*r, 6) : std::string("none"); }
 
@@ -129,8 +133,8 @@ int run(const std::vector<std::string>& argv) {
   return run_guarded("mesh", kUsage, [&]() -> int {
     const Args args(argv,
                     {"-o", "--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer", "--tan-phi-linear",
-                     "--lambda", "--max-elements", "--max-bisections", "--stats", "--msh-version"},
-                    {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics", "--vtk-lagrange"});
+                     "--lambda", "--max-elements", "--max-bisections", "--stats", "--msh-version", "--hole"},
+                    {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics", "--vtk-lagrange", "--all-faces"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -163,6 +167,16 @@ int run(const std::vector<std::string>& argv) {
     opt.box = args.flag("--box") ? pipeline::BoxMode::Force
               : args.flag("--no-box") ? pipeline::BoxMode::Refuse
                                       : pipeline::BoxMode::Auto;
+    opt.all_faces = args.flag("--all-faces");
+    for (const std::string& h : args.all("--hole")) {
+      const std::size_t comma = h.find(',');
+      if (comma == std::string::npos) throw UsageError("--hole needs X,Y, got '" + h + "'");
+      try {
+        opt.hole_points.emplace_back(parse_rational(h.substr(0, comma)), parse_rational(h.substr(comma + 1)));
+      } catch (const std::exception& e) {
+        throw UsageError("--hole " + h + ": " + e.what());
+      }
+    }
     const bool quiet = args.flag("--quiet");
     if (!quiet) opt.progress = [](const std::string& s) { std::cerr << "  .. " << s << '\n'; };
 

@@ -5,6 +5,8 @@
 #include "certmesh/bezier/curve_ray.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
 
 #include <deque>
 #include <map>
@@ -30,11 +32,22 @@ class FaceFinder {
   explicit FaceFinder(const CurveNetwork& net) : net_(net) {}
 
   // Faces and their domain flags; then side[c] for every curve of the network.
-  DomainSides run() {
+  DomainSides run(const FaceRules& rules) {
     trace_cycles();
     find_components();
     face_ = faces_of_cycles();
     domain_ = face_depths_odd();
+    if (rules.all_faces)
+      for (std::size_t f = 1; f < domain_.size(); ++f) domain_[f] = true;
+    for (const Point2& h : rules.hole_points) {
+      const std::string where = "hole point (" + to_decimal(h.x, 8) + ", " + to_decimal(h.y, 8) + ")";
+      for (std::size_t c = 0; c < net_.curves.size(); ++c)
+        if (point_on_curve(h, net_.curves[c].curve))
+          throw InputError(rules.source + ": " + where + " lies on " + net_.describe(c));
+      const std::size_t f = face_at(h).first;
+      if (f == 0) throw InputError(rules.source + ": " + where + " lies outside every loop");
+      domain_[f] = false;
+    }
     DomainSides out;
     out.side.resize(net_.curves.size());
     for (std::size_t c = 0; c < net_.curves.size(); ++c)
@@ -249,7 +262,8 @@ std::vector<bool> loop_curves(const CurveInput& input) {
   return alive;
 }
 
-DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<bool>& loop_input) {
+DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<bool>& loop_input,
+                                  const FaceRules& rules) {
   CurveNetwork loops;
   loops.order = net.order;
   std::vector<std::size_t> in_loops(net.curves.size(), kNone);
@@ -261,7 +275,7 @@ DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<boo
   }
   loops.rebuild_joints();
   FaceFinder faces(loops);
-  const DomainSides of_loops = faces.run();
+  const DomainSides of_loops = faces.run(rules);
   DomainSides out;
   out.bounded_faces = of_loops.bounded_faces;
   out.side.resize(net.curves.size());

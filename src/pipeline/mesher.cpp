@@ -57,14 +57,18 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   st.box_mode = options.box == BoxMode::Force || !loops;
   DomainSides sides;
   if (!st.box_mode) {
-    sides = classify_domain_sides(net, loop_input);
+    sides = classify_domain_sides(net, loop_input, FaceRules{options.all_faces, options.hole_points, input.source_name});
     if (sides.unenclosed > 0 && options.box == BoxMode::Auto) {
       // "curves not enclosed by any loop get a padded bounding box"
       progress(std::to_string(sides.unenclosed) + " curve pieces are enclosed by no loop");
       st.box_mode = true;
     }
   }
-  if (st.box_mode) sides = all_sides_domain(net);
+  if (st.box_mode) {
+    if (!options.hole_points.empty() || options.all_faces)
+      throw InputError(input.source_name + ": --hole and --all-faces need loops that bound the domain, not the padded box");
+    sides = all_sides_domain(net);
+  }
   progress("validated " + std::to_string(input.curves.size()) + " curves" +
            (st.box_mode ? "; meshing a padded bounding box" : "; meshing the closed domain"));
 

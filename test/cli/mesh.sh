@@ -80,3 +80,9 @@ grep -q "steps 1-2" "$tmp/lim.failure.svg" || fail "limit: the picture does not 
 # the meshes agree except for the provenance (input name and hash)
 grep -v '"input' "$tmp/rerun.json" > "$tmp/a.txt"; grep -v '"input' "$tmp/orig.json" > "$tmp/b.txt"
 cmp -s "$tmp/a.txt" "$tmp/b.txt" || fail "limit: the re-run dump does not give the same mesh"
+
+# inclusions: --all-faces meshes the inner loops as regions; a hole point on a curve is refused
+"$bin" mesh "$data/domains/notched_disc.json" -o "$tmp/incl.json" --all-faces --quiet || fail "--all-faces: exit $?"
+"$bin" verify "$tmp/incl.json" --curves "$data/domains/notched_disc.json" > /dev/null || fail "--all-faces: verify failed"
+"$bin" mesh "$data/domains/disc4.json" -o "$tmp/h.json" --hole 1,0 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 2 ] && grep -q "hole point (1, 0) lies on curve" "$tmp/err.txt" || fail "--hole on a curve: exit $rc, $(cat "$tmp/err.txt")"

@@ -20,4 +20,7 @@ namespace certmesh {
 // (including p on c). dir must be nonzero.
 std::optional<int> ray_crossings(const Point2& p, const Point2& dir, const BezierCurve& c);
 
+// p lies on c: x(t) - p.x and y(t) - p.y have a common root in [0, 1] (exact, gcd + Sturm).
+bool point_on_curve(const Point2& p, const BezierCurve& c);
+
 }  // namespace certmesh

@@ -19,6 +19,8 @@
 // feature lines). Depth = fewest loop curves crossed from the unbounded face; odd depths
 // are the domain: nesting gives holes (and islands in holes), and curves that cut a face
 // of a loop into pieces (network6, a square's diagonals) make regions of equal depth.
+// Rules that override the parity (FEM inclusions, explicit holes like Triangle's): every
+// bounded face domain (all_faces), and the faces holding given hole points not domain.
 // In box mode every side is domain.
 #pragma once
 
@@ -27,6 +29,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace certmesh::pipeline {
@@ -48,8 +51,15 @@ DomainSides all_sides_domain(const CurveNetwork& net);
 // Per input curve: it lies on a cycle of the input curves (before any splitting).
 std::vector<bool> loop_curves(const CurveInput& input);
 
+struct FaceRules {
+  bool all_faces = false;
+  std::vector<Point2> hole_points;  // InputError when one lies on a curve or outside every loop
+  std::string source;               // names the input in messages
+};
+
 // Loop mode. The curves must be valid (validate.hpp): no intersections; zero angles at
 // joints are fine (the order of tangent ends is decided in network.hpp).
-DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<bool>& loop_input);
+DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<bool>& loop_input,
+                                  const FaceRules& rules = {});
 
 }  // namespace certmesh::pipeline

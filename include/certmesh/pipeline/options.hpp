@@ -8,12 +8,14 @@
 #pragma once
 
 #include "certmesh/exact/number.hpp"
+#include "certmesh/geom/point.hpp"
 
 #include <algorithm>
 #include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace certmesh::pipeline {
 
@@ -36,6 +38,11 @@ struct MeshOptions {
   std::size_t max_elements = 5'000'000;
   std::size_t max_bisections = 1'000'000;
   BoxMode box = BoxMode::Auto;
+  // Which faces of the loop curves are domain (domain_sides.hpp): by default those behind an
+  // odd number of loop curves; all_faces makes every bounded face domain (inclusions become
+  // regions); a hole point makes the face holding it a hole.
+  bool all_faces = false;
+  std::vector<Point2> hole_points;
   // Receives progress lines ("step 2: 120 envelopes, 3 violations"); may be empty.
   std::function<void(const std::string&)> progress;
 };
