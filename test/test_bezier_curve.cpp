@@ -835,3 +835,13 @@ TEST_CASE("tangent joints: bending order and a certified neighbourhood where the
   // equal bending: no certificate
   CHECK_FALSE(separate_at_tangent_start(parabola(1), elevate(parabola(1), 3)).has_value());
 }
+
+TEST_CASE("point on curve: exact, also at end points and non-dyadic parameters") {
+  const BezierCurve parabola(std::vector<Point2>{Point2(-1, 1), Point2(0, -1), Point2(1, 1)});
+  CHECK(point_on_curve(Point2(0, 0), parabola));
+  CHECK(point_on_curve(Point2(-1, 1), parabola));                       // an end point
+  CHECK(point_on_curve(Point2(Rational(1, 3), Rational(1, 9)), parabola));  // t = 2/3
+  CHECK_FALSE(point_on_curve(Point2(Rational(1, 3), Rational(1, 8)), parabola));
+  CHECK_FALSE(point_on_curve(Point2(2, 4), parabola));                  // on y = x^2, beyond t = 1
+  CHECK(point_on_curve(Point2(Rational(1, 3), Rational(1, 9)), elevate(parabola, 5)));
+}
