@@ -642,3 +642,27 @@ TEST_CASE("inclusions and explicit holes: --all-faces and --hole") {
   opt.box = pipeline::BoxMode::Force;
   CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "--all-faces"));
 }
+
+TEST_CASE("loop curves: cycles of the input; dangling chains and bridges are feature curves") {
+  CurveInput in;
+  in.source_name = "dumbbell";
+  add_polygon(in, {{0, 0}, {2, 0}, {2, 2}, {0, 2}});  // 0-3
+  add_polygon(in, {{4, 0}, {6, 0}, {6, 2}, {4, 2}});  // 4-7
+  in.curves.push_back(segment(8, 2, 2, 3, 3));         // a bridge of two pieces
+  in.curves.push_back(segment(9, 3, 3, 4, 2));
+  in.curves.push_back(segment(10, 6, 2, 7, 3));        // a dangling tail
+  in.curves.push_back({11, BezierCurve(std::vector<Point2>{Point2(0, 0), Point2(-1, 1), Point2(0, 2)}), 0});  // parallel to 3
+  const std::vector<bool> loops = pipeline::loop_curves(in);
+  for (std::size_t c = 0; c < 8; ++c) CHECK(loops[c]);
+  CHECK_FALSE(loops[8]);
+  CHECK_FALSE(loops[9]);
+  CHECK_FALSE(loops[10]);
+  CHECK(loops[11]);  // with curve 3 it bounds a lens
+  // the bridge and the tail are enclosed by no loop: the padded box is meshed
+  pipeline::MeshOptions opt;
+  const auto r = pipeline::mesh_curves(in, opt);
+  CHECK(r.stats.box_mode);
+  CHECK(check_mesh(in, r.mesh, opt).covered_sides == 2 * in.curves.size());
+  opt.box = pipeline::BoxMode::Refuse;  // the loops alone: the bridge is named
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "curve 8 (curve_id 8)"));
+}

@@ -227,7 +227,9 @@ DomainSides all_sides_domain(const CurveNetwork& net) {
 }
 
 std::vector<bool> loop_curves(const CurveInput& input) {
-  // vertices: distinct end points; edges: curves (a closed curve is a loop at one vertex)
+  // vertices: distinct end points; edges: curves (a closed curve is a loop at one vertex).
+  // A curve is on a cycle iff it is not a bridge: Tarjan's low-link, iteratively, by edge
+  // so that parallel curves (two curves between the same points) form a cycle.
   std::map<Point2, std::size_t> vertex;
   std::vector<std::array<std::size_t, 2>> ends;
   for (const InputCurve& c : input.curves) {
@@ -239,27 +241,43 @@ std::vector<bool> loop_curves(const CurveInput& input) {
     ends.push_back(e);
   }
   std::vector<std::vector<std::size_t>> incident(vertex.size());
-  std::vector<std::size_t> degree(vertex.size(), 0);
-  for (std::size_t c = 0; c < ends.size(); ++c)
-    for (std::size_t v : ends[c]) {
-      incident[v].push_back(c);
-      ++degree[v];
-    }
-  std::vector<bool> alive(ends.size(), true);
-  std::deque<std::size_t> leaves;
-  for (std::size_t v = 0; v < degree.size(); ++v)
-    if (degree[v] == 1) leaves.push_back(v);
-  while (!leaves.empty()) {
-    const std::size_t v = leaves.front();
-    leaves.pop_front();
-    for (std::size_t c : incident[v]) {
-      if (!alive[c]) continue;
-      alive[c] = false;
-      for (std::size_t w : ends[c])
-        if (--degree[w] == 1) leaves.push_back(w);
+  for (std::size_t c = 0; c < ends.size(); ++c) {
+    incident[ends[c][0]].push_back(c);
+    if (ends[c][1] != ends[c][0]) incident[ends[c][1]].push_back(c);
+  }
+  std::vector<bool> on_cycle(ends.size(), true);
+  std::vector<std::size_t> order(vertex.size(), kNone), low(vertex.size(), 0);
+  std::size_t clock = 0;
+  struct Frame {
+    std::size_t v, via, next;  // vertex, edge it was reached by, next incident index
+  };
+  for (std::size_t root = 0; root < vertex.size(); ++root) {
+    if (order[root] != kNone) continue;
+    std::vector<Frame> stack{{root, kNone, 0}};
+    order[root] = low[root] = clock++;
+    while (!stack.empty()) {
+      Frame& f = stack.back();
+      if (f.next < incident[f.v].size()) {
+        const std::size_t e = incident[f.v][f.next++];
+        if (e == f.via) continue;
+        const std::size_t w = ends[e][0] == f.v ? ends[e][1] : ends[e][0];
+        if (order[w] == kNone) {
+          order[w] = low[w] = clock++;
+          stack.push_back({w, e, 0});
+        } else {
+          low[f.v] = std::min(low[f.v], order[w]);
+        }
+        continue;
+      }
+      const Frame done = f;
+      stack.pop_back();
+      if (stack.empty()) break;
+      Frame& parent = stack.back();
+      low[parent.v] = std::min(low[parent.v], low[done.v]);
+      if (low[done.v] > order[parent.v]) on_cycle[done.via] = false;  // a bridge
     }
   }
-  return alive;
+  return on_cycle;
 }
 
 DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<bool>& loop_input,

@@ -8,6 +8,7 @@
 #include "certmesh/pipeline/validate.hpp"
 
 #include <chrono>
+#include <map>
 #include <algorithm>
 
 namespace certmesh::pipeline {
@@ -115,16 +116,27 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
   st.zero_angles = zero_angles.size();
   st.bounded_faces = sides.bounded_faces;
   // A curve with the exterior on both sides (in a hole, or outside with --no-box) would
-  // silently vanish from the mesh: refuse it, naming it.
-  std::string outside;
+  // silently vanish from the mesh: refuse it, naming the input curves (whole or partly).
+  std::map<std::size_t, std::pair<std::size_t, std::size_t>> pieces_outside;  // input -> (outside, all)
   for (std::size_t c = 0; c < sides.side.size(); ++c) {
-    if (sides.side[c][0] || sides.side[c][1]) continue;
-    if (++st.curves_outside <= 3) outside += (outside.empty() ? "" : ", ") + net.describe(c);
+    auto& [out, all] = pieces_outside[net.curves[c].input_index];
+    ++all;
+    if (!sides.side[c][0] && !sides.side[c][1]) ++out, ++st.curves_outside;
   }
-  if (st.curves_outside > 0)
-    throw InputError(input.source_name + ": " + outside + (st.curves_outside > 3 ? " and others" : "") +
-                     (st.curves_outside == 1 ? " lies" : " lie") + " outside the domain (in a hole, or outside every loop with --no-box): nothing"
-                     " to mesh there; remove them, or mesh the padded box (--box)");
+  std::string outside;
+  std::size_t named = 0;
+  for (const auto& [input_index, count] : pieces_outside) {
+    if (count.first == 0) continue;
+    if (++named > 3) continue;
+    outside += std::string(outside.empty() ? "" : ", ") + "curve " + std::to_string(input_index) + " (curve_id " +
+               std::to_string(input.curves[input_index].id) + (count.first < count.second ? ", partly)" : ")");
+  }
+  if (named > 0)
+    throw InputError(input.source_name + ": " + outside + (named > 3 ? " and others" : "") +
+                     (named == 1 ? " lies" : " lie") + " outside the domain (" +
+                     (options.box == BoxMode::Refuse ? "in a hole, or outside every loop with --no-box"
+                                                     : "in a hole") +
+                     "): nothing to mesh there; remove them, or mesh the padded box (--box)");
   st.exterior_sides = sides.exterior_sides;
   try {
     envelope_and_assemble(sides, sides);

@@ -13,7 +13,7 @@
 //                                             cycle of another component containing one of its
 // joints (exact ray parity, bezier/curve_ray.hpp), or in the unbounded face.
 // Only loop curves bound faces: input curves that lie on a cycle of the input (curves
-// joined at equal end points; dangling chains are pruned). The others are feature curves:
+// joined at equal end points; dangling chains and bridges between loops are not). The others are feature curves:
 // they lie inside one face (located by a point in their middle) and separate regions of the
 // mesh, but never make a hole, also when crossings split them into cycles (a grid of
 // feature lines). Depth = fewest loop curves crossed from the unbounded face; odd depths
