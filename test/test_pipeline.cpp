@@ -57,7 +57,10 @@ struct CheckReport {
 };
 
 // All the properties of issue 4's "What must hold", checked independently of the mesher.
-CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipeline::MeshOptions& opt) {
+// partial_sides: a side may border the domain only in part (a side that another polygon
+// touches along a piece of it); then every curve must still be covered by its two sides.
+CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipeline::MeshOptions& opt,
+                       bool partial_sides = false) {
   CheckReport rep;
   rep.elements = m.triangles.size();
   REQUIRE(rep.elements > 0);
@@ -104,12 +107,26 @@ CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipeline::Mesh
     ++rep.curve_edges;
   }
   // every side that borders the domain anywhere is covered over all of [0, 1]
+  std::map<std::size_t, std::vector<std::pair<Rational, Rational>>> either_side;
   for (auto& [key, iv] : covered) {
     CAPTURE(key.first);
     std::sort(iv.begin(), iv.end());
     Rational reach = 0;
     for (const auto& [a, b] : iv) {
-      CHECK(a == reach);  // no gaps, no double cover
+      if (partial_sides) CHECK(a >= reach);  // no double cover
+      else CHECK(a == reach);                 // no gaps, no double cover
+      reach = std::max(reach, b);
+      either_side[key.first].push_back({a, b});
+    }
+    if (!partial_sides) CHECK(reach == 1);
+  }
+  for (std::size_t c = 0; c < in.curves.size(); ++c) CHECK(either_side.count(c) == 1);  // none left out
+  for (auto& [curve, iv] : either_side) {
+    CAPTURE(curve);
+    std::sort(iv.begin(), iv.end());
+    Rational reach = 0;
+    for (const auto& [a, b] : iv) {
+      CHECK(a <= reach);
       reach = std::max(reach, b);
     }
     CHECK(reach == 1);
@@ -285,6 +302,12 @@ TEST_CASE("quality parameters: mu in {4, 10, 50}, rho in {0, 0.7}, order up to 5
 }
 
 namespace {
+
+std::size_t regions_of(const Mesh& m) {
+  std::set<int> r;
+  for (const MeshElement& e : m.triangles) r.insert(e.region);
+  return r.size();
+}
 
 InputCurve segment(long long id, Rational x0, Rational y0, Rational x1, Rational y1) {
   return InputCurve{id, BezierCurve(std::vector<Point2>{Point2(x0, y0), Point2(x1, y1)}), 0};
@@ -547,11 +570,6 @@ TEST_CASE("separate angles (Fig. 26): outer and linear-mesh angles; the MIPS bou
 
 TEST_CASE("what is a hole: nesting of loops, not touching; feature curves never make one") {
   pipeline::MeshOptions opt;
-  auto regions_of = [](const Mesh& m) {
-    std::set<int> r;
-    for (const MeshElement& e : m.triangles) r.insert(e.region);
-    return r.size();
-  };
   {  // a grid of crossing feature lines inside a square: 16 cells and the ring, no hole
     CurveInput in;
     in.source_name = "feature grid";
@@ -616,11 +634,6 @@ TEST_CASE("inclusions and explicit holes: --all-faces and --hole") {
   add_polygon(in, {{0, 0}, {8, 0}, {8, 8}, {0, 8}});
   add_polygon(in, {{2, 2}, {4, 2}, {4, 4}, {2, 4}});
   add_polygon(in, {{5, 5}, {7, 5}, {7, 7}, {5, 7}});
-  auto regions_of = [](const Mesh& m) {
-    std::set<int> r;
-    for (const MeshElement& e : m.triangles) r.insert(e.region);
-    return r.size();
-  };
   pipeline::MeshOptions opt;
   const auto parity = pipeline::mesh_curves(in, opt);
   CHECK(check_mesh(in, parity.mesh, opt).area == 64 - 4 - 4);  // nesting: two holes
@@ -665,4 +678,32 @@ TEST_CASE("loop curves: cycles of the input; dangling chains and bridges are fea
   CHECK(check_mesh(in, r.mesh, opt).covered_sides == 2 * in.curves.size());
   opt.box = pipeline::BoxMode::Refuse;  // the loops alone: the bridge is named
   CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "curve 8 (curve_id 8)"));
+}
+
+TEST_CASE("adjacent polygons listing their common side twice: split, merged, both covered") {
+  pipeline::MeshOptions opt;
+  {  // the common side listed once per square, in opposite directions
+    CurveInput in;
+    in.source_name = "two squares";
+    add_polygon(in, {{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+    add_polygon(in, {{4, 0}, {8, 0}, {8, 4}, {4, 4}});
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(r.stats.merged_duplicates == 1);
+    const CheckReport rep = check_mesh(in, r.mesh, opt);  // every input curve covered
+    CHECK(rep.area == 32);
+    CHECK(regions_of(r.mesh) == 2);
+    CHECK(rep.covered_sides == 6 + 2 * 2);  // outer sides from inside; both copies of the common one from both
+  }
+  {  // a small square against the middle of a side: that side is cut at (4, 1) and (4, 3)
+    CurveInput in;
+    in.source_name = "partial";
+    add_polygon(in, {{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+    add_polygon(in, {{4, 1}, {6, 1}, {6, 3}, {4, 3}});
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(r.stats.split_points == 2);
+    CHECK(r.stats.merged_duplicates == 1);
+    const CheckReport rep = check_mesh(in, r.mesh, opt, true);  // x = 4 borders the small square in part
+    CHECK(rep.area == 16 + 4);
+    CHECK(regions_of(r.mesh) == 2);
+  }
 }

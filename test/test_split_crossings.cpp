@@ -85,6 +85,18 @@ std::size_t brute_force_split_points(const CurveInput& in) {
     for (std::size_t j = i + 1; j < in.curves.size(); ++j) {
       const BezierCurve& a = in.curves[i].curve;
       const BezierCurve& b = in.curves[j].curve;
+      if (segment_relation(a.front(), a.back(), b.front(), b.back()) == SegmentRelation::Overlapping) {
+        // collinear: the end points of each strictly inside the other
+        auto inside = [](const BezierCurve& c, const Point2& q) {
+          const Rational t = dot(q - c.front(), c.back() - c.front()) / squared_length(c.back() - c.front());
+          return t > 0 && t < 1;
+        };
+        for (const Point2& q : {b.front(), b.back()})
+          if (inside(a, q)) pts.insert(q);
+        for (const Point2& q : {a.front(), a.back()})
+          if (inside(b, q)) pts.insert(q);
+        continue;
+      }
       const auto p = segment_intersection_point(a.front(), a.back(), b.front(), b.back());
       if (!p) continue;
       const bool end_of_a = *p == a.front() || *p == a.back();
@@ -192,7 +204,7 @@ TEST_CASE("a crossing at a non-dyadic parameter, also with curves elevated to or
   }
 }
 
-TEST_CASE("not split: uneven collinear poles, overlaps, straight against curved") {
+TEST_CASE("not split: uneven collinear poles, straight against curved; overlaps are split") {
   SUBCASE("uneven collinear poles") {
     CurveInput in;
     add(in, {Point2(0, 0), Point2(1, 0), Point2(4, 0)});
@@ -204,13 +216,23 @@ TEST_CASE("not split: uneven collinear poles, overlaps, straight against curved"
     CHECK(contains(msg, "curve_id 100"));
     CHECK(contains(msg, "curve_id 101"));
   }
-  SUBCASE("collinear overlap") {
+  SUBCASE("collinear overlap: cut at each other's ends, the common part merged") {
     CurveInput in;
     add_line(in, 0, 0, 2, 0);
     add_line(in, 1, 0, 3, 0);
     CurveNetwork net = build_network(in, 0);
-    CHECK(split_straight_crossings(net) == 0);
-    CHECK(contains(input_error_of([&] { validate_network(net, "overlap"); }), "overlap"));
+    CHECK(split_straight_crossings(net) == 2);  // at (1, 0) and (2, 0)
+    CHECK(net.curves.size() == 4);
+    CHECK(merge_duplicate_curves(net) == 1);
+    REQUIRE(net.curves.size() == 3);
+    // the common piece [1, 2] is input 0 over [1/2, 1] and input 1 over [0, 1/2]
+    const NetworkCurve& common = net.curves[1];
+    CHECK(common.input_index == 0);
+    REQUIRE(common.aliases.size() == 1);
+    CHECK(common.aliases[0].input_index == 1);
+    CHECK(common.aliases[0].input_t_start == 0);
+    CHECK(common.aliases[0].input_t_end == Rational(1, 2));
+    validate_network(net, "overlap");
   }
   SUBCASE("straight crossing curved") {
     CurveInput in;

@@ -74,7 +74,7 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
   std::ostringstream o;
   o << "certmesh mesh " << in << ": order " << r.mesh.order << (s.box_mode ? ", padded box" : ", closed domain") << '\n'
     << "  curves " << s.input_curves << " (network " << s.network_curves << ", joints " << s.joints
-    << ", virtual bisectors " << e.virtual_curves << ", crossings split " << s.split_points << ")\n"
+    << ", virtual bisectors " << e.virtual_curves << ", crossings split " << s.split_points << ", duplicates merged " << s.merged_duplicates << ")\n"
     << "  faces " << s.bounded_faces << " bounded; curve sides outside the domain (no envelope) " << s.exterior_sides
     << (s.both_sides_fallback ? " (fallback: both sides enveloped)" : "") << "; zero angles outside " << s.zero_angles
     << "; curves outside the domain " << s.curves_outside
@@ -106,7 +106,7 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << ", \"box_mode\": " << (s.box_mode ? "true" : "false") << ",\n"
       << " \"curves\": " << s.input_curves << ", \"network_curves\": " << s.network_curves
       << ", \"joints\": " << s.joints << ", \"virtual_bisectors\": " << e.virtual_curves
-      << ", \"split_points\": " << s.split_points << ",\n"
+      << ", \"split_points\": " << s.split_points << ", \"merged_duplicates\": " << s.merged_duplicates << ",\n"
       << " \"bounded_faces\": " << s.bounded_faces << ", \"exterior_sides\": " << s.exterior_sides
       << ", \"both_sides_fallback\": " << (s.both_sides_fallback ? "true" : "false")
       << ", \"zero_angles\": " << s.zero_angles << ", \"curves_outside\": " << s.curves_outside << ",\n"

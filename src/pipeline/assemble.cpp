@@ -288,10 +288,11 @@ class Assembler {
     return env;
   }
 
-  Rational input_parameter(const EdgeOnCurve& oc, const Rational& sigma) const {
-    const NetworkCurve& nc = net_.curves[oc.curve];
+  // The parameter on an input curve that runs from t_start to t_end along the network curve.
+  static Rational input_parameter(const EdgeOnCurve& oc, const Rational& sigma, const Rational& t_start,
+                                  const Rational& t_end) {
     const Rational s = oc.s_from + sigma * (oc.s_to - oc.s_from);
-    return nc.input_t0 + s * (nc.input_t1 - nc.input_t0);
+    return t_start + s * (t_end - t_start);
   }
 
   Mesh warp() {
@@ -352,13 +353,19 @@ class Assembler {
             const Point2& y = p[(k + 1) % 3];
             if (orient2d(a, b, x) != 0 || orient2d(a, b, y) != 0) continue;
             const Rational len2 = squared_length(b - a);
-            CurveEdge ce;
-            ce.curve = net_.curves[oc->curve].input_index;
-            ce.t0 = input_parameter(*oc, dot(x - a, b - a) / len2);
-            ce.t1 = input_parameter(*oc, dot(y - a, b - a) / len2);
-            ce.triangle = mesh.triangles.size();
-            ce.edge = k;
-            mesh.curve_edges.push_back(std::move(ce));
+            const Rational sx = dot(x - a, b - a) / len2, sy = dot(y - a, b - a) / len2;
+            const NetworkCurve& nc = net_.curves[oc->curve];
+            auto emit = [&](std::size_t input_index, const Rational& t_start, const Rational& t_end) {
+              CurveEdge ce;
+              ce.curve = input_index;
+              ce.t0 = input_parameter(*oc, sx, t_start, t_end);
+              ce.t1 = input_parameter(*oc, sy, t_start, t_end);
+              ce.triangle = mesh.triangles.size();
+              ce.edge = k;
+              mesh.curve_edges.push_back(std::move(ce));
+            };
+            emit(nc.input_index, nc.input_t0, nc.input_t1);
+            for (const CurveAlias& al : nc.aliases) emit(al.input_index, al.input_t_start, al.input_t_end);
           }
         }
       }

@@ -186,7 +186,7 @@ class Builder {
             clear = x.kind == IntersectionKind::Disjoint || x.kind == IntersectionKind::MeetAtSharedEndpoints;
           }
           if (clear) {
-            added.push_back({std::move(seg), kNone, Rational(0), Rational(1), -1, true});
+            added.push_back({std::move(seg), kNone, Rational(0), Rational(1), -1, true, {}});
             break;
           }
           scale /= 2;

@@ -47,6 +47,7 @@ MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
 
   CurveNetwork net = build_network(input, options.order);
   st.split_points = split_straight_crossings(net);
+  st.merged_duplicates = merge_duplicate_curves(net);
   const std::vector<ZeroAngle> zero_angles = validate_network(net, input.source_name);
   st.input_curves = input.curves.size();
   st.ms_validate = ms_since(start);

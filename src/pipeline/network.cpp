@@ -103,10 +103,10 @@ CurveNetwork build_network(const CurveInput& input, int order) {
     if (elevated.front() == elevated.back()) {
       // A closed curve has no base line (Def. 3.2): split it into two halves.
       auto [a, b] = split(elevated, Rational(1, 2));
-      net.curves.push_back({std::move(a), i, Rational(0), Rational(1, 2), in.id, false});
-      net.curves.push_back({std::move(b), i, Rational(1, 2), Rational(1), in.id, false});
+      net.curves.push_back({std::move(a), i, Rational(0), Rational(1, 2), in.id, false, {}});
+      net.curves.push_back({std::move(b), i, Rational(1, 2), Rational(1), in.id, false, {}});
     } else {
-      net.curves.push_back({std::move(elevated), i, Rational(0), Rational(1), in.id, false});
+      net.curves.push_back({std::move(elevated), i, Rational(0), Rational(1), in.id, false, {}});
     }
   }
   net.rebuild_joints();

@@ -7,6 +7,7 @@
 #include "certmesh/geom/segment.hpp"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 #include <set>
 
@@ -25,11 +26,13 @@ struct SplitRecorder {
   std::vector<std::vector<Rational>> params;  // per curve, unsorted
   std::set<Point2> points;
 
-  // p lies on curve i; record it when it is interior to that curve.
+  // p lies on the line of curve i; record it when it is interior to that curve.
   void add_if_interior(std::size_t i, const Point2& p) {
     const BezierCurve& c = net.curves[i].curve;
     if (p == c.front() || p == c.back()) return;
-    params[i].push_back(parameter_on(c, p));
+    const Rational t = parameter_on(c, p);
+    if (t <= 0 || t >= 1) return;
+    params[i].push_back(t);
     points.insert(p);
   }
 
@@ -37,6 +40,13 @@ struct SplitRecorder {
     const BezierCurve& a = net.curves[i].curve;
     const BezierCurve& b = net.curves[j].curve;
     const SegmentRelation rel = segment_relation(a.front(), a.back(), b.front(), b.back());
+    if (rel == SegmentRelation::Overlapping) {  // collinear: cut each at the other's ends
+      add_if_interior(i, b.front());
+      add_if_interior(i, b.back());
+      add_if_interior(j, a.front());
+      add_if_interior(j, a.back());
+      return;
+    }
     if (rel != SegmentRelation::Crossing && rel != SegmentRelation::TouchAtEndpoint) return;
     const auto p = segment_intersection_point(a.front(), a.back(), b.front(), b.back());
     if (!p) return;
@@ -132,6 +142,32 @@ std::size_t split_straight_crossings(CurveNetwork& net) {
   net.curves = std::move(curves);
   net.rebuild_joints();
   return rec.points.size();
+}
+
+std::size_t merge_duplicate_curves(CurveNetwork& net) {
+  std::map<std::vector<Point2>, std::size_t> first;  // poles, in the smaller of both directions
+  std::vector<NetworkCurve> kept;
+  std::size_t removed = 0;
+  for (NetworkCurve& nc : net.curves) {
+    std::vector<Point2> key = nc.curve.poles, back(key.rbegin(), key.rend());
+    const bool reversed = back < key;
+    if (reversed) key = back;
+    auto [it, fresh] = first.emplace(key, kept.size());
+    if (fresh) {
+      kept.push_back(std::move(nc));
+      continue;
+    }
+    NetworkCurve& same = kept[it->second];
+    const bool same_direction = same.curve.poles == nc.curve.poles;
+    same.aliases.push_back({nc.input_index, same_direction ? nc.input_t0 : nc.input_t1,
+                            same_direction ? nc.input_t1 : nc.input_t0});
+    for (const CurveAlias& a : nc.aliases)
+      same.aliases.push_back(same_direction ? a : CurveAlias{a.input_index, a.input_t_end, a.input_t_start});
+    ++removed;
+  }
+  net.curves = std::move(kept);  // the curves were moved into kept in any case
+  if (removed > 0) net.rebuild_joints();
+  return removed;
 }
 
 }  // namespace certmesh::pipeline

@@ -156,9 +156,11 @@ mesh_bad curve-id-huge     curve_id_huge.json 2 "curve_id_huge.json:1:" "curve 0
 mesh_bad duplicate-curve-ids duplicate_curve_ids.json 2 "curve 0" "curve 1" "curve_id 7"
 
 # ---------------------------------------------------------------- mesh: geometry (Sec. 3.1)
-mesh_bad duplicate-curves  duplicate_curves.json 2 "curve_id 10" "curve_id 12"
+# an exact duplicate (a side listed twice) is merged, both input curves covered (verify)
+mesh_good duplicate-curves  duplicate_curves.json
 mesh_bad overlap-subarc    overlap_subarc.json 2 "curve_id 20" "curve_id 21"
-mesh_bad overlap-lines     overlap_lines.json 2 "curve_id 20" "curve_id 21"
+# overlapping collinear Lines are cut at each other's ends and the common part merged
+mesh_good overlap-lines     overlap_lines.json
 mesh_bad curved-crossing   curved_crossing.json 2 "curve_id 30" "curve_id 31"
 mesh_bad t-contact         t_contact.json 2 "curve_id 40" "curve_id 41"
 mesh_bad loop-cubic        loop_cubic.json 2 "curve_id 50"

@@ -26,6 +26,7 @@ struct MeshStats {
   std::size_t exterior_sides = 0;  // curve sides outside the domain: no envelope built
   bool both_sides_fallback = false;  // domain-side envelopes failed the face check
   std::size_t zero_angles = 0;       // at joints, all outside the domain
+  std::size_t merged_duplicates = 0;  // network curves identical to another one (shared sides)
   std::size_t curves_outside = 0;    // network curves with the exterior on both sides: not meshed
   EnvelopeStats envelopes;
   AssembleStats assemble;

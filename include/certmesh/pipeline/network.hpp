@@ -31,12 +31,21 @@
 
 namespace certmesh::pipeline {
 
+// Another input curve that is exactly the same piece (a side listed by two adjacent
+// polygons): it runs from input_t_start at this curve's start to input_t_end at its end
+// (input_t_start > input_t_end when it runs the other way). Its curve_edges are emitted too.
+struct CurveAlias {
+  std::size_t input_index = 0;
+  Rational input_t_start, input_t_end;
+};
+
 struct NetworkCurve {
   BezierCurve curve;            // elevated to the network order
   std::size_t input_index = 0;  // index in the input array (the first half for split closed curves)
   Rational input_t0{0}, input_t1{1};  // this curve is input[input_index] on [input_t0, input_t1]
   long long id = 0;             // curve_id for messages
   bool is_virtual = false;
+  std::vector<CurveAlias> aliases;
 };
 
 struct CurveEnd {

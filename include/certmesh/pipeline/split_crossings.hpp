@@ -15,8 +15,10 @@
 //
 // Split: both curves at a proper crossing; at a T-junction only the curve touched in its
 // interior, also when the touching end belongs to a curved curve (an end point is rational).
-// Not split (left to validate_network, which reports them): collinear overlaps, and
-// crossings involving a curved curve (generally irrational).
+// Collinear overlaps are split at the end points inside the other segment, so that the
+// common part becomes two identical pieces, merged by merge_duplicate_curves. Not split
+// (left to validate_network, which reports them): crossings involving a curved curve
+// (generally irrational).
 // The pieces of a curve replace it in place, in parameter order; each keeps id and
 // input_index and gets the input range [t0 + s_k (t1 - t0), t0 + s_{k+1} (t1 - t0)].
 #pragma once
@@ -34,5 +36,11 @@ bool is_straight(const BezierCurve& c);
 // (bounding-box sweep, exact tests), then rebuilds the joints if anything changed.
 // Returns the number of distinct points at which some curve was split.
 std::size_t split_straight_crossings(CurveNetwork& net);
+
+// Collinear overlapping straight curves are first split at each other's end points (by
+// split_straight_crossings); then every network curve identical to an earlier one (same
+// poles, or the same reversed) is removed and recorded as an alias of it. Returns the
+// number removed.
+std::size_t merge_duplicate_curves(CurveNetwork& net);
 
 }  // namespace certmesh::pipeline
