@@ -44,9 +44,8 @@ bool point_on_curve(const Point2& p, const BezierCurve& c) {
   }
   const PowerPolynomial x = power_from_bernstein(xb), y = power_from_bernstein(yb);
   if (x.empty() && y.empty()) return true;  // a constant curve at p
-  const PowerPolynomial g = polynomial_gcd(x, y);
-  if (g.empty()) return false;
-  if (g.size() == 1) return false;  // a nonzero constant: no common root
+  const PowerPolynomial g = polynomial_gcd(x, y);  // monic; {} only when both are zero
+  if (g.size() == 1) return false;                  // no common root
   return count_roots(g, Rational(0), Rational(1)) > 0 || sign_of(evaluate_power(g, Rational(0))) == 0;
 }
 

@@ -1,6 +1,8 @@
 // Control width and control angle (Defs. 3.1/3.2) on exact directions.
 #include "certmesh/bezier/curve_shape.hpp"
 
+#include "certmesh/bezier/bernstein.hpp"
+
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/exact/error.hpp"
 
@@ -74,19 +76,14 @@ bool control_angle_at_most(const BezierCurve& c, const Rational& tan_theta) {
 Rational x_dy_integral(const BezierCurve& c) {
   const int n = c.degree();
   if (n < 1) return Rational(0);
-  auto binom = [](int a, int b) {
-    Integer r = 1;
-    for (int k = 1; k <= b; ++k) r = r * (a - b + k) / k;
-    return r;
-  };
   // x(t) = sum_i x_i B_i^n, y'(t) = n sum_j (y_(j+1) - y_j) B_j^(n-1), and
   // integral_0^1 B_i^n B_j^(n-1) dt = C(n,i) C(n-1,j) / (C(2n-1, i+j) 2n).
   Rational total = 0;
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const Rational dy = c.poles[j + 1].y - c.poles[j].y;
-      total += c.poles[i].x * dy * Rational(binom(n, i) * binom(n - 1, j)) / Rational(binom(2 * n - 1, i + j) * 2);
-    }
+  for (int j = 0; j < n; ++j) {
+    const Rational dy = c.poles[j + 1].y - c.poles[j].y;
+    for (int i = 0; i <= n; ++i)
+      total += c.poles[i].x * dy * Rational(binomial(n, i) * binomial(n - 1, j), binomial(2 * n - 1, i + j) * 2);
+  }
   return total;
 }
 
