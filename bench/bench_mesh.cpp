@@ -1,4 +1,4 @@
-// Benchmark of `certmesh mesh` (issue 4 "Speed"): per-step times of the whole pipeline on
+// Benchmark of `certmesh mesh`: per-step times of the whole pipeline on
 // example1 (mu = 5, rho = 1/2) and on seeded random 10-curve C0 domains (mu = 10), like the
 // paper's Table 2 (dataset A: random C0 domains). Prints one line per run; results are
 // recorded in bench/README.md. Usage: bench_mesh [PROJECT_ROOT] [RANDOM_DOMAINS] [HOLES] [NESTED]

@@ -1,4 +1,4 @@
-// bench/bench_pslg.cpp — Chew refinement of the wavy 1000-segment PSLG (issue 3 targets).
+// bench/bench_pslg.cpp — Chew refinement of the wavy 1000-segment PSLG.
 //
 //   usage: bench_pslg [IN.poly] [--fractions F1,F2,...]
 //     IN.poly     default test/data/pslg/wavy1000.poly (run from the project root)
@@ -10,7 +10,7 @@
 // the meaningful one on a shared machine), triangles, Steiner
 // points, largest coordinate bit length, peak RSS; and, when `triangle` is on PATH, the
 // triangle count and time of `triangle -pq28.6 [-aA]` on the same file (one to one).
-// Targets (issue 3): 28.6° < 0.5 s and <= 1.2x Triangle's triangles; ~465k triangles < 60 s,
+// Targets: 28.6° < 0.5 s and <= 1.2x Triangle's triangles; ~465k triangles < 60 s,
 // < 2 GiB.
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/tan_bounds.hpp"

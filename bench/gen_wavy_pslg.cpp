@@ -1,4 +1,4 @@
-// bench/gen_wavy_pslg.cpp — writes the benchmark PSLG of issue 3: a wavy closed outer loop
+// bench/gen_wavy_pslg.cpp — writes the benchmark PSLG of bench/README.md: a wavy closed outer loop
 // with four wavy hole loops, 1000 segments in all, coordinates as 4-decimal numbers.
 //
 //   usage: gen_wavy_pslg [OUT.poly]        (default: standard output)

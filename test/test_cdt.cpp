@@ -1,4 +1,4 @@
-// Tests of the exact constrained Delaunay triangulation (issue 3 sections 1 and 4).
+// Tests of the exact constrained Delaunay triangulation.
 #include <doctest/doctest.h>
 
 #include "certmesh/cdt/regions.hpp"

@@ -56,7 +56,7 @@ struct CheckReport {
   Rational area;
 };
 
-// All the properties of issue 4's "What must hold", checked independently of the mesher.
+// The properties every certified mesh must have, checked independently of the mesher.
 // partial_sides: a side may border the domain only in part (a side that another polygon
 // touches along a piece of it); then every curve must still be covered by its two sides.
 CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipeline::MeshOptions& opt,

@@ -1,4 +1,4 @@
-// Tests of Chew's second refinement on the exact CDT (issue 3 sections 2 and 4).
+// Tests of Chew's second refinement on the exact CDT.
 #include <doctest/doctest.h>
 
 #include "certmesh/cdt/refine.hpp"

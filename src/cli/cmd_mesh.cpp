@@ -3,7 +3,7 @@
 #include "command.hpp"
 #include "failure_dump.hpp"
 #include "guarded.hpp"
-#include "input_domain.hpp"  // .svg input (issue 5 §2)
+#include "input_domain.hpp"  // .svg input
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"

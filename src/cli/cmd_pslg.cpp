@@ -1,4 +1,4 @@
-// `certmesh pslg`: Triangle-compatible quality meshing of a .poly file (issue 3; paper
+// `certmesh pslg`: Triangle-compatible quality meshing of a .poly file (paper
 // Sec. 5.2 steps 2e and 3 on their own), for one-to-one comparison with `triangle -pq28.6`.
 #include "args.hpp"
 #include "command.hpp"

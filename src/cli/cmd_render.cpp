@@ -1,4 +1,4 @@
-// src/cli/cmd_render.cpp — `certmesh render`: an SVG picture of a mesh (issue 5 §4).
+// src/cli/cmd_render.cpp — `certmesh render`: an SVG picture of a mesh.
 //
 //   certmesh render MESH -o pic.svg [--color mips|sj|tag] [--envelopes] [--curves IN.json|IN.svg [--arcs-to-cubics]] [--depth D]
 //

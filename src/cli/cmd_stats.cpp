@@ -1,4 +1,4 @@
-// src/cli/cmd_stats.cpp — `certmesh stats`: quality histograms of a mesh (issue 5 §4), like
+// src/cli/cmd_stats.cpp — `certmesh stats`: quality histograms of a mesh, like
 // the paper's Figs. 16-17 (scaled Jacobian and MIPS, by element kind).
 //
 //   certmesh stats MESH [-o hist.svg] [--depth D]

@@ -1,5 +1,5 @@
 // src/cli/cmd_verify.cpp — `certmesh verify`: the reference oracle for anyone's high-order
-// triangle mesh (issue 5 §3).
+// triangle mesh.
 //
 //   certmesh verify MESH [--curves IN.json|IN.svg [--arcs-to-cubics]] [--rho R] [--mu M] [--depth D] [--json]
 //

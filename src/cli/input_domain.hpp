@@ -1,5 +1,5 @@
 // src/cli/input_domain.hpp — (internal to the CLI) the input of `certmesh mesh`: a curve JSON
-// file, or an SVG drawing when the name ends in .svg (io/svg_input.hpp, issue 5 §2).
+// file, or an SVG drawing when the name ends in .svg (io/svg_input.hpp).
 //
 // For SVG: the reader's notes (skipped elements, approximations) go to stderr; when arcs were
 // approximated (--arcs-to-cubics) the mesh's provenance says so ("options.svg_approximated"),

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI checks of `certmesh pslg` (issue 3): Triangle-compatible .poly in, .node/.ele/.poly out.
+# CLI checks of `certmesh pslg`: Triangle-compatible .poly in, .node/.ele/.poly out.
 # Args: certmesh-binary data-dir project-root. Exits non-zero when a check fails.
 #
 # The output files are checked by an independent exact checker (Python fractions, below):

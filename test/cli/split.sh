@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# test/cli/split.sh — `certmesh mesh` splits crossing straight segments (issue 4) and still
+# test/cli/split.sh — `certmesh mesh` splits crossing straight segments and still
 # refuses curved crossings. Args: certmesh-binary data-dir project-root.
 set -u
 bin=$1

@@ -1,5 +1,5 @@
 #!/bin/bash
-# CLI checks of `certmesh verify`, `render`, `stats` (issue 5 §3-4) and of SVG input to
+# CLI checks of `certmesh verify`, `render`, `stats` and of SVG input to
 # `certmesh mesh` (§2). Args: certmesh-binary data-dir project-root. Exit non-zero on failure.
 # Gmsh-made meshes are checked only when gmsh is installed (skipped with a message otherwise).
 set -u

@@ -1,6 +1,6 @@
 // certmesh/exact/tan_bounds.hpp — proven rational bounds on tan of an angle given in degrees.
 //
-// Users give angles in decimal degrees (`certmesh pslg --min-angle 28.6`, issue 3); the
+// Users give angles in decimal degrees (`certmesh pslg --min-angle 28.6`); the
 // mesher needs a rational t = tan(phi) on the safe side (DESIGN.md: angles are never
 // computed, all tests are "t * max dot <= doubled area"). Where the value is used decides
 // the side: a target angle needs t <= tan(deg) (the mesh then meets the user's angle), a

@@ -1,7 +1,7 @@
 // certmesh/io/gmsh_msh.hpp — Gmsh MSH files (ASCII 4.1, and 2.2 on request): writing our
 // meshes as Lagrange triangles and reading anyone's triangle meshes back exactly.
 //
-// Writing (issue 5): each element of order n = 1..6 becomes a Lagrange triangle, Gmsh
+// Writing: each element of order n = 1..6 becomes a Lagrange triangle, Gmsh
 // element type 2, 9, 21, 23, 25, 42 for n = 1..6, whose nodes are the values of the
 // Bézier map at the equispaced points (io/lagrange_triangle.hpp gives the order and the
 // sources it was looked up in). Bézier control points are never written as nodes: Gmsh

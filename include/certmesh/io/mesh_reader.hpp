@@ -1,5 +1,5 @@
 // certmesh/io/mesh_reader.hpp — read a higher-order triangle mesh in any format we know,
-// for `certmesh verify`, `render` and `stats` (issue 5 §3).
+// for `certmesh verify`, `render` and `stats`.
 //
 // The format is taken from the content, not the name: a file whose first non-blank byte is
 // '{' is our exact mesh JSON (io/mesh_json.hpp), one that starts with "$MeshFormat" is Gmsh

@@ -1,4 +1,4 @@
-// certmesh/io/svg_input.hpp — SVG drawings as input curves (issue 5 §2).
+// certmesh/io/svg_input.hpp — SVG drawings as input curves.
 //
 // What is read (everything exact: decimals of the file are read as written, "0.1" = 1/10):
 //   <path d>     M L H V C S Q T Z, absolute and relative, implicit repeats ("M 0 0 1 1"

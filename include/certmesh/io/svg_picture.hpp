@@ -1,4 +1,4 @@
-// certmesh/io/svg_picture.hpp — SVG pictures of meshes and of quality histograms (issue 5 §4).
+// certmesh/io/svg_picture.hpp — SVG pictures of meshes and of quality histograms.
 //
 // Mesh pictures draw every element with its exact edges: an order-1 edge is a line 'L', an
 // order-2 edge the exact quadratic 'Q', an order-3 edge the exact cubic 'C' (SVG's Bézier

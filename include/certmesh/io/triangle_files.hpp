@@ -1,6 +1,6 @@
 // certmesh/io/triangle_files.hpp — Shewchuk's Triangle file formats: read .poly (and a
 // .node beside it), write .node, .ele and .poly, so that `certmesh pslg` can be compared
-// one to one with `triangle -pq28.6` (issue 3).
+// one to one with `triangle -pq28.6`.
 //
 // Formats (as documented for Triangle 1.6; one record per line, '#' starts a comment,
 // blank lines are skipped, fields are separated by blanks or tabs):

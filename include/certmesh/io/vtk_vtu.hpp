@@ -1,4 +1,4 @@
-// certmesh/io/vtk_vtu.hpp — VTK XML UnstructuredGrid (.vtu, ASCII) for ParaView (issue 5).
+// certmesh/io/vtk_vtu.hpp — VTK XML UnstructuredGrid (.vtu, ASCII) for ParaView.
 //
 // Two cell kinds, one order per file:
 //  - Bezier (default): VTK_BEZIER_TRIANGLE (76). The points are our exact Bernstein control

@@ -1,6 +1,6 @@
 // certmesh/pipeline/pslg_mesher.hpp — a quality mesh of a PSLG (Triangle's -pq), exactly.
 //
-// Paper Sec. 5.2 steps 2e and 3 on their own (issue 3): the linear stage of the mesher
+// Paper Sec. 5.2 steps 2e and 3 on their own: the linear stage of the mesher
 // applied to a plain PSLG, so that it can be compared one to one with `triangle -pq28.6`.
 // Shared by `certmesh pslg` (src/cli/cmd_pslg.cpp) and bench/bench_pslg.cpp.
 //

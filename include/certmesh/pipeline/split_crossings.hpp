@@ -1,6 +1,6 @@
 // certmesh/pipeline/split_crossings.hpp — straight input segments that cross are split
 // exactly at their crossing (Sec. 3.1: "curves intersect only at their end points, which
-// can be ensured by splitting at other intersections"; issue 4).
+// can be ensured by splitting at other intersections").
 //
 // "Straight" means exactly an elevated degree-1 segment: poles p_i = p_0 + i/n (p_n - p_0),
 // p_0 != p_n. Such a curve is linear in t, so the parameter of a point on it is
