@@ -97,9 +97,9 @@ void report(const std::string& name, const pipeline::MeshOptions& opt, const Cur
     const auto r = pipeline::mesh_curves(in, opt);
     const auto& s = r.stats;
     std::printf("%-22s mu %-3s elements %6zu  ms: validate %5lld  step1 %5lld  2a-d %6lld  2b %5lld  2e %6lld  3 cdt %5lld  3 refine %6lld  4 warp %6lld  total %6lld\n",
-                name.c_str(), to_decimal(opt.mu, 4).c_str(), r.mesh.triangles.size(), s.ms_validate,
-                s.envelopes.ms_step1, s.envelopes.ms_2ad, s.envelopes.ms_2b, s.envelopes.ms_2e, s.assemble.ms_cdt,
-                s.assemble.ms_refine, s.assemble.ms_warp, s.ms_total);
+                name.c_str(), to_decimal(opt.mu, 4).c_str(), r.mesh.triangles.size(), s.ms.validate,
+                s.ms.step1, s.ms.step2ad, s.ms.step2b, s.ms.step2e, s.ms.step3_cdt,
+                s.ms.step3_refine, s.ms.step4_warp, s.ms.total);
   } catch (const std::exception& e) {
     std::printf("%-22s mu %-3s refused: %s\n", name.c_str(), to_decimal(opt.mu, 4).c_str(), e.what());
   }

@@ -11,9 +11,11 @@ declare -A allowed=(
   [cdt]="cdt geom exact"
   [envelope]="envelope quality bezier geom exact"
   [model]="model bezier geom exact"
+  [domain]="domain model bezier geom exact"
+  [verify]="verify quality model bezier geom exact"
   [io]="io model bezier geom exact"
-  [pipeline]="pipeline envelope cdt quality model bezier geom exact"
-  [cli]="cli pipeline io envelope cdt quality model bezier geom exact"
+  [pipeline]="pipeline domain envelope cdt quality model bezier geom exact"
+  [cli]="cli pipeline verify io domain envelope cdt quality model bezier geom exact"
 )
 status=0
 for module in "${!allowed[@]}"; do

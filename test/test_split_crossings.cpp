@@ -5,8 +5,8 @@
 #include "certmesh/bezier/jacobian.hpp"
 #include "certmesh/geom/segment.hpp"
 #include "certmesh/pipeline/mesher.hpp"
-#include "certmesh/pipeline/split_crossings.hpp"
-#include "certmesh/pipeline/validate.hpp"
+#include "certmesh/domain/split_crossings.hpp"
+#include "certmesh/domain/validate.hpp"
 #include "test_util.hpp"
 
 #include <algorithm>

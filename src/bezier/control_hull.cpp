@@ -8,22 +8,6 @@
 
 namespace certmesh {
 
-BoundingBox bounding_box(const std::vector<Point2>& points) {
-  if (points.empty()) throw InputError("bounding_box: empty point list");
-  BoundingBox box{points.front(), points.front()};
-  for (const Point2& p : points) {
-    if (p.x < box.lo.x) box.lo.x = p.x;
-    if (p.y < box.lo.y) box.lo.y = p.y;
-    if (p.x > box.hi.x) box.hi.x = p.x;
-    if (p.y > box.hi.y) box.hi.y = p.y;
-  }
-  return box;
-}
-
-bool boxes_disjoint(const BoundingBox& a, const BoundingBox& b) {
-  return a.hi.x < b.lo.x || b.hi.x < a.lo.x || a.hi.y < b.lo.y || b.hi.y < a.lo.y;
-}
-
 std::vector<Point2> convex_hull(std::vector<Point2> points) {
   std::sort(points.begin(), points.end());
   points.erase(std::unique(points.begin(), points.end()), points.end());

@@ -166,4 +166,11 @@ JacobianPolynomials jacobian_polynomials(const BezierTriangle& p) {
   return out;
 }
 
+Rational signed_area(const BezierTriangle& p) {
+  const BernsteinTriangle<Rational> det = jacobian_polynomials(p).det;
+  Rational sum = 0;
+  for (const Rational& c : det.net) sum += c;
+  return sum / Rational(static_cast<long>(det.net.size())) / 2;
+}
+
 }  // namespace certmesh

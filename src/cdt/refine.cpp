@@ -202,9 +202,9 @@ class Refiner {
     if (++inserted_ > o_.max_inserted_points) {
       std::ostringstream os;
       os << "refinement stopped: more than " << o_.max_inserted_points
-         << " points inserted (limit max_inserted_points; a tiny max area or a very small "
+         << " points inserted (limit " << o_.limit_name << "; a tiny max area or a very small "
             "feature?)";
-      throw LimitError(os.str());
+      throw LimitError(os.str(), o_.limit_name);
     }
   }
 

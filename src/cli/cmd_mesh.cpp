@@ -14,6 +14,7 @@
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/io/vtk_vtu.hpp"
 #include "certmesh/pipeline/mesher.hpp"
+#include "certmesh/verify/verify_mesh.hpp"
 
 #include <iostream>
 #include <sstream>
@@ -26,14 +27,17 @@ const char* kUsage =
     "usage: certmesh mesh IN.json -o OUT.json|OUT.msh|OUT.vtu [-o ...] [--msh-version 2] [--vtk-lagrange] [--mu 5] [--rho 0.5] [--order N]\n"
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
-    "         [--all-faces] [--hole X,Y ...] [--quiet]\n"
+    "         [--all-faces] [--hole X,Y ...] [--check] [--quiet]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
     "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu away from corners sharper\n"
     "than phi. -o - writes the exact JSON to stdout. Exit: 0 done, 2 bad input, 3 limit.\n"
     "IN may be an SVG drawing (IN.svg); --arcs-to-cubics approximates its arcs and circles.\n"
     "The domain: faces behind an odd number of loops (nesting gives holes); --all-faces meshes\n"
     "every face inside the loops (inclusions become regions); --hole X,Y makes the face\n"
-    "holding (X, Y) a hole (repeatable).\n";
+    "holding (X, Y) a hole (repeatable).\n"
+    "--check: before writing, certify the fresh mesh independently (the oracle of\n"
+    "`certmesh verify`: every claimed bound, rho, mu away from corners, shared edges, exact\n"
+    "curve conformity); any disagreement is an internal error (exit 4), nothing is written.\n";
 
 std::string dec(const std::optional<Rational>& r) { return r ? to_decimal(*r, 6) : std::string("none"); }
 
@@ -70,7 +74,8 @@ void write_output(const std::string& path, const Mesh& mesh, const OutputFormats
 std::string summary(const std::string& in, const pipeline::MeshResult& r) {
   const auto& s = r.stats;
   const auto& e = s.envelopes;
-  const auto& a = s.assemble;
+  const auto& a = s.elements;
+  const auto& ms = s.ms;
   std::ostringstream o;
   o << "certmesh mesh " << in << ": order " << r.mesh.order << (s.box_mode ? ", padded box" : ", closed domain") << '\n'
     << "  curves " << s.input_curves << " (network " << s.network_curves << ", joints " << s.joints
@@ -87,9 +92,9 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << a.sharp_corner_elements << "), curve " << a.curve_elements << ", free " << a.free_elements << "; points "
     << r.mesh.points.size() << ", linear vertices " << a.cdt_vertices + a.steiner_points << " ("
     << a.steiner_points << " Steiner)\n"
-    << "  time ms: validate " << s.ms_validate << ", steps 1+2 " << s.ms_step2 << " (2a-d " << e.ms_2ad
-    << ", 2b " << e.ms_2b << ", 2e " << e.ms_2e << "), 3 cdt " << a.ms_cdt << " + refine " << a.ms_refine
-    << ", 4 warp " << a.ms_warp << ", total " << s.ms_total << '\n'
+    << "  time ms: validate " << ms.validate << ", steps 1+2 " << ms.steps_1_2 << " (2a-d " << ms.step2ad
+    << ", 2b " << ms.step2b << ", 2e " << ms.step2e << "), 3 cdt " << ms.step3_cdt << " + refine " << ms.step3_refine
+    << ", 4 warp " << ms.step4_warp << ", total " << ms.total << '\n'
     << "  certified: min scaled Jacobian >= " << dec(a.min_sj) << ", max MIPS away from sharp corners <= "
     << dec(a.max_mips_away_from_corners) << ", in sharp corners <= " << dec(a.max_mips_sharp_corners) << '\n'
     << "  max coordinate bit length " << a.max_bits << '\n';
@@ -99,7 +104,8 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
 void write_stats(const std::string& path, const std::string& in, const pipeline::MeshResult& r) {
   const auto& s = r.stats;
   const auto& e = s.envelopes;
-  const auto& a = s.assemble;
+  const auto& a = s.elements;
+  const auto& ms = s.ms;
   auto q = [](const std::optional<Rational>& x) { return x ? io::json_quote(to_fraction_string(*x)) : std::string("null"); };
   io::write_file_atomically(path, [&](std::ostream& o) {
     o << "{\"input\": " << io::json_quote(in) << ", \"order\": " << r.mesh.order
@@ -115,18 +121,31 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << " \"elements\": " << r.mesh.triangles.size() << ", \"corner_elements\": " << a.corner_elements
       << ", \"sharp_corner_elements\": " << a.sharp_corner_elements << ", \"curve_elements\": "
       << a.curve_elements << ", \"free_elements\": " << a.free_elements << ", \"points\": " << r.mesh.points.size()
-      << ",\n \"ms\": {\"validate\": " << s.ms_validate << ", \"steps_1_2\": " << s.ms_step2 << ", \"2a_d\": "
-      << e.ms_2ad << ", \"2b\": " << e.ms_2b << ", \"2e\": " << e.ms_2e << ", \"3_cdt\": " << a.ms_cdt
-      << ", \"3_refine\": " << a.ms_refine << ", \"4_warp\": " << a.ms_warp << ", \"total\": " << s.ms_total
+      << ",\n \"ms\": {\"validate\": " << ms.validate << ", \"steps_1_2\": " << ms.steps_1_2 << ", \"2a_d\": "
+      << ms.step2ad << ", \"2b\": " << ms.step2b << ", \"2e\": " << ms.step2e << ", \"3_cdt\": " << ms.step3_cdt
+      << ", \"3_refine\": " << ms.step3_refine << ", \"4_warp\": " << ms.step4_warp << ", \"total\": " << ms.total
       << "},\n \"min_sj\": " << q(a.min_sj) << ", \"max_mips_away_from_corners\": "
       << q(a.max_mips_away_from_corners) << ", \"max_mips_sharp_corners\": " << q(a.max_mips_sharp_corners)
       << ", \"max_bits\": " << a.max_bits << "}\n";
   });
 }
 
-const pipeline::FailureState* state_of(const LimitError& e) {
-  const auto* m = dynamic_cast<const pipeline::MeshLimitError*>(&e);
-  return m ? &m->state() : nullptr;
+// The oracle on the mesher's own output: a disagreement is a bug of the mesher.
+void check_fresh_mesh(const Mesh& mesh, const CurveInput& input, const pipeline::MeshOptions& opt) {
+  verify::VerifyOptions vo;
+  vo.rho = opt.rho;
+  vo.mu = opt.mu;
+  vo.curves = &input;
+  const verify::VerifyReport report = verify::verify_mesh(mesh, vo);
+  if (report.pass()) return;
+  std::string first = !report.findings.empty() ? "element " + std::to_string(report.findings.front().element) + ": " +
+                                                      report.findings.front().what
+                      : !report.edges.problems.empty() ? report.edges.problems.front()
+                      : report.curves && !report.curves->problems.empty() ? report.curves->problems.front()
+                                                                          : std::string("?");
+  throw std::logic_error("--check: the fresh mesh fails its independent certification (" +
+                         std::to_string(report.findings.size()) + " element findings; first: " + first +
+                         "); nothing written");
 }
 
 int run(const std::vector<std::string>& argv) {
@@ -134,7 +153,7 @@ int run(const std::vector<std::string>& argv) {
     const Args args(argv,
                     {"-o", "--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer", "--tan-phi-linear",
                      "--lambda", "--max-elements", "--max-bisections", "--stats", "--msh-version", "--hole"},
-                    {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics", "--vtk-lagrange", "--all-faces"});
+                    {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics", "--vtk-lagrange", "--all-faces", "--check"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -178,20 +197,22 @@ int run(const std::vector<std::string>& argv) {
       }
     }
     const bool quiet = args.flag("--quiet");
-    if (!quiet) opt.progress = [](const std::string& s) { std::cerr << "  .. " << s << '\n'; };
+    pipeline::RunObserver observer;
+    if (!quiet) observer = pipeline::RunObserver([](const std::string& s) { std::cerr << "  .. " << s << '\n'; });
 
     // IN.svg: read by io/svg_input.hpp (--arcs-to-cubics approximates arcs; refusals name SVG elements).
     const InputDomain input = read_input_domain(in, args.flag("--arcs-to-cubics"));
     pipeline::MeshResult r;
     try {
-      r = mesh_input_domain(input, opt);
+      r = mesh_input_domain(input, opt, observer);
     } catch (const LimitError& e) {
-      dump_failure(outs, input.curves, e.what(), state_of(e));
+      dump_failure(outs, input.curves, e.what(), observer.failure() ? &*observer.failure() : nullptr);
       throw;
     } catch (const std::logic_error& e) {  // an internal error: exit 4 from main.cpp
       dump_failure(outs, input.curves, e.what(), nullptr);
       throw;
     }
+    if (args.flag("--check")) check_fresh_mesh(r.mesh, input.curves, opt);
     io::record_input_provenance(r.mesh, in);
     io::OutputGroup all_outputs;  // every -o and --stats file, or none
     for (const auto& o : outs) write_output(o, r.mesh, formats);

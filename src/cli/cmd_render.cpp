@@ -3,7 +3,7 @@
 //   certmesh render MESH -o pic.svg [--color mips|sj|tag] [--envelopes] [--curves IN.json|IN.svg [--arcs-to-cubics]] [--depth D]
 //
 // Elements are drawn with their exact edges (io/svg_picture.hpp) and filled by the certified
-// quality (src/cli/mesh_quality.hpp): --color mips by the MIPS upper bound (2 green, the
+// quality (verify/element_check.hpp): --color mips by the MIPS upper bound (2 green, the
 // largest bound red), sj by the scaled-Jacobian lower bound (1 green, 0 red), tag by the
 // element tag (corner orange, curve blue, free grey). Elements not certified valid are black.
 // --envelopes outlines the curve- and corner-envelope elements; --curves draws the input
@@ -12,7 +12,6 @@
 #include "command.hpp"
 #include "guarded.hpp"
 #include "input_domain.hpp"
-#include "mesh_quality.hpp"
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
@@ -20,6 +19,7 @@
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/io/mesh_reader.hpp"
 #include "certmesh/io/svg_picture.hpp"
+#include "certmesh/verify/element_check.hpp"
 
 #include <iostream>
 
@@ -59,7 +59,7 @@ int run(const std::vector<std::string>& argv) {
       throw UsageError("--color must be mips, sj or tag, got " + color);
     if (color == "tag" && !file.tags_known)
       std::cerr << "certmesh render: note: " << path << " has no element tags (Gmsh MSH): all drawn as free\n";
-    QualityRequest req;
+    verify::ElementRequest req;
     if (auto d = args.integer("--depth", 0, 24)) req.depth = static_cast<int>(*d);
     std::optional<CurveInput> curves;
     if (auto c = args.value("--curves")) curves = read_input_domain(*c, args.flag("--arcs-to-cubics")).curves;
@@ -67,9 +67,9 @@ int run(const std::vector<std::string>& argv) {
     io::MeshPicture pic;
     pic.fill.resize(mesh.triangles.size());
     pic.highlight.resize(mesh.triangles.size());
-    std::vector<ElementReport> reports;
+    std::vector<verify::ElementCheck> reports;
     if (color != "tag")
-      for (std::size_t t = 0; t < mesh.triangles.size(); ++t) reports.push_back(assess_element(mesh, t, req));
+      for (std::size_t t = 0; t < mesh.triangles.size(); ++t) reports.push_back(verify::check_element(mesh, t, req));
     Rational mips_max(2);
     for (const auto& r : reports)
       if (r.cert.mips_upper && *r.cert.mips_upper > mips_max) mips_max = *r.cert.mips_upper;

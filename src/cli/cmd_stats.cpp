@@ -3,7 +3,7 @@
 //
 //   certmesh stats MESH [-o hist.svg] [--depth D]
 //
-// Every element's certified bounds (src/cli/mesh_quality.hpp) are counted: the scaled-Jacobian
+// Every element's certified bounds (verify/element_check.hpp) are counted: the scaled-Jacobian
 // lower bound in 20 bins over [0, 1] (elements not certified valid count as 0), the MIPS
 // upper bound in bins from 2 (width chosen so that at most 24 bins are used), elements
 // without a finite MIPS bound in a last bin "unbounded". Series: corner / curve / free
@@ -12,7 +12,6 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "guarded.hpp"
-#include "mesh_quality.hpp"
 
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/decimal.hpp"
@@ -20,6 +19,7 @@
 #include "certmesh/io/atomic_file.hpp"
 #include "certmesh/io/mesh_reader.hpp"
 #include "certmesh/io/svg_picture.hpp"
+#include "certmesh/verify/element_check.hpp"
 
 #include <iomanip>
 #include <iostream>
@@ -89,7 +89,7 @@ int run(const std::vector<std::string>& argv) {
     const std::string path = args.positional()[0];
     const io::MeshFile file = io::read_mesh_any(path);
     const Mesh& mesh = file.mesh;
-    QualityRequest req;
+    verify::ElementRequest req;
     if (auto d = args.integer("--depth", 0, 24)) req.depth = static_cast<int>(*d);
 
     std::vector<std::string> series = file.tags_known ? std::vector<std::string>{"corner", "curve", "free"}
@@ -101,10 +101,10 @@ int run(const std::vector<std::string>& argv) {
       const ElementTag tag = mesh.triangles[t].tag;
       return tag == ElementTag::Corner ? 0 : tag == ElementTag::Curve ? 1 : 2;
     };
-    std::vector<ElementReport> reports;
+    std::vector<verify::ElementCheck> reports;
     Rational mips_max(2);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-      reports.push_back(assess_element(mesh, t, req));
+      reports.push_back(verify::check_element(mesh, t, req));
       if (reports.back().cert.mips_upper) mips_max = std::max(mips_max, *reports.back().cert.mips_upper);
     }
     const Binning sj_bins{Rational(0), Rational(1, 20), 20, false};
@@ -115,7 +115,7 @@ int run(const std::vector<std::string>& argv) {
                             colors,
                             std::vector<std::vector<std::size_t>>(series.size(), std::vector<std::size_t>(mips_bins.bins + 1))};
     for (std::size_t t = 0; t < reports.size(); ++t) {
-      const ElementReport& r = reports[t];
+      const verify::ElementCheck& r = reports[t];
       const std::size_t s = series_of(t);
       ++sj.counts[s][sj_bins.bin_of(r.valid == Certainty::Holds ? r.cert.sj_lower.value_or(Rational(0)) : Rational(0))];
       if (r.cert.mips_upper && r.valid == Certainty::Holds) ++mips.counts[s][mips_bins.bin_of(*r.cert.mips_upper)];

@@ -23,9 +23,10 @@ InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics) {
   return d;
 }
 
-pipeline::MeshResult mesh_input_domain(const InputDomain& input, const pipeline::MeshOptions& options) {
+pipeline::MeshResult mesh_input_domain(const InputDomain& input, const pipeline::MeshOptions& options,
+                                       pipeline::RunObserver& observer) {
   try {
-    pipeline::MeshResult r = pipeline::mesh_curves(input.curves, options);
+    pipeline::MeshResult r = pipeline::mesh_curves(input.curves, options, observer);
     if (input.svg && input.svg->approximated)
       r.mesh.provenance["options.svg_approximated"] = "elliptical arcs/circles replaced by cubic Beziers (--arcs-to-cubics)";
     return r;

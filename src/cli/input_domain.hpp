@@ -23,6 +23,7 @@ struct InputDomain {
 
 InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics);
 
-pipeline::MeshResult mesh_input_domain(const InputDomain& input, const pipeline::MeshOptions& options);
+pipeline::MeshResult mesh_input_domain(const InputDomain& input, const pipeline::MeshOptions& options,
+                                       pipeline::RunObserver& observer);
 
 }  // namespace certmesh::cli

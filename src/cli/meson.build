@@ -6,7 +6,6 @@ cli_sources = files(
   'cmd_pslg.cpp',
   'cmd_certify.cpp',
   'cmd_mesh.cpp',
-  'mesh_quality.cpp',
   'cmd_verify.cpp',
   'cmd_render.cpp',
   'cmd_stats.cpp',
@@ -15,5 +14,5 @@ cli_sources = files(
 )
 certmesh_exe = executable('certmesh', cli_sources,
   cpp_args : ['-DCERTMESH_VERSION="' + meson.project_version() + '"'],
-  dependencies : [pipeline_dep, io_dep],
+  dependencies : [pipeline_dep, verify_dep, io_dep],
   install : true)

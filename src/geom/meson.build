@@ -1,6 +1,7 @@
 # Module 'geom' (see README Architecture). Add this module's .cpp files here.
 geom_sources = files(
   'angle.cpp',
+  'bounding_box.cpp',
   'circumcenter.cpp',
   'mips.cpp',
   'segment.cpp',

@@ -1,6 +1,10 @@
 // Output mesh helpers (model/mesh.hpp).
 #include "certmesh/model/mesh.hpp"
 
+#include "certmesh/bezier/triangle_ops.hpp"
+#include "certmesh/geom/predicates.hpp"
+
+#include <set>
 #include <stdexcept>
 
 namespace certmesh {
@@ -33,6 +37,30 @@ BezierTriangle Mesh::element(std::size_t t) const {
   tri.net.reserve(e.nodes.size());
   for (std::size_t n : e.nodes) tri.net.push_back(points.at(n));
   return tri;
+}
+
+std::string Mesh::is_valid() const {
+  if (order < 1) return "order " + std::to_string(order) + " is below 1";
+  const std::size_t nodes = triangle_net_size(order);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const MeshElement& e = triangles[t];
+    if (e.nodes.size() != nodes) return "element " + std::to_string(t) + " has " + std::to_string(e.nodes.size()) + " nodes";
+    for (std::size_t n : e.nodes)
+      if (n >= points.size()) return "element " + std::to_string(t) + " refers to point " + std::to_string(n);
+  }
+  if (std::set<Point2>(points.begin(), points.end()).size() != points.size()) return "a point is stored twice";
+  for (const CurveEdge& c : curve_edges) {
+    if (c.triangle >= triangles.size() || c.edge < 0 || c.edge > 2) return "a curve_edge names no element edge";
+    if (c.t0 == c.t1 || c.t0 < 0 || c.t0 > 1 || c.t1 < 0 || c.t1 > 1) return "a curve_edge with parameters outside [0, 1] or empty";
+  }
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const BezierTriangle b = element(t);
+    const Point2& v0 = b.net[triangle_corner_index(order, 0)];
+    const Point2& v1 = b.net[triangle_corner_index(order, 1)];
+    const Point2& v2 = b.net[triangle_corner_index(order, 2)];
+    if (orient2d(v0, v1, v2) <= 0) return "element " + std::to_string(t) + " has corners that are not counter-clockwise";
+  }
+  return {};
 }
 
 }  // namespace certmesh

@@ -1,178 +1,141 @@
-// The whole algorithm (pipeline/mesher.hpp).
+// The whole algorithm of Sec. 5.2 (pipeline/mesher.hpp).
 #include "certmesh/pipeline/mesher.hpp"
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
-#include "certmesh/pipeline/failure.hpp"
-#include "certmesh/pipeline/split_crossings.hpp"
-#include "certmesh/pipeline/validate.hpp"
+#include "mesh_params.hpp"
+#include "step2_loop.hpp"
+#include "step3_linear_mesh.hpp"
+#include "step4_warp.hpp"
 
-#include <chrono>
-#include <map>
-#include <algorithm>
+#include <optional>
 
 namespace certmesh::pipeline {
 
 namespace {
 
-long long ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count();
+FailureState steps34_failure(const EnvelopeSet& env) {
+  FailureState state;
+  state.step = "steps 3-4 (linear mesh, warping)";
+  for (const Piece& p : env.pieces)
+    for (const auto& e : p.env)
+      if (e) {
+        state.triangles.push_back(e->domain);
+        state.corner.push_back(false);
+      }
+  for (const CornerTriangle& c : env.corners) {
+    state.triangles.push_back(c.tri.domain);
+    state.corner.push_back(true);
+  }
+  return state;
 }
 
-}  // namespace
+void count_envelopes(MeshStats& st, const CurveNetwork& net, const EnvelopeSet& env) {
+  st.network_curves = net.curves.size();
+  st.joints = net.joints.size();
+  st.envelopes = env.stats;
+  st.curve_envelopes = 0;
+  for (const Piece& p : env.pieces) st.curve_envelopes += p.env[0].has_value() + p.env[1].has_value();
+  st.corner_envelopes = env.corners.size();
+}
 
-MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  if (input.curves.empty()) throw InputError(input.source_name + ": no curves");
-  if (options.rho < 0 || options.rho >= 1)
-    throw InputError("rho must be in [0, 1), got " + to_decimal(options.rho, 8));
-  if (options.tan_phi <= 0) throw InputError("tan(phi) must be positive");
-  if (options.tan_phi_outer && (*options.tan_phi_outer <= 0 || *options.tan_phi_outer > options.tan_phi))
-    throw InputError("--tan-phi-outer must be in (0, tan(phi)] = (0, " + to_decimal(options.tan_phi, 8) +
-                     "]: bisection only drives the outer angles towards phi and above (Sec. 4.1)");
-  if (tan_linear(options) <= 0) throw InputError("--tan-phi-linear must be positive");
-  if (tan_linear(options) > kMaxTanLinear)
-    throw InputError("the linear mesh angle tan = " + to_decimal(tan_linear(options), 8) +
-                     " is above 109/200 (28.6 degrees), where Chew's refinement (step 3) is no longer"
-                     " known to terminate; give --tan-phi-linear 109/200 or less (Fig. 26 angles)");
-  // Envelopes two apart along a curve are about one envelope apart: a margin of more than
-  // one element could never be met, and the bisections would multiply without end.
-  if (options.lambda < 0 || options.lambda > 1)
-    throw InputError("lambda must be in [0, 1] (the margin in element sizes), got " + to_decimal(options.lambda, 8));
+// Steps 1-4 with envelopes on `envelope_sides`; nullopt when step 3's face check fails
+// (the message is in `mismatch`).
+std::optional<Mesh> envelope_and_mesh(const domain::PreparedDomain& prepared, const DomainSides& envelope_sides,
+                                      const MeshParams& params, MeshStats& st, RunObserver& obs, std::string& mismatch) {
+  CurveNetwork net = prepared.net;
+  EnvelopeSet env;
+  {
+    auto timer = obs.time(&StepTimes::steps_1_2);
+    env = construct_envelopes(net, envelope_sides, params, obs);
+  }
+  count_envelopes(st, net, env);
+  obs.progress("step 2: " + std::to_string(st.curve_envelopes) + " curve envelopes, " +
+               std::to_string(st.corner_envelopes) + " corner envelopes");
+  st.elements = {};
+  try {
+    std::optional<LinearMesh> linear;
+    {
+      auto timer = obs.time(&StepTimes::step3_cdt);
+      LinearMeshOutcome outcome = constrained_linear_mesh(net, env, prepared.sides, prepared.box_mode, st.elements);
+      mismatch = outcome.face_mismatch;
+      linear = std::move(outcome.mesh);
+    }
+    if (!linear) return std::nullopt;
+    {
+      auto timer = obs.time(&StepTimes::step3_refine);
+      refine_linear_mesh(*linear, params, st.elements);
+    }
+    auto timer = obs.time(&StepTimes::step4_warp);
+    return warp_linear_mesh(*linear, net, params, st.elements);
+  } catch (const LimitError&) {
+    obs.set_failure(steps34_failure(env));
+    throw;
+  }
+}
+
+void record_preparation(MeshStats& st, const CurveInput& input, const domain::PreparedDomain& d) {
+  st.input_curves = input.curves.size();
+  st.split_points = d.split_points;
+  st.merged_duplicates = d.merged_duplicates;
+  st.box_mode = d.box_mode;
+  st.zero_angles = d.zero_angles.size();
+  st.bounded_faces = d.sides.bounded_faces;
+  st.curves_outside = d.curves_outside;
+  st.exterior_sides = d.sides.exterior_sides;
+}
+
+MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& options, RunObserver& obs) {
+  const MeshParams params = derive_params(options);
+  std::optional<domain::PreparedDomain> prepared;
+  {
+    auto timer = obs.time(&StepTimes::validate);
+    prepared = domain::prepare_domain(
+        input, domain::DomainOptions{options.order, options.box, options.all_faces, options.hole_points},
+        [&obs](const std::string& s) { obs.progress(s); });
+  }
   MeshResult result;
   MeshStats& st = result.stats;
-  auto progress = [&](const std::string& s) {
-    if (options.progress) options.progress(s);
-  };
-
-  CurveNetwork net = build_network(input, options.order);
-  st.split_points = split_straight_crossings(net);
-  st.merged_duplicates = merge_duplicate_curves(net);
-  const std::vector<ZeroAngle> zero_angles = validate_network(net, input.source_name);
-  st.input_curves = input.curves.size();
-  st.ms_validate = ms_since(start);
-
-  const std::vector<bool> loop_input = loop_curves(input);
-  const bool loops = std::find(loop_input.begin(), loop_input.end(), true) != loop_input.end();
-  if (!loops && options.box == BoxMode::Refuse)
-    throw InputError(input.source_name + ": the curves bound no closed domain (--no-box)");
-  st.box_mode = options.box == BoxMode::Force || !loops;
-  DomainSides sides;
-  if (!st.box_mode) {
-    sides = classify_domain_sides(net, loop_input, FaceRules{options.all_faces, options.hole_points, input.source_name});
-    if (sides.unenclosed > 0 && options.box == BoxMode::Auto) {
-      // "curves not enclosed by any loop get a padded bounding box"
-      progress(std::to_string(sides.unenclosed) + " curve pieces are enclosed by no loop");
-      st.box_mode = true;
-    }
-  }
-  if (st.box_mode) {
-    if (!options.hole_points.empty() || options.all_faces)
-      throw InputError(input.source_name + ": --hole and --all-faces need loops that bound the domain, not the padded box");
-    sides = all_sides_domain(net);
-  }
-  progress("validated " + std::to_string(input.curves.size()) + " curves" +
-           (st.box_mode ? "; meshing a padded bounding box" : "; meshing the closed domain"));
-
-  const CurveNetwork input_net = net;
-  auto envelope_and_assemble = [&](const DomainSides& envelope_sides, const DomainSides& domain) {
-    net = input_net;
-    auto t = std::chrono::steady_clock::now();
-    EnvelopeSet env = build_envelopes(net, options, envelope_sides);
-    st.ms_step2 = ms_since(t);  // includes step 1 (corner envelopes), reported separately below
-    st.network_curves = net.curves.size();
-    st.joints = net.joints.size();
-    st.envelopes = env.stats;
-    st.curve_envelopes = 0;
-    for (const Piece& p : env.pieces) st.curve_envelopes += p.env[0].has_value() + p.env[1].has_value();
-    st.corner_envelopes = env.corners.size();
-    progress("step 2: " + std::to_string(st.curve_envelopes) + " curve envelopes, " +
-             std::to_string(st.corner_envelopes) + " corner envelopes");
-    st.assemble = {};
-    try {
-      result.mesh = assemble_mesh(net, env, domain, options, st.box_mode, st.assemble);
-    } catch (const LimitError& e) {
-      FailureState state;
-      state.step = "steps 3-4 (linear mesh, warping)";
-      for (const Piece& p : env.pieces)
-        for (const auto& e_side : p.env)
-          if (e_side) {
-            state.triangles.push_back(e_side->domain);
-            state.corner.push_back(false);
-          }
-      for (const CornerTriangle& c : env.corners) {
-        state.triangles.push_back(c.tri.domain);
-        state.corner.push_back(true);
-      }
-      throw MeshLimitError(e.what(), std::move(state));
-    }
-  };
-  try {
-    refuse_zero_angles_in_domain(net, zero_angles, sides, input.source_name);
-  } catch (const InputError& e) {
-    if (!loops || options.box == BoxMode::Force) throw;
-    throw InputError(std::string(e.what()) + "; the padded box is meshed because some curves are enclosed by no"
-                     " loop (--no-box meshes the loops only)");
-  }
-  st.zero_angles = zero_angles.size();
-  st.bounded_faces = sides.bounded_faces;
-  // A curve with the exterior on both sides (in a hole, or outside with --no-box) would
-  // silently vanish from the mesh: refuse it, naming the input curves (whole or partly).
-  std::map<std::size_t, std::pair<std::size_t, std::size_t>> pieces_outside;  // input -> (outside, all)
-  for (std::size_t c = 0; c < sides.side.size(); ++c) {
-    auto& [out, all] = pieces_outside[net.curves[c].input_index];
-    ++all;
-    if (!sides.side[c][0] && !sides.side[c][1]) ++out, ++st.curves_outside;
-  }
-  std::string outside;
-  std::size_t named = 0;
-  for (const auto& [input_index, count] : pieces_outside) {
-    if (count.first == 0) continue;
-    if (++named > 3) continue;
-    outside += std::string(outside.empty() ? "" : ", ") + "curve " + std::to_string(input_index) + " (curve_id " +
-               std::to_string(input.curves[input_index].id) + (count.first < count.second ? ", partly)" : ")");
-  }
-  if (named > 0)
-    throw InputError(input.source_name + ": " + outside + (named > 3 ? " and others" : "") +
-                     (named == 1 ? " lies" : " lie") + " outside the domain (" +
-                     (options.box == BoxMode::Refuse ? "in a hole, or outside every loop with --no-box"
-                                                     : "in a hole") +
-                     "): nothing to mesh there; remove them, or mesh the padded box (--box)");
-  st.exterior_sides = sides.exterior_sides;
-  try {
-    envelope_and_assemble(sides, sides);
-  } catch (const SideMismatch& e) {
+  record_preparation(st, input, *prepared);
+  std::string mismatch;
+  std::optional<Mesh> mesh = envelope_and_mesh(*prepared, prepared->sides, params, st, obs, mismatch);
+  if (!mesh) {
     // The degree argument behind one-sided envelopes needs the straight envelope edges to
     // bound the same faces as the curves; enveloping both sides always does.
-    progress(std::string(e.what()) + "; enveloping both sides of every curve instead");
+    obs.progress(mismatch + "; enveloping both sides of every curve instead");
     st.both_sides_fallback = true;
-    // except the two sides facing a zero-angle sector outside the domain: no envelope
-    // fits into a sector of angle zero
-    DomainSides both = all_sides_domain(input_net);
-    for (const ZeroAngle& z : zero_angles) {
-      const Joint& j = input_net.joints[z.joint];
-      const CurveEnd& e0 = j.ends[z.sector];
-      const CurveEnd& e1 = j.ends[(z.sector + 1) % j.ends.size()];
-      both.side[e0.curve][e0.at_start ? 0 : 1] = false;  // the sector is Left of e0, Right of e1
-      both.side[e1.curve][e1.at_start ? 1 : 0] = false;
-    }
-    for (const auto& sd : both.side) both.exterior_sides += !sd[0] + !sd[1];
+    const DomainSides both = domain::both_sides_except_zero_sectors(*prepared);
     st.exterior_sides = both.exterior_sides;
-    try {
-      envelope_and_assemble(both, sides);
-    } catch (const SideMismatch& again) {
-      throw LimitError(std::string(again.what()) + ", also with envelopes on both sides (next to a zero angle)");
-    }
+    mesh = envelope_and_mesh(*prepared, both, params, st, obs, mismatch);
+    if (!mesh) throw LimitError(mismatch + ", also with envelopes on both sides (next to a zero angle)");
   }
+  result.mesh = std::move(*mesh);
   if (result.mesh.triangles.size() > options.max_elements)
     throw LimitError("the mesh has " + std::to_string(result.mesh.triangles.size()) +
-                     " elements, above --max-elements " + std::to_string(options.max_elements));
+                         " elements, above --max-elements " + std::to_string(options.max_elements),
+                     "--max-elements");
   result.mesh.params = {{"mu", to_fraction_string(options.mu)},
                         {"rho", to_fraction_string(options.rho)},
                         {"tan_phi", to_fraction_string(options.tan_phi)},
                         {"lambda", to_fraction_string(options.lambda)}};
-  st.ms_total = ms_since(start);
   return result;
+}
+
+}  // namespace
+
+MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options, RunObserver& obs) {
+  MeshResult result;
+  {
+    auto total = obs.time(&StepTimes::total);
+    result = mesh_without_total_time(input, options, obs);
+  }
+  result.stats.ms = obs.times();
+  return result;
+}
+
+MeshResult mesh_curves(const CurveInput& input, const MeshOptions& options) {
+  RunObserver observer;
+  return mesh_curves(input, options, observer);
 }
 
 }  // namespace certmesh::pipeline

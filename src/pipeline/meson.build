@@ -1,15 +1,20 @@
-# Module 'pipeline' (see README Architecture). Add this module's .cpp files here.
+# Module 'pipeline' (see README Architecture): steps 1-4 of Sec. 5.2, one file per step.
+# Its private headers (the steps) live beside their sources and are not installed.
 pipeline_sources = files(
-  'network.cpp',
-  'domain_sides.cpp',
-  'validate.cpp',
+  'mesh_params.cpp',
   'envelope_set.cpp',
-  'assemble.cpp',
+  'envelope_triangles.cpp',
+  'step1_corners.cpp',
+  'step2_criteria.cpp',
+  'step2e_disjoint.cpp',
+  'step2_loop.cpp',
+  'step3_linear_mesh.cpp',
+  'step4_warp.cpp',
   'mesher.cpp',
   'pslg_mesher.cpp',
-  'split_crossings.cpp',
 )
+pipeline_private_inc = include_directories('.')
 pipeline_lib = static_library('certmesh_pipeline', pipeline_sources,
-  include_directories : inc, dependencies : [envelope_dep, cdt_dep, quality_dep, model_dep])
+  include_directories : inc, dependencies : [domain_dep, envelope_dep, cdt_dep, quality_dep, model_dep])
 pipeline_dep = declare_dependency(link_with : pipeline_lib, include_directories : inc,
-  dependencies : [envelope_dep, cdt_dep, quality_dep, model_dep])
+  dependencies : [domain_dep, envelope_dep, cdt_dep, quality_dep, model_dep])

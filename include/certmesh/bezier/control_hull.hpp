@@ -1,5 +1,6 @@
-// certmesh/bezier/control_hull.hpp — exact bounding boxes and convex hulls of control
-// points, and the separation tests that make curve intersection cheap to refute.
+// certmesh/bezier/control_hull.hpp — exact convex hulls of control points (bounding boxes:
+// geom/bounding_box.hpp), and the separation tests that make curve intersection cheap to
+// refute.
 //
 // A Bézier curve lies in the convex hull of its poles, hence in their bounding box.
 // convex_hull: counter-clockwise vertices, collinear and repeated points dropped
@@ -11,21 +12,12 @@
 // Lives in bezier/ (only curve algorithms need it so far).
 #pragma once
 
+#include "certmesh/geom/bounding_box.hpp"
 #include "certmesh/geom/point.hpp"
 
 #include <vector>
 
 namespace certmesh {
-
-struct BoundingBox {
-  Point2 lo;  // (min x, min y)
-  Point2 hi;  // (max x, max y)
-};
-
-// Needs a non-empty point list (InputError otherwise).
-BoundingBox bounding_box(const std::vector<Point2>& points);
-// No common point (closed boxes).
-bool boxes_disjoint(const BoundingBox& a, const BoundingBox& b);
 
 std::vector<Point2> convex_hull(std::vector<Point2> points);
 

@@ -46,4 +46,9 @@ struct IntegerJacobianNets {
 
 IntegerJacobianNets integer_jacobian_nets(const BezierTriangle& p);
 
+// The exact signed area of the map's image, the integral of det J over R: every Bernstein
+// basis polynomial of one degree integrates to the same value, so it is the mean of the
+// det J coefficients times area(R) = 1/2. Positive for a valid counter-clockwise element.
+Rational signed_area(const BezierTriangle& p);
+
 }  // namespace certmesh

@@ -39,6 +39,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace certmesh::cdt {
@@ -50,6 +51,7 @@ struct RefineOptions {
   Rational tan_min_angle = Rational(109, 200);  // phi = 28.59°, just below 28.6° (DESIGN.md)
   std::optional<Rational> max_area;             // optional area bound
   std::size_t max_inserted_points = 10'000'000;  // safety limit -> LimitError
+  std::string limit_name = "max_inserted_points";  // the caller's name for it, in the message
   int rounding_k = 20;                           // Steiner points within 2^-k r of the center
   // Which live triangles to refine; empty means region_tag(t) >= 0 (see apply_region_tags).
   std::function<bool(TriangleId)> in_domain;

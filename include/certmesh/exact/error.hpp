@@ -30,6 +30,20 @@ struct ErrorSite {
   std::string item;                       // an option, SVG element, manifest entry...
 };
 
+inline ErrorSite file_site(std::string file, std::size_t line = 0) {
+  ErrorSite s;
+  s.file = std::move(file);
+  s.line = line;
+  return s;
+}
+
+inline ErrorSite item_site(std::string item, std::string file = {}) {
+  ErrorSite s;
+  s.file = std::move(file);
+  s.item = std::move(item);
+  return s;
+}
+
 class InputError : public std::runtime_error {
  public:
   explicit InputError(const std::string& what, ErrorSite site = {})

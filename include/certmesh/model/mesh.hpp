@@ -49,6 +49,12 @@ struct Mesh {
   std::map<std::string, std::string> provenance;
 
   BezierTriangle element(std::size_t t) const;  // the control net of triangle t
+
+  // Topology first (order >= 1, node counts of the order, node indices in range, each
+  // point stored once, curve_edges naming existing element edges with t0 != t1, both in
+  // [0, 1]), then geometry (every element's corners counter-clockwise). Empty when valid,
+  // else what is wrong. Certification and conformity are verify/'s job.
+  std::string is_valid() const;
 };
 
 }  // namespace certmesh

@@ -1,5 +1,5 @@
-// Curve network and joints (pipeline/network.hpp).
-#include "certmesh/pipeline/network.hpp"
+// Curve network and joints (domain/network.hpp).
+#include "certmesh/domain/network.hpp"
 
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <map>
 
-namespace certmesh::pipeline {
+namespace certmesh::domain {
 
 Point2 CurveNetwork::outgoing_tangent(const CurveEnd& e) const {
   const BezierCurve& c = curves[e.curve].curve;
@@ -85,6 +85,38 @@ void CurveNetwork::rebuild_joints() {
   }
 }
 
+std::string CurveNetwork::is_valid() const {
+  if (start_joint.size() != curves.size() || end_joint.size() != curves.size())
+    return "joint index arrays do not match the curves";
+  std::vector<int> listed(2 * curves.size(), 0);
+  for (std::size_t ji = 0; ji < joints.size(); ++ji)
+    for (const CurveEnd& e : joints[ji].ends) {
+      if (e.curve >= curves.size()) return "joint " + std::to_string(ji) + " lists a curve that does not exist";
+      if ((e.at_start ? start_joint : end_joint)[e.curve] != ji)
+        return describe(e.curve) + " is listed at a joint that is not its end's";
+      ++listed[2 * e.curve + (e.at_start ? 0 : 1)];
+    }
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    if (listed[2 * c] != 1 || listed[2 * c + 1] != 1) return describe(c) + ": an end is not listed exactly once";
+    if (start_joint[c] >= joints.size() || end_joint[c] >= joints.size()) return describe(c) + ": joint out of range";
+  }
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    const NetworkCurve& nc = curves[c];
+    if (nc.curve.degree() != order) return describe(c) + " is not of the network order";
+    if (is_constant(nc.curve)) return describe(c) + " is constant";
+    if (!nc.is_virtual && !(nc.input_t0 < nc.input_t1)) return describe(c) + " has an empty input range";
+    if (joints[start_joint[c]].point != nc.curve.front() || joints[end_joint[c]].point != nc.curve.back())
+      return describe(c) + " does not end at its joints";
+  }
+  for (std::size_t ji = 0; ji < joints.size(); ++ji) {
+    const Joint& j = joints[ji];
+    for (std::size_t k = 0; k + 1 < j.ends.size(); ++k)
+      if (direction_less(outgoing_tangent(j.ends[k + 1]), outgoing_tangent(j.ends[k])))
+        return "the ends at joint " + std::to_string(ji) + " are not in CCW order";
+  }
+  return {};
+}
+
 CurveNetwork build_network(const CurveInput& input, int order) {
   CurveNetwork net;
   int max_degree = 1;
@@ -113,4 +145,4 @@ CurveNetwork build_network(const CurveInput& input, int order) {
   return net;
 }
 
-}  // namespace certmesh::pipeline
+}  // namespace certmesh::domain

@@ -1,13 +1,13 @@
-// Implementation of src/cli/mesh_quality.hpp.
-#include "mesh_quality.hpp"
+// One element, certified (verify/element_check.hpp).
+#include "certmesh/verify/element_check.hpp"
 
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/exact/sqrt_bounds.hpp"
 
-namespace certmesh::cli {
+namespace certmesh::verify {
 
-ElementReport assess_element(const Mesh& mesh, std::size_t t, const QualityRequest& request) {
-  ElementReport r;
+ElementCheck check_element(const Mesh& mesh, std::size_t t, const ElementRequest& request) {
+  ElementCheck r;
   const BezierTriangle map = mesh.element(t);
   const IntegerJacobianNets nets = integer_jacobian_nets(map);
   EnclosureOptions options;
@@ -35,4 +35,4 @@ ElementReport assess_element(const Mesh& mesh, std::size_t t, const QualityReque
   return r;
 }
 
-}  // namespace certmesh::cli
+}  // namespace certmesh::verify

@@ -1,5 +1,5 @@
-// Domain sides of the curves from the faces of their arrangement (pipeline/domain_sides.hpp).
-#include "certmesh/pipeline/domain_sides.hpp"
+// Domain sides of the curves from the faces of their arrangement (domain/domain_sides.hpp).
+#include "certmesh/domain/domain_sides.hpp"
 
 #include "certmesh/bezier/control_hull.hpp"
 #include "certmesh/bezier/curve_ray.hpp"
@@ -14,7 +14,7 @@
 #include <optional>
 #include <stdexcept>
 
-namespace certmesh::pipeline {
+namespace certmesh::domain {
 
 namespace {
 
@@ -220,6 +220,16 @@ class FaceFinder {
 
 }  // namespace
 
+std::string DomainSides::is_valid(const CurveNetwork& net) const {
+  if (side.size() > net.curves.size()) return "domain sides for more curves than the network has";
+  for (std::size_t c = side.size(); c < net.curves.size(); ++c)
+    if (!net.curves[c].is_virtual) return "no domain sides for " + net.describe(c);
+  std::size_t exterior = 0;
+  for (const auto& s : side) exterior += !s[0] + !s[1];
+  if (exterior != exterior_sides) return "exterior_sides does not count the sides outside the domain";
+  return {};
+}
+
 DomainSides all_sides_domain(const CurveNetwork& net) {
   DomainSides out;
   out.side.assign(net.curves.size(), {true, true});
@@ -311,4 +321,4 @@ DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<boo
   return out;
 }
 
-}  // namespace certmesh::pipeline
+}  // namespace certmesh::domain

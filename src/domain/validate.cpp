@@ -1,5 +1,5 @@
-// Input validation (pipeline/validate.hpp).
-#include "certmesh/pipeline/validate.hpp"
+// Input validation (domain/validate.hpp).
+#include "certmesh/domain/validate.hpp"
 
 #include "certmesh/bezier/control_hull.hpp"
 #include "certmesh/bezier/curve_intersection.hpp"
@@ -14,7 +14,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace certmesh::pipeline {
+namespace certmesh::domain {
 
 namespace {
 
@@ -151,4 +151,4 @@ void refuse_zero_angles_in_domain(const CurveNetwork& net, const std::vector<Zer
   }
 }
 
-}  // namespace certmesh::pipeline
+}  // namespace certmesh::domain

@@ -1,4 +1,4 @@
-// certmesh/pipeline/validate.hpp — the input assumptions of Sec. 3.1, checked exactly.
+// certmesh/domain/validate.hpp — the input assumptions of Sec. 3.1, checked exactly.
 //
 // Every curve regular (derivative never vanishes), not self-intersecting; two curves meet
 // only at shared end points. Zero angles at joints (two curves leaving a joint in the same
@@ -9,14 +9,14 @@
 // location; "undecided at the depth limit" is reported as such, never guessed.
 #pragma once
 
-#include "certmesh/pipeline/domain_sides.hpp"
-#include "certmesh/pipeline/network.hpp"
+#include "certmesh/domain/domain_sides.hpp"
+#include "certmesh/domain/network.hpp"
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
-namespace certmesh::pipeline {
+namespace certmesh::domain {
 
 struct ZeroAngle {
   std::size_t joint = 0, sector = 0;  // the sector of angle zero (network.hpp)
@@ -28,4 +28,4 @@ std::vector<ZeroAngle> validate_network(const CurveNetwork& net, const std::stri
 void refuse_zero_angles_in_domain(const CurveNetwork& net, const std::vector<ZeroAngle>& zero_angles,
                                   const DomainSides& sides, const std::string& source_name);
 
-}  // namespace certmesh::pipeline
+}  // namespace certmesh::domain

@@ -1,5 +1,5 @@
-// Splitting straight curves at their crossings (pipeline/split_crossings.hpp).
-#include "certmesh/pipeline/split_crossings.hpp"
+// Splitting straight curves at their crossings (domain/split_crossings.hpp).
+#include "certmesh/domain/split_crossings.hpp"
 
 #include "certmesh/bezier/control_hull.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
@@ -11,7 +11,7 @@
 #include <numeric>
 #include <set>
 
-namespace certmesh::pipeline {
+namespace certmesh::domain {
 
 namespace {
 
@@ -170,4 +170,4 @@ std::size_t merge_duplicate_curves(CurveNetwork& net) {
   return removed;
 }
 
-}  // namespace certmesh::pipeline
+}  // namespace certmesh::domain

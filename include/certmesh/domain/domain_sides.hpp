@@ -1,4 +1,4 @@
-// certmesh/pipeline/domain_sides.hpp — which sides of each curve border the domain, decided
+// certmesh/domain/domain_sides.hpp — which sides of each curve border the domain, decided
 // before step 1 so that envelopes are built on the domain side only (Sec. 5.2: "already the
 // envelope construction [can] be restricted to the interior", as in Figs. 1, 20, 25).
 //
@@ -25,14 +25,14 @@
 #pragma once
 
 #include "certmesh/model/curve_input.hpp"
-#include "certmesh/pipeline/network.hpp"
+#include "certmesh/domain/network.hpp"
 
 #include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
 
-namespace certmesh::pipeline {
+namespace certmesh::domain {
 
 struct DomainSides {
   std::vector<std::array<bool, 2>> side;  // per network curve; curves added later: both
@@ -43,6 +43,9 @@ struct DomainSides {
   bool borders_domain(std::size_t curve, int s) const {
     return curve >= side.size() || side[curve][static_cast<std::size_t>(s)];
   }
+  // Sides of at most the network's curves, the missing ones virtual (added by step 1), and
+  // exterior_sides counting the sides that are not domain. Empty when valid.
+  std::string is_valid(const CurveNetwork& net) const;
 };
 
 // Every side of every curve (box mode, and the fallback of mesher.cpp).
@@ -62,4 +65,4 @@ struct FaceRules {
 DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<bool>& loop_input,
                                   const FaceRules& rules = {});
 
-}  // namespace certmesh::pipeline
+}  // namespace certmesh::domain

@@ -1,4 +1,4 @@
-// certmesh/pipeline/network.hpp — the input curves as a network of joints (Sec. 3.1, 4.2).
+// certmesh/domain/network.hpp — the input curves as a network of joints (Sec. 3.1, 4.2).
 //
 // All curves are elevated to the common order n. A joint is a point where curve ends
 // meet (exactly equal end points). Around a joint the incident curve ends are sorted
@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-namespace certmesh::pipeline {
+namespace certmesh::domain {
 
 // Another input curve that is exactly the same piece (a side listed by two adjacent
 // polygons): it runs from input_t_start at this curve's start to input_t_end at its end
@@ -76,6 +76,10 @@ struct CurveNetwork {
   bool sector_is_full_turn(const Joint& j, std::size_t k) const;
   // Recomputes joints (after adding virtual curves); sorted ends, deterministic order.
   void rebuild_joints();
+  // Topology first (joint indices, every curve end listed once at the joint at its end
+  // point), then geometry (curves of the network order, not constant, joint ends in CCW
+  // order of their outgoing tangents). Empty when valid, else what is wrong.
+  std::string is_valid() const;
 };
 
 // Elevates to `order` (0: max degree; smaller than a curve's degree is an InputError),
@@ -83,4 +87,4 @@ struct CurveNetwork {
 // curves.
 CurveNetwork build_network(const CurveInput& input, int order);
 
-}  // namespace certmesh::pipeline
+}  // namespace certmesh::domain

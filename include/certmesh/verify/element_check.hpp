@@ -1,5 +1,5 @@
-// src/cli/mesh_quality.hpp — (internal to the CLI) the certified quality of each element of a
-// mesh read from a file: what `verify` reports and what `render` / `stats` colour and count.
+// certmesh/verify/element_check.hpp — the certified quality of one element of a mesh read
+// from anywhere: what `certmesh verify` reports and what `render` / `stats` colour and count.
 //
 // Per element (quality/element_certificate.hpp, quality/certified_tests.hpp):
 //   valid       det J > 0 everywhere: Holds, Fails (witness: a point of the domain, in
@@ -18,17 +18,17 @@
 
 #include <optional>
 
-namespace certmesh::cli {
+namespace certmesh::verify {
 
-struct QualityRequest {
+struct ElementRequest {
   std::optional<Rational> rho;
   std::optional<Rational> mu;
   bool check_claims = false;
-  bool tags_known = false;
-  int depth = 10;
+  bool tags_known = false;  // corner elements are exempt from mu
+  int depth = 10;           // adaptive subdivision levels
 };
 
-struct ElementReport {
+struct ElementCheck {
   Certainty valid = Certainty::Undecided;
   std::optional<Bary> witness;
   std::optional<Point2> witness_point;
@@ -38,6 +38,6 @@ struct ElementReport {
   std::optional<Certainty> rho, mu, sj_claim, mips_claim;
 };
 
-ElementReport assess_element(const Mesh& mesh, std::size_t t, const QualityRequest& request);
+ElementCheck check_element(const Mesh& mesh, std::size_t t, const ElementRequest& request);
 
-}  // namespace certmesh::cli
+}  // namespace certmesh::verify

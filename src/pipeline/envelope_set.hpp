@@ -1,5 +1,5 @@
-// certmesh/pipeline/envelope_set.hpp — steps 1 and 2 of Sec. 5.2: corner envelopes at
-// joints and the bisection loop that makes all curve envelopes valid and disjoint.
+// src/pipeline/envelope_set.hpp — (internal) the state of steps 1 and 2 of Sec. 5.2: the
+// pieces of every curve with their envelope triangles, and the corner envelopes.
 //
 // Every network curve is cut into pieces (sub-curves over [s0, s1] of its parameter).
 // Each piece has two sides, 0 = Left and 1 = Right of its direction p0 -> pn; a side is
@@ -14,27 +14,29 @@
 //        \       /                      the Right side of e_s+1's
 //        apex (Right)
 //
-// The loop (Sec. 5.2 step 2) bisects while (a) no valid apex, (b) an outer angle between
-// envelope triangles at an on-curve vertex is < phi (the piece with the larger control
-// angle is bisected), (c) warp MIPS > mu_g, (d) warp scaled Jacobian < rho, (e) two
-// envelope triangles overlap, or non-adjacent ones come closer than lambda times their
-// longest edge (Sec. 5.2.3; the larger one is bisected).
-// Only sides that border the domain (domain_sides.hpp) get envelopes, corner envelopes and
-// virtual bisectors; a gap between envelope triangles that opens onto the exterior is not
-// subject to the outer-angle bound (nothing is meshed there).
+// Only sides that border the domain (domain/domain_sides.hpp) get envelopes.
 #pragma once
 
+#include "certmesh/domain/domain_sides.hpp"
+#include "certmesh/domain/network.hpp"
 #include "certmesh/envelope/warp.hpp"
-#include "certmesh/pipeline/domain_sides.hpp"
-#include "certmesh/pipeline/network.hpp"
-#include "certmesh/pipeline/options.hpp"
+#include "certmesh/pipeline/stats.hpp"
 
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace certmesh::pipeline {
+
+using domain::CurveEnd;
+using domain::CurveNetwork;
+using domain::DomainSides;
+using domain::Joint;
+using domain::NetworkCurve;
+
+inline constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
 struct Piece {
   std::size_t curve = 0;      // network curve
@@ -73,24 +75,36 @@ struct CornerTriangle {
   bool sharp = false;         // corner angle < phi: MIPS beyond mu is inevitable there
   // edges 0 (p0 -> q_i) and 2 (q_j -> p0) lie on curves; edge 1 is straight
   std::array<std::optional<EdgeOnCurve>, 3> on_curve;
+  std::size_t generation = 0;  // how often it was rebuilt (step 2e tests new ones only)
 };
 
-struct EnvelopeStats {
-  std::size_t bisections = 0, radius_halvings = 0, iterations = 0, virtual_curves = 0;
-  std::size_t fail_apex = 0, fail_sj = 0, fail_mips = 0, fail_outer_angle = 0, fail_overlap = 0;
-  long long ms_step1 = 0, ms_2ad = 0, ms_2b = 0, ms_2e = 0;  // time per step
+// Corner state of one joint: which sectors have a corner triangle and where the curves
+// are cut (network parameter of q per end).
+struct JointCorners {
+  std::vector<int> sectors;            // sector index k: from end k CCW to end k+1
+  std::vector<std::size_t> corner_ids; // per entry of `sectors`, index in EnvelopeSet::corners
+  std::vector<bool> end_in_corner;     // per end of the joint
+  std::vector<Rational> s_q;           // per end: network parameter of q (if in a corner)
+  // per end: Algorithm 1 searches q on the curve (oriented from the joint) over [0, limit]
+  std::vector<Rational> limit;
+  Rational r_squared;
 };
 
 struct EnvelopeSet {
   std::vector<Piece> pieces;          // alive ones are the current cover of the network
   std::vector<CornerTriangle> corners;
+  std::vector<JointCorners> joints;   // per network joint
   EnvelopeStats stats;
   DomainSides sides;                  // as given, extended to the virtual curves
-};
 
-// Adds virtual bisectors to `net` (Fig. 10), builds corner envelopes and runs the loop on
-// the sides that border the domain. Throws LimitError when options.max_bisections is
-// exceeded.
-EnvelopeSet build_envelopes(CurveNetwork& net, const MeshOptions& options, const DomainSides& sides);
+  // Adds the piece of `curve` over [s0, s1] (alive, no envelopes yet).
+  void add_piece(const CurveNetwork& net, std::size_t curve, const Rational& s0, const Rational& s1);
+  // Topology first (alive pieces of each curve cover [0, 1] without gaps or overlap, corner
+  // references in range, corner pieces at a curve end), then geometry (pieces are their
+  // curve's restriction, envelope triangles CCW on the piece's end points, corner triangles
+  // at their joint); once step 2 is done, every domain side of an alive piece is covered.
+  // Empty when valid, else what is wrong.
+  std::string is_valid(const CurveNetwork& net, bool step2_done) const;
+};
 
 }  // namespace certmesh::pipeline

@@ -1,4 +1,4 @@
-// certmesh/pipeline/split_crossings.hpp — straight input segments that cross are split
+// certmesh/domain/split_crossings.hpp — straight input segments that cross are split
 // exactly at their crossing (Sec. 3.1: "curves intersect only at their end points, which
 // can be ensured by splitting at other intersections").
 //
@@ -23,11 +23,11 @@
 // input_index and gets the input range [t0 + s_k (t1 - t0), t0 + s_{k+1} (t1 - t0)].
 #pragma once
 
-#include "certmesh/pipeline/network.hpp"
+#include "certmesh/domain/network.hpp"
 
 #include <cstddef>
 
-namespace certmesh::pipeline {
+namespace certmesh::domain {
 
 // Exactly an elevated segment p_0 -> p_n with p_0 != p_n (see above).
 bool is_straight(const BezierCurve& c);
@@ -43,4 +43,4 @@ std::size_t split_straight_crossings(CurveNetwork& net);
 // number removed.
 std::size_t merge_duplicate_curves(CurveNetwork& net);
 
-}  // namespace certmesh::pipeline
+}  // namespace certmesh::domain

@@ -1,0 +1,72 @@
+// certmesh/verify/verify_mesh.hpp — the oracle: certification and conformity of any
+// higher-order triangle mesh (ours or anyone's), as a structured report.
+//
+//   per element   validity with a witness, certified enclosures of the scaled Jacobian and
+//                 of max MIPS, the requested bounds, the file's own claims (element_check)
+//   mesh-wide     shared edges (edge_conformity), with input curves the exact conformity of
+//                 curve_edges and the cover of every curve (curve_conformity), and the exact
+//                 area: the sum of the integrals of det J (bezier/jacobian.hpp signed_area)
+//
+// pass(): every element certified valid, every requested bound and claim proven, edges
+// conforming and, with curves, curve edges conforming. Undecided counts as not passing.
+// MIPS relative to the equilateral triangle; `tags_known` exempts corner elements from mu
+// (FORMATS.md tags; Gmsh files carry none).
+#pragma once
+
+#include "certmesh/model/curve_input.hpp"
+#include "certmesh/model/mesh.hpp"
+#include "certmesh/verify/curve_conformity.hpp"
+#include "certmesh/verify/edge_conformity.hpp"
+#include "certmesh/verify/element_check.hpp"
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace certmesh::verify {
+
+struct VerifyOptions {
+  std::optional<Rational> rho, mu;  // bounds to prove for every element (mu: not corners)
+  bool check_claims = true;         // re-prove each element's sj_lower / mips_upper
+  bool tags_known = true;           // element tags and curve_edges are meaningful
+  int depth = 10;                   // adaptive subdivision levels
+  const CurveInput* curves = nullptr;  // the input, for curve conformity (may be null)
+};
+
+// Totals over a set of elements.
+struct QualitySummary {
+  std::size_t elements = 0, not_valid = 0;  // not_valid: invalid or undecided
+  std::optional<Rational> min_sj;    // smallest certified lower bound (0 for invalid)
+  std::optional<Rational> max_mips;  // largest certified upper bound
+  bool mips_unbounded = false;       // some element has no finite MIPS bound
+
+  void add(const ElementCheck& e);
+};
+
+// One finding about one element, in words ("not valid: det J = -1/8 <= 0 at ...").
+struct ElementFinding {
+  std::size_t element = 0;
+  std::string what;
+};
+
+struct VerifyReport {
+  std::vector<ElementCheck> elements;       // per element, in mesh order
+  QualitySummary all;
+  std::map<std::string, QualitySummary> per_tag;  // "corner", "curve", "free" (or "all")
+  std::size_t invalid = 0, validity_undecided = 0;
+  std::size_t rho_failed = 0, rho_undecided = 0, mu_failed = 0, mu_undecided = 0;
+  std::size_t claims_verified = 0, claims_refuted = 0, claims_undecided = 0;
+  std::vector<ElementFinding> findings;     // every element finding, in mesh order
+  EdgeConformity edges;
+  std::optional<CurveConformity> curves;    // with VerifyOptions::curves
+  Rational area;                            // exact, sum of the elements' signed areas
+
+  bool pass() const;
+};
+
+// InputError for a mesh without triangles.
+VerifyReport verify_mesh(const Mesh& mesh, const VerifyOptions& options);
+
+}  // namespace certmesh::verify

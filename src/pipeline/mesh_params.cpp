@@ -1,0 +1,61 @@
+// The parameters of one run (src/pipeline/mesh_params.hpp).
+#include "mesh_params.hpp"
+
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
+
+#include <algorithm>
+
+namespace certmesh::pipeline {
+
+namespace {
+
+[[noreturn]] void refuse(const std::string& option, const std::string& why) {
+  throw InputError(why, item_site(option));
+}
+
+}  // namespace
+
+MeshParams derive_params(const MeshOptions& o) {
+  MeshParams p;
+  p.options = o;
+  if (o.rho < 0 || o.rho >= 1) refuse("--rho", "rho must be in [0, 1), got " + to_decimal(o.rho, 8));
+  if (o.tan_phi <= 0) refuse("--tan-phi", "tan(phi) must be positive");
+  p.tan_phi = o.tan_phi;
+  p.tan_outer = o.tan_phi_outer.value_or(o.tan_phi);
+  p.tan_linear = o.tan_phi_linear.value_or(o.tan_phi);
+  if (o.tan_phi_outer && (p.tan_outer <= 0 || p.tan_outer > o.tan_phi))
+    refuse("--tan-phi-outer", "--tan-phi-outer must be in (0, tan(phi)] = (0, " + to_decimal(o.tan_phi, 8) +
+                                  "]: bisection only drives the outer angles towards phi and above (Sec. 4.1)");
+  if (p.tan_linear <= 0) refuse("--tan-phi-linear", "--tan-phi-linear must be positive");
+  if (p.tan_linear > kMaxTanLinear)
+    refuse("--tan-phi-linear", "the linear mesh angle tan = " + to_decimal(p.tan_linear, 8) + " is above " +
+                                   to_fraction_string(kMaxTanLinear) +
+                                   " (28.6 degrees), where Chew's refinement (step 3) is no longer known to"
+                                   " terminate; give --tan-phi-linear " +
+                                   to_fraction_string(kMaxTanLinear) + " or less (Fig. 26 angles)");
+  // Envelopes two apart along a curve are about one envelope apart: a margin of more than
+  // one element could never be met, and the bisections would multiply without end.
+  if (o.lambda < 0 || o.lambda > 1)
+    refuse("--lambda", "lambda must be in [0, 1] (the margin in element sizes), got " + to_decimal(o.lambda, 8));
+  p.tan_smallest = std::min(p.tan_phi, p.tan_linear);
+  const auto mu_g = envelope::mu_g_lower(o.mu, p.tan_smallest);
+  if (!mu_g)
+    refuse("--mu", "mu = " + to_decimal(o.mu, 8) + " is not above mu_phi = " +
+                       to_decimal(envelope::mu_phi_upper(p.tan_smallest), 8) +
+                       " (the worst linear triangle with angles >= phi, Appendix B; phi the smaller of the"
+                       " envelope and linear-mesh angles): no mesh can guarantee it; choose a larger --mu"
+                       " or larger angles (--tan-phi, --tan-phi-linear)");
+  p.mu_g = *mu_g;
+  p.phi = angle_from_tan(p.tan_phi);
+  p.phi_outer = angle_from_tan(p.tan_outer);
+  p.four_phi = multiply_angle(p.phi, 4);
+  p.quality.tan_phi = o.tan_phi;
+  p.quality.rho = o.rho;
+  p.quality.mu = o.mu;
+  p.quality.quality_depth = o.quality_depth;
+  p.quality.rounding_k = o.rounding_k;
+  return p;
+}
+
+}  // namespace certmesh::pipeline

@@ -1,0 +1,35 @@
+// src/pipeline/mesh_params.hpp — (internal) the parameters of one run, derived once from
+// MeshOptions: every check of the options and every derived bound in one place.
+//
+//   tan_phi          envelope inner angles (Sec. 4.1, Construction 4.1)
+//   tan_outer        outer angles of step 2b (Fig. 26: phi_o <= phi)
+//   tan_linear       Chew's bound in step 3 (Fig. 26: phi_l <= kMaxTanLinear)
+//   tan_smallest     the smallest angle of any linear triangle that is warped or kept:
+//                    min(tan_phi, tan_linear); mu_g comes from it
+//   mu_g             the warp MIPS limit of Sec. 5.4.1 (envelope/params.hpp mu_g_lower), so
+//                    that mu_g * MIPS(linear) <= mu holds for every element
+#pragma once
+
+#include "certmesh/envelope/params.hpp"
+#include "certmesh/geom/angle.hpp"
+#include "certmesh/pipeline/options.hpp"
+
+namespace certmesh::pipeline {
+
+// Chew's second refinement is known to terminate for minimum angles up to 28.6 degrees;
+// kDefaultTanPhi is the rational just below.
+inline const Rational& kMaxTanLinear = kDefaultTanPhi;
+
+struct MeshParams {
+  MeshOptions options;  // as given
+  Rational tan_phi, tan_outer, tan_linear, tan_smallest;
+  RationalAngle phi, phi_outer, four_phi;
+  Rational mu_g;
+  envelope::QualityParams quality;  // tan_phi, rho, mu, depth, rounding for envelope/
+};
+
+// InputError naming the option for every value the algorithm cannot honour (rho outside
+// [0, 1), angles above what termination allows, lambda outside [0, 1], mu <= mu_phi).
+MeshParams derive_params(const MeshOptions& options);
+
+}  // namespace certmesh::pipeline

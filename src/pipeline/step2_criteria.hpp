@@ -1,0 +1,26 @@
+// src/pipeline/step2_criteria.hpp — (internal) the bisection criteria of step 2 of Sec. 5.2,
+// each a function with one job that marks what must be refined (envelope_triangles.hpp):
+//
+//   2a, 2c, 2d  build_curve_envelopes: every domain side of an alive piece without a
+//               certified envelope gets one: a valid apex (Construction 4.1) must exist
+//               (2a), the warp's MIPS must be <= mu_g (2c) and its scaled Jacobian >= rho
+//               (2d), all certified; a failure marks the piece
+//   2b          check_outer_angles: around every on-curve vertex the gaps between envelope
+//               triangles are >= phi_o, or exactly zero where two triangles share an edge;
+//               the piece with the larger control angle is bisected
+//   2e          DisjointEnvelopes (step2e_disjoint.hpp)
+#pragma once
+
+#include "envelope_triangles.hpp"
+#include "mesh_params.hpp"
+
+#include <vector>
+
+namespace certmesh::pipeline {
+
+void build_curve_envelopes(EnvelopeSet& set, const MeshParams& params, RefinementMarks& marks);
+
+void check_outer_angles(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, const MeshParams& params,
+                        RefinementMarks& marks);
+
+}  // namespace certmesh::pipeline

@@ -1,0 +1,116 @@
+// Steps 1 and 2 of Sec. 5.2 (src/pipeline/step2_loop.hpp).
+#include "step2_loop.hpp"
+
+#include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/exact/error.hpp"
+#include "step1_corners.hpp"
+#include "step2_criteria.hpp"
+#include "step2e_disjoint.hpp"
+
+#include <algorithm>
+
+namespace certmesh::pipeline {
+
+namespace {
+
+void bisect(EnvelopeSet& set, const CurveNetwork& net, std::size_t pi, const MeshParams& params) {
+  if (++set.stats.bisections > params.options.max_bisections)
+    throw LimitError("more than " + std::to_string(params.options.max_bisections) +
+                         " curve bisections (--max-bisections); last at " + net.describe(set.pieces[pi].curve),
+                     "--max-bisections");
+  Piece& p = set.pieces[pi];
+  p.alive = false;
+  const Rational s0 = p.s0, s1 = p.s1, mid = (p.s0 + p.s1) / 2;
+  auto [a, b] = split(p.bez, Rational(1, 2));
+  Piece left, right;
+  left.curve = right.curve = p.curve;
+  left.s0 = s0;
+  left.s1 = right.s0 = mid;
+  right.s1 = s1;
+  left.bez = std::move(a);
+  right.bez = std::move(b);
+  set.pieces.push_back(std::move(left));
+  set.pieces.push_back(std::move(right));
+}
+
+void refine_marked(EnvelopeSet& set, const CurveNetwork& net, const RefinementMarks& marks, const MeshParams& params) {
+  for (std::size_t pi : marks.pieces) bisect(set, net, pi, params);
+  for (std::size_t ji : marks.joints) shrink_corner(set, net, ji, params);
+}
+
+std::string progress_line(const EnvelopeSet& set, std::size_t triangles, const RefinementMarks& marks) {
+  const EnvelopeStats& st = set.stats;
+  return "step 2: " + std::to_string(triangles) + " envelope triangles, " + std::to_string(marks.pieces.size()) +
+         " to bisect, " + std::to_string(marks.joints.size()) + " corners to shrink (so far: no apex " +
+         std::to_string(st.fail_apex) + ", sj " + std::to_string(st.fail_sj) + ", mips " + std::to_string(st.fail_mips) +
+         ", outer angle " + std::to_string(st.fail_outer_angle) + ", overlap " + std::to_string(st.fail_overlap) + ")";
+}
+
+// The bisection loop of step 2, on a set fresh from step 1.
+void bisection_loop(EnvelopeSet& set, const CurveNetwork& net, const MeshParams& params, RunObserver& obs) {
+  DisjointEnvelopes disjoint(net, set, params.options.lambda);
+  for (;;) {
+    ++set.stats.iterations;
+    RefinementMarks marks;
+    {
+      auto timer = obs.time(&StepTimes::step2ad);
+      build_curve_envelopes(set, params, marks);
+    }
+    if (marks.empty()) {
+      const std::vector<EnvelopeTriangleView> tris = envelope_triangles(set);
+      {
+        auto timer = obs.time(&StepTimes::step2b);
+        check_outer_angles(set, tris, params, marks);
+      }
+      {
+        auto timer = obs.time(&StepTimes::step2e);
+        if (marks.empty()) disjoint.check(set, tris, marks);
+      }
+      if (marks.empty()) {
+        obs.progress("step 2: " + std::to_string(tris.size()) + " envelope triangles, done after " +
+                     std::to_string(set.stats.bisections) + " bisections");
+        return;
+      }
+      obs.progress(progress_line(set, tris.size(), marks));
+    }
+    refine_marked(set, net, marks, params);
+  }
+}
+
+FailureState failure_of(const EnvelopeSet& set) {
+  FailureState state;
+  state.step = "steps 1-2 (envelopes)";
+  for (const EnvelopeTriangleView& t : envelope_triangles(set)) {
+    state.triangles.push_back(t.v);
+    state.corner.push_back(t.is_corner);
+  }
+  return state;
+}
+
+}  // namespace
+
+EnvelopeSet construct_envelopes(CurveNetwork& net, const DomainSides& sides, const MeshParams& params,
+                                RunObserver& observer) {
+  EnvelopeSet set;
+  set.sides = sides;
+  try {
+    {
+      auto timer = observer.time(&StepTimes::step1);
+      set.stats.virtual_curves = add_virtual_bisectors(net, sides, params);
+      build_corner_envelopes(set, net, params);
+    }
+    bisection_loop(set, net, params, observer);
+  } catch (const LimitError&) {
+    observer.set_failure(failure_of(set));
+    throw;
+  }
+  std::vector<Piece> alive;
+  for (Piece& p : set.pieces)
+    if (p.alive) alive.push_back(std::move(p));
+  std::sort(alive.begin(), alive.end(),
+            [](const Piece& a, const Piece& b) { return a.curve < b.curve || (a.curve == b.curve && a.s0 < b.s0); });
+  set.pieces = std::move(alive);
+  return set;
+}
+
+}  // namespace certmesh::pipeline

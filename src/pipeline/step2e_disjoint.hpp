@@ -1,0 +1,48 @@
+// src/pipeline/step2e_disjoint.hpp — (internal) criterion 2e of step 2 (Sec. 5.2) with the
+// margin of Sec. 5.2.3: envelope triangles must not overlap, and non-adjacent ones must
+// not come closer than lambda times the longest edge of the smaller one; the larger one of
+// an overlapping pair is bisected.
+//
+// Not the paper's incremental CDT of Sec. 5.2.2: margins need distances, which constraint
+// conflicts do not give, and a small envelope inside a larger one crosses no segment.
+// Instead: candidate pairs from a grid of bounding boxes grown by the margin
+// (geom/bounding_box.hpp), a box-distance filter, then the exact tests
+// (envelope/overlap.hpp). Incremental: envelope triangles never change once built (a
+// bisection makes new pieces, a radius halving new corner generations), and every pair that
+// survived a completed pass is disjoint with margin, so later passes test only pairs with
+// a triangle that is new since then.
+// Exempt from the margin (only overlap counts): envelopes facing each other across the
+// exterior (nothing is meshed between them) and the two sides of a zero angle outside the
+// domain (no margin could ever be met there).
+#pragma once
+
+#include "envelope_triangles.hpp"
+
+#include <utility>
+#include <vector>
+
+namespace certmesh::pipeline {
+
+class DisjointEnvelopes {
+ public:
+  // The network with its virtual bisectors in place; `set.sides` decides the exterior.
+  DisjointEnvelopes(const CurveNetwork& net, const EnvelopeSet& set, const Rational& lambda);
+
+  // One pass over `tris` (envelope_triangles(set)): marks what a violation refines, then
+  // remembers every triangle of `tris` as checked.
+  void check(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, RefinementMarks& marks);
+
+ private:
+  Rational lambda_;
+  std::vector<std::pair<CurveEnd, CurveEnd>> cusps_;  // zero-angle sectors outside the domain
+  std::vector<bool> checked_piece_side_;                   // per piece * 2 + side
+  std::vector<std::optional<std::size_t>> checked_corner_;  // generation seen by the last pass
+
+  bool across_cusp(const EnvelopeSet& set, const EnvelopeTriangleView& a, const EnvelopeTriangleView& b) const;
+  void test_pair(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, const std::vector<Rational>& area,
+                 std::size_t i, std::size_t j, RefinementMarks& marks) const;
+  bool was_checked(const EnvelopeTriangleView& t) const;
+  void record_checked(const EnvelopeTriangleView& t);
+};
+
+}  // namespace certmesh::pipeline

@@ -1,0 +1,103 @@
+// Curve edges against the input curves (verify/curve_conformity.hpp).
+#include "certmesh/verify/curve_conformity.hpp"
+
+#include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/triangle_ops.hpp"
+#include "certmesh/exact/decimal.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <tuple>
+
+namespace certmesh::verify {
+
+namespace {
+
+using Interval = std::pair<Rational, Rational>;
+
+// How far [0, reach] is covered by the sorted intervals, and whether two of them overlap.
+struct Cover {
+  Rational reach = 0;
+  bool overlap = false;
+};
+
+Cover cover_of(std::vector<Interval> iv) {
+  std::sort(iv.begin(), iv.end());
+  Cover c;
+  Rational furthest = 0;  // the largest end so far, gaps included
+  for (const auto& [a, b] : iv) {
+    if (a < furthest) c.overlap = true;
+    if (a <= c.reach) c.reach = std::max(c.reach, b);
+    furthest = std::max(furthest, b);
+  }
+  return c;
+}
+
+// Whether the curve_edge fits the input at all (index, parameters, degree); else why not.
+std::string unfit(const CurveEdge& ce, const Mesh& mesh, const CurveInput& input) {
+  if (ce.curve >= input.curves.size())
+    return "curve " + std::to_string(ce.curve) + " is not in the input (" + std::to_string(input.curves.size()) + " curves)";
+  if (ce.triangle >= mesh.triangles.size() || ce.edge < 0 || ce.edge > 2) return "no such element edge";
+  const auto in_range = [](const Rational& t) { return t >= 0 && t <= 1; };
+  const int degree = input.curves[ce.curve].curve.degree();
+  if (!in_range(ce.t0) || !in_range(ce.t1) || ce.t0 == ce.t1 || degree > mesh.order)
+    return "parameters [" + to_fraction_string(ce.t0) + ", " + to_fraction_string(ce.t1) + "] or degree " +
+           std::to_string(degree) + " do not fit an edge of order " + std::to_string(mesh.order);
+  return {};
+}
+
+}  // namespace
+
+CurveConformity check_curve_edges(const Mesh& mesh, const CurveInput& input) {
+  CurveConformity r;
+  auto note = [&](const std::string& s) {
+    if (r.problems.size() < 20) r.problems.push_back(s);
+  };
+  std::map<std::pair<std::size_t, int>, std::vector<Interval>> sides;  // (curve, side) -> intervals
+  std::set<std::tuple<std::size_t, int, std::size_t>> seen;           // (triangle, edge, curve)
+  for (const CurveEdge& ce : mesh.curve_edges) {
+    const std::string who = "curve_edge of element " + std::to_string(ce.triangle) + " edge " + std::to_string(ce.edge);
+    if (const std::string why = unfit(ce, mesh, input); !why.empty()) {
+      ++r.mismatched;
+      note(who + ": " + why);
+      continue;
+    }
+    if (!seen.insert({ce.triangle, ce.edge, ce.curve}).second) {
+      ++r.duplicates;
+      note(who + " is listed twice for curve " + std::to_string(ce.curve));
+      continue;
+    }
+    const BezierCurve piece = elevate(restrict_to(input.curves[ce.curve].curve, ce.t0, ce.t1), mesh.order);
+    if (edge_net(mesh.element(ce.triangle), ce.edge) != piece.poles) {
+      ++r.mismatched;
+      note(who + " differs from curve " + std::to_string(ce.curve) + " on [" + to_fraction_string(ce.t0) + ", " +
+           to_fraction_string(ce.t1) + "]");
+      continue;
+    }
+    ++r.exact;
+    sides[{ce.curve, ce.t0 < ce.t1 ? 0 : 1}].push_back({std::min(ce.t0, ce.t1), std::max(ce.t0, ce.t1)});
+  }
+  std::vector<std::vector<Interval>> both(input.curves.size());
+  for (const auto& [key, iv] : sides) {
+    const Cover c = cover_of(iv);
+    ++r.covered_sides;
+    if (c.reach != 1) ++r.partial_sides;
+    if (c.overlap) {
+      ++r.overlapping_sides;
+      note("curve " + std::to_string(key.first) + " side " + std::to_string(key.second) +
+           ": two curve_edges on the same side overlap");
+    }
+    both[key.first].insert(both[key.first].end(), iv.begin(), iv.end());
+  }
+  for (std::size_t c = 0; c < both.size(); ++c) {
+    const Rational reach = cover_of(both[c]).reach;
+    if (reach == 1) continue;
+    ++r.uncovered_curves;
+    note("curve " + std::to_string(c) + " (curve_id " + std::to_string(input.curves[c].id) +
+         ") is covered by curve_edges only on [0, " + to_fraction_string(reach) + "]");
+  }
+  return r;
+}
+
+}  // namespace certmesh::verify

@@ -1,0 +1,84 @@
+// The oracle (verify/verify_mesh.hpp).
+#include "certmesh/verify/verify_mesh.hpp"
+
+#include "certmesh/bezier/jacobian.hpp"
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
+
+#include <tuple>
+
+namespace certmesh::verify {
+
+namespace {
+
+std::string frac(const Rational& r) { return to_fraction_string(r); }
+std::string dec(const Rational& r) { return to_decimal(r, 6); }
+std::string bary_text(const Bary& b) { return "(" + frac(b[0]) + ", " + frac(b[1]) + ", " + frac(b[2]) + ")"; }
+
+// The counters and findings of one element's check.
+void record(VerifyReport& r, std::size_t t, const ElementCheck& e, const MeshElement& me, const VerifyOptions& o) {
+  auto fail = [&](const std::string& s) { r.findings.push_back({t, s}); };
+  if (e.valid == Certainty::Fails) {
+    ++r.invalid;
+    std::string s = "not valid: det J = " + (e.witness_det ? frac(*e.witness_det) : std::string("?")) +
+                    " <= 0 at barycentric " + (e.witness ? bary_text(*e.witness) : std::string("?"));
+    if (e.witness_point) s += " = point (" + dec(e.witness_point->x) + ", " + dec(e.witness_point->y) + ")";
+    fail(s);
+  } else if (e.valid == Certainty::Undecided) {
+    ++r.validity_undecided;
+    fail("validity undecided at depth " + std::to_string(o.depth));
+  }
+  if (e.rho == Certainty::Fails) ++r.rho_failed, fail("scaled Jacobian < " + dec(*o.rho));
+  if (e.rho == Certainty::Undecided) ++r.rho_undecided, fail("scaled Jacobian >= " + dec(*o.rho) + " undecided");
+  if (e.mu == Certainty::Fails) ++r.mu_failed, fail("MIPS > " + dec(*o.mu));
+  if (e.mu == Certainty::Undecided) ++r.mu_undecided, fail("MIPS <= " + dec(*o.mu) + " undecided");
+  for (const auto& [claim, name, value] : {std::tuple{e.sj_claim, "sj_lower", me.sj_lower},
+                                           std::tuple{e.mips_claim, "mips_upper", me.mips_upper}}) {
+    if (!claim) continue;
+    if (*claim == Certainty::Holds) ++r.claims_verified;
+    else if (*claim == Certainty::Fails) ++r.claims_refuted, fail(std::string("claimed ") + name + " " + frac(*value) + " is false");
+    else ++r.claims_undecided, fail(std::string("claimed ") + name + " " + frac(*value) + " undecided");
+  }
+}
+
+}  // namespace
+
+void QualitySummary::add(const ElementCheck& e) {
+  ++elements;
+  if (e.valid != Certainty::Holds) ++not_valid;
+  const Rational sj = e.cert.sj_lower ? *e.cert.sj_lower : Rational(0);
+  if (!min_sj || sj < *min_sj) min_sj = sj;
+  if (!e.cert.mips_upper) mips_unbounded = true;
+  else if (!max_mips || *e.cert.mips_upper > *max_mips) max_mips = *e.cert.mips_upper;
+}
+
+bool VerifyReport::pass() const {
+  return all.not_valid == 0 && rho_failed + rho_undecided + mu_failed + mu_undecided == 0 &&
+         claims_refuted + claims_undecided == 0 && edges.conforming() && (!curves || curves->conforming());
+}
+
+VerifyReport verify_mesh(const Mesh& mesh, const VerifyOptions& options) {
+  if (mesh.triangles.empty()) throw InputError("the mesh has no triangles: nothing to verify");
+  ElementRequest request;
+  request.rho = options.rho;
+  request.mu = options.mu;
+  request.check_claims = options.check_claims;
+  request.tags_known = options.tags_known;
+  request.depth = options.depth;
+  VerifyReport r;
+  r.elements.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    ElementCheck e = check_element(mesh, t, request);
+    const MeshElement& me = mesh.triangles[t];
+    r.all.add(e);
+    r.per_tag[options.tags_known ? to_string(me.tag) : "all"].add(e);
+    record(r, t, e, me, options);
+    r.area += signed_area(mesh.element(t));
+    r.elements.push_back(std::move(e));
+  }
+  r.edges = check_shared_edges(mesh);
+  if (options.curves) r.curves = check_curve_edges(mesh, *options.curves);
+  return r;
+}
+
+}  // namespace certmesh::verify
