@@ -21,17 +21,21 @@ suites = {
   'io' : io_dep,
   'svg' : io_dep,
   'triangle_files' : io_dep,
+  'verify' : [verify_dep, io_dep],
+  'domain' : [pipeline_dep, verify_dep, io_dep],
   'pslg_mesher' : [pipeline_dep, io_dep],
-  'pipeline' : [pipeline_dep, io_dep],
-  'split_crossings' : [pipeline_dep, io_dep],
+  'steps' : [pipeline_dep, verify_dep, io_dep],
+  'mesher' : [pipeline_dep, verify_dep, io_dep],
+  'golden' : [pipeline_dep, verify_dep, io_dep],
 }
 foreach name, dep : suites
   src = 'test_' + name + '.cpp'
   if fs.exists(src)
     exe = executable('test_' + name, src,
       link_with : test_main, dependencies : [dep, doctest_dep],
+      include_directories : pipeline_private_inc,
       cpp_args : ['-DCERTMESH_TEST_DATA="' + meson.current_source_dir() / 'data' + '"',
-                  '-DCERTMESH_SHARED_DATA="' + meson.project_source_root() / '..' / 'shared' / 'data' + '"'])
+                  '-DCERTMESH_GOLDEN="' + meson.current_source_dir() / 'golden' + '"'])
     test(name, exe, timeout : 600)
   endif
 endforeach

@@ -230,7 +230,7 @@ TEST_CASE("json_integer checks integrality and range") {
 // Curve JSON input
 
 TEST_CASE("curve json reads the Bezier Guarding examples exactly") {
-  const std::string path = std::string(CERTMESH_SHARED_DATA) + "/bezier-guarding-examples/example1.json";
+  const std::string path = std::string(CERTMESH_TEST_DATA) + "/bezier-guarding/example1.json";
   const CurveInput in = io::read_curve_json(path);
   REQUIRE(in.curves.size() == 8);
   CHECK(in.source_name == path);
@@ -246,8 +246,8 @@ TEST_CASE("curve json reads the Bezier Guarding examples exactly") {
   for (std::size_t i = 1; i < in.curves.size(); ++i)
     CHECK(in.curves[i].source_line > in.curves[i - 1].source_line);
 
-  const CurveInput in2 = io::read_curve_json(std::string(CERTMESH_SHARED_DATA) +
-                                             "/bezier-guarding-examples/example2.json");
+  const CurveInput in2 = io::read_curve_json(std::string(CERTMESH_TEST_DATA) +
+                                             "/bezier-guarding/example2.json");
   CHECK(in2.curves.size() == 2);
 }
 

@@ -2,8 +2,11 @@
 #pragma once
 
 #include "certmesh/exact/error.hpp"
+#include "certmesh/model/curve_input.hpp"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace certmesh::test {
 
@@ -19,5 +22,20 @@ std::string input_error_of(F&& f) {
 }
 
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// A straight input curve from (x0, y0) to (x1, y1).
+inline InputCurve segment(long long id, Rational x0, Rational y0, Rational x1, Rational y1) {
+  return InputCurve{id, BezierCurve(std::vector<Point2>{Point2(x0, y0), Point2(x1, y1)}), 0};
+}
+
+// A closed polygon as segments through the given corners (divided by scale) in order.
+inline void add_polygon(CurveInput& in, const std::vector<std::pair<int, int>>& corners, int scale = 1) {
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const auto [x0, y0] = corners[k];
+    const auto [x1, y1] = corners[(k + 1) % corners.size()];
+    in.curves.push_back(segment(static_cast<long long>(in.curves.size()), Rational(x0, scale), Rational(y0, scale),
+                                Rational(x1, scale), Rational(y1, scale)));
+  }
+}
 
 }  // namespace certmesh::test

@@ -1,12 +1,17 @@
-// Straight input segments split exactly at their crossings (pipeline/split_crossings.hpp).
+// The input preparation of Sec. 3.1 (domain/): the network and its joints, straight
+// segments split exactly at their crossings (domain/split_crossings.hpp), loops and the
+// domain sides of every curve (domain/domain_sides.hpp), prepare_domain's postconditions.
 #include <doctest/doctest.h>
 
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/jacobian.hpp"
 #include "certmesh/geom/segment.hpp"
-#include "certmesh/pipeline/mesher.hpp"
+#include "certmesh/domain/prepare.hpp"
 #include "certmesh/domain/split_crossings.hpp"
 #include "certmesh/domain/validate.hpp"
+#include "certmesh/io/curve_json.hpp"
+#include "certmesh/pipeline/mesher.hpp"
+#include "mesh_checks.hpp"
 #include "test_util.hpp"
 
 #include <algorithm>
@@ -15,9 +20,15 @@
 #include <set>
 
 using namespace certmesh;
-using namespace certmesh::pipeline;
+using namespace certmesh::domain;
+using certmesh::pipeline::MeshOptions;
+using certmesh::pipeline::MeshResult;
+using certmesh::pipeline::mesh_curves;
+using certmesh::test::add_polygon;
+using certmesh::test::check_mesh;
 using certmesh::test::contains;
 using certmesh::test::input_error_of;
+using certmesh::test::segment;
 
 namespace {
 
@@ -107,12 +118,6 @@ std::size_t brute_force_split_points(const CurveInput& in) {
   return pts.size();
 }
 
-Rational element_area(const BezierTriangle& t) {
-  const auto jp = jacobian_polynomials(t);
-  Rational sum = 0;
-  for (const Rational& c : jp.det.net) sum += c;
-  return sum / Rational(static_cast<long>(jp.det.net.size())) / 2;
-}
 
 }  // namespace
 
@@ -282,14 +287,9 @@ void check_meshed(const CurveInput& in, const Rational& area, std::size_t region
                   std::size_t first_inner, const std::vector<std::vector<Rational>>& cuts) {
   const MeshResult r = mesh_curves(in, MeshOptions{});
   CHECK(r.stats.split_points == split_points);
-  Rational sum = 0;
-  std::set<int> seen;
-  for (std::size_t t = 0; t < r.mesh.triangles.size(); ++t) {
-    sum += element_area(r.mesh.element(t));
-    seen.insert(r.mesh.triangles[t].region);
-  }
-  CHECK(sum == area);
-  CHECK(seen.size() == regions);
+  const auto rep = check_mesh(in, r.mesh, MeshOptions{});
+  CHECK(rep.area == area);
+  CHECK(rep.regions == regions);
   for (const CurveEdge& e : r.mesh.curve_edges) {
     if (e.curve < first_inner) continue;
     const Rational lo = std::min(e.t0, e.t1), hi = std::max(e.t0, e.t1);
@@ -317,4 +317,149 @@ TEST_CASE("end to end: a square with both diagonals, or with a \"+\", meshes int
   add_line(in, 1, 0, 1, 4);
   add_line(in, 0, Rational(1, 3), 4, Rational(1, 3));
   check_meshed(in, 16, 4, 5, 4, {{Rational(1, 12)}, {Rational(1, 4)}});
+}
+
+TEST_CASE("joint order: ends leaving in one direction are sorted by their bending") {
+  // three curves leave (0, 0) along +x (the start of direction_less): bending down, straight,
+  // bending up; and one along -y. CCW order from -y: down, straight, up (a run at +x).
+  CurveInput in;
+  in.source_name = "fan";
+  auto cubic = [](long long id, std::vector<Point2> p) { return InputCurve{id, BezierCurve(std::move(p)), 0}; };
+  in.curves.push_back(cubic(0, {Point2(0, 0), Point2(1, 0), Point2(2, 1), Point2(3, 3)}));
+  in.curves.push_back(cubic(1, {Point2(0, 0), Point2(1, 0), Point2(2, 0), Point2(3, 0)}));
+  in.curves.push_back(cubic(2, {Point2(0, 0), Point2(1, 0), Point2(2, -1), Point2(3, -3)}));
+  in.curves.push_back(cubic(3, {Point2(0, 0), Point2(0, -1), Point2(1, -2), Point2(1, -3)}));
+  const domain::CurveNetwork net = domain::build_network(in, 0);
+  const domain::Joint& j = net.joints[net.start_joint[0]];
+  REQUIRE(j.ends.size() == 4);
+  std::vector<long long> ids;
+  for (const domain::CurveEnd& e : j.ends) ids.push_back(net.curves[e.curve].id);
+  // cyclic order down(2), straight(1), up(0), then -y(3): a rotation of {2, 1, 0, 3}
+  const std::vector<long long> want{2, 1, 0, 3};
+  bool rotation = false;
+  for (std::size_t k = 0; k < 4; ++k) {
+    bool same = true;
+    for (std::size_t i = 0; i < 4; ++i) same = same && ids[(k + i) % 4] == want[i];
+    rotation = rotation || same;
+  }
+  CHECK(rotation);
+  std::size_t zero = 0, full = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    zero += net.sector_is_zero(j, k);
+    full += net.sector_is_full_turn(j, k);
+  }
+  CHECK(zero == 2);  // down -> straight, straight -> up
+  CHECK(full == 0);
+}
+
+TEST_CASE("domain sides of random nested rectangles match their nesting depth") {
+  // Laminar families of axis-parallel rectangles on a small integer grid: many joints share
+  // x or y coordinates, so rays through joints (degenerate, replaced) are common. A
+  // rectangle at nesting depth d (outermost 1) has the domain inside iff d is odd.
+  std::mt19937 rng(4242);
+  for (int trial = 0; trial < 25; ++trial) {
+    CAPTURE(trial);
+    CurveInput in;
+    in.source_name = "rectangles";
+    std::vector<std::pair<std::size_t, bool>> loop_of_curve;  // (depth, counter-clockwise)
+    // split the box [x0, x1] x [y0, y1] into a grid of cells and maybe put a rectangle in each
+    auto fill = [&](auto&& self, int x0, int y0, int x1, int y1, std::size_t depth) -> void {
+      if (x1 - x0 < 4 || y1 - y0 < 4 || depth > 4) return;
+      const int nx = 1 + static_cast<int>(rng() % 2), ny = 1 + static_cast<int>(rng() % 2);
+      for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j) {
+          const int cx0 = x0 + (x1 - x0) * i / nx, cx1 = x0 + (x1 - x0) * (i + 1) / nx;
+          const int cy0 = y0 + (y1 - y0) * j / ny, cy1 = y0 + (y1 - y0) * (j + 1) / ny;
+          if (cx1 - cx0 < 4 || cy1 - cy0 < 4 || rng() % 4 == 0) continue;
+          const int ax = cx0 + 1, ay = cy0 + 1, bx = cx1 - 1, by = cy1 - 1;
+          const bool ccw = rng() % 2 == 0;
+          std::vector<std::pair<int, int>> c{{ax, ay}, {bx, ay}, {bx, by}, {ax, by}};
+          if (!ccw) std::reverse(c.begin(), c.end());
+          add_polygon(in, c);
+          for (int k = 0; k < 4; ++k) loop_of_curve.push_back({depth, ccw});
+          self(self, ax, ay, bx, by, depth + 1);
+        }
+    };
+    fill(fill, 0, 0, 64, 64, 1);
+    if (in.curves.empty()) continue;
+    const domain::CurveNetwork net = domain::build_network(in, 0);
+    const domain::DomainSides ds = domain::classify_domain_sides(net, domain::loop_curves(in));
+    for (std::size_t c = 0; c < net.curves.size(); ++c) {
+      const auto [depth, ccw] = loop_of_curve[net.curves[c].input_index];
+      const bool inside_domain = depth % 2 == 1;
+      // Left is inside for a counter-clockwise loop
+      CHECK(ds.side[c][0] == (ccw ? inside_domain : !inside_domain));
+      CHECK(ds.side[c][1] == (ccw ? !inside_domain : inside_domain));
+    }
+  }
+}
+
+TEST_CASE("loop curves: cycles of the input; dangling chains and bridges are feature curves") {
+  CurveInput in;
+  in.source_name = "dumbbell";
+  add_polygon(in, {{0, 0}, {2, 0}, {2, 2}, {0, 2}});  // 0-3
+  add_polygon(in, {{4, 0}, {6, 0}, {6, 2}, {4, 2}});  // 4-7
+  in.curves.push_back(segment(8, 2, 2, 3, 3));         // a bridge of two pieces
+  in.curves.push_back(segment(9, 3, 3, 4, 2));
+  in.curves.push_back(segment(10, 6, 2, 7, 3));        // a dangling tail
+  in.curves.push_back({11, BezierCurve(std::vector<Point2>{Point2(0, 0), Point2(-1, 1), Point2(0, 2)}), 0});  // parallel to 3
+  const std::vector<bool> loops = domain::loop_curves(in);
+  for (std::size_t c = 0; c < 8; ++c) CHECK(loops[c]);
+  CHECK_FALSE(loops[8]);
+  CHECK_FALSE(loops[9]);
+  CHECK_FALSE(loops[10]);
+  CHECK(loops[11]);  // with curve 3 it bounds a lens
+  // the bridge and the tail are enclosed by no loop: the padded box is meshed
+  pipeline::MeshOptions opt;
+  const auto r = pipeline::mesh_curves(in, opt);
+  CHECK(r.stats.box_mode);
+  CHECK(check_mesh(in, r.mesh, opt).covered_sides == 2 * in.curves.size());
+  opt.box = pipeline::BoxMode::Refuse;  // the loops alone: the bridge is named
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "curve 8 (curve_id 8)"));
+}
+
+TEST_CASE("prepare_domain: every test domain gives a valid network with known domain sides") {
+  for (const char* f : {"disc4.json", "notched_disc.json", "network6.json", "corner1.json", "lens_hole.json",
+                        "lens_cusp.json", "cusp_outside.json", "open_curves.json", "degrees1to5.json"}) {
+    CAPTURE(f);
+    const CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/domains/" + f);
+    const PreparedDomain d = prepare_domain(in, {});
+    CHECK(d.is_valid() == "");
+    CHECK(d.net.is_valid() == "");
+    CHECK(d.sides.is_valid(d.net) == "");
+    CHECK(d.sides.side.size() == d.net.curves.size());
+    // every input curve has a network piece, and the pieces keep their input's orientation
+    std::set<std::size_t> inputs;
+    for (const NetworkCurve& nc : d.net.curves) inputs.insert(nc.input_index);
+    CHECK(inputs.size() == in.curves.size());
+    if (d.box_mode) {
+      for (const auto& s : d.sides.side) CHECK((s[0] && s[1]));
+    } else {
+      CHECK(d.sides.bounded_faces >= 1);
+    }
+    // the fallback sides keep all sides but those facing a zero angle
+    const DomainSides both = both_sides_except_zero_sectors(d);
+    CHECK(both.is_valid(d.net) == "");
+    CHECK(both.exterior_sides == 2 * d.zero_angles.size());
+  }
+}
+
+TEST_CASE("is_valid finds a broken network, broken sides and a zero angle inside the domain") {
+  const CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/domains/cusp_outside.json");
+  const PreparedDomain good = prepare_domain(in, {});
+  REQUIRE(good.is_valid() == "");
+  REQUIRE(!good.zero_angles.empty());
+  PreparedDomain d = good;
+  d.net.joints[0].ends.pop_back();  // an end no longer listed
+  CHECK(d.net.is_valid() != "");
+  d = good;
+  d.net.start_joint[0] = (d.net.start_joint[0] + 1) % d.net.joints.size();
+  CHECK(d.net.is_valid() != "");  // a curve listed at a joint that is not its start's
+  d = good;
+  d.sides.exterior_sides += 1;
+  CHECK(d.sides.is_valid(d.net) != "");
+  d = good;
+  for (auto& s : d.sides.side) s = {true, true};  // every side domain, also at the cusp
+  d.sides.exterior_sides = 0;
+  CHECK(contains(d.is_valid(), "zero angle inside the domain"));
 }

@@ -9,8 +9,9 @@
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/io/mesh_json.hpp"
+#include "certmesh/domain/domain_sides.hpp"
 #include "certmesh/pipeline/mesher.hpp"
-#include "certmesh/quality/certified_tests.hpp"
+#include "mesh_checks.hpp"
 #include "test_util.hpp"
 
 #include <map>
@@ -20,7 +21,13 @@
 #include <string>
 
 using namespace certmesh;
+using certmesh::test::check_mesh;
+using certmesh::test::CheckReport;
 using certmesh::test::contains;
+using certmesh::test::loop_area;
+using certmesh::test::range;
+using certmesh::test::segment;
+using certmesh::test::add_polygon;
 using certmesh::test::input_error_of;
 
 namespace {
@@ -28,137 +35,6 @@ namespace {
 std::string domain_file(const std::string& name) { return std::string(CERTMESH_TEST_DATA) + "/domains/" + name; }
 
 CurveInput load(const std::string& name) { return io::read_curve_json(domain_file(name)); }
-
-// Exact area of a Bézier triangle: the mean of the det J Bernstein coefficients times the
-// area 1/2 of the unit right reference triangle.
-Rational element_area(const BezierTriangle& t) {
-  const auto jp = jacobian_polynomials(t);
-  Rational sum = 0;
-  for (const Rational& c : jp.det.net) sum += c;
-  return sum / Rational(static_cast<long>(jp.det.net.size())) / 2;
-}
-
-Rational loop_area(const CurveInput& in, const std::vector<std::size_t>& curves) {
-  Rational a = 0;
-  for (std::size_t c : curves) a += x_dy_integral(in.curves[c].curve);  // Green
-  return abs(a);
-}
-
-std::vector<std::size_t> range(std::size_t a, std::size_t b) {
-  std::vector<std::size_t> r;
-  for (std::size_t i = a; i < b; ++i) r.push_back(i);
-  return r;
-}
-
-struct CheckReport {
-  std::size_t elements = 0, curve_edges = 0, interior_edges = 0;
-  std::size_t covered_sides = 0;  // (curve, side) pairs covered by element edges
-  Rational area;
-};
-
-// The properties every certified mesh must have, checked independently of the mesher.
-// partial_sides: a side may border the domain only in part (a side that another polygon
-// touches along a piece of it); then every curve must still be covered by its two sides.
-CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipeline::MeshOptions& opt,
-                       bool partial_sides = false) {
-  CheckReport rep;
-  rep.elements = m.triangles.size();
-  REQUIRE(rep.elements > 0);
-  const int n = m.order;
-  std::mt19937 rng(12345);
-  // 1. certificates, re-checked: validity and sj >= rho by the certified test, and the
-  // claimed MIPS bound never exceeded at sample points (exact values).
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    const MeshElement& e = m.triangles[t];
-    const BezierTriangle net = m.element(t);
-    REQUIRE(e.sj_lower.has_value());
-    CHECK(*e.sj_lower >= opt.rho);
-    const bool sharp_corner = e.tag == ElementTag::Corner && (!e.mips_upper || *e.mips_upper > opt.mu);
-    if (!sharp_corner) {
-      REQUIRE(e.mips_upper.has_value());
-      CHECK(*e.mips_upper <= opt.mu);
-    }
-    if (e.tag != ElementTag::Free || t % 7 == 0) {
-      CHECK(scaled_jacobian_at_least(net, opt.rho).answer == Certainty::Holds);
-      if (e.mips_upper) {
-        const auto jp = jacobian_polynomials(net);
-        for (int s = 0; s < 4; ++s) {
-          const int a = static_cast<int>(rng() % 7), b = static_cast<int>(rng() % (8 - a));
-          const Bary u{Rational(a, 7), Rational(b, 7), Rational(7 - a - b, 7)};
-          const Rational det = evaluate(jp.det, u), q = evaluate(jp.q, u);
-          REQUIRE(det > 0);
-          // MIPS = (2/sqrt3) q / det <= mips_upper  <=>  4 q^2 <= 3 upper^2 det^2
-          CHECK(4 * q * q <= 3 * *e.mips_upper * *e.mips_upper * det * det);
-        }
-      }
-    }
-    rep.area += element_area(net);
-  }
-  // 2. curve edges: control points are exactly the input curve's restriction, elevated.
-  // Elements are CCW, so an edge running along the curve (t0 < t1) has its element on the
-  // curve's Left (side 0).
-  std::map<std::pair<std::size_t, int>, std::vector<std::pair<Rational, Rational>>> covered;
-  for (const CurveEdge& ce : m.curve_edges) {
-    const BezierTriangle net = m.element(ce.triangle);
-    const std::vector<Point2> edge = edge_net(net, ce.edge);
-    const BezierCurve expect = elevate(restrict_to(in.curves.at(ce.curve).curve, ce.t0, ce.t1), n);
-    CHECK(edge == expect.poles);
-    covered[{ce.curve, ce.t0 < ce.t1 ? 0 : 1}].push_back({std::min(ce.t0, ce.t1), std::max(ce.t0, ce.t1)});
-    ++rep.curve_edges;
-  }
-  // every side that borders the domain anywhere is covered over all of [0, 1]
-  std::map<std::size_t, std::vector<std::pair<Rational, Rational>>> either_side;
-  for (auto& [key, iv] : covered) {
-    CAPTURE(key.first);
-    std::sort(iv.begin(), iv.end());
-    Rational reach = 0;
-    for (const auto& [a, b] : iv) {
-      if (partial_sides) CHECK(a >= reach);  // no double cover
-      else CHECK(a == reach);                 // no gaps, no double cover
-      reach = std::max(reach, b);
-      either_side[key.first].push_back({a, b});
-    }
-    if (!partial_sides) CHECK(reach == 1);
-  }
-  for (std::size_t c = 0; c < in.curves.size(); ++c) CHECK(either_side.count(c) == 1);  // none left out
-  for (auto& [curve, iv] : either_side) {
-    CAPTURE(curve);
-    std::sort(iv.begin(), iv.end());
-    Rational reach = 0;
-    for (const auto& [a, b] : iv) {
-      CHECK(a <= reach);
-      reach = std::max(reach, b);
-    }
-    CHECK(reach == 1);
-  }
-  rep.covered_sides = covered.size();
-  // 3. conformity: an edge shared by two elements has identical control points.
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> edges;
-  std::size_t shared = 0;
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    const std::vector<std::size_t>& nodes = m.triangles[t].nodes;
-    for (int l = 0; l < 3; ++l) {
-      // node indices along local edge l (v_l -> v_l+1); shared points are stored once
-      std::vector<std::size_t> ids;
-      for (int k = 0; k <= n; ++k) {
-        const int i = l == 0 ? n - k : l == 1 ? 0 : k;
-        const int j = l == 0 ? k : l == 1 ? n - k : 0;
-        ids.push_back(nodes[triangle_net_index(n, i, j)]);
-      }
-      const auto key = std::minmax(ids.front(), ids.back());
-      auto it = edges.find({key.first, key.second});
-      if (it == edges.end()) {
-        edges[{key.first, key.second}] = ids;
-      } else {
-        std::vector<std::size_t> rev(ids.rbegin(), ids.rend());
-        CHECK(it->second == rev);  // the neighbour runs the other way
-        ++shared;
-      }
-    }
-  }
-  rep.interior_edges = shared;
-  return rep;
-}
 
 pipeline::MeshResult run(const std::string& file, pipeline::MeshOptions opt = {}) {
   return pipeline::mesh_curves(load(file), opt);
@@ -309,20 +185,6 @@ std::size_t regions_of(const Mesh& m) {
   return r.size();
 }
 
-InputCurve segment(long long id, Rational x0, Rational y0, Rational x1, Rational y1) {
-  return InputCurve{id, BezierCurve(std::vector<Point2>{Point2(x0, y0), Point2(x1, y1)}), 0};
-}
-
-// A closed polygon as segments through the given corners in order.
-void add_polygon(CurveInput& in, const std::vector<std::pair<int, int>>& corners, int scale = 1) {
-  for (std::size_t k = 0; k < corners.size(); ++k) {
-    const auto [x0, y0] = corners[k];
-    const auto [x1, y1] = corners[(k + 1) % corners.size()];
-    in.curves.push_back(segment(static_cast<long long>(in.curves.size()), Rational(x0, scale), Rational(y0, scale),
-                                Rational(x1, scale), Rational(y1, scale)));
-  }
-}
-
 }  // namespace
 
 TEST_CASE("domain sides: holes, islands in holes, feature curves, stray curves, curved loops") {
@@ -338,8 +200,8 @@ TEST_CASE("domain sides: holes, islands in holes, feature curves, stray curves, 
   in.curves.push_back({14, BezierCurve(std::vector<Point2>{Point2(3, 7), Point2(3, 5), Point2(1, 5), Point2(1, 7)}), 0});
   // the island starts at (9/2, 5), level with the hole's corner (7, 5): the first ray
   // from it runs through that joint and must be replaced
-  const pipeline::CurveNetwork net = pipeline::build_network(in, 0);
-  const pipeline::DomainSides ds = pipeline::classify_domain_sides(net, pipeline::loop_curves(in));
+  const domain::CurveNetwork net = domain::build_network(in, 0);
+  const domain::DomainSides ds = domain::classify_domain_sides(net, domain::loop_curves(in));
   REQUIRE(ds.side.size() == net.curves.size());
   using Sides = std::array<bool, 2>;
   auto sides_of_input = [&](std::size_t input) {
@@ -433,39 +295,6 @@ TEST_CASE("zero angles at joints: allowed outside the domain, refused inside it 
   CHECK(regions.size() == 2);
 }
 
-TEST_CASE("joint order: ends leaving in one direction are sorted by their bending") {
-  // three curves leave (0, 0) along +x (the start of direction_less): bending down, straight,
-  // bending up; and one along -y. CCW order from -y: down, straight, up (a run at +x).
-  CurveInput in;
-  in.source_name = "fan";
-  auto cubic = [](long long id, std::vector<Point2> p) { return InputCurve{id, BezierCurve(std::move(p)), 0}; };
-  in.curves.push_back(cubic(0, {Point2(0, 0), Point2(1, 0), Point2(2, 1), Point2(3, 3)}));
-  in.curves.push_back(cubic(1, {Point2(0, 0), Point2(1, 0), Point2(2, 0), Point2(3, 0)}));
-  in.curves.push_back(cubic(2, {Point2(0, 0), Point2(1, 0), Point2(2, -1), Point2(3, -3)}));
-  in.curves.push_back(cubic(3, {Point2(0, 0), Point2(0, -1), Point2(1, -2), Point2(1, -3)}));
-  const pipeline::CurveNetwork net = pipeline::build_network(in, 0);
-  const pipeline::Joint& j = net.joints[net.start_joint[0]];
-  REQUIRE(j.ends.size() == 4);
-  std::vector<long long> ids;
-  for (const pipeline::CurveEnd& e : j.ends) ids.push_back(net.curves[e.curve].id);
-  // cyclic order down(2), straight(1), up(0), then -y(3): a rotation of {2, 1, 0, 3}
-  const std::vector<long long> want{2, 1, 0, 3};
-  bool rotation = false;
-  for (std::size_t k = 0; k < 4; ++k) {
-    bool same = true;
-    for (std::size_t i = 0; i < 4; ++i) same = same && ids[(k + i) % 4] == want[i];
-    rotation = rotation || same;
-  }
-  CHECK(rotation);
-  std::size_t zero = 0, full = 0;
-  for (std::size_t k = 0; k < 4; ++k) {
-    zero += net.sector_is_zero(j, k);
-    full += net.sector_is_full_turn(j, k);
-  }
-  CHECK(zero == 2);  // down -> straight, straight -> up
-  CHECK(full == 0);
-}
-
 TEST_CASE("faces enclosed only by interface curves are regions, not holes") {
   // the square [0,4]^2 with both diagonals, x = 1 and y = 1/3: 11 faces, several touching
   // no side of the square; x = 1 and y = 1/3 end on the sides (T-contacts, split there):
@@ -505,48 +334,6 @@ TEST_CASE("a single closed cubic with a 90 degree corner between strongly curved
   }
 }
 
-TEST_CASE("domain sides of random nested rectangles match their nesting depth") {
-  // Laminar families of axis-parallel rectangles on a small integer grid: many joints share
-  // x or y coordinates, so rays through joints (degenerate, replaced) are common. A
-  // rectangle at nesting depth d (outermost 1) has the domain inside iff d is odd.
-  std::mt19937 rng(4242);
-  for (int trial = 0; trial < 25; ++trial) {
-    CAPTURE(trial);
-    CurveInput in;
-    in.source_name = "rectangles";
-    std::vector<std::pair<std::size_t, bool>> loop_of_curve;  // (depth, counter-clockwise)
-    // split the box [x0, x1] x [y0, y1] into a grid of cells and maybe put a rectangle in each
-    auto fill = [&](auto&& self, int x0, int y0, int x1, int y1, std::size_t depth) -> void {
-      if (x1 - x0 < 4 || y1 - y0 < 4 || depth > 4) return;
-      const int nx = 1 + static_cast<int>(rng() % 2), ny = 1 + static_cast<int>(rng() % 2);
-      for (int i = 0; i < nx; ++i)
-        for (int j = 0; j < ny; ++j) {
-          const int cx0 = x0 + (x1 - x0) * i / nx, cx1 = x0 + (x1 - x0) * (i + 1) / nx;
-          const int cy0 = y0 + (y1 - y0) * j / ny, cy1 = y0 + (y1 - y0) * (j + 1) / ny;
-          if (cx1 - cx0 < 4 || cy1 - cy0 < 4 || rng() % 4 == 0) continue;
-          const int ax = cx0 + 1, ay = cy0 + 1, bx = cx1 - 1, by = cy1 - 1;
-          const bool ccw = rng() % 2 == 0;
-          std::vector<std::pair<int, int>> c{{ax, ay}, {bx, ay}, {bx, by}, {ax, by}};
-          if (!ccw) std::reverse(c.begin(), c.end());
-          add_polygon(in, c);
-          for (int k = 0; k < 4; ++k) loop_of_curve.push_back({depth, ccw});
-          self(self, ax, ay, bx, by, depth + 1);
-        }
-    };
-    fill(fill, 0, 0, 64, 64, 1);
-    if (in.curves.empty()) continue;
-    const pipeline::CurveNetwork net = pipeline::build_network(in, 0);
-    const pipeline::DomainSides ds = pipeline::classify_domain_sides(net, pipeline::loop_curves(in));
-    for (std::size_t c = 0; c < net.curves.size(); ++c) {
-      const auto [depth, ccw] = loop_of_curve[net.curves[c].input_index];
-      const bool inside_domain = depth % 2 == 1;
-      // Left is inside for a counter-clockwise loop
-      CHECK(ds.side[c][0] == (ccw ? inside_domain : !inside_domain));
-      CHECK(ds.side[c][1] == (ccw ? !inside_domain : inside_domain));
-    }
-  }
-}
-
 TEST_CASE("separate angles (Fig. 26): outer and linear-mesh angles; the MIPS bound stays honest") {
   const CurveInput in = load("notched_disc.json");
   pipeline::MeshOptions opt;
@@ -555,7 +342,7 @@ TEST_CASE("separate angles (Fig. 26): outer and linear-mesh angles; the MIPS bou
   opt.mu = 10;
   const auto coarse = pipeline::mesh_curves(in, opt);
   check_mesh(in, coarse.mesh, opt);  // every claimed bound re-checked, MIPS <= 10
-  CHECK(*coarse.stats.assemble.max_mips_away_from_corners <= 10);
+  CHECK(*coarse.stats.elements.max_mips_away_from_corners <= 10);
   pipeline::MeshOptions outer;
   outer.tan_phi_outer = Rational(1, 4);
   check_mesh(in, pipeline::mesh_curves(in, outer).mesh, outer);
@@ -654,30 +441,6 @@ TEST_CASE("inclusions and explicit holes: --all-faces and --hole") {
   opt.hole_points.clear();
   opt.box = pipeline::BoxMode::Force;
   CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "--all-faces"));
-}
-
-TEST_CASE("loop curves: cycles of the input; dangling chains and bridges are feature curves") {
-  CurveInput in;
-  in.source_name = "dumbbell";
-  add_polygon(in, {{0, 0}, {2, 0}, {2, 2}, {0, 2}});  // 0-3
-  add_polygon(in, {{4, 0}, {6, 0}, {6, 2}, {4, 2}});  // 4-7
-  in.curves.push_back(segment(8, 2, 2, 3, 3));         // a bridge of two pieces
-  in.curves.push_back(segment(9, 3, 3, 4, 2));
-  in.curves.push_back(segment(10, 6, 2, 7, 3));        // a dangling tail
-  in.curves.push_back({11, BezierCurve(std::vector<Point2>{Point2(0, 0), Point2(-1, 1), Point2(0, 2)}), 0});  // parallel to 3
-  const std::vector<bool> loops = pipeline::loop_curves(in);
-  for (std::size_t c = 0; c < 8; ++c) CHECK(loops[c]);
-  CHECK_FALSE(loops[8]);
-  CHECK_FALSE(loops[9]);
-  CHECK_FALSE(loops[10]);
-  CHECK(loops[11]);  // with curve 3 it bounds a lens
-  // the bridge and the tail are enclosed by no loop: the padded box is meshed
-  pipeline::MeshOptions opt;
-  const auto r = pipeline::mesh_curves(in, opt);
-  CHECK(r.stats.box_mode);
-  CHECK(check_mesh(in, r.mesh, opt).covered_sides == 2 * in.curves.size());
-  opt.box = pipeline::BoxMode::Refuse;  // the loops alone: the bridge is named
-  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "curve 8 (curve_id 8)"));
 }
 
 TEST_CASE("adjacent polygons listing their common side twice: split, merged, both covered") {
