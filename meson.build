@@ -2,8 +2,9 @@ project('certmesh', 'cpp',
   version : '0.1.0',
   license : 'MIT',
   meson_version : '>= 1.0.0',
-  default_options : ['cpp_std=c++20', 'warning_level=2', 'werror=true',
-                     'buildtype=release', 'b_ndebug=if-release'])
+  # Project defaults only: a parent project's settings win (warnings as errors are asked
+  # for by test/run-tests with -Dwerror=true, never forced here).
+  default_options : ['cpp_std=c++20', 'warning_level=2', 'buildtype=release', 'b_ndebug=if-release'])
 
 # Debian packages are the normal route; wraps in subprojects/ are fallbacks only
 # (configure with --wrap-mode=nodownload to forbid any network access).
@@ -33,7 +34,32 @@ subdir('src/domain')
 subdir('src/verify')
 subdir('src/io')
 subdir('src/pipeline')
+
+# The library face: one library of all modules, its headers (include/certmesh, the public
+# API with the umbrella certmesh/certmesh.hpp; the pipeline's steps are private headers in
+# src/pipeline and are not installed), a pkg-config file, and `certmesh_dep` /
+# dependency('certmesh') for a parent project.
+certmesh_lib = library('certmesh',
+  link_whole : [exact_lib, geom_lib, bezier_lib, quality_lib, cdt_lib, envelope_lib, model_lib, domain_lib,
+                verify_lib, io_lib, pipeline_lib],
+  dependencies : number_deps,
+  version : meson.project_version(),
+  install : true)
+certmesh_dep = declare_dependency(link_with : certmesh_lib, include_directories : inc,
+  dependencies : number_deps)
+meson.override_dependency('certmesh', certmesh_dep)
+install_subdir('include/certmesh', install_dir : get_option('includedir'))
+import('pkgconfig').generate(certmesh_lib,
+  name : 'certmesh',
+  description : 'Certified higher-order triangle meshing of 2D Bezier domains, in exact arithmetic',
+  requires : ['gmp'])
+
 subdir('src/cli')
 
-subdir('test')
-subdir('bench')
+main_project = not meson.is_subproject()
+if get_option('tests').enabled() or (get_option('tests').auto() and main_project)
+  subdir('test')
+endif
+if get_option('bench').enabled() or (get_option('bench').auto() and main_project)
+  subdir('bench')
+endif

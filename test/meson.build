@@ -53,3 +53,11 @@ if fs.exists('cli_tests.sh')
             meson.project_source_root()],
     depends : certmesh_exe, timeout : 900)
 endif
+
+# The library face: a consumer project built against the installed library (pkg-config)
+# and as a subproject. Not under sanitizers (the consumer is built without them).
+if get_option('b_sanitize') == 'none'
+  test('consumer', find_program('consumer/run.sh'),
+    args : [meson.project_build_root(), meson.project_source_root()],
+    depends : [certmesh_lib], timeout : 1200, is_parallel : false)
+endif
