@@ -10,6 +10,7 @@ test_main = static_library('certmesh_test_main', 'test_main.cpp',
 fs = import('fs')
 suites = {
   'exact' : exact_dep,
+  'binary64' : exact_dep,
   'geom' : geom_dep,
   'bezier_curve' : bezier_dep,
   'bezier_triangle' : bezier_dep,

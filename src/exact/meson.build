@@ -1,5 +1,6 @@
 # Module 'exact' (see README Architecture). Add this module's .cpp files here.
 exact_sources = files(
+  'binary64.cpp',
   'bits.cpp',
   'decimal.cpp',
   'sqrt_bounds.cpp',
