@@ -5,6 +5,7 @@
 #include <mutex>
 #include <string>
 
+#include "certmesh/bezier/bernstein.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/exact/error.hpp"
 
@@ -32,50 +33,123 @@ void append_nodes(int m, int s, std::vector<std::array<int, 3>>& out) {
   if (m >= 3) append_nodes(m - 3, s + 1, out);
 }
 
-Bary node_barycentrics(int n, const std::array<int, 3>& ijk) {
-  return {Rational(ijk[0], n), Rational(ijk[1], n), Rational(ijk[2], n)};
-}
-
 using Matrix = std::vector<std::vector<Rational>>;
 
-// Inverse of the collocation matrix C[p][q] = B_q(x_p): rows p in Gmsh node order,
-// columns q in net storage order. Gauss-Jordan in exact arithmetic; C is invertible
-// because equispaced points are unisolvent for polynomials of degree n.
-Matrix inverse_collocation(int n) {
-  const std::vector<std::array<int, 3>> order = lagrange_node_order(n);
-  const std::size_t size = order.size();
-  Matrix a(size, std::vector<Rational>(2 * size));
-  for (std::size_t q = 0; q < size; ++q) {
-    BernsteinTriangle<Rational> unit{n, std::vector<Rational>(size)};
-    unit.net[q] = 1;
-    for (std::size_t p = 0; p < size; ++p) a[p][q] = evaluate(unit, node_barycentrics(n, order[p]));
+// Exact inverse of a square invertible matrix (Gauss-Jordan).
+Matrix invert(Matrix m) {
+  const std::size_t size = m.size();
+  for (std::size_t p = 0; p < size; ++p) {
+    m[p].resize(2 * size);
+    m[p][size + p] = 1;
   }
-  for (std::size_t p = 0; p < size; ++p) a[p][size + p] = 1;
   for (std::size_t col = 0; col < size; ++col) {
     std::size_t pivot = col;
-    while (a[pivot][col] == 0) ++pivot;  // exists: the matrix is invertible
-    std::swap(a[pivot], a[col]);
-    const Rational inv = Rational(1) / a[col][col];
-    for (Rational& v : a[col]) v *= inv;
+    while (m[pivot][col] == 0) ++pivot;  // exists: the matrix is invertible
+    std::swap(m[pivot], m[col]);
+    const Rational inv = Rational(1) / m[col][col];
+    for (Rational& v : m[col]) v *= inv;
     for (std::size_t r = 0; r < size; ++r) {
-      if (r == col || a[r][col] == 0) continue;
-      const Rational f = a[r][col];
-      for (std::size_t c = col; c < 2 * size; ++c) a[r][c] -= f * a[col][c];
+      if (r == col || m[r][col] == 0) continue;
+      const Rational f = m[r][col];
+      for (std::size_t c = col; c < 2 * size; ++c) m[r][c] -= f * m[col][c];
     }
   }
   Matrix inverse(size);
   for (std::size_t r = 0; r < size; ++r)
-    inverse[r].assign(a[r].begin() + static_cast<std::ptrdiff_t>(size), a[r].end());
+    inverse[r].assign(m[r].begin() + static_cast<std::ptrdiff_t>(size), m[r].end());
   return inverse;
 }
 
-const Matrix& cached_inverse_collocation(int n) {
+// The multi-index (i, j, k) of each net position, in net storage order.
+std::vector<std::array<int, 3>> net_multi_indices(int n) {
+  std::vector<std::array<int, 3>> out;
+  for (int i = n; i >= 0; --i)
+    for (int j = n - i; j >= 0; --j) out.push_back({i, j, n - i - j});
+  return out;
+}
+
+Integer power(int base, int e) {
+  Integer r = 1;
+  for (int t = 0; t < e; ++t) r *= base;
+  return r;
+}
+
+// Collocation weights times n^n: W[p][q] = n^n B_q(x_p) = n!/(i!j!k!) a^i b^j c^k for node
+// p = (a, b, c)/n (Gmsh order) and net position q = (i, j, k); integers, so that nodes are
+// integer dot products over a common denominator (no gcd per term).
+std::vector<std::vector<Integer>> scaled_collocation(int n) {
+  const auto nodes = lagrange_node_order(n);
+  const auto net = net_multi_indices(n);
+  std::vector<std::vector<Integer>> w(nodes.size(), std::vector<Integer>(net.size()));
+  for (std::size_t p = 0; p < nodes.size(); ++p)
+    for (std::size_t q = 0; q < net.size(); ++q) {
+      const auto& [i, j, k] = net[q];
+      w[p][q] = binomial(n, i) * binomial(n - i, j) * power(nodes[p][0], i) * power(nodes[p][1], j) *
+                power(nodes[p][2], k);
+    }
+  return w;
+}
+
+// Inverse of the collocation matrix C[p][q] = B_q(x_p): rows p in Gmsh node order, columns
+// q in net storage order; C is invertible because equispaced points are unisolvent for
+// polynomials of degree n.
+Matrix inverse_collocation(int n) {
+  const auto w = scaled_collocation(n);
+  const Rational scale(power(n, n));
+  Matrix c(w.size(), std::vector<Rational>(w.size()));
+  for (std::size_t p = 0; p < w.size(); ++p)
+    for (std::size_t q = 0; q < w.size(); ++q) c[p][q] = Rational(w[p][q]) / scale;
+  return invert(std::move(c));
+}
+
+// The same for lines: C[p][q] = B_q(t_p), t_p in Gmsh line order, q = 0..n along the curve.
+Matrix inverse_line_collocation(int n) {
+  const std::vector<int> ts = lagrange_line_order(n);
+  Matrix c(ts.size(), std::vector<Rational>(ts.size()));
+  for (std::size_t p = 0; p < ts.size(); ++p)
+    for (int q = 0; q <= n; ++q)
+      c[p][static_cast<std::size_t>(q)] = Rational(binomial(n, q) * power(ts[p], q) * power(n - ts[p], n - q)) /
+                                          Rational(power(n, n));
+  return invert(std::move(c));
+}
+
+// Per-order tables, computed once (thread-safe); one cache per table function.
+template <class Table, Table (*make)(int)>
+const Table& cached(int n) {
   static std::mutex guard;
-  static std::map<int, Matrix> cache;
+  static std::map<int, Table> cache;
   std::lock_guard<std::mutex> lock(guard);
   auto it = cache.find(n);
-  if (it == cache.end()) it = cache.emplace(n, inverse_collocation(n)).first;
+  if (it == cache.end()) it = cache.emplace(n, make(n)).first;
   return it->second;
+}
+
+const Matrix& cached_inverse_collocation(int n) { return cached<Matrix, inverse_collocation>(n); }
+
+// Exact products sum_q M[p][q] v_q for rational vectors v (any number of rows).
+std::vector<Point2> apply(const Matrix& m, const std::vector<Point2>& v) {
+  std::vector<Point2> out;
+  for (const auto& row : m) {
+    Point2 sum{Rational(0), Rational(0)};
+    for (std::size_t q = 0; q < v.size(); ++q)
+      if (row[q] != 0) sum = sum + row[q] * v[q];
+    out.push_back(std::move(sum));
+  }
+  return out;
+}
+
+// Common denominator of one coordinate of a net and the numerators over it.
+void over_common_denominator(const std::vector<Point2>& net, bool y, Integer& den, std::vector<Integer>& num) {
+  den = 1;
+  for (const Point2& p : net) {
+    const Integer d = denominator_of(y ? p.y : p.x);
+    if (d != 1) den = lcm(den, d);
+  }
+  num.clear();
+  for (const Point2& p : net) {
+    const Rational& c = y ? p.y : p.x;
+    num.push_back(numerator_of(c) * (den / denominator_of(c)));
+  }
 }
 
 }  // namespace
@@ -98,9 +172,21 @@ std::vector<int> lagrange_line_order(int n) {
 std::vector<Point2> lagrange_nodes(const BezierTriangle& t) {
   require_order(t.degree, "lagrange_nodes");
   require_triangle_net(t, "lagrange_nodes");
-  std::vector<Point2> nodes;
-  for (const auto& ijk : lagrange_node_order(t.degree))
-    nodes.push_back(evaluate(t, node_barycentrics(t.degree, ijk)));
+  const auto& w = cached<std::vector<std::vector<Integer>>, scaled_collocation>(t.degree);
+  const Integer scale = power(t.degree, t.degree);
+  std::vector<Point2> nodes(w.size());
+  Integer den;
+  std::vector<Integer> num;
+  for (const bool y : {false, true}) {
+    over_common_denominator(t.net, y, den, num);
+    const Integer divisor = den * scale;
+    for (std::size_t p = 0; p < w.size(); ++p) {
+      Integer sum = 0;
+      for (std::size_t q = 0; q < num.size(); ++q)
+        if (!num[q].is_zero()) sum += w[p][q] * num[q];
+      (y ? nodes[p].y : nodes[p].x) = Rational(sum, divisor);
+    }
+  }
   return nodes;
 }
 
@@ -110,15 +196,15 @@ BezierTriangle bernstein_from_lagrange(int n, const std::vector<Point2>& nodes) 
   if (nodes.size() != size)
     throw InputError("bernstein_from_lagrange: order " + std::to_string(n) + " needs " +
                      std::to_string(size) + " nodes, got " + std::to_string(nodes.size()));
-  const Matrix& inverse = cached_inverse_collocation(n);
-  BezierTriangle t{n, std::vector<Point2>(size)};
-  for (std::size_t q = 0; q < size; ++q) {
-    Point2 sum{Rational(0), Rational(0)};
-    for (std::size_t p = 0; p < size; ++p)
-      if (inverse[q][p] != 0) sum = sum + inverse[q][p] * nodes[p];
-    t.net[q] = sum;
-  }
-  return t;
+  return BezierTriangle{n, apply(cached_inverse_collocation(n), nodes)};
+}
+
+BezierCurve bernstein_from_lagrange_line(int n, const std::vector<Point2>& nodes) {
+  require_order(n, "bernstein_from_lagrange_line");
+  if (nodes.size() != static_cast<std::size_t>(n + 1))
+    throw InputError("bernstein_from_lagrange_line: order " + std::to_string(n) + " needs " +
+                     std::to_string(n + 1) + " nodes, got " + std::to_string(nodes.size()));
+  return BezierCurve(apply(cached<Matrix, inverse_line_collocation>(n), nodes));
 }
 
 LagrangeMesh lagrange_mesh(const Mesh& mesh) {

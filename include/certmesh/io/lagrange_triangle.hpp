@@ -31,9 +31,12 @@
 //
 // Lagrange nodes are values of the Bézier map at the barycentric points (i/n, j/n, k/n);
 // the inverse solves the exact Bernstein collocation system (its inverse computed once
-// per order). Paper Sec. 3.2 (Bézier triangles).
+// per order). Paper Sec. 3.2 (Bézier triangles). Nodes are computed as integer dot products
+// over a common denominator of the net (one normalisation per node coordinate): writing
+// large meshes is dominated by printing, not by this.
 #pragma once
 
+#include "certmesh/bezier/curve.hpp"
 #include "certmesh/bezier/triangle.hpp"
 #include "certmesh/model/mesh.hpp"
 
@@ -57,6 +60,11 @@ std::vector<Point2> lagrange_nodes(const BezierTriangle& t);
 // The Bézier triangle of order n through the given nodes (Gmsh/VTK order); exact.
 // InputError when the node count does not match the order or the order is unsupported.
 BezierTriangle bernstein_from_lagrange(int n, const std::vector<Point2>& nodes);
+
+// The Bézier curve of order n through the nodes of a Gmsh line element (Gmsh line order:
+// end points, then the inner nodes from the first end point on); exact. The curve runs
+// from the first node to the second. InputError as above.
+BezierCurve bernstein_from_lagrange_line(int n, const std::vector<Point2>& nodes);
 
 // The Lagrange view of a whole mesh: distinct node positions (exact; first use order) and,
 // per element, its node ids in Gmsh/VTK order. Shared edges share nodes because equal
