@@ -20,6 +20,7 @@ suites = {
   'envelope' : envelope_dep,
   'model' : model_dep,
   'io' : io_dep,
+  'msh' : io_dep,
   'svg' : io_dep,
   'triangle_files' : io_dep,
   'pslg_mesher' : [pipeline_dep, io_dep],

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "certmesh/exact/error.hpp"
+#include "certmesh/exact/binary64.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/io/atomic_file.hpp"
 #include "certmesh/bezier/bernstein.hpp"
@@ -389,6 +390,10 @@ TEST_CASE("mesh json round trip is exact and writing is deterministic") {
   for (int round = 0; round < 60; ++round) {
     const Mesh m = random_mesh(rng);
     const std::string text = mesh_json_text(m);
+    if (m.triangles.empty()) {  // written, but refused on reading, as MSH files are
+      CHECK(contains(input_error_of([&] { io::parse_mesh_json(text, "round"); }), "no triangles"));
+      continue;
+    }
     const Mesh back = io::parse_mesh_json(text, "round");
     check_same_mesh(m, back);
     CHECK(mesh_json_text(back) == text);
@@ -580,6 +585,10 @@ std::string msh_text(const Mesh& m, int version) {
 
 Rational abs_of(const Rational& r) { return r < 0 ? -r : r; }
 
+// Physical tag of a grid_mesh region in our MSH files: C + 1 + s with C = 4 (curves 0..3)
+// and s the rank of the region among 0 and 5 (io/gmsh_msh.hpp).
+int region_tag(int region) { return region == 0 ? 5 : 6; }
+
 // Elementwise |a - b| <= tol for two meshes of the same structure (as Bernstein nets).
 void check_close_meshes(const Mesh& written, const Mesh& read, const Rational& tol) {
   REQUIRE(read.order == written.order);
@@ -591,12 +600,12 @@ void check_close_meshes(const Mesh& written, const Mesh& read, const Rational& t
       CHECK(abs_of(a.net[q].x - b.net[q].x) <= tol);
       CHECK(abs_of(a.net[q].y - b.net[q].y) <= tol);
     }
-    CHECK(read.triangles[t].region == (written.triangles[t].region == 0 ? 1 : 2));
+    CHECK(read.triangles[t].region == region_tag(written.triangles[t].region));
   }
 }
 
 // The same elements in any order (Gmsh renumbers elements when it saves), matched by
-// control nets within tol; regions map 0 -> physical group 1, 5 -> 2.
+// control nets within tol; regions map to their physical groups (region_tag).
 void check_same_elements_any_order(const Mesh& written, const Mesh& read, const Rational& tol) {
   REQUIRE(read.order == written.order);
   REQUIRE(read.triangles.size() == written.triangles.size());
@@ -613,7 +622,7 @@ void check_same_elements_any_order(const Mesh& written, const Mesh& read, const 
       if (close) {
         used[r] = true;
         found = true;
-        CHECK(read.triangles[r].region == (written.triangles[t].region == 0 ? 1 : 2));
+        CHECK(read.triangles[r].region == region_tag(written.triangles[t].region));
       }
     }
     CHECK(found);
@@ -629,7 +638,7 @@ std::size_t count_distinct_lagrange_nodes(const Mesh& m) {
 
 }  // namespace
 
-TEST_CASE("msh 4.1 and 2.2 round trips: exact for dyadic nodes, within the digits otherwise") {
+TEST_CASE("msh 4.1 and 2.2 round trips: exact for dyadic nodes, within binary64 rounding otherwise") {
   std::mt19937 rng(2026);
   for (int n = 1; n <= io::kMaxLagrangeOrder; ++n) {
     for (int version : {4, 2}) {
@@ -638,7 +647,7 @@ TEST_CASE("msh 4.1 and 2.2 round trips: exact for dyadic nodes, within the digit
       CHECK(text == msh_text(m, version));  // deterministic
       const Mesh back = io::parse_msh(text, "rt.msh");
       INFO("order ", n, " version ", version);
-      // Nodes are exact in 17 digits when n is a power of two (dyadic values).
+      // Nodes are exact binary64 values when n is a power of two (dyadic values).
       const bool exact = (n == 1 || n == 2 || n == 4);
       check_close_meshes(m, back, exact ? Rational(0) : Rational(1, 1000000000000LL));
     }
@@ -671,10 +680,10 @@ TEST_CASE("msh writer: counts, types, physical groups, shared nodes") {
     CHECK(elements == m.triangles.size() + m.curve_edges.size());
     CHECK(by_type[io::gmsh_triangle_type(n)] == m.triangles.size());
     CHECK(by_type[io::gmsh_line_type(n)] == m.curve_edges.size());
-    CHECK(contains(text, "2 1 \"region 0\""));
-    CHECK(contains(text, "2 2 \"region 5\""));
-    CHECK(contains(text, "1 1 \"curve 0\""));
-    CHECK(contains(text, "1 4 \"curve 3\""));
+    CHECK(contains(text, "2 5 \"region 0\""));
+    CHECK(contains(text, "2 6 \"region 5\""));
+    CHECK(contains(text, "1 1 \"curve 0 boundary\""));
+    CHECK(contains(text, "1 4 \"curve 3 boundary\""));
   }
   const int types[] = {2, 9, 21, 23, 25, 42};
   const int lines[] = {1, 8, 26, 27, 28, 62};
@@ -716,16 +725,23 @@ TEST_CASE("msh line elements carry the curve's nodes in the curve's direction") 
         std::vector<long long> ids(type == io::gmsh_line_type(n) ? n + 1 : triangle_net_size(n));
         for (auto& id : ids) in >> id;
         if (type != io::gmsh_line_type(n)) continue;
-        const CurveEdge& ce = m.curve_edges[static_cast<std::size_t>(tag) - m.triangles.size() - 1];
-        CHECK(phys == static_cast<long long>(ce.curve) + 1);
-        BezierCurve edge = edge_curve(m.element(ce.triangle), ce.edge);
-        if (ce.t1 < ce.t0) edge = reversed(edge);
-        const auto order = io::lagrange_line_order(n);
-        for (std::size_t q = 0; q < ids.size(); ++q) {
-          const Point2 expect = evaluate(edge, Rational(order[q], n));
-          CHECK(abs_of(coords[ids[q]].first - expect.x) < Rational(1, 1000000000000LL));
-          CHECK(abs_of(coords[ids[q]].second - expect.y) < Rational(1, 1000000000000LL));
+        // The line is exactly one of its curve's edges, nodes at t = 0, 1, 1/3, 2/3 along it.
+        int matches = 0;
+        for (const CurveEdge& ce : m.curve_edges) {
+          if (phys != static_cast<long long>(ce.curve) + 1) continue;
+          BezierCurve edge = edge_curve(m.element(ce.triangle), ce.edge);
+          if (ce.t1 < ce.t0) edge = reversed(edge);
+          const auto order = io::lagrange_line_order(n);
+          bool all = true;
+          for (std::size_t q = 0; q < ids.size(); ++q) {
+            const Point2 expect = evaluate(edge, Rational(order[q], n));
+            all = all && abs_of(coords[ids[q]].first - expect.x) < Rational(1, 1000000000000LL) &&
+                  abs_of(coords[ids[q]].second - expect.y) < Rational(1, 1000000000000LL);
+          }
+          matches += all;
         }
+        CHECK(matches == 1);
+        CHECK(ent == (phys == 1 ? 1 : 2));  // curve entities by lowest curve: 0, then 3
         ++checked;
       }
     }
@@ -755,7 +771,7 @@ TEST_CASE("msh reader: bad files give errors with the line") {
            "$Elements\n2\n1 2 2 1 1 1 2 3\n2 9 2 1 1 1 2 3 1 2 3\n$EndElements\n",
        {"b.msh:13:", "one element order"}},
       {head22 + nodes22 + "$Elements\n1\n1 1 2 1 1 1 2\n$EndElements\n", {"no triangle"}},
-      {head41 + "$Nodes\n1 1 1 1\n2 1 0 1\n1\n0 0\n$EndNodes\n", {"b.msh:9:", "z coordinate"}},
+      {head41 + "$Nodes\n1 1 1 1\n2 1 0 1\n1\n0 0\n$EndNodes\n", {"b.msh:8:", "3 coordinates", "found 2 values"}},
       {head41 + "$Nodes\n1 1 1 1\n3 1 0 1\n1\n0 0 0\n$EndNodes\n$Elements\n1 1 1 1\n3 1 4 1\n1 1 1 1 1\n$EndElements\n",
        {"b.msh:12:", "volume"}},
   };
@@ -1041,7 +1057,7 @@ TEST_CASE("vtu files are well-formed with the right counts and the exact geometr
         CHECK(doc.arrays.at(name).size() == cells);
       CHECK(doc.arrays.at("tag")[1] == "1");
       CHECK(doc.arrays.at("sj_lower")[0] == "-1");
-      CHECK(abs_of(parse_rational(doc.arrays.at("sj_lower")[1]) - Rational(1, 3)) < Rational(1, 1000000000000000LL));
+      CHECK(doc.arrays.at("sj_lower")[1] == "0.3333333333333333");
       CHECK(doc.arrays.at("mips_upper")[1] == "4.75");
       if (kind == io::VtkCellKind::Bezier) {
         CHECK(doc.arrays.at("RationalWeights").size() == points);
@@ -1052,7 +1068,7 @@ TEST_CASE("vtu files are well-formed with the right counts and the exact geometr
         CHECK(doc.arrays.count("RationalWeights") == 0);
       }
       // Geometry: cell c's p-th point is control point order[p] (Bezier) or the p-th
-      // equispaced node (Lagrange), up to the printed digits.
+      // equispaced node (Lagrange), as the nearest binary64 of the exact value.
       const auto order = io::lagrange_node_order(n);
       const auto& xyz = doc.arrays.at("Points");
       for (std::size_t c = 0; c < cells; ++c) {
@@ -1064,13 +1080,19 @@ TEST_CASE("vtu files are well-formed with the right counts and the exact geometr
           const Point2 expect = kind == io::VtkCellKind::Bezier
                                     ? b.at(order[p][0], order[p][1], order[p][2])
                                     : nodes[p];
-          CHECK(abs_of(parse_rational(xyz[3 * id]) - expect.x) < Rational(1, 1000000000000LL));
-          CHECK(abs_of(parse_rational(xyz[3 * id + 1]) - expect.y) < Rational(1, 1000000000000LL));
+          CHECK(xyz[3 * id] == shortest_decimal(*nearest_binary64(expect.x)));
+          CHECK(xyz[3 * id + 1] == shortest_decimal(*nearest_binary64(expect.y)));
           CHECK(xyz[3 * id + 2] == "0");
         }
       }
     }
   }
+  // The default is Lagrange cells (meshio and ParaView read them as they are).
+  std::mt19937 rng2(69);
+  const Mesh g = grid_mesh(rng2, 2, 3, 5);
+  std::ostringstream s;
+  io::write_vtu(s, g);
+  CHECK(s.str() == vtu_text(g, io::VtkCellKind::Lagrange));
   Mesh bad;
   bad.order = 7;
   CHECK_THROWS_AS(vtu_text(bad, io::VtkCellKind::Bezier), InputError);

@@ -23,7 +23,7 @@ namespace certmesh::cli {
 namespace {
 
 const char* kUsage =
-    "usage: certmesh mesh IN.json -o OUT.json|OUT.msh|OUT.vtu [-o ...] [--msh-version 2] [--vtk-lagrange] [--mu 5] [--rho 0.5] [--order N]\n"
+    "usage: certmesh mesh IN.json -o OUT.json|OUT.msh|OUT.vtu [-o ...] [--msh-version 2] [--vtk-bezier] [--mu 5] [--rho 0.5] [--order N]\n"
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
     "         [--all-faces] [--hole X,Y ...] [--quiet]\n"
@@ -33,7 +33,9 @@ const char* kUsage =
     "IN may be an SVG drawing (IN.svg); --arcs-to-cubics approximates its arcs and circles.\n"
     "The domain: faces behind an odd number of loops (nesting gives holes); --all-faces meshes\n"
     "every face inside the loops (inclusions become regions); --hole X,Y makes the face\n"
-    "holding (X, Y) a hole (repeatable).\n";
+    "holding (X, Y) a hole (repeatable).\n"
+    ".vtu files hold Lagrange cells (VTK type 69); --vtk-bezier writes Bezier cells (type 76)\n"
+    "with the control points instead (--vtk-lagrange is accepted and changes nothing).\n";
 
 std::string dec(const std::optional<Rational>& r) { return r ? to_decimal(*r, 6) : std::string("none"); }
 
@@ -44,7 +46,7 @@ std::string ends_with_ext(const std::string& path) {
 
 struct OutputFormats {
   int msh_version = 4;
-  bool vtk_lagrange = false;
+  bool vtk_bezier = false;
 };
 
 bool known_output(const std::string& path) {
@@ -61,7 +63,7 @@ void write_output(const std::string& path, const Mesh& mesh, const OutputFormats
     mo.version = f.msh_version;
     io::write_msh_file(path, mesh, mo);
   } else if (ext == ".vtu") {
-    io::write_vtu_file(path, mesh, f.vtk_lagrange ? io::VtkCellKind::Lagrange : io::VtkCellKind::Bezier);
+    io::write_vtu_file(path, mesh, f.vtk_bezier ? io::VtkCellKind::Bezier : io::VtkCellKind::Lagrange);
   } else {
     throw UsageError("output " + path + ": unknown extension (use .json, .msh or .vtu)");
   }
@@ -134,7 +136,7 @@ int run(const std::vector<std::string>& argv) {
     const Args args(argv,
                     {"-o", "--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer", "--tan-phi-linear",
                      "--lambda", "--max-elements", "--max-bisections", "--stats", "--msh-version", "--hole"},
-                    {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics", "--vtk-lagrange", "--all-faces"});
+                    {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics", "--vtk-lagrange", "--vtk-bezier", "--all-faces"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -153,7 +155,9 @@ int run(const std::vector<std::string>& argv) {
       if (*v == 3) throw UsageError("--msh-version is 2 or 4 (MSH 2.2 or 4.1)");
       formats.msh_version = static_cast<int>(*v);
     }
-    formats.vtk_lagrange = args.flag("--vtk-lagrange");
+    if (args.flag("--vtk-bezier") && args.flag("--vtk-lagrange"))
+      throw UsageError("--vtk-bezier and --vtk-lagrange exclude each other");
+    formats.vtk_bezier = args.flag("--vtk-bezier");  // --vtk-lagrange: the default, kept for old scripts
     pipeline::MeshOptions opt;
     if (auto v = args.rational("--mu")) opt.mu = *v;
     if (auto v = args.rational("--rho")) opt.rho = *v;

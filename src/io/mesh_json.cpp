@@ -158,6 +158,8 @@ Mesh parse_mesh_json(std::string_view text, const std::string& source) {
   const std::size_t net_size = triangle_net_size(mesh.order);
   const long long last_point = static_cast<long long>(mesh.points.size()) - 1;
   const JsonValue& triangles = required_array(doc, "triangles", source);
+  if (triangles.items.empty())  // as the MSH reader: a mesh has at least one element
+    throw InputError(json_location(source, triangles) + "\"triangles\": no triangles (a mesh needs at least one)");
   mesh.triangles.reserve(triangles.items.size());
   for (std::size_t t = 0; t < triangles.items.size(); ++t) {
     const JsonValue& v = triangles.items[t];

@@ -2,7 +2,6 @@
 #include "certmesh/io/mesh_reader.hpp"
 
 #include "certmesh/exact/error.hpp"
-#include "certmesh/io/gmsh_msh.hpp"
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/io/read_file.hpp"
 
@@ -20,7 +19,9 @@ MeshFile parse_mesh_any(std::string_view text, const std::string& source_name) {
     f.format = MeshFormat::CertmeshJson;
     f.tags_known = true;
   } else if (text.substr(k, 11) == "$MeshFormat") {
-    f.mesh = parse_msh(text, source_name);
+    MshContents contents = parse_msh_contents(text, source_name);
+    f.mesh = std::move(contents.mesh);
+    f.lines = std::move(contents.lines);
     f.format = MeshFormat::GmshMsh;
     f.tags_known = false;
   } else {

@@ -4,15 +4,13 @@
 
 #include <ostream>
 
-#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/binary64.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/atomic_file.hpp"
 #include "certmesh/io/lagrange_triangle.hpp"
 
 namespace certmesh::io {
 namespace {
-
-constexpr int kDigits = 17;
 
 int tag_code(ElementTag tag) {
   switch (tag) {
@@ -102,11 +100,11 @@ void write_vtu(std::ostream& out, const Mesh& mesh, VtkCellKind kind) {
   close_array(out);
   open_array(out, "Float64", "sj_lower", 1);
   values(out, mesh.triangles,
-         [&](const MeshElement& e) { out << (e.sj_lower ? to_decimal(*e.sj_lower, kDigits) : "-1"); });
+         [&](const MeshElement& e) { out << (e.sj_lower ? binary64_decimal(*e.sj_lower) : "-1"); });
   close_array(out);
   open_array(out, "Float64", "mips_upper", 1);
   values(out, mesh.triangles, [&](const MeshElement& e) {
-    out << (e.mips_upper ? to_decimal(*e.mips_upper, kDigits) : "-1");
+    out << (e.mips_upper ? binary64_decimal(*e.mips_upper) : "-1");
   });
   close_array(out);
   out << "      </CellData>\n";
@@ -114,7 +112,7 @@ void write_vtu(std::ostream& out, const Mesh& mesh, VtkCellKind kind) {
   out << "      <Points>\n";
   open_array(out, "Float64", "Points", 3);
   values(out, points, [&](const Point2& p) {
-    out << to_decimal(p.x, kDigits) << ' ' << to_decimal(p.y, kDigits) << " 0";
+    out << binary64_decimal(p.x) << ' ' << binary64_decimal(p.y) << " 0";
   });
   close_array(out);
   out << "      </Points>\n";

@@ -12,7 +12,8 @@
 // Mesh::provenance keys "options.NAME" are written as the nested object "options" that
 // FORMATS.md shows, and read back into the same flat keys.
 // Reading is exact and validates: node count = (n+1)(n+2)/2 per triangle, indices in
-// range, tags known, curve_edges refer to existing triangles and edges 0..2; errors are
+// range, tags known, at least one triangle ("no triangles", as the MSH reader), curve_edges
+// refer to existing triangles and edges 0..2; errors are
 // InputError "FILE:LINE:COLUMN: ...".
 #pragma once
 

@@ -6,9 +6,11 @@
 // MSH 2.2 or 4.1 (io/gmsh_msh.hpp: Lagrange nodes read exactly and converted exactly to
 // Bernstein form). Anything else is an InputError naming the file.
 // Element tags (corner / curve / free) and curve_edges exist only in our JSON: for MSH,
-// tags_known is false and every element reads as Free.
+// tags_known is false and every element reads as Free. Both readers refuse a file without
+// triangles (InputError "no triangles").
 #pragma once
 
+#include "certmesh/io/gmsh_msh.hpp"
 #include "certmesh/model/mesh.hpp"
 
 #include <string>
@@ -24,6 +26,11 @@ struct MeshFile {
   Mesh mesh;
   MeshFormat format = MeshFormat::CertmeshJson;
   bool tags_known = false;  // element tags and curve_edges are meaningful
+  // MSH only (empty for JSON): the file's line elements, in file order, each with its exact
+  // Bernstein control points (converted from its Lagrange nodes), its curve entity and its
+  // physical tags and names (io/gmsh_msh.hpp), so that they can be checked exactly against
+  // the input curves (our files: group "curve c KIND" holds the edges of input curve c).
+  std::vector<MshLineElement> lines;
 };
 
 MeshFile parse_mesh_any(std::string_view text, const std::string& source_name);

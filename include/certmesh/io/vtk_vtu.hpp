@@ -1,10 +1,14 @@
 // certmesh/io/vtk_vtu.hpp — VTK XML UnstructuredGrid (.vtu, ASCII) for ParaView.
 //
 // Two cell kinds, one order per file:
-//  - Bezier (default): VTK_BEZIER_TRIANGLE (76). The points are our exact Bernstein control
-//    points (printed as 17-digit decimals), with point data "RationalWeights" all 1 and
-//    cell data "HigherOrderDegrees" (n, n, n), which VTK needs to know the degree.
-//  - Lagrange: VTK_LAGRANGE_TRIANGLE (69), the equispaced nodes (io/lagrange_triangle.hpp).
+//  - Lagrange (default, `certmesh mesh`): VTK_LAGRANGE_TRIANGLE (69), the equispaced nodes
+//    (io/lagrange_triangle.hpp), each distinct position once; meshio and ParaView read these
+//    cells as they are.
+//  - Bezier (`certmesh mesh --vtk-bezier`): VTK_BEZIER_TRIANGLE (76). The points are our
+//    Bernstein control points, with point data "RationalWeights" all 1 and cell data
+//    "HigherOrderDegrees" (n, n, n), which VTK needs to know the degree.
+// Coordinates (and the Float64 cell data) are the binary64 nearest to the exact value,
+// printed as its shortest round-trip decimal (exact/binary64.hpp).
 // Both use VTK's higher-order triangle point order, which for triangles is the Gmsh order
 // (corners, edge nodes edge by edge, interior recursively): VTK's vtkHigherOrderTriangle
 // ::BarycentricIndex gives point p the exponents (a, b, c) of (r, s, 1-r-s), i.e. our
@@ -29,9 +33,9 @@ enum class VtkCellKind { Bezier, Lagrange };
 inline constexpr int kVtkLagrangeTriangle = 69;
 inline constexpr int kVtkBezierTriangle = 76;
 
-void write_vtu(std::ostream& out, const Mesh& mesh, VtkCellKind kind = VtkCellKind::Bezier);
+void write_vtu(std::ostream& out, const Mesh& mesh, VtkCellKind kind = VtkCellKind::Lagrange);
 // Atomic (io/atomic_file.hpp); "-" is stdout.
 void write_vtu_file(const std::string& path, const Mesh& mesh,
-                    VtkCellKind kind = VtkCellKind::Bezier);
+                    VtkCellKind kind = VtkCellKind::Lagrange);
 
 }  // namespace certmesh::io
