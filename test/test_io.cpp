@@ -741,7 +741,7 @@ TEST_CASE("msh line elements carry the curve's nodes in the curve's direction") 
           matches += all;
         }
         CHECK(matches == 1);
-        CHECK(ent == (phys == 1 ? 1 : 2));  // curve entities by lowest curve: 0, then 3
+        CHECK(ent == phys);  // entity tags are the physical tags
         ++checked;
       }
     }

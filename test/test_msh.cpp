@@ -185,15 +185,18 @@ TEST_CASE("msh writer: every curve edge is one line element, in every group of i
       for (long long q = 0; q < count; ++q) entity_physicals[num(w[0])].push_back(num(w[8 + static_cast<std::size_t>(q)]));
       CHECK(num(w[8 + static_cast<std::size_t>(count)]) == 0);  // no bounding points
     }
-    // Entities by (lowest curve, kind, curve set): {0}, {0,4}, 1, 2, 3 boundary, 3 interface, 6.
+    // Entity tags are the physical tags; {0, 4} shares curve 0's group: a fresh tag 12.
     const std::map<long long, std::vector<long long>> expected_entities = {
-        {1, {1}}, {2, {1, 5}}, {3, {2}}, {4, {3}}, {5, {4}}, {6, {11}}, {7, {7}}};
+        {1, {1}}, {12, {1, 5}}, {2, {2}}, {3, {3}}, {4, {4}}, {11, {11}}, {7, {7}}};
     CHECK(entity_physicals == expected_entities);
-    // Surfaces: region 0 (A) is bordered by entities 2 (its bottom, +), 3 (+), 6 (A's top
-    // runs against curve 3: -) and 7 (A's left runs down: -); the diagonal is embedded.
-    CHECK(words(entities[8]).size() == 14);
+    // Surfaces: region 0 (A, entity 8) is bordered by entities 12 (its bottom, +), 2 (+),
+    // 11 (A's top runs against curve 3: -) and 7 (A's left runs down: -); the diagonal is
+    // embedded. By entity tag.
     const auto a = words(entities[8]);
-    CHECK(std::vector<std::string>(a.begin() + 7, a.end()) == std::vector<std::string>{"1", "8", "4", "2", "3", "-6", "-7"});
+    CHECK(a[0] == "8");
+    CHECK(std::vector<std::string>(a.begin() + 7, a.end()) == std::vector<std::string>{"1", "8", "4", "2", "-7", "-11", "12"});
+    CHECK(words(entities[9])[0] == "9");
+    CHECK(words(entities[10])[0] == "10");
 
     std::map<long long, std::size_t> lines_per_entity;
     std::size_t lines = 0;
@@ -204,7 +207,7 @@ TEST_CASE("msh writer: every curve edge is one line element, in every group of i
       CHECK(e.nodes.size() == static_cast<std::size_t>(n + 1));
     }
     CHECK(lines == 8);  // 12 curve_edges, 8 distinct mesh edges
-    const std::map<long long, std::size_t> expected_lines = {{1, 1}, {2, 1}, {3, 1}, {4, 1}, {5, 1}, {6, 1}, {7, 2}};
+    const std::map<long long, std::size_t> expected_lines = {{1, 1}, {12, 1}, {2, 1}, {3, 1}, {4, 1}, {11, 1}, {7, 2}};
     CHECK(lines_per_entity == expected_lines);
 
     // 2.2: one physical tag per element: A's bottom (curves 0 and 4) is in group 1 only.

@@ -68,7 +68,7 @@ Model build_model(const Mesh& mesh) {
   LagrangeMesh lagrange = lagrange_mesh(mesh);
   const std::vector<Ids>& tri = lagrange.elements;
 
-  // Regions: surface entity s + 1 for the s-th distinct region id.
+  // Regions: surface s for the s-th distinct region id.
   std::set<int> region_set;
   for (const MeshElement& e : mesh.triangles) region_set.insert(e.region);
   const std::vector<int> regions(region_set.begin(), region_set.end());
@@ -134,7 +134,6 @@ Model build_model(const Mesh& mesh) {
     std::sort(infos.begin(), infos.end(),
               [](const CurveEdgeInfo* a, const CurveEdgeInfo* b) { return a->first_seen < b->first_seen; });
     CurveEntity ent;
-    ent.tag = static_cast<int>(m.curves.size()) + 1;
     ent.kind = std::get<1>(key);
     ent.curves = std::get<2>(key);
     for (std::size_t c : ent.curves) ent.physical_tags.push_back(group_tag.at({c, ent.kind}));
@@ -151,10 +150,21 @@ Model build_model(const Mesh& mesh) {
     m.curves.push_back(std::move(ent));
   }
 
+  // Entity tags equal physical tags, so they are unique across dimensions too (getfem 5.4
+  // takes the entity tags of MSH 4.1 files as its region numbers). A second entity of the
+  // same lowest group (coinciding curves) gets a fresh tag after every physical tag.
+  int fresh_tag = 0;
+  for (const PhysicalGroup& g : m.groups) fresh_tag = std::max(fresh_tag, g.tag);
+  std::set<int> used;
+  for (CurveEntity& ent : m.curves) {
+    ent.tag = used.insert(ent.physical_tags.front()).second ? ent.physical_tags.front() : ++fresh_tag;
+    used.insert(ent.tag);
+  }
+
   // Surface entities and the curve entities bounding them (sign: + where the line runs
   // counter-clockwise around the surface, as its triangle's own edge does).
   for (int s = 0; s < K; ++s)
-    m.surfaces.push_back({s + 1, regions[static_cast<std::size_t>(s)], C + 1 + s, {}, {}});
+    m.surfaces.push_back({C + 1 + s, regions[static_cast<std::size_t>(s)], C + 1 + s, {}, {}});
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     m.surfaces[rank_of_region(mesh.triangles[t].region)].triangles.push_back(t);
   std::vector<std::map<int, int>> bounding(m.surfaces.size());  // entity tag -> sign
@@ -177,10 +187,10 @@ Model build_model(const Mesh& mesh) {
   for (std::size_t li = 0; li < m.lines.size(); ++li)
     for (std::size_t id : m.lines[li])
       if (owner[id] == unowned) owner[id] = m.line_entity[li];
-  for (const SurfaceEntity& surface : m.surfaces)
-    for (std::size_t t : surface.triangles)
+  for (std::size_t s = 0; s < m.surfaces.size(); ++s)
+    for (std::size_t t : m.surfaces[s].triangles)
       for (std::size_t id : tri[t])
-        if (owner[id] == unowned) owner[id] = m.curves.size() + static_cast<std::size_t>(surface.tag - 1);
+        if (owner[id] == unowned) owner[id] = m.curves.size() + s;
   std::vector<std::size_t> order(lagrange.nodes.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return owner[a] < owner[b]; });

@@ -56,8 +56,8 @@ struct Model {
   std::vector<std::vector<std::size_t>> triangle_nodes;  // per triangle, Gmsh node order
   std::vector<std::vector<std::size_t>> lines;         // per line element, Gmsh line order
   std::vector<std::size_t> line_entity;                // index into curves
-  std::vector<CurveEntity> curves;                     // entity tag = index + 1
-  std::vector<SurfaceEntity> surfaces;                 // entity tag = index + 1
+  std::vector<CurveEntity> curves;                     // by (lowest curve, kind, curves)
+  std::vector<SurfaceEntity> surfaces;                 // by region id
   std::vector<PhysicalGroup> groups;                   // sorted by (dim, tag)
 };
 

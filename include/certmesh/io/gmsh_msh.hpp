@@ -33,13 +33,16 @@
 //    all those curves, so it is in each curve's group. MSH 2.2 gives an element a single
 //    physical tag: it is in the group of the lowest-index curve only (listing it once per
 //    group, as Gmsh writes 2.2, makes `gmsh -check` report duplicate elements).
-//  - Elementary entities: a curve entity per (edge kind, set of input curves), tags 1, 2,
-//    ... ordered by lowest curve, kind, curve set; a surface entity s + 1 per region. 4.1
-//    $Entities give exact bounding boxes (rounded as the nodes) and, per surface, the
-//    signed boundary and interface curve entities bordering it (+ where the line runs
-//    counter-clockwise around the surface); embedded curves are not listed as bounding.
-//    No point entities. 4.1 nodes lie in blocks per entity: a node belongs to the first
-//    curve entity using it, else to its first surface.
+//  - Elementary entities: a curve entity per (edge kind, set of input curves), a surface
+//    entity per region. Entity tags equal the physical tags (so they too are unique across
+//    dimensions: getfem 5.4 takes the entity tags of a 4.1 file as its region numbers);
+//    only where coinciding curves make a second entity of the same lowest-curve group does
+//    it get a fresh tag after all physical tags. 4.1 $Entities give exact bounding boxes
+//    (rounded as the nodes) and, per surface, the signed boundary and interface curve
+//    entities bordering it (+ where the line runs counter-clockwise around the surface);
+//    embedded curves are not listed as bounding. No point entities. 4.1 nodes lie in
+//    blocks per entity: a node belongs to the first curve entity using it, else to its
+//    first surface.
 //
 // Reading (src/io/gmsh_msh_read.cpp): MSH 2.2 or 4.1 ASCII (binary files are refused).
 // Triangles of types 2, 9, 21, 23, 25, 42 are kept (one order per file), line elements of
