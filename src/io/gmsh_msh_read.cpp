@@ -14,131 +14,13 @@
 #include "certmesh/io/lagrange_triangle.hpp"
 #include "certmesh/io/read_file.hpp"
 #include "gmsh_msh_model.hpp"
+#include "gmsh_msh_tokens.hpp"
 
 namespace certmesh::io {
 namespace {
 
-struct Token {
-  std::string_view text;
-  int line;
-  bool open_quote;  // a '"' without its closing '"' on the same line
-};
-
-class Tokens {
- public:
-  Tokens(std::string_view text, const std::string& name) : name_(name) {
-    int line = 1;
-    std::size_t i = 0;
-    auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-    while (i < text.size()) {
-      const char c = text[i];
-      if (c == '\n') {
-        ++line;
-        ++i;
-      } else if (blank(c)) {
-        ++i;
-      } else {
-        std::size_t j = i + 1;
-        bool open = false;
-        if (c == '"') {  // a quoted name (PhysicalNames) is one token
-          while (j < text.size() && text[j] != '"' && text[j] != '\n') ++j;
-          open = j == text.size() || text[j] != '"';
-          if (!open) ++j;
-        } else {
-          while (j < text.size() && !blank(text[j]) && text[j] != '\n') ++j;
-        }
-        tokens_.push_back({text.substr(i, j - i), line, open});
-        i = j;
-      }
-    }
-    last_line_ = line;
-  }
-
-  bool done() const { return pos_ >= tokens_.size(); }
-  int line() const { return done() ? last_line_ : tokens_[pos_].line; }
-  const std::string& name() const { return name_; }
-  std::string at(int line) const { return name_ + ":" + std::to_string(line) + ": "; }
-
-  [[noreturn]] void fail(const std::string& what) const { throw InputError(at(line()) + what, {name_, static_cast<std::size_t>(line()), {}, {}, {}}); }
-  [[noreturn]] void fail_at(int line, const std::string& what) const {
-    throw InputError(at(line) + what, {name_, static_cast<std::size_t>(line), {}, {}, {}});
-  }
-  const Token& next_token(const char* what) {
-    if (done()) fail(std::string("unexpected end of file, expected ") + what);
-    return tokens_[pos_++];
-  }
-  std::string_view next(const char* what) { return next_token(what).text; }
-  std::string_view peek() const { return done() ? std::string_view() : tokens_[pos_].text; }
-  bool at_section_end() const { return !done() && !peek().empty() && peek()[0] == '$'; }
-  // Tokens left on the line of the next token.
-  std::size_t left_on_line() const {
-    if (done()) return 0;
-    std::size_t k = pos_;
-    while (k < tokens_.size() && tokens_[k].line == tokens_[pos_].line) ++k;
-    return k - pos_;
-  }
-  // What the next line holds, for messages: "the end of file", "'$EndNodes'", "2 values".
-  std::string what_is_next() const {
-    if (done()) return "the end of file";
-    if (at_section_end()) return "'" + std::string(peek()) + "'";
-    const std::size_t k = left_on_line();
-    return std::to_string(k) + (k == 1 ? " value" : " values");
-  }
-  // The next line must hold exactly `values` values (one item as Gmsh writes it).
-  void expect_line_of(std::size_t values, const std::string& what, const std::string& hint) {
-    if (done() || at_section_end() || left_on_line() != values)
-      fail("expected " + what + ", found " + what_is_next() + hint);
-  }
-  // Consumes the rest of the given line (element node lists).
-  std::vector<std::string_view> rest_of_line(int line) {
-    std::vector<std::string_view> out;
-    while (!done() && tokens_[pos_].line == line) out.push_back(tokens_[pos_++].text);
-    return out;
-  }
-  long long integer(const char* what, long long lo = std::numeric_limits<long long>::min(),
-                    long long hi = std::numeric_limits<long long>::max()) {
-    const int where = line();
-    const std::string_view t = next(what);
-    Integer v;
-    try {
-      v = parse_integer(t);
-    } catch (const InputError&) {
-      fail_at(where, std::string("expected ") + what + ", found '" + std::string(t) + "'");
-    }
-    if (v < lo || v > hi) fail_at(where, std::string(what) + " " + std::string(t) + " is out of range");
-    return v.convert_to<long long>();
-  }
-  Rational number(const char* what) {
-    const int where = line();
-    const std::string_view t = next(what);
-    try {
-      return parse_rational(t);
-    } catch (const InputError& e) {
-      fail_at(where, std::string(what) + ": " + e.what());
-    }
-  }
-  void expect(std::string_view word) {
-    const int where = line();
-    const std::string_view t = next(std::string(word).c_str());
-    if (t != word) fail_at(where, "expected " + std::string(word) + ", found '" + std::string(t) + "'");
-  }
-  // The current line must end here (a header read in full).
-  void end_of_line(int line, const std::string& what) {
-    if (!done() && tokens_[pos_].line == line)
-      fail_at(line, what + " has more values than expected ('" + std::string(peek()) + "')");
-  }
-  void skip_section(std::string_view name) {
-    const std::string end = "$End" + std::string(name.substr(1));
-    while (!done() && peek() != end) ++pos_;
-    expect(end);
-  }
-
- private:
-  std::string name_;
-  std::vector<Token> tokens_;
-  std::size_t pos_ = 0;
-  int last_line_ = 1;
-};
+using msh::Token;
+using msh::Tokens;
 
 int order_of_type(long long type, const int (&types)[kMaxLagrangeOrder + 1]) {
   for (int n = 1; n <= kMaxLagrangeOrder; ++n)

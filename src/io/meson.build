@@ -9,6 +9,7 @@ io_sources = files(
   'lagrange_triangle.cpp',
   'gmsh_msh_model.cpp',
   'gmsh_msh_write.cpp',
+  'gmsh_msh_tokens.cpp',
   'gmsh_msh_read.cpp',
   'vtk_vtu.cpp',
   'triangle_files.cpp',
