@@ -15,7 +15,10 @@ grep -q '"elements"' "$tmp/s.json" || fail "stats without elements"
 # VTK and MSH 2.2 writers picked by extension
 "$bin" mesh "$data/domains/disc4.json" -o "$tmp/d.vtu" -o "$tmp/d22.msh" --msh-version 2 --quiet || fail "vtu/msh2"
 grep -q 'NumberOfCells=' "$tmp/d.vtu" || fail "vtu has no cells"
-grep -q '"76"\|>76<\| 76 ' "$tmp/d.vtu" || grep -q '76' "$tmp/d.vtu" || fail "no Bezier cell type"
+cell_types() { grep -A1 'Name="types"' "$1" | tail -1 | tr ' ' '\n' | grep -v '^$' | sort -u | tr '\n' ' '; }
+[ "$(cell_types "$tmp/d.vtu")" = "69 " ] || fail "default vtu cells are not Lagrange triangles (69): $(cell_types "$tmp/d.vtu")"
+"$bin" mesh "$data/domains/disc4.json" -o "$tmp/db.vtu" --vtk-bezier --quiet || fail "vtu --vtk-bezier"
+[ "$(cell_types "$tmp/db.vtu")" = "76 " ] || fail "--vtk-bezier cells are not Bezier triangles (76)"
 sed -n 2p "$tmp/d22.msh" | grep -q '^2.2 ' || fail "not MSH 2.2"
 
 # byte-identical across runs, also to stdout
