@@ -5,6 +5,7 @@ cdt_sources = files(
   'regions.cpp',
   'triangulation.cpp',
   'triangulation_edit.cpp',
+  'triangulation_valid.cpp',
 )
 cdt_lib = static_library('certmesh_cdt', cdt_sources,
   include_directories : inc, dependencies : [geom_dep])

@@ -16,8 +16,8 @@
 namespace certmesh::cdt {
 namespace {
 
-inline int next(int i) { return i == 2 ? 0 : i + 1; }
-inline int prev(int i) { return i == 0 ? 2 : i - 1; }
+constexpr auto next = next_local;
+constexpr auto prev = prev_local;
 
 // Angle at apex between the two directions is < 60°: dot > 0 and cross^2 < 3 dot^2.
 bool sharper_than_60(const Point2& apex, const Point2& e1, const Point2& e2) {

@@ -10,8 +10,8 @@
 namespace certmesh::cdt {
 namespace {
 
-inline int next(int i) { return i == 2 ? 0 : i + 1; }
-inline int prev(int i) { return i == 0 ? 2 : i - 1; }
+constexpr auto next = next_local;
+constexpr auto prev = prev_local;
 
 int index_in(const std::array<VertexId, 3>& v, VertexId x) {
   return v[0] == x ? 0 : (v[1] == x ? 1 : (v[2] == x ? 2 : -1));

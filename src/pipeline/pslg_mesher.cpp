@@ -119,16 +119,14 @@ class AttributeInterpolator {
   std::optional<TriangleId> hint_;
 };
 
-}  // namespace
+// The scaled input triangulated in its padded integer box, segments as constraints.
+struct ScaledCdt {
+  Triangulation t;
+  std::vector<VertexId> ids;  // per input vertex
+  Point2 box_lo, box_hi;
+};
 
-PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  PslgMesh mesh;
-  if (input.vertices.empty()) throw InputError(input.source_name + ": the PSLG has no vertices");
-  mesh.scale = common_denominator(input);
-  const Rational& s = mesh.scale;
-
-  // Padded integer box around the scaled vertices.
+ScaledCdt triangulate_scaled(const Pslg& input, const Rational& s) {
   Point2 lo = input.vertices[0].p * s, hi = lo;
   for (const PslgVertex& v : input.vertices) {
     const Point2 p = v.p * s;
@@ -139,55 +137,43 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
   if (pad < 1) pad = 1;
   const Point2 box_lo(Rational(floor_to_integer(lo.x - pad)), Rational(floor_to_integer(lo.y - pad)));
   const Point2 box_hi(Rational(ceil_to_integer(hi.x + pad)), Rational(ceil_to_integer(hi.y + pad)));
+  ScaledCdt c{Triangulation(box_lo, box_hi), {}, box_lo, box_hi};
+  c.ids.reserve(input.vertices.size());
+  for (const PslgVertex& v : input.vertices)
+    c.ids.push_back(c.t.insert_point(v.p * s, c.ids.empty() ? std::nullopt : std::optional(c.ids.back())));
+  for (std::size_t k = 0; k < input.segments.size(); ++k)
+    insert_segment(c.t, input, k, c.ids[input.segments[k].a], c.ids[input.segments[k].b]);
+  return c;
+}
 
-  Triangulation t(box_lo, box_hi);
-  std::vector<VertexId> ids;
-  ids.reserve(input.vertices.size());
-  for (const PslgVertex& v : input.vertices) {
-    ids.push_back(t.insert_point(v.p * s, ids.empty() ? std::nullopt : std::optional(ids.back())));
-  }
-  for (std::size_t k = 0; k < input.segments.size(); ++k) {
-    insert_segment(t, input, k, ids[input.segments[k].a], ids[input.segments[k].b]);
-  }
-
-  // Regions (Triangle's rule) and their attributes.
+// Regions by Triangle's rule, tagged in the CDT; the attribute of each region (the first
+// region point lying in it).
+std::vector<std::optional<Rational>> tag_regions(ScaledCdt& c, const Pslg& input, const Rational& s,
+                                                 std::vector<std::string>& warnings) {
   std::vector<Point2> seeds;
-  for (const Point2& h : input.holes) {
-    if (strictly_inside(h * s, box_lo, box_hi)) seeds.push_back(h * s);
-  }
-  const cdt::RegionLabels labels = cdt::classify_regions(t, seeds, cdt::HoleRule::SeedsOnly);
-  cdt::apply_region_tags(t, labels);
-  std::vector<std::optional<Rational>> region_attribute(static_cast<std::size_t>(labels.region_count));
+  for (const Point2& h : input.holes)
+    if (strictly_inside(h * s, c.box_lo, c.box_hi)) seeds.push_back(h * s);
+  const cdt::RegionLabels labels = cdt::classify_regions(c.t, seeds, cdt::HoleRule::SeedsOnly);
+  cdt::apply_region_tags(c.t, labels);
+  std::vector<std::optional<Rational>> attribute(static_cast<std::size_t>(labels.region_count));
   bool area_constraints = false;
   for (const PslgRegion& r : input.regions) {
     area_constraints = area_constraints || r.max_area.has_value();
-    if (!strictly_inside(r.p * s, box_lo, box_hi)) continue;
-    const int id = t.region_tag(t.locate(r.p * s));
-    if (id >= 0 && !region_attribute[static_cast<std::size_t>(id)]) {
-      region_attribute[static_cast<std::size_t>(id)] = r.attribute;
-    }
+    if (!strictly_inside(r.p * s, c.box_lo, c.box_hi)) continue;
+    const int id = c.t.region_tag(c.t.locate(r.p * s));
+    if (id >= 0 && !attribute[static_cast<std::size_t>(id)]) attribute[static_cast<std::size_t>(id)] = r.attribute;
   }
-  if (area_constraints) {
-    mesh.warnings.push_back("regional area constraints are ignored (use --max-area)");
-  }
-  std::optional<AttributeInterpolator> interpolate;
-  if (input.attribute_count > 0) interpolate.emplace(t, input, ids);
-  mesh.triangulate_ms = elapsed_ms(start);
+  if (area_constraints) warnings.push_back("regional area constraints are ignored (use --max-area)");
+  return attribute;
+}
 
-  // Chew's refinement of the domain (region tags >= 0).
-  const auto refine_start = std::chrono::steady_clock::now();
-  cdt::RefineOptions ro;
-  ro.tan_min_angle = options.tan_min_angle;
-  if (options.max_area) ro.max_area = *options.max_area * s * s;
-  ro.max_inserted_points = options.max_inserted_points;
-  ro.rounding_k = options.rounding_k;
-  mesh.stats = cdt::refine(t, ro);
-  mesh.refine_ms = elapsed_ms(refine_start);
-
-  // Output numbering: input vertices, then the Steiner points of the domain by id.
-  const auto collect_start = std::chrono::steady_clock::now();
+// Output vertices: the input's, then the Steiner points of the domain by id; returns the
+// output index of every CDT vertex (kUnset for the box corners and unused points).
+std::vector<std::size_t> number_output_vertices(PslgMesh& mesh, const ScaledCdt& c, const Pslg& input,
+                                                std::optional<AttributeInterpolator>& interpolate) {
+  const Triangulation& t = c.t;
   std::vector<std::size_t> out_index(t.vertex_count(), kUnset);
-  for (std::size_t i = 0; i < ids.size(); ++i) out_index[ids[i].value] = i;
+  for (std::size_t i = 0; i < c.ids.size(); ++i) out_index[c.ids[i].value] = i;
   std::vector<bool> used(t.vertex_count(), false);
   t.for_each_triangle([&](TriangleId x) {
     if (t.region_tag(x) < 0) return;
@@ -207,13 +193,26 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
     if (!used[v] || out_index[v] != kUnset) continue;
     out_index[v] = out.vertices.size();
     PslgVertex pv;
-    pv.p = t.point(VertexId{v}) / s;
+    pv.p = t.point(VertexId{v}) / mesh.scale;
     if (interpolate) pv.attributes = interpolate->at(t.point(VertexId{v}));
     out.vertices.push_back(std::move(pv));
   }
   mesh.steiner_points = out.vertices.size() - input.vertices.size();
+  return out_index;
+}
 
-  // Triangles, output segments and markers.
+// The first nonzero marker of the input segments an output segment lies on, else 0.
+long long segment_marker_of(const Triangulation& t, TriangleId x, int i, const Pslg& input) {
+  for (cdt::ConstraintOwner o : t.owners(x, i))
+    if (o < input.segments.size() && input.segments[o].marker != 0) return input.segments[o].marker;
+  return 0;
+}
+
+// Triangles (with region attributes), output segments and markers (pslg_mesher.hpp rules).
+void collect_triangles(PslgMesh& mesh, const ScaledCdt& c, const Pslg& input, const std::vector<std::size_t>& out_index,
+                       const std::vector<std::optional<Rational>>& region_attribute) {
+  const Triangulation& t = c.t;
+  Pslg& out = mesh.output;
   std::vector<std::optional<long long>> segment_marker(out.vertices.size());
   std::vector<bool> on_boundary(out.vertices.size(), false);
   t.for_each_triangle([&](TriangleId x) {
@@ -230,13 +229,7 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
       if (!t.is_constrained(x, i)) continue;
       const bool boundary = !n[i].valid() || t.region_tag(n[i]) < 0;
       if (!boundary && n[i] < x) continue;  // the other side writes it
-      long long marker = 0;
-      for (cdt::ConstraintOwner o : t.owners(x, i)) {
-        if (o < input.segments.size() && input.segments[o].marker != 0) {
-          marker = input.segments[o].marker;
-          break;
-        }
-      }
+      const long long marker = segment_marker_of(t, x, i, input);
       const std::size_t a = out_index[v[(i + 1) % 3].value], b = out_index[v[(i + 2) % 3].value];
       for (std::size_t e : {a, b}) {
         if (marker != 0 && !segment_marker[e]) segment_marker[e] = marker;
@@ -250,6 +243,35 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
     if (out.vertices[k].marker != 0) continue;
     out.vertices[k].marker = segment_marker[k] ? *segment_marker[k] : (on_boundary[k] ? 1 : 0);
   }
+}
+
+}  // namespace
+
+PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  PslgMesh mesh;
+  if (input.vertices.empty()) throw InputError(input.source_name + ": the PSLG has no vertices");
+  mesh.scale = common_denominator(input);
+  const Rational& s = mesh.scale;
+  ScaledCdt c = triangulate_scaled(input, s);
+  const std::vector<std::optional<Rational>> region_attribute = tag_regions(c, input, s, mesh.warnings);
+  std::optional<AttributeInterpolator> interpolate;
+  if (input.attribute_count > 0) interpolate.emplace(c.t, input, c.ids);
+  mesh.triangulate_ms = elapsed_ms(start);
+
+  // Chew's refinement of the domain (region tags >= 0).
+  const auto refine_start = std::chrono::steady_clock::now();
+  cdt::RefineOptions ro;
+  ro.tan_min_angle = options.tan_min_angle;
+  if (options.max_area) ro.max_area = *options.max_area * s * s;
+  ro.max_inserted_points = options.max_inserted_points;
+  ro.rounding_k = options.rounding_k;
+  mesh.stats = cdt::refine(c.t, ro);
+  mesh.refine_ms = elapsed_ms(refine_start);
+
+  const auto collect_start = std::chrono::steady_clock::now();
+  const std::vector<std::size_t> out_index = number_output_vertices(mesh, c, input, interpolate);
+  collect_triangles(mesh, c, input, out_index, region_attribute);
   if (mesh.triangles.empty()) {
     mesh.warnings.push_back("no triangles: the segments enclose no region (Triangle's rule: the "
                             "part connected to the outside and the hole-seeded parts are removed)");

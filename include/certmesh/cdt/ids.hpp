@@ -37,6 +37,10 @@ inline constexpr TriangleId kNoTriangle{};
 // The caller's tag for a constraint (e.g. an input segment index or a curve id).
 using ConstraintOwner = std::uint32_t;
 
+// Local indices of a triangle's vertices and edges go round 0 -> 1 -> 2 -> 0 (CCW).
+inline constexpr int next_local(int i) { return i == 2 ? 0 : i + 1; }
+inline constexpr int prev_local(int i) { return i == 0 ? 2 : i - 1; }
+
 }  // namespace certmesh::cdt
 
 template <>
