@@ -463,3 +463,46 @@ TEST_CASE("is_valid finds a broken network, broken sides and a zero angle inside
   d.sides.exterior_sides = 0;
   CHECK(contains(d.is_valid(), "zero angle inside the domain"));
 }
+
+TEST_CASE("input errors carry their data: file, line, input curves, point, option") {
+  auto error_of = [](auto&& f) -> std::optional<InputError> {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return e;
+    }
+    return std::nullopt;
+  };
+  // a curved crossing: both input curves and a point near the crossing
+  const auto crossing = error_of([] {
+    prepare_domain(io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/hostile/curved_crossing.json"), {});
+  });
+  REQUIRE(crossing.has_value());
+  CHECK(crossing->site().curves.size() == 2);
+  CHECK(crossing->site().point.has_value());
+  CHECK(test::contains(crossing->site().file, "curved_crossing.json"));
+  // a zero angle inside the domain: the two curves and the joint exactly
+  const auto cusp = error_of([] {
+    prepare_domain(io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/domains/cusp_inside.json"), {});
+  });
+  REQUIRE(cusp.has_value());
+  CHECK(cusp->site().curves.size() == 2);
+  REQUIRE(cusp->site().point.has_value());
+  CHECK((*cusp->site().point)[0] == 0);
+  // a zero-length curve: its line in the file
+  CurveInput in;
+  in.source_name = "dots";
+  in.curves.push_back({7, BezierCurve(std::vector<Point2>{Point2(1, 1), Point2(1, 1)}), 12});
+  const auto dot = error_of([&] { prepare_domain(in, {}); });
+  REQUIRE(dot.has_value());
+  CHECK(dot->site().line == 12);
+  CHECK(dot->site().curves == std::vector<std::size_t>{0});
+  // an option: a hole point outside every loop
+  DomainOptions o;
+  o.hole_points = {Point2(100, 100)};
+  const auto hole = error_of([&] {
+    prepare_domain(io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/domains/disc4.json"), o);
+  });
+  REQUIRE(hole.has_value());
+  CHECK(hole->site().item == "--hole");
+}

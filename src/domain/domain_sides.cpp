@@ -41,11 +41,13 @@ class FaceFinder {
       for (std::size_t f = 1; f < domain_.size(); ++f) domain_[f] = true;
     for (const Point2& h : rules.hole_points) {
       const std::string where = "hole point (" + to_decimal(h.x, 8) + ", " + to_decimal(h.y, 8) + ")";
+      ErrorSite site = item_site("--hole", rules.source);
+      site.point = std::array<Rational, 2>{h.x, h.y};
       for (std::size_t c = 0; c < net_.curves.size(); ++c)
         if (point_on_curve(h, net_.curves[c].curve))
-          throw InputError(rules.source + ": " + where + " lies on " + net_.describe(c));
+          throw InputError(rules.source + ": " + where + " lies on " + net_.describe(c), site);
       const std::size_t f = face_at(h).first;
-      if (f == 0) throw InputError(rules.source + ": " + where + " lies outside every loop");
+      if (f == 0) throw InputError(rules.source + ": " + where + " lies outside every loop", site);
       domain_[f] = false;
     }
     DomainSides out;

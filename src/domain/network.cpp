@@ -28,6 +28,15 @@ std::string CurveNetwork::describe(std::size_t curve) const {
   return "curve " + std::to_string(c.input_index) + " (curve_id " + std::to_string(c.id) + ")";
 }
 
+ErrorSite CurveNetwork::site(const std::string& file, const std::vector<std::size_t>& network_curves,
+                            const std::optional<Point2>& at) const {
+  ErrorSite s = file_site(file);
+  for (std::size_t c : network_curves)
+    if (c < curves.size() && !curves[c].is_virtual) s.curves.push_back(curves[c].input_index);
+  if (at) s.point = std::array<Rational, 2>{at->x, at->y};
+  return s;
+}
+
 namespace {
 
 // Sign of K(end k) - K(end l) for two ends leaving in the same direction.
@@ -117,6 +126,16 @@ std::string CurveNetwork::is_valid() const {
   return {};
 }
 
+namespace {
+
+ErrorSite curve_site(const CurveInput& input, std::size_t i) {
+  ErrorSite s = file_site(input.source_name, static_cast<std::size_t>(std::max(0, input.curves[i].source_line)));
+  s.curves = {i};
+  return s;
+}
+
+}  // namespace
+
 CurveNetwork build_network(const CurveInput& input, int order) {
   CurveNetwork net;
   int max_degree = 1;
@@ -126,11 +145,11 @@ CurveNetwork build_network(const CurveInput& input, int order) {
     const InputCurve& in = input.curves[i];
     const std::string name = "curve " + std::to_string(i) + " (curve_id " + std::to_string(in.id) + ")";
     if (in.curve.poles.size() < 2 || is_constant(in.curve))
-      throw InputError(input.source_name + ": " + name + " has zero length (all poles equal)");
+      throw InputError(input.source_name + ": " + name + " has zero length (all poles equal)", curve_site(input, i));
     if (in.curve.degree() > net.order)
-      throw InputError(input.source_name + ": " + name + " has degree " +
-                       std::to_string(in.curve.degree()) + ", above the requested order " +
-                       std::to_string(net.order));
+      throw InputError(input.source_name + ": " + name + " has degree " + std::to_string(in.curve.degree()) +
+                           ", above the requested order " + std::to_string(net.order),
+                       curve_site(input, i));
     BezierCurve elevated = elevate(in.curve, net.order);
     if (elevated.front() == elevated.back()) {
       // A closed curve has no base line (Def. 3.2): split it into two halves.

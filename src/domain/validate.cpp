@@ -25,35 +25,41 @@ void check_curve(const CurveNetwork& net, std::size_t i, const std::string& src)
   const RegularityResult reg = regularity(c, 20);
   if (reg.status == Certainty::Fails)
     throw InputError(src + ": " + net.describe(i) + " is not regular: its derivative vanishes at t = " +
-                     to_decimal(reg.t0, 8) + ", point " + approx(evaluate(c, reg.t0)));
+                         to_decimal(reg.t0, 8) + ", point " + approx(evaluate(c, reg.t0)),
+                     net.site(src, {i}, evaluate(c, reg.t0)));
   if (reg.status == Certainty::Undecided)
     throw InputError(src + ": " + net.describe(i) + ": regularity could not be certified near t in [" +
-                     to_decimal(reg.t0, 8) + ", " + to_decimal(reg.t1, 8) + "] (derivative nearly vanishes)");
+                         to_decimal(reg.t0, 8) + ", " + to_decimal(reg.t1, 8) + "] (derivative nearly vanishes)",
+                     net.site(src, {i}, evaluate(c, reg.t0)));
   const SelfIntersection self = self_intersection(c, 20);
   if (self.kind == SelfIntersectionKind::Intersect)
     throw InputError(src + ": " + net.describe(i) + " intersects itself" +
-                     (self.point ? " at " + approx(*self.point) : std::string()));
+                         (self.point ? " at " + approx(*self.point) : std::string()),
+                     net.site(src, {i}, self.point));
   if (self.kind == SelfIntersectionKind::Undecided)
-    throw InputError(src + ": " + net.describe(i) + ": self-intersection undecided at the depth limit");
+    throw InputError(src + ": " + net.describe(i) + ": self-intersection undecided at the depth limit", net.site(src, {i}));
 }
 
 void report(const CurveNetwork& net, std::size_t i, std::size_t j, const CurveIntersection& x,
             const BezierCurve& piece_i, const std::string& src) {
   const std::string both = net.describe(i) + " and " + net.describe(j);
+  const Point2 near = x.point ? *x.point : evaluate(piece_i, x.where.a0);
   switch (x.kind) {
     case IntersectionKind::Disjoint:
     case IntersectionKind::MeetAtSharedEndpoints:
       return;
     case IntersectionKind::Intersect:
-      if (x.overlap) throw InputError(src + ": " + both + " overlap (duplicate or coincident curves)");
+      if (x.overlap)
+        throw InputError(src + ": " + both + " overlap (duplicate or coincident curves)", net.site(src, {i, j}, near));
       throw InputError(src + ": " + both + " intersect other than at shared end points" +
-                       (x.point ? " at " + approx(*x.point) : " near " + approx(evaluate(piece_i, x.where.a0))) +
-                       " (split them there)");
+                           (x.point ? " at " : " near ") + approx(near) + " (split them there)",
+                       net.site(src, {i, j}, near));
     case IntersectionKind::Undecided:
       throw InputError(src + ": " + both +
-                       (x.tangent_at_joint ? " meet at a zero angle at a joint"
-                                           : " come too close to decide whether they intersect") +
-                       " near " + approx(evaluate(piece_i, x.where.a0)));
+                           (x.tangent_at_joint ? " meet at a zero angle at a joint"
+                                               : " come too close to decide whether they intersect") +
+                           " near " + approx(near),
+                       net.site(src, {i, j}, near));
   }
 }
 
@@ -78,7 +84,8 @@ void check_tangent_pair(const CurveNetwork& net, std::size_t i, std::size_t j, c
       const auto sep = separate_at_tangent_start(a_start ? a : reversed(a), b_start ? b : reversed(b));
       if (!sep)
         throw InputError(src + ": " + net.describe(i) + " and " + net.describe(j) + " meet at a zero angle at " +
-                         approx(p) + " with the same curvature there: not supported");
+                             approx(p) + " with the same curvature there: not supported",
+                         net.site(src, {i, j}, p));
       cuts.push_back({a_start, b_start, sep->ha, sep->hb});
     }
   if (cuts.empty()) report(net, i, j, first, a, src);
@@ -146,8 +153,8 @@ void refuse_zero_angles_in_domain(const CurveNetwork& net, const std::vector<Zer
     // the sector lies Left of end e0's outgoing direction
     if (sides.borders_domain(e0.curve, e0.at_start ? 0 : 1))
       throw InputError(src + ": " + net.describe(e0.curve) + " and " + net.describe(e1.curve) +
-                       " form a zero angle at the joint " + approx(j.point) +
-                       " inside the domain (allowed only outside it)");
+                           " form a zero angle at the joint " + approx(j.point) + " inside the domain (allowed only outside it)",
+                       net.site(src, {e0.curve, e1.curve}, j.point));
   }
 }
 

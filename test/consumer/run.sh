@@ -24,11 +24,12 @@ out=$(LD_LIBRARY_PATH=$libdir "$tmp/b-pkg/consumer" "$domain")
 echo "pkg-config: $out"
 [[ $out == *PASS ]]
 
-# 2. as a subproject (a copy of the tree without build folders); -O0 builds faster
+# 2. as a subproject (a copy of the tree without build folders); plain (-O0, no debug
+#    information) builds fastest
 mkdir -p "$tmp/c/subprojects/certmesh"
 cp -r "$root/test/consumer/." "$tmp/c/"
 tar -C "$root" --exclude='./build*' --exclude='./.git' -cf - . | tar -C "$tmp/c/subprojects/certmesh" -xf -
-meson setup "$tmp/b-sub" "$tmp/c" -Dvia=subproject --buildtype=debug >"$tmp/setup-sub.log" 2>&1 \
+meson setup "$tmp/b-sub" "$tmp/c" -Dvia=subproject --buildtype=plain >"$tmp/setup-sub.log" 2>&1 \
   || { cat "$tmp/setup-sub.log"; exit 1; }
 if grep -qi "warning" "$tmp/setup-sub.log"; then grep -i warning "$tmp/setup-sub.log"; fi
 ninja -C "$tmp/b-sub" consumer >"$tmp/build-sub.log" 2>&1 || { tail -30 "$tmp/build-sub.log"; exit 1; }

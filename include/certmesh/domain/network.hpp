@@ -22,6 +22,7 @@
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
+#include "certmesh/exact/error.hpp"
 #include "certmesh/model/curve_input.hpp"
 
 #include <cstddef>
@@ -70,6 +71,10 @@ struct CurveNetwork {
   // The curve oriented away from the joint at that end (c(0) == joint).
   BezierCurve oriented_from(const CurveEnd& e) const;
   std::string describe(std::size_t curve) const;  // "curve 3 (curve_id 7)"
+  // Where an input problem is, for InputError: the file, the input curves of these network
+  // curves (virtual ones left out) and a point, if any.
+  ErrorSite site(const std::string& file, const std::vector<std::size_t>& network_curves,
+                 const std::optional<Point2>& at = std::nullopt) const;
   // Sector k of joint j (from end k CCW to end k+1) has angle zero.
   bool sector_is_zero(const Joint& j, std::size_t k) const;
   // Sector k is the full turn (360°): its two ends leave in one direction and it is not zero.
