@@ -13,6 +13,7 @@ grep -q '"format": "certmesh-mesh"' "$tmp/a.json" || fail "not a certmesh mesh"
 grep -q '"elements"' "$tmp/s.json" || fail "stats without elements"
 
 # VTK and MSH 2.2 writers picked by extension
+"$bin" mesh "$data/domains/notched_disc.json" -o "$tmp/checked.json" --check --quiet || fail "mesh --check: the oracle disagrees with the mesher"
 "$bin" mesh "$data/domains/disc4.json" -o "$tmp/d.vtu" -o "$tmp/d22.msh" --msh-version 2 --quiet || fail "vtu/msh2"
 grep -q 'NumberOfCells=' "$tmp/d.vtu" || fail "vtu has no cells"
 cell_types() { grep -A1 'Name="types"' "$1" | tail -1 | tr ' ' '\n' | grep -v '^$' | sort -u | tr '\n' ' '; }
