@@ -1,5 +1,6 @@
 // Output mesh helpers (model/mesh.hpp).
 #include "certmesh/model/mesh.hpp"
+#include "certmesh/model/curve_input.hpp"
 
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/geom/predicates.hpp"
@@ -17,6 +18,8 @@ const char* to_string(ElementTag tag) {
   }
   return "free";
 }
+
+const char* to_string(FillRule rule) { return rule == FillRule::EvenOdd ? "evenodd" : "nonzero"; }
 
 std::optional<ElementTag> element_tag_from_string(const std::string& s) {
   if (s == "corner") return ElementTag::Corner;

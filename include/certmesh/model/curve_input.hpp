@@ -2,25 +2,45 @@
 //
 // The curves as read, in file order (the index is what the output's curve_edges and
 // messages refer to; `id` is the user's curve_id, or the index when none was given).
-// Validation of the domain (regularity, intersections, joints) is the pipeline's job.
+// Validation of the domain (regularity, intersections, joints) is domain/'s job.
+//
+// Contour groups say how a drawing fills (SVG paths, font glyphs): each curve belongs to
+// one group; a filled group's closed contours bound the domain by its fill rule (the
+// winding number of a point with respect to the group's oriented curves: nonzero, or odd
+// for evenodd), and the domain is the union over filled groups; the curves of a group that
+// is not filled (stroke only) are feature curves. Without groups (curve JSON) the domain
+// follows the nesting rule of domain/domain_sides.hpp.
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace certmesh {
 
+enum class FillRule { EvenOdd, NonZero };
+
+const char* to_string(FillRule rule);  // "evenodd", "nonzero" (the SVG names)
+
+struct ContourGroup {
+  std::string name;                    // e.g. "path#logo (line 12)", for messages
+  FillRule fill_rule = FillRule::NonZero;
+  bool filled = true;                  // false: stroke only, its curves are feature curves
+};
+
 struct InputCurve {
   long long id = 0;        // curve_id from the file, else the index
   BezierCurve curve;
   int source_line = 0;     // 1-based line in the input file where the curve starts (0: unknown)
+  std::size_t group = 0;   // index into CurveInput::groups (when there are groups)
 };
 
 struct CurveInput {
   std::string source_name;  // file name, for messages
   std::vector<InputCurve> curves;
+  std::vector<ContourGroup> groups;  // empty: no fill information (the nesting rule)
 };
 
 }  // namespace certmesh
