@@ -10,7 +10,10 @@
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/domain/domain_sides.hpp"
+#include "certmesh/exact/decimal.hpp"
 #include "certmesh/pipeline/mesher.hpp"
+#include "certmesh/pipeline/uniform_refinement.hpp"
+#include "certmesh/verify/verify_mesh.hpp"
 #include "mesh_checks.hpp"
 #include "test_util.hpp"
 
@@ -469,4 +472,88 @@ TEST_CASE("adjacent polygons listing their common side twice: split, merged, bot
     CHECK(rep.area == 16 + 4);
     CHECK(regions_of(r.mesh) == 2);
   }
+}
+
+namespace {
+
+// The largest squared corner-to-corner distance over the elements, exactly.
+Rational widest_element_squared(const Mesh& m) {
+  Rational widest = 0;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const BezierTriangle b = m.element(t);
+    for (int l = 0; l < 3; ++l)
+      widest = std::max(widest, squared_distance(b.net[triangle_corner_index(m.order, l)],
+                                                 b.net[triangle_corner_index(m.order, (l + 1) % 3)]));
+  }
+  return widest;
+}
+
+}  // namespace
+
+TEST_CASE("size control: --max-edge bounds every element's corner distances exactly") {
+  for (const char* f : {"disc4.json", "notched_disc.json", "network6.json"}) {
+    CAPTURE(f);
+    const CurveInput in = load(f);
+    const Rational graded = widest_element_squared(pipeline::mesh_curves(in, {}).mesh);
+    for (const Rational& h : {Rational(1), Rational(1, 2), Rational(1, 4)}) {
+      CAPTURE(h);
+      pipeline::MeshOptions opt;
+      opt.max_edge = h;
+      const auto r = pipeline::mesh_curves(in, opt);
+      check_mesh(in, r.mesh, opt);
+      verify::VerifyOptions vo;
+      vo.max_edge = h;
+      vo.check_claims = false;
+      const auto rep = verify::verify_mesh(r.mesh, vo);
+      CHECK(rep.size_failed == 0);
+      CHECK(rep.pass());
+      CHECK(widest_element_squared(r.mesh) <= h * h);
+      CHECK(r.mesh.params.at("max_edge") == to_fraction_string(h));
+    }
+    // the graded default has elements wider than the finest bound: the option did the work
+    CHECK(graded > Rational(1, 16));
+  }
+  pipeline::MeshOptions bad;
+  bad.max_edge = Rational(0);
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(load("disc4.json"), bad); }), "--max-edge"));
+}
+
+TEST_CASE("size control: verify refutes a bound the mesh does not meet") {
+  const auto r = pipeline::mesh_curves(load("disc4.json"), {});
+  verify::VerifyOptions vo;
+  vo.max_edge = Rational(1, 10);
+  const auto rep = verify::verify_mesh(r.mesh, vo);
+  CHECK(rep.size_failed > 0);
+  CHECK_FALSE(rep.pass());
+}
+
+TEST_CASE("--refine: exact 1-to-4 splits keep the curves, the area and never weaken a certificate") {
+  const CurveInput in = load("notched_disc.json");
+  pipeline::MeshOptions opt;
+  const auto r = pipeline::mesh_curves(in, opt);
+  const Rational area = check_mesh(in, r.mesh, opt).area;
+  Mesh previous = r.mesh;
+  for (int k = 1; k <= 2; ++k) {
+    CAPTURE(k);
+    const Mesh refined = pipeline::refine_uniformly(previous, 1, opt.max_elements);
+    REQUIRE(refined.triangles.size() == 4 * previous.triangles.size());
+    CHECK(refined.curve_edges.size() == 2 * previous.curve_edges.size());
+    const CheckReport rep = check_mesh(in, refined, opt);
+    CHECK(rep.area == area);
+    for (std::size_t t = 0; t < refined.triangles.size(); ++t) {
+      const MeshElement& child = refined.triangles[t];
+      const MeshElement& parent = previous.triangles[t / 4];
+      CHECK(child.tag == parent.tag);
+      CHECK(child.region == parent.region);
+      REQUIRE(child.sj_lower.has_value());
+      CHECK(*child.sj_lower >= *parent.sj_lower);
+      if (parent.mips_upper) {
+        REQUIRE(child.mips_upper.has_value());
+        CHECK(*child.mips_upper <= *parent.mips_upper);
+      }
+    }
+    previous = refined;
+  }
+  CHECK(pipeline::refine_uniformly(r.mesh, 2, opt.max_elements).triangles.size() == previous.triangles.size());
+  CHECK_THROWS_AS(pipeline::refine_uniformly(r.mesh, 3, 4 * r.mesh.triangles.size()), LimitError);
 }

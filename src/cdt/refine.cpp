@@ -66,7 +66,10 @@ class Refiner {
       throw std::invalid_argument("refine: max area must be positive");
     if (o_.rounding_k < 2 || o_.rounding_k > 200)
       throw std::invalid_argument("refine: rounding_k must be in [2, 200]");
+    if (o_.max_edge && o_.max_edge->sign() <= 0)
+      throw std::invalid_argument("refine: max edge must be positive");
     if (o_.max_area) twice_max_area_ = 2 * *o_.max_area;
+    if (o_.max_edge) max_edge_squared_ = *o_.max_edge * *o_.max_edge;
     original_count_ = t_.vertex_count();
     input_segments_.resize(original_count_);
     sharp_.assign(original_count_, 0);
@@ -139,8 +142,11 @@ class Refiner {
                                        t_.kernel_point(v[2]), o_.tan_min_angle);
   }
   bool too_large(TriangleId x) const {
-    if (!o_.max_area) return false;
     const auto v = t_.vertices(x);
+    if (o_.max_edge)
+      for (int i = 0; i < 3; ++i)
+        if (squared_length(t_.point(v[next(i)]) - t_.point(v[i])) > max_edge_squared_) return true;
+    if (!o_.max_area) return false;
     return kernel_compare_twice_area(t_.kernel_point(v[0]), t_.kernel_point(v[1]),
                                      t_.kernel_point(v[2]), twice_max_area_) > 0;
   }
@@ -331,7 +337,7 @@ class Refiner {
 
   Triangulation& t_;
   const RefineOptions& o_;
-  Rational twice_max_area_;
+  Rational twice_max_area_, max_edge_squared_;
   std::size_t original_count_ = 0;
   std::vector<std::vector<VertexId>> input_segments_;  // other ends of constrained edges
   std::vector<char> sharp_;                            // original vertex is a sharp apex

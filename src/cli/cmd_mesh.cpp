@@ -14,6 +14,7 @@
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/io/vtk_vtu.hpp"
 #include "certmesh/pipeline/mesher.hpp"
+#include "certmesh/pipeline/uniform_refinement.hpp"
 #include "certmesh/verify/verify_mesh.hpp"
 
 #include <iostream>
@@ -27,7 +28,7 @@ const char* kUsage =
     "usage: certmesh mesh IN.json -o OUT.json|OUT.msh|OUT.vtu [-o ...] [--msh-version 2] [--vtk-bezier] [--mu 5] [--rho 0.5] [--order N]\n"
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
-    "         [--all-faces] [--hole X,Y ...] [--check] [--quiet]\n"
+    "         [--all-faces] [--hole X,Y ...] [--max-edge H] [--refine K] [--check] [--quiet]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
     "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu away from corners sharper\n"
     "than phi. -o - writes the exact JSON to stdout. Exit: 0 done, 2 bad input, 3 limit.\n"
@@ -37,6 +38,10 @@ const char* kUsage =
     "holding (X, Y) a hole (repeatable).\n"
     ".vtu files hold Lagrange cells (VTK type 69); --vtk-bezier writes Bezier cells (type 76)\n"
     "with the control points instead (--vtk-lagrange is accepted and changes nothing).\n"
+    "--max-edge H: every element's corners at most H apart (certified exactly; without it\n"
+    "the mesh is graded: fine near the curves, coarse inside). --refine K: split every element\n"
+    "K times into 4 exact sub-triangles afterwards (the curves stay exact, certificates are\n"
+    "recomputed, never worse than the parent's).\n"
     "--check: before writing, certify the fresh mesh independently (the oracle of\n"
     "`certmesh verify`: every claimed bound, rho, mu away from corners, shared edges, exact\n"
     "curve conformity); any disagreement is an internal error (exit 4), nothing is written.\n";
@@ -89,8 +94,8 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << "  envelopes: " << s.curve_envelopes << " curve, " << s.corner_envelopes << " corner; bisections "
     << e.bisections << ", corner radius halvings " << e.radius_halvings << ", iterations " << e.iterations << '\n'
     << "  bisection causes: no apex " << e.fail_apex << ", scaled Jacobian " << e.fail_sj << ", MIPS "
-    << e.fail_mips << ", outer angle " << e.fail_outer_angle << ", overlap/margin " << e.fail_overlap << '\n'
-    << "  elements " << r.mesh.triangles.size() << ": corner " << a.corner_elements << " (sharp "
+    << e.fail_mips << ", outer angle " << e.fail_outer_angle << ", overlap/margin " << e.fail_overlap << ", size " << e.fail_size << '\n'
+    << "  elements " << a.corner_elements + a.curve_elements + a.free_elements << ": corner " << a.corner_elements << " (sharp "
     << a.sharp_corner_elements << "), curve " << a.curve_elements << ", free " << a.free_elements << "; points "
     << r.mesh.points.size() << ", linear vertices " << a.cdt_vertices + a.steiner_points << " ("
     << a.steiner_points << " Steiner)\n"
@@ -100,6 +105,9 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << "  certified: min scaled Jacobian >= " << dec(a.min_sj) << ", max MIPS away from sharp corners <= "
     << dec(a.max_mips_away_from_corners) << ", in sharp corners <= " << dec(a.max_mips_sharp_corners) << '\n'
     << "  max coordinate bit length " << a.max_bits << '\n';
+  if (r.mesh.params.count("refine"))
+    o << "  --refine " << r.mesh.params.at("refine") << ": " << r.mesh.triangles.size() << " elements, " << r.mesh.points.size()
+      << " points (each element split into 4, exactly)\n";
   return o.str();
 }
 
@@ -137,6 +145,7 @@ void check_fresh_mesh(const Mesh& mesh, const CurveInput& input, const pipeline:
   verify::VerifyOptions vo;
   vo.rho = opt.rho;
   vo.mu = opt.mu;
+  vo.max_edge = opt.max_edge;
   vo.curves = &input;
   const verify::VerifyReport report = verify::verify_mesh(mesh, vo);
   if (report.pass()) return;
@@ -154,7 +163,8 @@ int run(const std::vector<std::string>& argv) {
   return run_guarded("mesh", kUsage, [&]() -> int {
     const Args args(argv,
                     {"-o", "--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer", "--tan-phi-linear",
-                     "--lambda", "--max-elements", "--max-bisections", "--stats", "--msh-version", "--hole"},
+                     "--lambda", "--max-elements", "--max-bisections", "--stats", "--msh-version", "--hole",
+                     "--max-edge", "--refine"},
                     {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics", "--vtk-lagrange", "--vtk-bezier",
                      "--all-faces", "--check"});
     if (args.flag("--help")) {
@@ -185,6 +195,8 @@ int run(const std::vector<std::string>& argv) {
     if (auto v = args.rational("--tan-phi-outer")) opt.tan_phi_outer = *v;
     if (auto v = args.rational("--tan-phi-linear")) opt.tan_phi_linear = *v;
     if (auto v = args.rational("--lambda")) opt.lambda = *v;
+    if (auto v = args.rational("--max-edge")) opt.max_edge = *v;
+    const int refine = static_cast<int>(args.integer("--refine", 0, 12).value_or(0));
     if (auto v = args.integer("--order", 1, 12)) opt.order = static_cast<int>(*v);
     if (auto v = args.integer("--max-elements", 1, 1LL << 40)) opt.max_elements = static_cast<std::size_t>(*v);
     if (auto v = args.integer("--max-bisections", 1, 1LL << 40)) opt.max_bisections = static_cast<std::size_t>(*v);
@@ -216,6 +228,10 @@ int run(const std::vector<std::string>& argv) {
     } catch (const std::logic_error& e) {  // an internal error: exit 4 from main.cpp
       dump_failure(outs, input.curves, e.what(), nullptr);
       throw;
+    }
+    if (refine > 0) {
+      r.mesh = pipeline::refine_uniformly(r.mesh, refine, opt.max_elements, opt.quality_depth);
+      r.mesh.params["refine"] = std::to_string(refine);
     }
     if (args.flag("--check")) check_fresh_mesh(r.mesh, input.curves, opt);
     io::record_input_provenance(r.mesh, in);

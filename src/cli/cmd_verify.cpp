@@ -34,12 +34,13 @@ namespace certmesh::cli {
 namespace {
 
 const char* kUsage =
-    "usage: certmesh verify MESH [--curves IN.json|IN.svg [--arcs-to-cubics]] [--rho R] [--mu M] [--depth D] [--json]\n"
+    "usage: certmesh verify MESH [--curves IN.json|IN.svg [--arcs-to-cubics]] [--rho R] [--mu M] [--max-edge H] [--depth D] [--json]\n"
     "Certifies every element of MESH (certmesh JSON or Gmsh MSH 2.2/4.1): validity (with a\n"
     "witness point where det J <= 0), enclosures of its scaled Jacobian and max MIPS (relative\n"
     "to the equilateral triangle), scaled Jacobian >= R and MIPS <= M (not required of corner\n"
     "elements) when given, the file's own sj_lower/mips_upper claims, identical control points\n"
     "on shared edges, and with --curves exact conformity of curve_edges to the input curves.\n"
+    "--max-edge: every element's corners at most H apart (exact distances).\n"
     "--depth: subdivision levels (default 10). --json: machine-readable result on stdout.\n"
     "Exit: 0 all checks hold, 1 some check fails or is undecided, 2 bad input.\n";
 
@@ -79,7 +80,8 @@ void print_json(std::ostream& o, const std::string& path, const io::MeshFile& fi
     << ",\n \"rho\": " << qr(opt.rho) << ", \"rho_failed\": " << r.rho_failed << ", \"rho_undecided\": " << r.rho_undecided
     << ", \"mu\": " << qr(opt.mu) << ", \"mu_failed\": " << r.mu_failed << ", \"mu_undecided\": " << r.mu_undecided
     << ",\n \"claims_verified\": " << r.claims_verified << ", \"claims_refuted\": " << r.claims_refuted
-    << ", \"claims_undecided\": " << r.claims_undecided << ",\n \"edges\": {\"interior\": " << r.edges.interior
+    << ", \"claims_undecided\": " << r.claims_undecided << ", \"max_edge\": " << qr(opt.max_edge)
+    << ", \"size_failed\": " << r.size_failed << ",\n \"edges\": {\"interior\": " << r.edges.interior
     << ", \"boundary\": " << r.edges.boundary << ", \"mismatched\": " << r.edges.mismatched
     << ", \"same_direction\": " << r.edges.same_direction << ", \"non_manifold\": " << r.edges.non_manifold << "}";
   if (r.curves)
@@ -118,6 +120,8 @@ void print_text(std::ostream& o, const std::string& path, const io::MeshFile& fi
   if (opt.mu)
     o << "  MIPS <= " << dec(*opt.mu) << (file.tags_known ? " (corner elements exempt)" : "") << ": " << r.mu_failed
       << " fail, " << r.mu_undecided << " undecided\n";
+  if (opt.max_edge)
+    o << "  corners at most " << dec(*opt.max_edge) << " apart: " << r.size_failed << " elements fail\n";
   if (r.claims_verified + r.claims_refuted + r.claims_undecided > 0)
     o << "  file's own bounds (sj_lower, mips_upper): " << r.claims_verified << " verified, " << r.claims_refuted
       << " refuted, " << r.claims_undecided << " undecided\n";
@@ -138,7 +142,7 @@ void print_text(std::ostream& o, const std::string& path, const io::MeshFile& fi
 
 int run(const std::vector<std::string>& argv) {
   return run_guarded("verify", kUsage, [&]() -> int {
-    const Args args(argv, {"--curves", "--rho", "--mu", "--depth"}, {"--json", "--help", "--arcs-to-cubics"});
+    const Args args(argv, {"--curves", "--rho", "--mu", "--depth", "--max-edge"}, {"--json", "--help", "--arcs-to-cubics"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -148,6 +152,7 @@ int run(const std::vector<std::string>& argv) {
     verify::VerifyOptions opt;
     opt.rho = args.rational("--rho");
     opt.mu = args.rational("--mu");
+    opt.max_edge = args.rational("--max-edge");
     if (auto d = args.integer("--depth", 0, 24)) opt.depth = static_cast<int>(*d);
     const bool json = args.flag("--json");
 

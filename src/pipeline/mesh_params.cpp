@@ -16,6 +16,15 @@ namespace {
 
 }  // namespace
 
+bool net_within_size(const BezierTriangle& net, const MeshOptions& options) {
+  if (!options.max_edge) return true;
+  const Rational h2 = *options.max_edge * *options.max_edge;
+  for (std::size_t i = 0; i < net.net.size(); ++i)
+    for (std::size_t j = i + 1; j < net.net.size(); ++j)
+      if (squared_distance(net.net[i], net.net[j]) > h2) return false;
+  return true;
+}
+
 MeshParams derive_params(const MeshOptions& o) {
   MeshParams p;
   p.options = o;
@@ -38,6 +47,8 @@ MeshParams derive_params(const MeshOptions& o) {
   // one element could never be met, and the bisections would multiply without end.
   if (o.lambda < 0 || o.lambda > 1)
     refuse("--lambda", "lambda must be in [0, 1] (the margin in element sizes), got " + to_decimal(o.lambda, 8));
+  if (o.max_edge && *o.max_edge <= 0)
+    refuse("--max-edge", "--max-edge must be positive, got " + to_decimal(*o.max_edge, 8));
   p.tan_smallest = std::min(p.tan_phi, p.tan_linear);
   const auto mu_g = envelope::mu_g_lower(o.mu, p.tan_smallest);
   if (!mu_g)

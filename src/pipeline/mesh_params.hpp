@@ -10,6 +10,7 @@
 //                    that mu_g * MIPS(linear) <= mu holds for every element
 #pragma once
 
+#include "certmesh/bezier/triangle.hpp"
 #include "certmesh/envelope/params.hpp"
 #include "certmesh/geom/angle.hpp"
 #include "certmesh/pipeline/options.hpp"
@@ -19,6 +20,11 @@ namespace certmesh::pipeline {
 // Chew's second refinement is known to terminate for minimum angles up to 28.6 degrees;
 // kDefaultTanPhi is the rational just below.
 inline const Rational& kMaxTanLinear = kDefaultTanPhi;
+
+// Whether every pair of the net's control points is at most max_edge apart (always true
+// without a size bound): the curved triangle lies in their convex hull, so every two of its
+// points, the corners of any element inside it among them, are then at most max_edge apart.
+bool net_within_size(const BezierTriangle& net, const MeshOptions& options);
 
 struct MeshParams {
   MeshOptions options;  // as given

@@ -11,6 +11,7 @@ pipeline_sources = files(
   'step3_linear_mesh.cpp',
   'step4_warp.cpp',
   'mesher.cpp',
+  'uniform_refinement.cpp',
   'pslg_mesher.cpp',
 )
 pipeline_private_inc = include_directories('.')

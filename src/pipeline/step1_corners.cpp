@@ -100,6 +100,11 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
     const envelope::CornerResult res = envelope::corner_envelopes(j.point, oriented, jc.sectors, r2_start, p.quality);
     bool ok = true;
     for (std::size_t s = 0; s < jc.sectors.size() && ok; ++s) {
+      if (!net_within_size(res.triangles[s].warp, p.options)) {
+        ok = false;
+        ++set.stats.fail_size;
+        break;
+      }
       const envelope::WarpCheck chk = envelope::check_corner_warp(res.triangles[s], p.quality, p.mu_g);
       if (chk.ok) continue;
       ok = false;

@@ -5,7 +5,7 @@
 //       virtual curve inside it (Fig. 10), so that both halves can get corner envelopes.
 //   1b  build_corner_envelopes: every domain sector < 4 phi of a joint gets a corner
 //       triangle from Algorithm 1 (envelope/corner.hpp), one radius per joint, halved until
-//       every corner warp passes (2c, 2d); the curve ends inside the corners become corner
+//       every corner warp passes (2c, 2d) and fits --max-edge; the curve ends inside the corners become corner
 //       pieces, the rest of each curve one ordinary piece.
 // shrink_corner is step 2's remedy for a corner piece ("for a corner curve, recompute its
 // corner envelope from a halved radius instead").

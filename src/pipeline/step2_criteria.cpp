@@ -44,6 +44,11 @@ void build_curve_envelopes(EnvelopeSet& set, const MeshParams& params, Refinemen
         marks.mark_piece(set, pi);
         break;
       }
+      if (!net_within_size(e.warp, params.options)) {
+        ++set.stats.fail_size;
+        marks.mark_piece(set, pi);
+        break;
+      }
       p.env[s] = std::move(e);
     }
   }

@@ -4,7 +4,8 @@
 //   2a, 2c, 2d  build_curve_envelopes: every domain side of an alive piece without a
 //               certified envelope gets one: a valid apex (Construction 4.1) must exist
 //               (2a), the warp's MIPS must be <= mu_g (2c) and its scaled Jacobian >= rho
-//               (2d), all certified; a failure marks the piece
+//               (2d), all certified, and with --max-edge its control net must fit the
+//               size (mesh_params.hpp net_within_size); a failure marks the piece
 //   2b          check_outer_angles: around every on-curve vertex the gaps between envelope
 //               triangles are >= phi_o, or exactly zero where two triangles share an edge;
 //               the piece with the larger control angle is bisected

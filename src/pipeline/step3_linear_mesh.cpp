@@ -192,6 +192,7 @@ void refine_linear_mesh(LinearMesh& m, const MeshParams& params, ElementStats& s
   ro.rounding_k = params.options.rounding_k;
   ro.max_inserted_points = params.options.max_elements;
   ro.limit_name = "--max-elements";
+  ro.max_edge = params.options.max_edge;  // envelope sub-triangles fit already (step 2)
   ro.in_domain = [&m](cdt::TriangleId t) { return m.cdt.region_tag(t) > 0; };
   const cdt::RefineStats rs = cdt::refine(m.cdt, ro);
   stats.steiner_points = m.cdt.live_vertex_count() - stats.cdt_vertices;

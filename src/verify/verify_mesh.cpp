@@ -2,6 +2,7 @@
 #include "certmesh/verify/verify_mesh.hpp"
 
 #include "certmesh/bezier/jacobian.hpp"
+#include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 
@@ -41,6 +42,20 @@ void record(VerifyReport& r, std::size_t t, const ElementCheck& e, const MeshEle
   }
 }
 
+// Corners of element t farther apart than max_edge, exactly: the first such pair, if any.
+std::optional<std::string> too_wide(const Mesh& mesh, std::size_t t, const Rational& max_edge) {
+  const BezierTriangle b = mesh.element(t);
+  const Rational h2 = max_edge * max_edge;
+  for (int l = 0; l < 3; ++l) {
+    const Point2& p = b.net[triangle_corner_index(mesh.order, l)];
+    const Point2& q = b.net[triangle_corner_index(mesh.order, (l + 1) % 3)];
+    if (squared_distance(p, q) > h2)
+      return "corners " + std::to_string(l) + " and " + std::to_string((l + 1) % 3) + " are more than " + dec(max_edge) +
+             " apart (squared distance " + dec(squared_distance(p, q)) + ")";
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 void QualitySummary::add(const ElementCheck& e) {
@@ -53,7 +68,7 @@ void QualitySummary::add(const ElementCheck& e) {
 }
 
 bool VerifyReport::pass() const {
-  return all.not_valid == 0 && rho_failed + rho_undecided + mu_failed + mu_undecided == 0 &&
+  return all.not_valid == 0 && size_failed == 0 && rho_failed + rho_undecided + mu_failed + mu_undecided == 0 &&
          claims_refuted + claims_undecided == 0 && edges.conforming() && (!curves || curves->conforming());
 }
 
@@ -73,6 +88,8 @@ VerifyReport verify_mesh(const Mesh& mesh, const VerifyOptions& options) {
     r.all.add(e);
     r.per_tag[options.tags_known ? to_string(me.tag) : "all"].add(e);
     record(r, t, e, me, options);
+    if (options.max_edge)
+      if (const auto why = too_wide(mesh, t, *options.max_edge)) ++r.size_failed, r.findings.push_back({t, *why});
     r.area += signed_area(mesh.element(t));
     r.elements.push_back(std::move(e));
   }

@@ -50,6 +50,7 @@ inline constexpr int kShellPrecisionBits = 30;
 struct RefineOptions {
   Rational tan_min_angle = Rational(109, 200);  // phi = 28.59°, just below 28.6° (DESIGN.md)
   std::optional<Rational> max_area;             // optional area bound
+  std::optional<Rational> max_edge;             // optional bound on every edge length
   std::size_t max_inserted_points = 10'000'000;  // safety limit -> LimitError
   std::string limit_name = "max_inserted_points";  // the caller's name for it, in the message
   int rounding_k = 20;                           // Steiner points within 2^-k r of the center

@@ -29,6 +29,10 @@ struct MeshOptions {
   std::optional<Rational> tan_phi_outer;   // step 2b; default tan_phi
   std::optional<Rational> tan_phi_linear;  // step 3 (Chew); default tan_phi
   Rational lambda{1, 5};
+  // Size control: every output element's corner-to-corner distances are at most max_edge
+  // (envelopes are bisected until their control nets fit, Chew's refinement bounds the
+  // linear edges). None: the graded mesh of the paper.
+  std::optional<Rational> max_edge;
   int order = 0;                  // 0: the largest input degree
   int quality_depth = 10;         // adaptive subdivision levels of the certified tests
   int rounding_k = 20;            // constructed points rounded within 2^-k of local size

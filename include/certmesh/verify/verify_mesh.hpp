@@ -7,6 +7,7 @@
 //                 curve_edges and the cover of every curve (curve_conformity), and the exact
 //                 area: the sum of the integrals of det J (bezier/jacobian.hpp signed_area)
 //
+// With max_edge: the exact corner-to-corner distances of every element are compared.
 // pass(): every element certified valid, every requested bound and claim proven, edges
 // conforming and, with curves, curve edges conforming. Undecided counts as not passing.
 // MIPS relative to the equilateral triangle; `tags_known` exempts corner elements from mu
@@ -29,6 +30,7 @@ namespace certmesh::verify {
 
 struct VerifyOptions {
   std::optional<Rational> rho, mu;  // bounds to prove for every element (mu: not corners)
+  std::optional<Rational> max_edge;  // every element's corners at most this far apart (exact)
   bool check_claims = true;         // re-prove each element's sj_lower / mips_upper
   bool tags_known = true;           // element tags and curve_edges are meaningful
   int depth = 10;                   // adaptive subdivision levels
@@ -58,6 +60,7 @@ struct VerifyReport {
   std::size_t invalid = 0, validity_undecided = 0;
   std::size_t rho_failed = 0, rho_undecided = 0, mu_failed = 0, mu_undecided = 0;
   std::size_t claims_verified = 0, claims_refuted = 0, claims_undecided = 0;
+  std::size_t size_failed = 0;              // elements with corners farther apart than max_edge
   std::vector<ElementFinding> findings;     // every element finding, in mesh order
   EdgeConformity edges;
   std::optional<CurveConformity> curves;    // with VerifyOptions::curves
