@@ -454,6 +454,53 @@ TEST_CASE("regularity: lines, backtracking lines, cusps, loops") {
   CHECK(holds > 30);
 }
 
+TEST_CASE("regularity: out-and-back curves of degree 2..5 stop at t = 1/2, also after splitting") {
+  // Poles symmetric (P_i = P_{n-i}): c(t) = c(1 - t), hence c'(1/2) = 0. The quadratics
+  // [[0,0],[1,0],[0,0]] and [[0,0],[1,1],[0,0]] once reached the joint order of the
+  // pipeline (halves at t = 1/2, bending_at_start) before any regularity check.
+  std::mt19937 rng(47);
+  std::vector<BezierCurve> curves = {BezierCurve({P(0, 0), P(1, 0), P(0, 0)}),
+                                     BezierCurve({P(0, 0), P(1, 1), P(0, 0)})};
+  for (int n = 2; n <= 5; ++n)
+    for (int rep = 0; rep < 6; ++rep) {
+      std::vector<Point2> poles(static_cast<std::size_t>(n + 1));
+      for (int i = 0; i <= n / 2; ++i) poles[static_cast<std::size_t>(i)] = poles[static_cast<std::size_t>(n - i)] =
+                                           P(random_rational(rng), random_rational(rng));
+      if (is_constant(BezierCurve(poles))) continue;
+      curves.emplace_back(poles);
+    }
+  for (const BezierCurve& c : curves) {
+    CAPTURE(c.degree());
+    CHECK(derivative_at(c, Rational(1, 2)) == P(0, 0));
+    const RegularityResult r = regularity(c);
+    REQUIRE(r.status == Certainty::Fails);
+    CHECK(r.t0 <= Rational(1, 2));  // the first zero of c' (there may be earlier ones)
+    CHECK(derivative_at(c, r.t0) == P(0, 0));
+    bool thrown = false;
+    try {
+      require_regular(c, "in.json: curve 0 (curve_id 7)", ErrorSite{"in.json", 3, {0}, {}, {}});
+    } catch (const InputError& e) {
+      thrown = true;
+      const std::string m = e.what();
+      CHECK(m.find("in.json: curve 0 (curve_id 7) is not regular") != std::string::npos);
+      CHECK(e.site().line == 3);
+      CHECK(e.site().curves == std::vector<std::size_t>{0});
+      REQUIRE(e.site().point);
+      const Point2 at = evaluate(c, r.t0);
+      CHECK((*e.site().point)[0] == at.x);
+      CHECK((*e.site().point)[1] == at.y);
+    }
+    CHECK(thrown);
+    // each half starts (or ends) with a zero derivative where the tangent is taken from
+    // the next pole: the state the joint order must never see
+    const auto halves = split(c, Rational(1, 2));
+    CHECK(derivative_at(halves.first, Rational(1)) == P(0, 0));
+    CHECK(derivative_at(halves.second, Rational(0)) == P(0, 0));
+  }
+  // a regular curve passes require_regular silently
+  CHECK_NOTHROW(require_regular(BezierCurve({P(0, 0), P(3, 3), P(-3, 3), P(0, 0)}), "teardrop"));
+}
+
 TEST_CASE("intersection: far apart, shared end points, zero-angle joints") {
   std::mt19937 rng(41);
   for (int n = 1; n <= 5; ++n) {

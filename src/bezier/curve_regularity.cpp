@@ -6,8 +6,10 @@
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/direction_cone.hpp"
 #include "certmesh/bezier/polynomial.hpp"
+#include "certmesh/exact/decimal.hpp"
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace certmesh {
@@ -71,6 +73,22 @@ RegularityResult regularity(const BezierCurve& c, int max_depth) {
   if (undecided) return decide_by_gcd(bernstein_derivative(c.poles), max_depth);
   result.status = Certainty::Holds;
   return result;
+}
+
+void require_regular(const BezierCurve& c, const std::string& what, ErrorSite site, int max_depth) {
+  const RegularityResult reg = regularity(c, max_depth);
+  if (reg.status == Certainty::Holds) return;
+  const Point2 p = evaluate(c, reg.t0);
+  site.point = std::array<Rational, 2>{p.x, p.y};
+  const std::string at = "(" + to_decimal(p.x, 8) + ", " + to_decimal(p.y, 8) + ")";
+  if (reg.status == Certainty::Fails && reg.t0 == reg.t1)
+    throw InputError(what + " is not regular: its derivative vanishes at t = " + to_decimal(reg.t0, 8) +
+                     ", point " + at, std::move(site));
+  if (reg.status == Certainty::Fails)
+    throw InputError(what + " is not regular: its derivative vanishes at some t in [" + to_decimal(reg.t0, 8) +
+                     ", " + to_decimal(reg.t1, 8) + "], near point " + at, std::move(site));
+  throw InputError(what + ": regularity could not be certified near t in [" + to_decimal(reg.t0, 8) + ", " +
+                   to_decimal(reg.t1, 8) + "] (derivative nearly vanishes)", std::move(site));
 }
 
 }  // namespace certmesh

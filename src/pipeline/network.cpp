@@ -2,6 +2,7 @@
 #include "certmesh/pipeline/network.hpp"
 
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/curve_regularity.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/tangent_joint.hpp"
 #include "certmesh/exact/error.hpp"
@@ -99,6 +100,10 @@ CurveNetwork build_network(const CurveInput& input, int order) {
       throw InputError(input.source_name + ": " + name + " has degree " +
                        std::to_string(in.curve.degree()) + ", above the requested order " +
                        std::to_string(net.order));
+    // Before any split or joint order: both look at end tangents and bendings, which a
+    // zero derivative (an out-and-back curve, c'(1/2) = 0) leaves without meaning.
+    const std::size_t line = static_cast<std::size_t>(std::max(in.source_line, 0));
+    require_regular(in.curve, input.source_name + ": " + name, ErrorSite{input.source_name, line, {i}, {}, {}});
     BezierCurve elevated = elevate(in.curve, net.order);
     if (elevated.front() == elevated.back()) {
       // A closed curve has no base line (Def. 3.2): split it into two halves.

@@ -17,10 +17,19 @@
 //
 // Collinear poles that backtrack (0, 2, 1, 3 on a line) have opposite h_i and are
 // handled like any other case: subdivision decides.
+//
+// require_regular is the check of an input curve as given, before anything else looks at
+// its tangents: a curve that goes out and back (poles symmetric, [[0,0],[1,0],[0,0]]) has
+// c'(1/2) = 0, and the halves a closed curve is split into at t = 1/2 (Def. 3.2 needs a
+// base line) would start with a zero derivative, where tangent orders and bendings at
+// joints (tangent_joint.hpp) have no meaning.
 #pragma once
 
 #include "certmesh/bezier/certainty.hpp"
 #include "certmesh/bezier/curve.hpp"
+#include "certmesh/exact/error.hpp"
+
+#include <string>
 
 namespace certmesh {
 
@@ -35,5 +44,10 @@ struct RegularityResult {
 // Needs >= 2 poles (InputError). A constant curve Fails at t = 0. max_depth bounds the
 // subdivision fast path and the width of a root bracket.
 RegularityResult regularity(const BezierCurve& c, int max_depth = 16);
+
+// InputError unless regularity(c, max_depth) Holds: "WHAT is not regular: its derivative
+// vanishes at t = T, point (X, Y)" (or "could not be certified near t in [T0, T1]"), with
+// `site` completed by that point. `what` names the curve, e.g. "in.json: curve 3 (curve_id 7)".
+void require_regular(const BezierCurve& c, const std::string& what, ErrorSite site = {}, int max_depth = 20);
 
 }  // namespace certmesh
