@@ -80,7 +80,7 @@ TEST_CASE("malformed numbers are InputErrors that quote the text") {
   const std::vector<std::string> bad = {"",     " 1",   "1 ",    "abc", "1.2.3", "0x10", "inf",
                                         "nan",  "1e",   "1e+",   "--1", "+-1",   "1/2/3", "1.5/2",
                                         "1/0",  "1/-2", "/2",    "1/",  ".",     "-",     "e5",
-                                        "1e5.", "1,5",  "1e1e1", "٣",   "1/0x2", "1e100001"};
+                                        "1e5.", "1,5",  "1e1e1", "٣",   "1/0x2"};
   for (const auto& s : bad) {
     CAPTURE(s);
     bool thrown = false;
@@ -104,8 +104,9 @@ TEST_CASE("huge values parse exactly") {
   for (int i = 0; i < 400; ++i) digits += static_cast<char>('0' + rng() % 10);
   CHECK(parse_rational(digits) == Rational(Integer(digits)));
   CHECK(parse_rational("-" + digits + "/" + digits + "0") == Rational(-1, 10));
-  CHECK(parse_rational("1e100000") == Rational(pow(Integer(10), 100000)));
-  CHECK(parse_rational("-3e-100000") == Rational(Integer(-3), pow(Integer(10), 100000)));
+  // beyond the default bit limit only with an explicit max_bits (10^100000: 332193 bits)
+  CHECK(parse_rational("1e100000", 400000) == Rational(pow(Integer(10), 100000)));
+  CHECK(parse_rational("-3e-100000", 400000) == Rational(Integer(-3), pow(Integer(10), 100000)));
   CHECK(parse_rational("1." + digits + "e401") == Rational(Integer("1" + digits)));  // 401 fraction digits
 }
 
@@ -315,4 +316,97 @@ TEST_CASE("integer square roots and square-root brackets") {
   // sqrt(2) to 30 bits, and the bracket is tight: it is one grid step wide.
   const SqrtBounds s2 = sqrt_bounds(Rational(2), 30);
   CHECK(s2.upper - s2.lower == two_to(-30));
+}
+
+namespace {
+
+// The LimitError of parse_rational(text, max_bits), or an empty string when none is thrown.
+std::string limit_message(const std::string& text, std::size_t max_bits = kDefaultMaxBits) {
+  try {
+    parse_rational(text, max_bits);
+  } catch (const LimitError& e) {
+    CHECK(e.limit() == "--max-bits");
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("numbers over the bit limit are LimitErrors naming --max-bits and the value") {
+  // the number of a square of side 1e-10000 (10^10000 is 33220 bits), and exponents that
+  // would take gigabytes: refused from the text alone
+  for (const std::string s : {"1e-10000", "1e10000", "1e100001", "-3e-999999999999", "1e99999999999999999999999",
+                              "7.5e-4097", "1e4096", "0.1e-4095"}) {
+    CAPTURE(s);
+    const std::string m = limit_message(s);
+    CHECK(m.find("\"" + s + "\"") != std::string::npos);
+    CHECK(m.find("exponent") != std::string::npos);
+  }
+  // just inside and just outside: 2^4095 has 4096 bits, 2^4096 has 4097
+  const std::string two_4095 = pow(Integer(2), 4095).str(), two_4096 = pow(Integer(2), 4096).str();
+  CHECK(parse_rational(two_4095) == Rational(pow(Integer(2), 4095)));
+  CHECK(parse_rational("1/" + two_4095) == Rational(Integer(1), pow(Integer(2), 4095)));
+  CHECK(limit_message(two_4096).find("4097 bits") != std::string::npos);
+  CHECK(limit_message("-1/" + two_4096).find("denominator of 4097 bits") != std::string::npos);
+  CHECK_THROWS_AS(parse_integer(two_4096), LimitError);
+  CHECK(parse_integer(two_4095) == pow(Integer(2), 4095));
+  // 2^-1233 written as a decimal: 1233 fraction digits, numerator 5^1233 (2863 bits)
+  const std::string five = pow(Integer(5), 1233).str();
+  const std::string half_power = "0." + std::string(1233 - five.size(), '0') + five;
+  CHECK(parse_rational(half_power) == Rational(Integer(1), pow(Integer(2), 1233)));
+  // a smaller limit is honoured; long texts are shortened in the message
+  CHECK(limit_message("65536", 16).find("17 bits") != std::string::npos);
+  CHECK(parse_rational("65535", 16) == Rational(65535));
+  const std::string long_digits(50000, '7');
+  const std::string m = limit_message(long_digits);
+  CHECK(m.find("50000 characters") != std::string::npos);
+  CHECK(m.size() < 400);
+  CHECK(limit_message("1/" + long_digits).find("significant digits") != std::string::npos);
+  CHECK_THROWS_AS(parse_rational("1", 0), std::invalid_argument);
+}
+
+TEST_CASE("zeros and trailing zeros never count against the bit limit") {
+  CHECK(parse_rational("0e999999999999999") == Rational(0));
+  CHECK(parse_rational("-0.000e-99999999") == Rational(0));
+  CHECK(parse_rational("0000000000000000000000000000000000000000000000000000000000000000000000/7") == Rational(0));
+  // trailing zeros of the mantissa move into the exponent: 1000...0e-20000 is 1
+  CHECK(parse_rational("1" + std::string(20000, '0') + "e-20000") == Rational(1));
+  CHECK(parse_rational("0." + std::string(20000, '0') + "e20000") == Rational(0));
+  CHECK(parse_rational(std::string(30000, '0') + "12.5") == Rational(25, 2));
+}
+
+TEST_CASE("17-digit decimals with exponents in binary64's range are within the default limit") {
+  std::mt19937 rng(17);
+  for (int i = 0; i < 400; ++i) {
+    std::string mantissa = std::to_string(1 + rng() % 9) + ".";
+    for (int k = 0; k < 16; ++k) mantissa += static_cast<char>('0' + rng() % 10);
+    const long e = static_cast<long>(rng() % 633) - 324;  // -324 .. 308
+    const std::string s = (rng() & 1u ? "-" : "") + mantissa + "e" + std::to_string(e);
+    CAPTURE(s);
+    const Rational x = parse_rational(s);
+    CHECK(x == (s[0] == '-' ? Rational(-1) : Rational(1)) * Rational(Integer(mantissa.substr(0, 1) + mantissa.substr(2))) * ten_to(e - 16));
+    CHECK(bit_length(numerator_of(x)) < 1130);
+    CHECK(bit_length(denominator_of(x)) < 1130);
+  }
+  // the extremes of binary64: the largest finite value and the smallest subnormal written
+  // out exactly (2^-1074 has 751 significant digits)
+  CHECK(parse_rational("1.7976931348623157e308") == Rational(Integer("17976931348623157")) * ten_to(292));
+  const std::string tiny = pow(Integer(5), 1074).str();
+  const std::string exact_tiny = "0." + std::string(1074 - tiny.size(), '0') + tiny;
+  CHECK(parse_rational(exact_tiny) == Rational(Integer(1), pow(Integer(2), 1074)));
+  CHECK(parse_rational("4.9406564584124654e-324") != 0);
+}
+
+TEST_CASE("messages show control bytes escaped, never raw") {
+  bool thrown = false;
+  try {
+    parse_rational(std::string("1\0" "2", 3));
+  } catch (const InputError& e) {
+    thrown = true;
+    CHECK(std::string(e.what()).find("\"1\\x002\"") != std::string::npos);
+  }
+  CHECK(thrown);
+  CHECK(shorten_for_message(std::string("a\x1f\x7f", 3)) == "a\\x1f\\x7f");
+  CHECK(shorten_for_message(std::string(100, 'x')).find("100 characters") != std::string::npos);
 }

@@ -12,6 +12,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "certmesh/exact/error.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/io/atomic_file.hpp"
@@ -24,6 +27,8 @@
 #include "certmesh/io/json.hpp"
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/io/sha256.hpp"
+#include "certmesh/io/svg_input.hpp"
+#include "certmesh/io/triangle_files.hpp"
 #include "certmesh/io/vtk_vtu.hpp"
 
 namespace fs = std::filesystem;
@@ -1117,4 +1122,305 @@ TEST_CASE("output groups: all files of a command appear together or not at all")
   }
   CHECK(std::filesystem::exists(a));
   std::filesystem::remove_all(dir);
+}
+
+// ---------------------------------------------------------------- output paths (atomic_file)
+
+namespace {
+
+// A scratch folder of this process (other checkouts may run the same tests at once).
+fs::path own_scratch(const std::string& name) { return scratch_dir(name + "_" + std::to_string(::getpid())); }
+
+std::set<std::string> names_in(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+// The InputError message of check_output_path(path), or "" when the path is accepted.
+std::string output_refusal(const std::string& path) {
+  try {
+    io::check_output_path(path);
+  } catch (const InputError& e) {
+    CHECK(e.site().file == path);
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("atomic write: no named temporary exists while writing (a kill -9 leaves nothing) or after") {
+  const fs::path dir = own_scratch("atomic_unnamed");
+  const fs::path target = dir / "o.json";
+  io::write_file_atomically(target.string(), [](std::ostream& o) { o << "old\n"; });
+  const bool unnamed = io::unnamed_temporaries_supported(dir.string());
+  for (int round = 0; round < 2; ++round) {
+    std::set<std::string> during;
+    io::write_file_atomically(target.string(), [&](std::ostream& o) {
+      o << std::string(200000, 'x');  // more than one buffer
+      o.flush();
+      during = names_in(dir);
+    });
+    if (unnamed) CHECK(during == (round == 0 ? std::set<std::string>{"o.json"} : std::set<std::string>{}));
+    CHECK(names_in(dir) == std::set<std::string>{"o.json"});
+    CHECK(slurp(target) == std::string(200000, 'x'));
+    fs::remove(target);  // second round: the target does not exist (linked directly)
+  }
+  // inside an output group the files stay unnamed until commit
+  {
+    io::OutputGroup group;
+    io::write_file_atomically((dir / "a.json").string(), [](std::ostream& o) { o << "a"; });
+    io::write_file_atomically((dir / "b.json").string(), [](std::ostream& o) { o << "b"; });
+    if (unnamed) CHECK(names_in(dir).empty());
+    group.commit();
+  }
+  CHECK(names_in(dir) == std::set<std::string>{"a.json", "b.json"});
+  CHECK(slurp(dir / "b.json") == "b");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("atomic write: a symbolic link is written through to its target, the link stays") {
+  const fs::path dir = own_scratch("atomic_symlink");
+  fs::create_directories(dir / "real");
+  std::ofstream(dir / "real" / "mesh.json") << "old\n";
+  fs::create_symlink("real/mesh.json", dir / "link.json");  // relative to the link's folder
+  fs::create_symlink(dir / "link.json", dir / "chain.json");  // a link to a link
+  io::write_file_atomically((dir / "chain.json").string(), [](std::ostream& o) { o << "new\n"; });
+  CHECK(fs::is_symlink(dir / "chain.json"));
+  CHECK(fs::is_symlink(dir / "link.json"));
+  CHECK(slurp(dir / "real" / "mesh.json") == "new\n");
+  CHECK(names_in(dir / "real") == std::set<std::string>{"mesh.json"});  // the temporary was beside the target
+  // a dangling link creates its target, as a shell redirection would
+  fs::create_symlink("real/fresh.json", dir / "dangling.json");
+  io::write_file_atomically((dir / "dangling.json").string(), [](std::ostream& o) { o << "fresh"; });
+  CHECK(fs::is_symlink(dir / "dangling.json"));
+  CHECK(slurp(dir / "real" / "fresh.json") == "fresh");
+  // a loop of links is refused, not followed forever
+  fs::create_symlink("loop_b", dir / "loop_a");
+  fs::create_symlink("loop_a", dir / "loop_b");
+  CHECK(output_refusal((dir / "loop_a").string()).find("symbolic links") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("atomic write: devices, fifos, sockets' kin and directories are refused before any work") {
+  const fs::path dir = own_scratch("atomic_special");
+  // a character device, directly and through a link: never replaced by a regular file
+  CHECK(output_refusal("/dev/null").find("character device") != std::string::npos);
+  fs::create_symlink("/dev/null", dir / "null.json");
+  CHECK(output_refusal((dir / "null.json").string()).find("/dev/null") != std::string::npos);
+  bool called = false;
+  CHECK_THROWS_AS(io::write_file_atomically((dir / "null.json").string(), [&](std::ostream&) { called = true; }),
+                  InputError);
+  CHECK_FALSE(called);
+  CHECK(fs::is_symlink(dir / "null.json"));
+  CHECK(fs::is_character_file("/dev/null"));
+  // a fifo
+  REQUIRE(::mkfifo((dir / "pipe.json").c_str(), 0600) == 0);
+  CHECK(output_refusal((dir / "pipe.json").string()).find("fifo") != std::string::npos);
+  CHECK(fs::is_fifo(dir / "pipe.json"));
+  // a directory, a path ending in '/', a missing folder, a folder that is a file
+  fs::create_directories(dir / "sub.json");
+  CHECK(output_refusal((dir / "sub.json").string()).find("directory") != std::string::npos);
+  CHECK(output_refusal((dir / "none" / "").string()) != "");
+  CHECK(output_refusal((dir / "none" / "o.json").string()).find("does not exist") != std::string::npos);
+  std::ofstream(dir / "file") << "x";
+  CHECK(output_refusal((dir / "file" / "o.json").string()).find("not a folder") != std::string::npos);
+  CHECK(output_refusal("") != "");
+  // standard output and an ordinary new or existing file are fine
+  CHECK(output_refusal("-") == "");
+  CHECK(output_refusal((dir / "o.json").string()) == "");
+  CHECK(output_refusal((dir / "file").string()) == "");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("atomic write: names up to NAME_MAX are written, longer ones refused before any work") {
+  const fs::path dir = own_scratch("atomic_names");
+  // 243..255 bytes once failed after meshing: the temporary's name appended 13 bytes
+  for (std::size_t length : {243u, 250u, 255u}) {
+    CAPTURE(length);
+    const fs::path target = dir / (std::string(length - 5, 'n') + ".json");
+    CHECK(output_refusal(target.string()) == "");
+    io::write_file_atomically(target.string(), [](std::ostream& o) { o << "ok"; });
+    CHECK(slurp(target) == "ok");
+    io::write_file_atomically(target.string(), [](std::ostream& o) { o << "again"; });  // over an existing one
+    CHECK(slurp(target) == "again");
+    fs::remove(target);
+  }
+  CHECK(output_refusal((dir / std::string(256, 'n')).string()).find("too long") != std::string::npos);
+  // a path beyond PATH_MAX, made of short names
+  std::string deep = dir.string();
+  while (deep.size() < 4200) deep += "/abcdefghij";
+  CHECK(output_refusal(deep + "/o.json") != "");
+  CHECK(names_in(dir).empty());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("atomic write: an existing file keeps its permission bits") {
+  const fs::path dir = own_scratch("atomic_mode");
+  const fs::path target = dir / "private.json";
+  std::ofstream(target) << "old";
+  fs::permissions(target, fs::perms::owner_read | fs::perms::owner_write);
+  io::write_file_atomically(target.string(), [](std::ostream& o) { o << "new"; });
+  CHECK(slurp(target) == "new");
+  CHECK((fs::status(target).permissions() & fs::perms::all) == (fs::perms::owner_read | fs::perms::owner_write));
+  fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------- JSON text and number limits
+
+namespace {
+
+// The LimitError message of f ("" when none is thrown); its limit must be --max-bits.
+template <class F>
+std::string limit_error_of(F&& f) {
+  try {
+    f();
+  } catch (const LimitError& e) {
+    CHECK(e.limit() == "--max-bits");
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kSquare = R"([{"type": "Line", "start": [0, 0], "end": [S, 0]},
+ {"type": "Line", "start": [S, 0], "end": [S, S]},
+ {"type": "Line", "start": [S, S], "end": [0, S]},
+ {"type": "Line", "start": [0, S], "end": [0, 0]}])";
+
+std::string square_of_side(const std::string& side) {
+  std::string s = kSquare;
+  for (std::size_t at; (at = s.find('S')) != std::string::npos;) s.replace(at, 1, side);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("json: a UTF-8 byte order mark is skipped, a UTF-16 one named") {
+  const io::JsonValue v = io::parse_json("\xEF\xBB\xBF[1, \"x\"]", "bom.json");
+  REQUIRE(v.is_array());
+  CHECK(v.items.size() == 2);
+  CHECK(v.column == 1);  // columns count from after the mark
+  const CurveInput c = io::parse_curve_json("\xEF\xBB\xBF" + square_of_side("1"), "bom.json");
+  CHECK(c.curves.size() == 4);
+  // only at the very start: later it is a stray byte
+  CHECK(contains(input_error_of([] { io::parse_json("[1]\xEF\xBB\xBF", "t"); }), "t:1:4:"));
+  for (const std::string mark : {"\xFF\xFE", "\xFE\xFF"}) {
+    const std::string m = input_error_of([&] { io::parse_json(mark + "[1]", "utf16.json"); });
+    CHECK(contains(m, "utf16.json:1:1:"));
+    CHECK(contains(m, "UTF-16 byte order mark"));
+  }
+}
+
+TEST_CASE("json: a \\u0000 in a string shows escaped in messages, never cutting them short") {
+  // unknown curve type, duplicate key: the decoded strings hold a NUL
+  const std::string m1 = input_error_of([] {
+    io::parse_curve_json(R"([{"type": "Li\u0000ne", "start": [0, 0], "end": [1, 0]}])", "nul.json");
+  });
+  CHECK(contains(m1, R"("Li\u0000ne")"));
+  CHECK(contains(m1, "expected \"BezierCurve\" or \"Line\""));  // the message goes on past the NUL
+  CHECK(m1.find('\0') == std::string::npos);
+  const std::string m2 = input_error_of([] { io::parse_json(R"({"a\u0000b": 1, "a\u0000b": 2})", "dup.json"); });
+  CHECK(contains(m2, R"(duplicate member name "a\u0000b")"));
+  // a coordinate string with a NUL: the number's text is shown with \x00
+  const std::string m3 = input_error_of([] {
+    io::parse_curve_json(R"([{"type": "Line", "start": ["1\u00002", 0], "end": [1, 0]}])", "nul.json");
+  });
+  CHECK(contains(m3, R"("1\x002")"));
+  CHECK(contains(m3, "nul.json:1:"));
+  // the C string of what() is the whole message
+  try {
+    io::parse_curve_json(R"([{"type": "\u0000", "start": [0, 0], "end": [1, 0]}])", "nul.json");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).size() == std::char_traits<char>::length(e.what()));
+  }
+}
+
+TEST_CASE("curve json: errors carry the site (file, line, curves)") {
+  try {
+    io::parse_curve_json("[{\"type\": \"Line\", \"start\": [0, 0], \"end\": [1, 0]},\n {\"type\": \"Arc\"}]", "s.json");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.site().file == "s.json");
+    CHECK(e.site().line == 2);
+    CHECK(e.site().curves == std::vector<std::size_t>{1});
+  }
+  try {
+    io::parse_json("[1,\n\n 2 3]", "p.json");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.site().file == "p.json");
+    CHECK(e.site().line == 3);
+  }
+}
+
+TEST_CASE("curve json: a square of side 1e-10000 is refused at once, naming --max-bits, file and line") {
+  const std::string m = limit_error_of([] { io::parse_curve_json(square_of_side("1e-10000"), "tiny.json"); });
+  CHECK(contains(m, "tiny.json:1:"));
+  CHECK(contains(m, "curve 0"));
+  CHECK(contains(m, "\"1e-10000\""));
+  CHECK(contains(m, "--max-bits"));
+  // the limit is a parameter: a coarser one refuses what the default accepts, and back
+  CHECK(io::parse_curve_json(square_of_side("1e-1000"), "ok.json").curves.size() == 4);
+  CHECK(!limit_error_of([] { io::parse_curve_json(square_of_side("1e-1000"), "b.json", 1000); }).empty());
+  CHECK(io::parse_curve_json(square_of_side("1e-10000"), "big.json", 40000).curves[0].curve.back().x ==
+        Rational(Integer(1), pow(Integer(10), 10000)));
+  // 17-digit decimals at the ends of binary64's range are read exactly
+  const CurveInput c = io::parse_curve_json(square_of_side("1.7976931348623157e308"), "max.json");
+  CHECK(c.curves[1].curve.back().y == Rational(Integer("17976931348623157")) * Rational(pow(Integer(10), 292)));
+  CHECK(io::parse_curve_json(square_of_side("4.9406564584124654e-324"), "min.json").curves.size() == 4);
+  // an over-long curve_id stays an input error (out of range), with a short message
+  const std::string id = input_error_of([] {
+    io::parse_curve_json("[{\"type\": \"Line\", \"curve_id\": 1" + std::string(20000, '0') +
+                             ", \"start\": [0, 0], \"end\": [1, 0]}]",
+                         "id.json");
+  });
+  CHECK(contains(id, "curve_id"));
+  CHECK(id.size() < 400);
+}
+
+TEST_CASE("poly and node files: numbers over the bit limit name file and line; huge counts are out of range") {
+  const std::string poly = "3 2 0 0\n1 0 0\n2 1e-10000 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n";
+  const std::string m = limit_error_of([&] { io::parse_poly(poly, "t.poly"); });
+  CHECK(contains(m, "t.poly:3:"));
+  CHECK(contains(m, "vertex 2: x coordinate"));
+  CHECK(contains(m, "1e-10000"));
+  // separate .node file
+  const std::string node = "3 2 0 0\n1 0 0\n2 1 0\n3 0 " + std::string(5000, '9') + "\n";
+  const std::string n = limit_error_of([&] { io::parse_poly("0 2 0 0\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n", "t.poly", node, "t.node"); });
+  CHECK(contains(n, "t.node:4:"));
+  CHECK(contains(n, "5000 characters"));
+  // a count of 10000 digits: an InputError (out of range), quoting it shortened
+  const std::string count = input_error_of([] { io::parse_poly(std::string(10000, '7') + " 2 0 0\n", "c.poly"); });
+  CHECK(contains(count, "c.poly:1:"));
+  CHECK(contains(count, "must be in"));
+  CHECK(count.size() < 400);
+  try {
+    io::parse_poly("3 2 0 0\n1 0 0\n2 1 0\n2 0 1\n", "n.poly");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.site().file == "n.poly");
+    CHECK(e.site().line == 4);
+  }
+  // the limit is a parameter
+  CHECK(io::parse_poly(poly, "t.poly", {}, {}, 40000).vertices.size() == 3);
+}
+
+TEST_CASE("svg, mesh json and msh numbers get the default bit limit") {
+  CHECK(!limit_error_of([] { io::parse_svg("<svg><path d='M0 0 L1e99999999 1'/></svg>", "big.svg"); }).empty());
+  CHECK(contains(limit_error_of([] { io::parse_svg("<svg><path d='M0 0 L1e-5000 1 L0 1 Z'/></svg>", "s.svg"); }), "s.svg"));
+  // mesh JSON: point 1's x "2" becomes a 5000-digit integer
+  std::string mesh = slurp(fs::path(CERTMESH_TEST_DATA) / "verify" / "good_p2.json");
+  const std::size_t at = mesh.find("[\"2\", \"0\"]");
+  REQUIRE(at != std::string::npos);
+  CHECK_NOTHROW(io::parse_mesh_json(mesh, "m.json"));
+  mesh.insert(at + 3, std::string(5000, '7'));
+  CHECK(!limit_error_of([&] { io::parse_mesh_json(mesh, "m.json"); }).empty());
+  // MSH: node 2's x "2" becomes 2e-9999
+  std::string msh = slurp(fs::path(CERTMESH_TEST_DATA) / "verify" / "good_p2.msh");
+  const std::size_t node2 = msh.find("\n2 2 0 0\n");
+  REQUIRE(node2 != std::string::npos);
+  CHECK_NOTHROW(io::parse_msh(msh, "m.msh"));
+  msh.insert(node2 + 4, "e-9999");
+  CHECK(!limit_error_of([&] { io::parse_msh(msh, "m.msh"); }).empty());
 }

@@ -275,7 +275,6 @@ TEST_CASE("svg bad files: clear errors with the line, never a crash") {
       {"<svg><path d='M0 0 X1 1'/></svg>", "unknown path command 'X'"},
       {"<svg><path d='L1 1'/></svg>", "begin with M"},
       {"<svg><path d='M0 0 C1 1 2'/></svg>", "expected a number"},
-      {"<svg><path d='M0 0 L1e99999999 1'/></svg>", "bad.svg"},
       {"<svg><polygon points='0 0 1'/></svg>", "odd number"},
       {"<svg><rect width='1'/></svg>", "height is missing"},
       {"<svg><rect width='1mm' height='1'/></svg>", "unit 'mm'"},

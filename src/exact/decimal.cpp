@@ -5,18 +5,35 @@
 
 #include <gmp.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <stdexcept>
+#include <string>
 
 namespace certmesh {
 
 namespace {
 
+// Exponent digits are read with saturation: any exponent past this is "huge" alike.
+constexpr long long kExponentSaturation = 100'000'000'000'000'000LL;
+
 [[noreturn]] void reject(std::string_view text, const char* why) {
-  throw InputError("invalid number \"" + std::string(text) + "\": " + why);
+  throw InputError("invalid number \"" + shorten_for_message(text) + "\": " + why);
+}
+
+[[noreturn]] void too_big(std::string_view text, std::size_t max_bits, const std::string& why) {
+  throw LimitError("number \"" + shorten_for_message(text) + "\" exceeds the exact input limit of " +
+                       std::to_string(max_bits) + " bits per numerator and denominator (--max-bits): " + why,
+                   "--max-bits");
 }
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// Significant digits a written integer may have before it is refused unread: 2 max_bits + 1
+// (see the header; the decimal case is proven to exceed max_bits beyond that).
+std::size_t digit_budget(std::size_t max_bits) {
+  return max_bits > (static_cast<std::size_t>(-1) - 1) / 2 ? static_cast<std::size_t>(-1) : 2 * max_bits + 1;
+}
 
 Integer power_of_ten(unsigned long e) {
   Integer p;
@@ -24,10 +41,10 @@ Integer power_of_ten(unsigned long e) {
   return p;
 }
 
-Integer digits_to_integer(const std::string& digits) {
+Integer digits_to_integer(std::string_view digits) {
   if (digits.empty()) return Integer(0);
   Integer z;
-  mpz_set_str(z.backend().data(), digits.c_str(), 10);
+  mpz_set_str(z.backend().data(), std::string(digits).c_str(), 10);
   return z;
 }
 
@@ -37,8 +54,15 @@ Rational scale_by_ten(const Rational& x, long e) {
   return x / Rational(power_of_ten(static_cast<unsigned long>(-e)));
 }
 
+void check_bits(std::string_view text, const Rational& value, std::size_t max_bits) {
+  const std::size_t p = bit_length(numerator_of(value)), q = bit_length(denominator_of(value));
+  if (p > max_bits || q > max_bits)
+    too_big(text, max_bits, "its exact value has a numerator of " + std::to_string(p) + " bits and a denominator of " +
+                                std::to_string(q) + " bits");
+}
+
 // Reads "[+-]digits" exactly spanning `part`; `allow_sign` false for denominators.
-Integer parse_integer_part(std::string_view text, std::string_view part, bool allow_sign) {
+Integer parse_integer_part(std::string_view text, std::string_view part, bool allow_sign, std::size_t max_bits) {
   std::size_t i = 0;
   bool negative = false;
   if (allow_sign && i < part.size() && (part[i] == '+' || part[i] == '-')) {
@@ -49,18 +73,27 @@ Integer parse_integer_part(std::string_view text, std::string_view part, bool al
   for (std::size_t j = i; j < part.size(); ++j) {
     if (!is_digit(part[j])) reject(text, "unexpected character in integer");
   }
-  Integer z = digits_to_integer(std::string(part.substr(i)));
+  std::string_view digits = part.substr(i);
+  digits.remove_prefix(std::min(digits.find_first_not_of('0'), digits.size()));
+  if (digits.size() > digit_budget(max_bits))
+    too_big(text, max_bits, "it is written with " + std::to_string(digits.size()) + " significant digits");
+  Integer z = digits_to_integer(digits);
   return negative ? Integer(-z) : z;
 }
 
-Rational parse_fraction(std::string_view text, std::size_t slash) {
-  const Integer p = parse_integer_part(text, text.substr(0, slash), true);
-  const Integer q = parse_integer_part(text, text.substr(slash + 1), false);
+Rational parse_fraction(std::string_view text, std::size_t slash, std::size_t max_bits) {
+  const Integer p = parse_integer_part(text, text.substr(0, slash), true, max_bits);
+  const Integer q = parse_integer_part(text, text.substr(slash + 1), false, max_bits);
   if (q.is_zero()) reject(text, "zero denominator");
-  return Rational(p, q);
+  Rational value(p, q);
+  check_bits(text, value, max_bits);
+  return value;
 }
 
-Rational parse_decimal(std::string_view text) {
+// mantissa * 10^exponent, the mantissa being the digits with the point removed. The bit
+// budget is checked before any power of ten is formed (header: |net exponent| >= max_bits
+// or more than 2 max_bits + 1 significant digits already exceed it).
+Rational parse_decimal(std::string_view text, std::size_t max_bits) {
   std::size_t i = 0;
   const std::size_t n = text.size();
   bool negative = false;
@@ -68,18 +101,17 @@ Rational parse_decimal(std::string_view text) {
     negative = text[i] == '-';
     ++i;
   }
-  std::string digits;  // integer and fraction digits, the mantissa without its point
-  while (i < n && is_digit(text[i])) digits += text[i++];
-  std::size_t fraction_digits = 0;
+  const std::size_t int_start = i;
+  while (i < n && is_digit(text[i])) ++i;
+  const std::string_view int_digits = text.substr(int_start, i - int_start);
+  std::string_view fraction_digits;
   if (i < n && text[i] == '.') {
-    ++i;
-    while (i < n && is_digit(text[i])) {
-      digits += text[i++];
-      ++fraction_digits;
-    }
+    const std::size_t start = ++i;
+    while (i < n && is_digit(text[i])) ++i;
+    fraction_digits = text.substr(start, i - start);
   }
-  if (digits.empty()) reject(text, "expected digits");
-  long exponent = 0;
+  if (int_digits.empty() && fraction_digits.empty()) reject(text, "expected digits");
+  long long exponent = 0;
   if (i < n && (text[i] == 'e' || text[i] == 'E')) {
     ++i;
     bool exponent_negative = false;
@@ -89,14 +121,33 @@ Rational parse_decimal(std::string_view text) {
     }
     if (i == n || !is_digit(text[i])) reject(text, "expected exponent digits");
     while (i < n && is_digit(text[i])) {
-      exponent = exponent * 10 + (text[i++] - '0');
-      if (exponent > kMaxDecimalExponent) reject(text, "exponent out of range");
+      if (exponent < kExponentSaturation) exponent = exponent * 10 + (text[i] - '0');
+      ++i;
     }
     if (exponent_negative) exponent = -exponent;
   }
   if (i != n) reject(text, "unexpected character");
-  const Rational mantissa(digits_to_integer(digits));
-  const Rational value = scale_by_ten(mantissa, exponent - static_cast<long>(fraction_digits));
+  std::string digits(int_digits);
+  digits += fraction_digits;
+  const std::size_t first = digits.find_first_not_of('0');
+  if (first == std::string::npos) return Rational(0);  // 0, 0.000e99999: zero whatever the exponent
+  const std::size_t last = digits.find_last_not_of('0');
+  // value = m * 10^net with m = digits[first..last] (no factor 10 left in m)
+  const long long net = exponent - static_cast<long long>(fraction_digits.size()) +
+                        static_cast<long long>(digits.size() - 1 - last);
+  const unsigned long long net_abs = net < 0 ? 0ULL - static_cast<unsigned long long>(net) : static_cast<unsigned long long>(net);
+  if (net_abs >= max_bits)
+    too_big(text, max_bits,
+            "its decimal exponent " +
+                (exponent >= kExponentSaturation || -exponent >= kExponentSaturation ? std::string("of 18 or more digits")
+                                                                                     : std::to_string(net)) +
+                " alone needs more bits");
+  const std::size_t significant = last - first + 1;
+  if (significant > digit_budget(max_bits))
+    too_big(text, max_bits, "it has " + std::to_string(significant) + " significant digits");
+  const Rational mantissa(digits_to_integer(std::string_view(digits).substr(first, significant)));
+  const Rational value = scale_by_ten(mantissa, static_cast<long>(net));
+  check_bits(text, value, max_bits);
   return negative ? Rational(-value) : value;
 }
 
@@ -119,16 +170,46 @@ void strip_trailing_fraction_zeros(std::string& s) {
 
 }  // namespace
 
-Integer parse_integer(std::string_view text) {
-  if (text.empty()) reject(text, "empty");
-  return parse_integer_part(text, text, true);
+std::string shorten_for_message(std::string_view text) {
+  static const char hex[] = "0123456789abcdef";
+  const bool cut = text.size() > 48;
+  std::string out;
+  auto append = [&](std::string_view part) {
+    for (const char c : part) {
+      const unsigned char u = static_cast<unsigned char>(c);
+      if (u >= 0x20 && u != 0x7f) {
+        out += c;
+      } else {
+        out += "\\x";
+        out += hex[u >> 4];
+        out += hex[u & 15];
+      }
+    }
+  };
+  append(cut ? text.substr(0, 24) : text);
+  if (cut) {
+    out += "...";
+    append(text.substr(text.size() - 12));
+    out += " (" + std::to_string(text.size()) + " characters)";
+  }
+  return out;
 }
 
-Rational parse_rational(std::string_view text) {
+Integer parse_integer(std::string_view text, std::size_t max_bits) {
+  if (max_bits < 1) throw std::invalid_argument("parse_integer: max_bits must be at least 1");
+  if (text.empty()) reject(text, "empty");
+  Integer z = parse_integer_part(text, text, true, max_bits);
+  if (bit_length(z) > max_bits)
+    too_big(text, max_bits, "it has " + std::to_string(bit_length(z)) + " bits");
+  return z;
+}
+
+Rational parse_rational(std::string_view text, std::size_t max_bits) {
+  if (max_bits < 1) throw std::invalid_argument("parse_rational: max_bits must be at least 1");
   if (text.empty()) reject(text, "empty");
   const std::size_t slash = text.find('/');
-  if (slash != std::string_view::npos) return parse_fraction(text, slash);
-  return parse_decimal(text);
+  if (slash != std::string_view::npos) return parse_fraction(text, slash, max_bits);
+  return parse_decimal(text, max_bits);
 }
 
 std::string to_decimal(const Rational& r, int significant_digits) {

@@ -16,23 +16,34 @@ namespace {
 std::string curve_label(std::size_t index, const JsonValue& entry) {
   std::string label = "curve " + std::to_string(index);
   if (const JsonValue* id = entry.find("curve_id"); id != nullptr && id->is_number())
-    label += " (curve_id " + id->text + ")";
+    label += " (curve_id " + shorten_for_message(id->text) + ")";
   return label;
 }
 
-Point2 read_point(const JsonValue& v, const std::string& source, const std::string& what) {
+// What every reader of one curve needs: where it is and the number limit.
+struct CurveContext {
+  const std::string& source;
+  std::size_t index;
+  std::size_t max_bits;
+  InputError error(const JsonValue& at, const std::string& message) const {
+    return json_error(source, at, message, {index});
+  }
+};
+
+Point2 read_point(const JsonValue& v, const CurveContext& cx, const std::string& what) {
   if (!v.is_array() || v.items.size() != 2)
-    throw InputError(json_location(source, v) + what + ": expected a point [x, y], found " +
-                     (v.is_array() ? "an array of " + std::to_string(v.items.size()) + " values"
-                                   : std::string(kind_name(v.kind))));
-  return Point2{json_rational(v.items[0], source, what + " x"),
-                json_rational(v.items[1], source, what + " y")};
+    throw cx.error(v, what + ": expected a point [x, y], found " +
+                          (v.is_array() ? "an array of " + std::to_string(v.items.size()) + " values"
+                                        : std::string(kind_name(v.kind))));
+  return Point2{json_rational(v.items[0], cx.source, what + " x", cx.max_bits),
+                json_rational(v.items[1], cx.source, what + " y", cx.max_bits)};
 }
 
-InputCurve read_curve(const JsonValue& entry, std::size_t index, const std::string& source) {
+InputCurve read_curve(const JsonValue& entry, const CurveContext& cx) {
+  const std::string& source = cx.source;
+  const std::size_t index = cx.index;
   if (!entry.is_object())
-    throw InputError(json_location(source, entry) + "curve " + std::to_string(index) +
-                     ": expected an object, found " + kind_name(entry.kind));
+    throw cx.error(entry, "curve " + std::to_string(index) + ": expected an object, found " + kind_name(entry.kind));
   const std::string label = curve_label(index, entry);
   InputCurve curve;
   curve.source_line = entry.line;
@@ -43,68 +54,58 @@ InputCurve read_curve(const JsonValue& entry, std::size_t index, const std::stri
                             std::numeric_limits<long long>::max());
 
   const JsonValue& type = json_required(entry, "type", source, label);
-  if (!type.is_string())
-    throw InputError(json_location(source, type) + label + ": \"type\" must be a string");
+  if (!type.is_string()) throw cx.error(type, label + ": \"type\" must be a string");
   std::vector<Point2> poles;
   if (type.text == "BezierCurve") {
     const JsonValue& list = json_required(entry, "poles", source, label);
-    if (!list.is_array())
-      throw InputError(json_location(source, list) + label +
-                       ": \"poles\" must be an array of points");
+    if (!list.is_array()) throw cx.error(list, label + ": \"poles\" must be an array of points");
     for (std::size_t k = 0; k < list.items.size(); ++k)
-      poles.push_back(read_point(list.items[k], source, label + " pole " + std::to_string(k)));
+      poles.push_back(read_point(list.items[k], cx, label + " pole " + std::to_string(k)));
     if (poles.size() < 2)
-      throw InputError(json_location(source, list) + label + ": needs at least 2 poles, has " +
-                       std::to_string(poles.size()));
+      throw cx.error(list, label + ": needs at least 2 poles, has " + std::to_string(poles.size()));
     if (const JsonValue* degree = entry.find("degree"); degree != nullptr) {
       const long long stated = json_integer(*degree, source, label + " degree", 0,
                                             std::numeric_limits<long long>::max());
       if (stated != static_cast<long long>(poles.size()) - 1)
-        throw InputError(json_location(source, *degree) + label + ": stated degree " +
-                         std::to_string(stated) + " disagrees with its " +
-                         std::to_string(poles.size()) + " poles (degree " +
-                         std::to_string(poles.size() - 1) + ")");
+        throw cx.error(*degree, label + ": stated degree " + std::to_string(stated) + " disagrees with its " +
+                                    std::to_string(poles.size()) + " poles (degree " +
+                                    std::to_string(poles.size() - 1) + ")");
     }
   } else if (type.text == "Line") {
-    poles.push_back(read_point(json_required(entry, "start", source, label), source,
-                               label + " start"));
-    poles.push_back(read_point(json_required(entry, "end", source, label), source,
-                               label + " end"));
+    poles.push_back(read_point(json_required(entry, "start", source, label), cx, label + " start"));
+    poles.push_back(read_point(json_required(entry, "end", source, label), cx, label + " end"));
   } else {
-    throw InputError(json_location(source, type) + label + ": unknown type \"" + type.text +
-                     "\" (expected \"BezierCurve\" or \"Line\")");
+    throw cx.error(type, label + ": unknown type " + json_quote(type.text) +
+                             " (expected \"BezierCurve\" or \"Line\")");
   }
   bool all_equal = true;
   for (const Point2& p : poles) all_equal = all_equal && p == poles.front();
-  if (all_equal)
-    throw InputError(json_location(source, entry) + label +
-                     ": zero-length curve (all control points are equal)");
+  if (all_equal) throw cx.error(entry, label + ": zero-length curve (all control points are equal)");
   curve.curve = BezierCurve(std::move(poles));
   return curve;
 }
 
 }  // namespace
 
-CurveInput parse_curve_json(std::string_view text, const std::string& source_name) {
+CurveInput parse_curve_json(std::string_view text, const std::string& source_name, std::size_t max_bits) {
   const JsonValue doc = parse_json(text, source_name);
   if (!doc.is_array())
-    throw InputError(json_location(source_name, doc) +
-                     "expected an array of curves at the top level, found " +
-                     kind_name(doc.kind));
+    throw json_error(source_name, doc, std::string("expected an array of curves at the top level, found ") +
+                                           kind_name(doc.kind));
   CurveInput input;
   input.source_name = source_name;
   std::map<long long, std::size_t> explicit_ids;  // curve_id names a curve: no two the same
   for (std::size_t i = 0; i < doc.items.size(); ++i) {
-    input.curves.push_back(read_curve(doc.items[i], i, source_name));
+    input.curves.push_back(read_curve(doc.items[i], CurveContext{source_name, i, max_bits}));
     if (doc.items[i].find("curve_id") == nullptr) continue;
     const auto [it, fresh] = explicit_ids.emplace(input.curves.back().id, i);
     if (!fresh)
-      throw InputError(json_location(source_name, doc.items[i]) + "curve " + std::to_string(i) +
-                       " has the same curve_id " + std::to_string(it->first) + " as curve " +
-                       std::to_string(it->second) + " (curve_id names a curve in messages and output)");
+      throw json_error(source_name, doc.items[i],
+                       "curve " + std::to_string(i) + " has the same curve_id " + std::to_string(it->first) +
+                           " as curve " + std::to_string(it->second) + " (curve_id names a curve in messages and output)",
+                       {it->second, i});
   }
-  if (input.curves.empty())
-    throw InputError(json_location(source_name, doc) + "the curve list is empty");
+  if (input.curves.empty()) throw json_error(source_name, doc, "the curve list is empty");
   return input;
 }
 
@@ -125,8 +126,8 @@ void write_curve_json(std::ostream& out, const CurveInput& input) {
   out << "]\n";
 }
 
-CurveInput read_curve_json(const std::string& path) {
-  return parse_curve_json(read_file_bytes(path), path);
+CurveInput read_curve_json(const std::string& path, std::size_t max_bits) {
+  return parse_curve_json(read_file_bytes(path), path, max_bits);
 }
 
 }  // namespace certmesh::io

@@ -5,6 +5,8 @@
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/read_file.hpp"
 
+#include <utility>
+
 namespace certmesh::io {
 
 const JsonValue* JsonValue::find(std::string_view key) const {
@@ -35,6 +37,7 @@ class Parser {
   Parser(std::string_view text, const std::string& name) : s_(text), name_(name) {}
 
   JsonValue document() {
+    if (s_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // UTF-8 byte order mark (header)
     skip_space();
     JsonValue v = value(0);
     skip_space();
@@ -53,13 +56,15 @@ class Parser {
     std::string found;
     if (pos_ >= s_.size()) {
       found = "end of file";
+    } else if (pos_ == 0 && (s_.substr(0, 2) == "\xFF\xFE" || s_.substr(0, 2) == "\xFE\xFF")) {
+      found = "a UTF-16 byte order mark (save the file as UTF-8)";
     } else {
       const unsigned char c = static_cast<unsigned char>(s_[pos_]);
       if (c >= 0x20 && c < 0x7f) found = std::string("'") + s_[pos_] + "'";
       else found = "byte " + std::to_string(c);
     }
     throw InputError(name_ + ":" + std::to_string(line_) + ":" + std::to_string(column_) +
-                     ": " + what + ", found " + found);
+                     ": " + what + ", found " + found, ErrorSite{name_, static_cast<std::size_t>(line_), {}, {}, {}});
   }
 
   bool at_end() const { return pos_ >= s_.size(); }
@@ -139,8 +144,9 @@ class Parser {
       const int key_line = line_, key_column = column_;
       std::string key = string_literal();
       if (v.find(key) != nullptr) {
-        throw InputError(name_ + ":" + std::to_string(key_line) + ":" +
-                         std::to_string(key_column) + ": duplicate member name \"" + key + "\"");
+        throw InputError(name_ + ":" + std::to_string(key_line) + ":" + std::to_string(key_column) +
+                             ": duplicate member name " + json_quote(key),
+                         ErrorSite{name_, static_cast<std::size_t>(key_line), {}, {}, {}});
       }
       skip_space();
       if (peek() != ':') fail("expected ':' after member name");
@@ -308,45 +314,57 @@ std::string json_location(const std::string& source_name, const JsonValue& value
          ": ";
 }
 
-Rational json_rational(const JsonValue& value, const std::string& source_name,
-                       const std::string& what) {
-  if (value.is_number() || value.is_string()) {
-    try {
-      return parse_rational(value.text);
-    } catch (const InputError& e) {
-      throw InputError(json_location(source_name, value) + what + ": " + e.what());
-    }
+InputError json_error(const std::string& source_name, const JsonValue& value, const std::string& message,
+                      std::vector<std::size_t> curves) {
+  return InputError(json_location(source_name, value) + message,
+                    ErrorSite{source_name, static_cast<std::size_t>(value.line), std::move(curves), {}, {}});
+}
+
+namespace {
+
+// parse_rational with the value's location put in front of its InputError or LimitError.
+Rational located_rational(const JsonValue& value, const std::string& source_name, const std::string& what,
+                          std::size_t max_bits) {
+  try {
+    return parse_rational(value.text, max_bits);
+  } catch (const InputError& e) {
+    throw json_error(source_name, value, what + ": " + e.what());
+  } catch (const LimitError& e) {
+    throw LimitError(json_location(source_name, value) + what + ": " + e.what(), e.limit());
   }
-  throw InputError(json_location(source_name, value) + what +
-                   ": expected a number or a \"p/q\" string, found " + kind_name(value.kind));
+}
+
+}  // namespace
+
+Rational json_rational(const JsonValue& value, const std::string& source_name,
+                       const std::string& what, std::size_t max_bits) {
+  if (value.is_number() || value.is_string()) return located_rational(value, source_name, what, max_bits);
+  throw json_error(source_name, value, what + ": expected a number or a \"p/q\" string, found " +
+                                           kind_name(value.kind));
 }
 
 long long json_integer(const JsonValue& value, const std::string& source_name,
                        const std::string& what, long long lo, long long hi) {
+  const std::string range = "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (!value.is_number())
-    throw InputError(json_location(source_name, value) + what + ": expected an integer, found " +
-                     kind_name(value.kind));
+    throw json_error(source_name, value, what + ": expected an integer, found " + kind_name(value.kind));
   Rational r;
   try {
-    r = parse_rational(value.text);
-  } catch (const InputError& e) {
-    throw InputError(json_location(source_name, value) + what + ": " + e.what());
+    r = located_rational(value, source_name, what, 128);  // beyond 128 bits it is out of range anyway
+  } catch (const LimitError&) {
+    throw json_error(source_name, value, what + ": " + range + ", found a number of more than 128 bits");
   }
   if (denominator_of(r) != 1 || r < Rational(lo) || r > Rational(hi))
-    throw InputError(json_location(source_name, value) + what + ": expected an integer in [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "], found " + value.text);
+    throw json_error(source_name, value, what + ": " + range + ", found " + shorten_for_message(value.text));
   return numerator_of(r).convert_to<long long>();
 }
 
 const JsonValue& json_required(const JsonValue& object, std::string_view key,
                                const std::string& source_name, const std::string& what) {
   if (!object.is_object())
-    throw InputError(json_location(source_name, object) + what + ": expected an object, found " +
-                     kind_name(object.kind));
+    throw json_error(source_name, object, what + ": expected an object, found " + kind_name(object.kind));
   const JsonValue* v = object.find(key);
-  if (v == nullptr)
-    throw InputError(json_location(source_name, object) + what + ": missing member \"" +
-                     std::string(key) + "\"");
+  if (v == nullptr) throw json_error(source_name, object, what + ": missing member " + json_quote(key));
   return *v;
 }
 

@@ -10,6 +10,7 @@ io_sources = files(
   'gmsh_msh.cpp',
   'vtk_vtu.cpp',
   'triangle_files.cpp',
+  'triangle_files_read.cpp',
   'svg_xml.cpp',
   'svg_path.cpp',
   'svg_input.cpp',

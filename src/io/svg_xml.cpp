@@ -258,6 +258,8 @@ Rational NumberScanner::number() {
   } catch (const InputError& e) {
     pos_ = b;
     fail(e.what());
+  } catch (const LimitError& e) {  // over --max-bits (exact/decimal.hpp): where, and which limit
+    throw LimitError(what_ + ": " + e.what() + " at offset " + std::to_string(b), e.limit());
   }
 }
 

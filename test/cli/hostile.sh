@@ -128,11 +128,17 @@ mesh_bad curve-is-array    curve_is_array.json 2 "curve_is_array.json:1:" "curve
 mesh_bad type-number       type_number.json 2 "type_number.json:1:" "curve 0" "type"
 
 # ---------------------------------------------------------------- mesh: numbers
+{ printf '[{"type": "Line", "start": [0, 0], "end": [1%s, 0]}]' "$(head -c 50000 /dev/zero | tr '\0' '7')"; } > "$tmp/digits_50000.json"
 mesh_bad nan               nan.json 2 "nan.json:1:" "NaN"
 mesh_bad infinity          infinity.json 2 "infinity.json:1:" "Infinity"
-mesh_bad exponent-huge     exp_huge.json 2 "exp_huge.json:1:" "curve_id 0" "exponent"
-mesh_bad exponent-tiny     exp_tiny.json 2 "exp_tiny.json:1:" "curve_id 0" "exponent"
-mesh_bad exponent-overflow exp_overflow.json 2 "exp_overflow.json:1:" "curve_id 0" "exponent"
+# numbers beyond the bit limit of exact input (exact/decimal.hpp, --max-bits) are a limit
+mesh_bad exponent-huge     exp_huge.json 3 "exp_huge.json:1:" "curve_id 0" "exponent" "--max-bits"
+mesh_bad exponent-tiny     exp_tiny.json 3 "exp_tiny.json:1:" "curve_id 0" "exponent" "--max-bits"
+mesh_bad exponent-overflow exp_overflow.json 3 "exp_overflow.json:1:" "curve_id 0" "exponent" "--max-bits"
+# a square of side 1e-10000 is legal JSON; refused at once instead of running for minutes
+case_limit=5 mesh_bad tiny-square-1e-10000 tiny_square.json 3 "tiny_square.json:1:" "1e-10000" "--max-bits"
+mesh_bad digits-50000      "$tmp/digits_50000.json" 3 "digits_50000.json:1:" "characters" "--max-bits"
+mesh_good binary64-range   binary64_range.json
 mesh_bad hex-number        hex_number.json 2 "hex_number.json:1:"
 mesh_bad leading-plus      leading_plus.json 2 "leading_plus.json:1:"
 mesh_good big-integer-500-digits big_integer.json
@@ -166,6 +172,14 @@ mesh_bad t-contact         t_contact.json 2 "curve_id 40" "curve_id 41"
 mesh_bad loop-cubic        loop_cubic.json 2 "curve_id 50"
 mesh_bad cusp-cubic        cusp_cubic.json 2 "curve_id 60"
 mesh_bad irregular-end     irregular_end.json 2 "curve_id 62"
+# out and back (poles symmetric): c'(1/2) = 0. A closed one is split at t = 1/2 before the
+# joints are ordered; it must be refused as not regular, never reach the bending order
+mesh_bad out-back-quadratic out_back_quadratic.json 2 "curve_id 100" "not regular" "t = 0.5"
+mesh_bad out-back-quadratic-diagonal out_back_quadratic_diagonal.json 2 "curve_id 101" "not regular" "t = 0.5"
+mesh_bad out-back-cubic    out_back_cubic.json 2 "curve_id 103" "not regular" "t = 0.5"
+mesh_bad out-back-quartic  out_back_quartic.json 2 "curve_id 104" "not regular" "t = 0.5"
+mesh_bad out-back-quintic  out_back_quintic.json 2 "curve_id 105" "not regular" "t = 0.5"
+mesh_bad out-back-open     out_back_open.json 2 "curve_id 106" "not regular"
 mesh_bad crescent-zero-angle crescent.json 2 "curve_id 70" "curve_id 71"
 mesh_bad open-chain-no-box open_chain.json 2 "closed" -- --no-box
 mesh_bad missing-input     "$tmp/no_such_file.json" 2

@@ -7,22 +7,27 @@
 // A stated degree must equal poles - 1. Rejected with an InputError naming file, line and
 // curve (index and curve_id): fewer than 2 poles, all poles equal (zero-length curve),
 // unknown type, missing fields, non-numeric coordinates. Fields paras and v_ids are ignored.
+// Errors carry ErrorSite{file, line, curves}. Numbers over max_bits bits (numerator or
+// denominator, exact/decimal.hpp) are a LimitError "--max-bits" naming file, line and value.
 // Only the file's own structure is checked here; the domain (joints, crossings, regularity,
 // paper Sec. 3.1) is validated by the pipeline.
 #pragma once
 
+#include "certmesh/exact/decimal.hpp"
 #include "certmesh/model/curve_input.hpp"
 
+#include <cstddef>
 #include <ostream>
 #include <string>
 #include <string_view>
 
 namespace certmesh::io {
 
-CurveInput read_curve_json(const std::string& path);
+CurveInput read_curve_json(const std::string& path, std::size_t max_bits = kDefaultMaxBits);
 
 // Same, from text already in memory; `source_name` names it in messages.
-CurveInput parse_curve_json(std::string_view text, const std::string& source_name);
+CurveInput parse_curve_json(std::string_view text, const std::string& source_name,
+                            std::size_t max_bits = kDefaultMaxBits);
 
 // Writes curves so that read_curve_json gives them back exactly: every curve as a
 // "BezierCurve" with its curve_id, integers as numbers, other rationals as "p/q" strings.

@@ -11,8 +11,17 @@
 //  - Every value records the 1-based line and column of its first character.
 //  - Errors are InputError "NAME:LINE:COLUMN: expected ..., found ...".
 //  - Nesting deeper than kMaxJsonDepth is an InputError (bounded stack on hostile input).
+//  - A UTF-8 byte order mark (EF BB BF) at the very start is skipped, as most JSON tools do
+//    (RFC 8259 Sec. 8.1 lets a parser ignore it); columns on line 1 count from after it.
+//    A UTF-16 byte order mark is refused with that name (save the file as UTF-8).
+//  - Messages never carry raw control bytes: a decoded string shown in a message goes
+//    through json_quote ("\u0000" stays visible; a NUL would end the C string of what()).
+//  - Every InputError carries ErrorSite{file, line}; numbers over the bit limit
+//    (exact/decimal.hpp, --max-bits) are LimitErrors with the same "NAME:LINE:COLUMN: " prefix.
 #pragma once
 
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
 #include "certmesh/exact/number.hpp"
 
 #include <cstddef>
@@ -58,10 +67,14 @@ JsonValue read_json_file(const std::string& path);
 // "NAME:LINE:COLUMN: " for messages about a value of a parsed document.
 std::string json_location(const std::string& source_name, const JsonValue& value);
 
+// An InputError "NAME:LINE:COLUMN: MESSAGE" with site {source_name, value's line, curves}.
+InputError json_error(const std::string& source_name, const JsonValue& value, const std::string& message,
+                      std::vector<std::size_t> curves = {});
+
 // An exact number from a JSON number or a string "p", "p/q" or decimal; anything else is
-// an InputError naming `what` and the location.
+// an InputError naming `what` and the location; over max_bits a LimitError (--max-bits).
 Rational json_rational(const JsonValue& value, const std::string& source_name,
-                       const std::string& what);
+                       const std::string& what, std::size_t max_bits = kDefaultMaxBits);
 
 // A JSON number that is an integer in [lo, hi] (InputError otherwise).
 long long json_integer(const JsonValue& value, const std::string& source_name,

@@ -21,7 +21,9 @@
 //    (Triangle does the same); content after the last section is an error (it usually
 //    means a wrong count).
 //  - numbers are read exactly (exact/decimal.hpp: 0.1 is 1/10; "p/q" is accepted, so
-//    files written with NumberStyle::Exact read back exactly).
+//    files written with NumberStyle::Exact read back exactly); one over max_bits bits
+//    (numerator or denominator) is a LimitError "--max-bits" naming FILE:LINE and the value.
+//  - errors carry ErrorSite{file, line}.
 //  - a region's max area <= 0 or missing means "no constraint" (Triangle's convention).
 //  - validation after reading: duplicate points (both vertex numbers), zero-length
 //    segments, and segments that cross (interiors meet in exactly one point; both segment
@@ -35,6 +37,7 @@
 // exact "p/q" (NumberStyle::Exact).
 #pragma once
 
+#include "certmesh/exact/decimal.hpp"
 #include "certmesh/model/pslg.hpp"
 
 #include <array>
@@ -49,11 +52,12 @@ namespace certmesh::io {
 // `node_text` (named `node_name` in messages); an empty node_name then is an InputError
 // ("vertices are in a separate .node file"). Validates the result (see above).
 Pslg parse_poly(std::string_view poly_text, const std::string& poly_name,
-                std::string_view node_text = {}, const std::string& node_name = {});
+                std::string_view node_text = {}, const std::string& node_name = {},
+                std::size_t max_bits = kDefaultMaxBits);
 
 // Reads PATH (a .poly file) and, if needed, the .node file beside it (PATH with its
 // ".poly" suffix replaced by ".node"). Missing or unreadable files are InputErrors.
-Pslg read_poly_file(const std::string& path);
+Pslg read_poly_file(const std::string& path, std::size_t max_bits = kDefaultMaxBits);
 
 // The checks parse_poly runs after reading: duplicate points, zero-length and crossing
 // segments (sweep over x-sorted bounding boxes, exact segment_relation on candidates).
@@ -76,8 +80,8 @@ std::string format_ele(const std::vector<TriangleNodes>& triangles,
                        const std::vector<Rational>& attributes, int first_index,
                        NumberStyle style);
 
-// Writes each (path, contents) file atomically; if one fails, the ones already written by
-// this call are removed again, so either all files exist or none of them was created.
+// Writes the (path, contents) files all together or not at all: inside an OutputGroup
+// (io/atomic_file.hpp), the one open or else one of its own.
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 // Text of an exact number in an output file.
