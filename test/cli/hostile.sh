@@ -218,6 +218,46 @@ expect stdout-refusal 2 "crescent.json" -- mesh "$hd/crescent.json" -o - --quiet
 expect second-output-fails 2 "$tmp/none/o.msh" -- mesh "$disc" -o "$out" -o "$tmp/none/o.msh" --quiet
 expect stats-output-fails 2 "$tmp/none/s.json" -- mesh "$disc" -o "$out" --stats "$tmp/none/s.json" --quiet
 
+# special output paths (io/atomic_file.hpp): devices, fifos and directories are refused, also
+# behind a symbolic link, and never replaced by a regular file; a link is written through
+mkfifo "$tmp/pipe.json"
+expect output-fifo 2 "pipe.json" "fifo" -- mesh "$disc" -o "$tmp/pipe.json" --quiet
+[ -p "$tmp/pipe.json" ] || report_fail output-fifo-kept "the fifo was replaced" mesh
+ln -s /dev/null "$tmp/null.json"
+expect output-link-to-dev-null 2 "null.json" "/dev/null" -- mesh "$disc" -o "$tmp/null.json" --quiet
+[ -c /dev/null ] && [ -L "$tmp/null.json" ] || report_fail output-dev-null-kept "/dev/null or the link replaced" mesh
+expect output-name-256 2 "too long" -- mesh "$disc" -o "$outdir/$(head -c 251 /dev/zero | tr '\0' n).json" --quiet
+symlink_through() {  # the link stays a link, its target gets the mesh; names of 255 bytes work
+  local name=output-symlink-written-through long
+  rm -rf "$outdir"; mkdir -p "$outdir/real"
+  echo old > "$outdir/real/m.json"; ln -s real/m.json "$outdir/link.json"
+  long=$outdir/$(head -c 250 /dev/zero | tr '\0' n).json
+  if ! "$bin" mesh "$disc" -o "$outdir/link.json" -o "$long" --quiet >"$tmp/stdout" 2>"$tmp/stderr"; then
+    report_fail $name "exit $?" mesh "$disc" -o "$outdir/link.json"; return
+  fi
+  [ -L "$outdir/link.json" ] || { report_fail $name "the link was replaced by a file" mesh; return; }
+  grep -q certmesh-mesh "$outdir/real/m.json" || { report_fail $name "the link's target was not written" mesh; return; }
+  cmp -s "$outdir/real/m.json" "$long" || { report_fail $name "the 255-byte name got other content" mesh; return; }
+  [ "$(ls -A "$outdir/real")" = m.json ] || { report_fail $name "left $(ls -A "$outdir/real")" mesh; return; }
+  echo "ok   $name"; passed=$((passed + 1))
+}
+symlink_through
+kill_during_write() {  # kill -9 at any moment leaves nothing but (maybe) the finished output
+  local name=output-kill-9-leaves-no-temporary k pid left at
+  for k in 1 2 3 4 5 6; do  # the mesh takes about 0.3 s: kill at 0.05 .. 0.3 s
+    at=$(printf '0.%02d' $((k * 5)))
+    rm -rf "$outdir"; mkdir -p "$outdir"
+    "$bin" mesh "$data/domains/notched_disc.json" -o "$out" -o "$outdir/o.msh" -o "$outdir/o.vtu" --quiet >/dev/null 2>&1 &
+    pid=$!
+    sleep "$at"
+    kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+    left=$(ls -A "$outdir" | grep -v -x -e o.json -e o.msh -e o.vtu)
+    [ -z "$left" ] || { report_fail $name "left $left after kill -9 at $at s" mesh; return; }
+  done
+  echo "ok   $name"; passed=$((passed + 1))
+}
+kill_during_write
+
 # ---------------------------------------------------------------- verify
 verify_bad() {  # name file code pattern...
   local name=$1 file=$2 code=$3; shift 3
