@@ -35,3 +35,6 @@ subdir('src/cli')
 
 subdir('test')
 subdir('bench')
+if get_option('fuzz')
+  subdir('test/fuzz')
+endif

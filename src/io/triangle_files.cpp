@@ -99,8 +99,8 @@ std::string format_ele(const std::vector<TriangleNodes>& triangles,
 
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
   auto write_all = [&] {
-    for (const auto& [path, contents] : files)
-      write_file_atomically(path, [&](std::ostream& os) { os << contents; });
+    for (const auto& file : files)  // (no structured binding: clang 14 cannot capture one)
+      write_file_atomically(file.first, [&](std::ostream& os) { os << file.second; });
   };
   if (OutputGroup::is_open()) {
     write_all();

@@ -45,6 +45,15 @@ struct JsonValue {
   int line = 0;
   int column = 0;
 
+  // Defined in json.cpp, where JsonValue is complete: std::pair<std::string, JsonValue>
+  // needs that (clang with libstdc++ refuses the implicit members here).
+  JsonValue();
+  ~JsonValue();
+  JsonValue(const JsonValue&);
+  JsonValue(JsonValue&&) noexcept;
+  JsonValue& operator=(const JsonValue&);
+  JsonValue& operator=(JsonValue&&) noexcept;
+
   bool is_null() const { return kind == Kind::Null; }
   bool is_number() const { return kind == Kind::Number; }
   bool is_string() const { return kind == Kind::String; }
