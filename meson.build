@@ -63,3 +63,6 @@ endif
 if get_option('bench').enabled() or (get_option('bench').auto() and main_project)
   subdir('bench')
 endif
+if get_option('fuzz')
+  subdir('test/fuzz')
+endif

@@ -19,18 +19,16 @@ declare -A allowed=(
 )
 status=0
 for module in "${!allowed[@]}"; do
-  for dir in "$root/include/certmesh/$module" "$root/src/$module"; do
-    [ -d "$dir" ] || continue
-    while IFS= read -r line; do
-      file=${line%%:*}
-      used=$(sed -nE 's/.*#include *[<"]certmesh\/([a-z_]+)\/.*/\1/p' <<<"$line")
-      [ -n "$used" ] || continue
-      if ! grep -qw "$used" <<<"${allowed[$module]}"; then
-        echo "include direction violated: $file (module $module) includes certmesh/$used"
-        status=1
-      fi
-    done < <(grep -rnE '#include *[<"]certmesh/' "$dir" || true)
-  done
+  dirs=()
+  for dir in "$root/include/certmesh/$module" "$root/src/$module"; do [ -d "$dir" ] && dirs+=("$dir"); done
+  [ ${#dirs[@]} -gt 0 ] || continue
+  # file:module pairs of every certmesh include, in one pass
+  while IFS=: read -r file used; do
+    if ! grep -qw "$used" <<<"${allowed[$module]}"; then
+      echo "include direction violated: $file (module $module) includes certmesh/$used"
+      status=1
+    fi
+  done < <(grep -rHoE '#include *[<"]certmesh/[a-z_]+/' "${dirs[@]}" | sed -E 's#:.*certmesh/([a-z_]+)/$#:\1#' | sort -u)
 done
 [ $status -eq 0 ] && echo "include direction respected"
 exit $status

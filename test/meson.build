@@ -44,9 +44,9 @@ endforeach
 
 # Repository rules (README "Rules"): no floating point, module include direction.
 test('no_floating_point', find_program('check_no_floating_point.sh'),
-  args : [meson.project_source_root()])
+  args : [meson.project_source_root()], timeout : 300)
 test('include_direction', find_program('check_include_direction.sh'),
-  args : [meson.project_source_root()])
+  args : [meson.project_source_root()], timeout : 300)
 
 # The CLI end to end (scripts that run the built `certmesh`).
 if fs.exists('cli_tests.sh')

@@ -2,6 +2,7 @@
 #include "certmesh/domain/network.hpp"
 
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/curve_regularity.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/tangent_joint.hpp"
 #include "certmesh/exact/error.hpp"
@@ -150,6 +151,9 @@ CurveNetwork build_network(const CurveInput& input, int order) {
       throw InputError(input.source_name + ": " + name + " has degree " + std::to_string(in.curve.degree()) +
                            ", above the requested order " + std::to_string(net.order),
                        curve_site(input, i));
+    // Before any split or joint order: both look at end tangents and bendings, which a
+    // zero derivative (an out-and-back curve, c'(1/2) = 0) leaves without meaning.
+    require_regular(in.curve, input.source_name + ": " + name, curve_site(input, i));
     BezierCurve elevated = elevate(in.curve, net.order);
     if (elevated.front() == elevated.back()) {
       // A closed curve has no base line (Def. 3.2): split it into two halves.
