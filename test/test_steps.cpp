@@ -85,9 +85,9 @@ TEST_CASE("steps 1-4 one at a time: each leaves a valid state") {
     REQUIRE(outcome.mesh.has_value());
     CHECK(outcome.face_mismatch.empty());
     check_linear_mesh(*outcome.mesh);
-    refine_linear_mesh(*outcome.mesh, params, stats);
+    refine_linear_mesh(*outcome.mesh, params, stats, obs);
     check_linear_mesh(*outcome.mesh);
-    const Mesh mesh = warp_linear_mesh(*outcome.mesh, net, params, stats);
+    const Mesh mesh = warp_linear_mesh(*outcome.mesh, net, params, stats, obs);
     CHECK(mesh.is_valid() == "");
     CHECK(mesh.triangles.size() == domain_triangles(*outcome.mesh));
     CHECK(stats.corner_elements + stats.curve_elements + stats.free_elements == mesh.triangles.size());

@@ -205,6 +205,7 @@ class Refiner {
   }
 
   void count_insertion() {
+    if (o_.on_insertion) o_.on_insertion();
     if (++inserted_ > o_.max_inserted_points) {
       std::ostringstream os;
       os << "refinement stopped: more than " << o_.max_inserted_points

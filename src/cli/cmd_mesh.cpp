@@ -4,6 +4,7 @@
 #include "failure_dump.hpp"
 #include "guarded.hpp"
 #include "input_domain.hpp"  // .svg input
+#include "output_paths.hpp"
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
@@ -11,6 +12,7 @@
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/io/gmsh_msh.hpp"
 #include "certmesh/io/json.hpp"
+#include "certmesh/io/lagrange_triangle.hpp"
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/io/vtk_vtu.hpp"
 #include "certmesh/pipeline/mesher.hpp"
@@ -29,6 +31,7 @@ const char* kUsage =
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
     "         [--all-faces] [--hole X,Y ...] [--max-edge H] [--refine K] [--check] [--quiet]\n"
+    "         [--max-bits B] [--time-limit SECONDS]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
     "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu away from corners sharper\n"
     "than phi. -o - writes the exact JSON to stdout. Exit: 0 done, 2 bad input, 3 limit.\n"
@@ -42,6 +45,11 @@ const char* kUsage =
     "the mesh is graded: fine near the curves, coarse inside). --refine K: split every element\n"
     "K times into 4 exact sub-triangles afterwards (the curves stay exact, certificates are\n"
     "recomputed, never worse than the parent's).\n"
+    "Limits (exit 3, with OUT.failure.json/.svg beside the first output): --max-elements\n"
+    "(default 5000000; also envelope pieces in step 2 and linear triangles in step 3),\n"
+    "--max-bisections (1000000), --max-bits (4096: bits of any input number or constructed\n"
+    "coordinate), --time-limit (none). --stats FILE.json: counts, bounds and a separate\n"
+    "\"timings\" object, the only part that varies between runs of the same input.\n"
     "--check: before writing, certify the fresh mesh independently (the oracle of\n"
     "`certmesh verify`: every claimed bound, rho, mu away from corners, shared edges, exact\n"
     "curve conformity); any disagreement is an internal error (exit 4), nothing is written.\n";
@@ -131,13 +139,31 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << " \"elements\": " << r.mesh.triangles.size() << ", \"corner_elements\": " << a.corner_elements
       << ", \"sharp_corner_elements\": " << a.sharp_corner_elements << ", \"curve_elements\": "
       << a.curve_elements << ", \"free_elements\": " << a.free_elements << ", \"points\": " << r.mesh.points.size()
-      << ",\n \"ms\": {\"validate\": " << ms.validate << ", \"steps_1_2\": " << ms.steps_1_2 << ", \"2a_d\": "
+      << ",\n \"timings\": {\"validate\": " << ms.validate << ", \"steps_1_2\": " << ms.steps_1_2 << ", \"2a_d\": "
       << ms.step2ad << ", \"2b\": " << ms.step2b << ", \"2e\": " << ms.step2e << ", \"3_cdt\": " << ms.step3_cdt
       << ", \"3_refine\": " << ms.step3_refine << ", \"4_warp\": " << ms.step4_warp << ", \"total\": " << ms.total
       << "},\n \"min_sj\": " << q(a.min_sj) << ", \"max_mips_away_from_corners\": "
       << q(a.max_mips_away_from_corners) << ", \"max_mips_sharp_corners\": " << q(a.max_mips_sharp_corners)
       << ", \"max_bits\": " << a.max_bits << "}\n";
   });
+}
+
+// The order the mesh will have: --order, else the largest input degree (domain/network.hpp).
+int effective_order(const CurveInput& input, int order) {
+  if (order > 0) return order;
+  int degree = 1;
+  for (const InputCurve& c : input.curves) degree = std::max(degree, c.curve.degree());
+  return degree;
+}
+
+// Gmsh and VTK triangle cells exist up to order kMaxLagrangeOrder: refuse before meshing.
+void check_formats_fit(const std::vector<std::string>& outs, int order) {
+  for (const std::string& o : outs) {
+    const std::string ext = ends_with_ext(o);
+    if ((ext == ".msh" || ext == ".vtu") && order > io::kMaxLagrangeOrder)
+      throw UsageError("output " + o + ": " + (ext == ".msh" ? "Gmsh MSH" : "VTU") + " triangles go up to order " +
+                       std::to_string(io::kMaxLagrangeOrder) + ", the mesh would have order " + std::to_string(order));
+  }
 }
 
 // The oracle on the mesher's own output: a disagreement is a bug of the mesher.
@@ -164,7 +190,7 @@ int run(const std::vector<std::string>& argv) {
     const Args args(argv,
                     {"-o", "--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer", "--tan-phi-linear",
                      "--lambda", "--max-elements", "--max-bisections", "--stats", "--msh-version", "--hole",
-                     "--max-edge", "--refine"},
+                     "--max-edge", "--refine", "--max-bits", "--time-limit"},
                     {"--quiet", "--box", "--no-box", "--help", "--arcs-to-cubics", "--vtk-lagrange", "--vtk-bezier",
                      "--all-faces", "--check"});
     if (args.flag("--help")) {
@@ -200,6 +226,7 @@ int run(const std::vector<std::string>& argv) {
     if (auto v = args.integer("--order", 1, 12)) opt.order = static_cast<int>(*v);
     if (auto v = args.integer("--max-elements", 1, 1LL << 40)) opt.max_elements = static_cast<std::size_t>(*v);
     if (auto v = args.integer("--max-bisections", 1, 1LL << 40)) opt.max_bisections = static_cast<std::size_t>(*v);
+    if (auto v = args.integer("--max-bits", 64, 1LL << 24)) opt.max_bits = static_cast<std::size_t>(*v);
     opt.box = args.flag("--box") ? pipeline::BoxMode::Force
               : args.flag("--no-box") ? pipeline::BoxMode::Refuse
                                       : pipeline::BoxMode::Auto;
@@ -216,9 +243,14 @@ int run(const std::vector<std::string>& argv) {
     const bool quiet = args.flag("--quiet");
     pipeline::RunObserver observer;
     if (!quiet) observer = pipeline::RunObserver([](const std::string& s) { std::cerr << "  .. " << s << '\n'; });
+    if (auto v = args.integer("--time-limit", 1, 1LL << 31)) observer.set_time_limit(*v);
+    std::vector<std::string> all_paths = outs;
+    if (auto s = args.value("--stats")) all_paths.push_back(*s);
+    check_outputs(all_paths);
 
     // IN.svg: read by io/svg_input.hpp (--arcs-to-cubics approximates arcs; refusals name SVG elements).
-    const InputDomain input = read_input_domain(in, args.flag("--arcs-to-cubics"));
+    const InputDomain input = read_input_domain(in, args.flag("--arcs-to-cubics"), opt.max_bits);
+    check_formats_fit(outs, effective_order(input.curves, opt.order));
     pipeline::MeshResult r;
     try {
       r = mesh_input_domain(input, opt, observer);

@@ -3,6 +3,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "guarded.hpp"
+#include "output_paths.hpp"
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/tan_bounds.hpp"
@@ -29,6 +30,9 @@ const char* kUsage =
     "  -o OUTBASE         default: IN without .poly\n"
     "  --exact            coordinates as exact p/q instead of 17-digit decimals\n"
     "  --max-points N     stop (exit 3, no output) after N Steiner points (default 10000000)\n"
+    "  --time-limit S     stop (exit 3, no output) after S seconds\n"
+    "  --force            allow minimum angles above 28.6 degrees, where Chew's refinement is\n"
+    "                     not known to terminate (it may run until a limit stops it)\n"
     "Exit: 0 done, 2 bad input or usage, 3 limit reached.\n";
 
 std::string strip_poly(const std::string& path) {
@@ -36,6 +40,12 @@ std::string strip_poly(const std::string& path) {
     return path.substr(0, path.size() - 5);
   }
   return path;
+}
+
+// Chew's second refinement is proven to terminate for minimum angles up to 28.6 degrees.
+const Rational& chew_tan_bound() {
+  static const Rational bound = tan_degrees_below(Rational(286, 10), 9);
+  return bound;
 }
 
 Rational tan_from_options(const Args& args) {
@@ -61,8 +71,8 @@ Rational tan_from_options(const Args& args) {
 int run(const std::vector<std::string>& argv) {
   const auto start = std::chrono::steady_clock::now();
   return run_guarded("pslg", kUsage, [&]() -> int {
-    const Args args(argv, {"--min-angle-tan", "--min-angle", "--max-area", "-o", "--max-points"},
-                    {"--exact", "--quiet", "--help"});
+    const Args args(argv, {"--min-angle-tan", "--min-angle", "--max-area", "-o", "--max-points", "--time-limit"},
+                    {"--exact", "--quiet", "--help", "--force"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -71,6 +81,10 @@ int run(const std::vector<std::string>& argv) {
     const std::string in = args.positional()[0];
     pipeline::PslgMeshOptions options;
     options.tan_min_angle = tan_from_options(args);
+    if (options.tan_min_angle > chew_tan_bound() && !args.flag("--force"))
+      throw UsageError("a minimum angle above 28.6 degrees (tan " + to_decimal(options.tan_min_angle, 8) +
+                       ") is beyond what Chew's refinement is known to reach; give --force to try anyway");
+    if (auto s = args.integer("--time-limit", 1, 1LL << 31)) options.time_limit_seconds = *s;
     if (auto a = args.rational("--max-area")) {
       if (*a <= 0) throw UsageError("--max-area must be positive");
       options.max_area = *a;
@@ -83,6 +97,7 @@ int run(const std::vector<std::string>& argv) {
                                                        : io::NumberStyle::Decimal17;
     const bool quiet = args.flag("--quiet");
 
+    check_outputs({base + ".node", base + ".ele", base + ".poly"});
     const Pslg input = io::read_poly_file(in);
     const pipeline::PslgMesh mesh = pipeline::mesh_pslg(input, options);
     const auto write_start = std::chrono::steady_clock::now();

@@ -11,6 +11,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "guarded.hpp"
+#include "output_paths.hpp"
 #include "input_domain.hpp"
 
 #include "certmesh/exact/decimal.hpp"
@@ -52,6 +53,7 @@ int run(const std::vector<std::string>& argv) {
     const auto out = args.value("-o");
     if (!out) throw UsageError("no output: give -o pic.svg");
     const std::string path = args.positional()[0];
+    if (out) check_outputs({*out});
     const io::MeshFile file = io::read_mesh_any(path);
     const Mesh& mesh = file.mesh;
     const std::string color = args.value("--color").value_or(file.tags_known ? "tag" : "mips");

@@ -12,6 +12,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "guarded.hpp"
+#include "output_paths.hpp"
 
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/decimal.hpp"
@@ -87,6 +88,7 @@ int run(const std::vector<std::string>& argv) {
     }
     if (args.positional().size() != 1) throw UsageError("expected one mesh file");
     const std::string path = args.positional()[0];
+    if (auto out = args.value("-o")) check_outputs({*out});  // refused before any output
     const io::MeshFile file = io::read_mesh_any(path);
     const Mesh& mesh = file.mesh;
     verify::ElementRequest req;

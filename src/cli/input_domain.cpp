@@ -8,11 +8,11 @@
 
 namespace certmesh::cli {
 
-InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics) {
+InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics, std::size_t max_bits) {
   InputDomain d;
   const bool svg = path.size() > 4 && (path.substr(path.size() - 4) == ".svg" || path.substr(path.size() - 4) == ".SVG");
   if (!svg) {
-    d.curves = io::read_curve_json(path);
+    d.curves = io::read_curve_json(path, max_bits);
     return d;
   }
   io::SvgOptions options;

@@ -8,6 +8,7 @@
 // naming the SVG elements concerned.
 #pragma once
 
+#include "certmesh/exact/decimal.hpp"
 #include "certmesh/io/svg_input.hpp"
 #include "certmesh/pipeline/mesher.hpp"
 
@@ -21,7 +22,8 @@ struct InputDomain {
   std::optional<io::SvgReadResult> svg;  // set for .svg input
 };
 
-InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics);
+// max_bits: the bit limit of every number read (exact/decimal.hpp); SVG numbers use the default.
+InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics, std::size_t max_bits = kDefaultMaxBits);
 
 pipeline::MeshResult mesh_input_domain(const InputDomain& input, const pipeline::MeshOptions& options,
                                        pipeline::RunObserver& observer);

@@ -11,6 +11,7 @@ cli_sources = files(
   'cmd_stats.cpp',
   'input_domain.cpp',
   'failure_dump.cpp',
+  'output_paths.cpp',
 )
 certmesh_exe = executable('certmesh', cli_sources,
   cpp_args : ['-DCERTMESH_VERSION="' + meson.project_version() + '"'],

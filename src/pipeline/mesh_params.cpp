@@ -25,6 +25,13 @@ bool net_within_size(const BezierTriangle& net, const MeshOptions& options) {
   return true;
 }
 
+void check_bits(std::size_t bits, const MeshParams& params, const std::string& where) {
+  if (bits > params.options.max_bits)
+    throw LimitError(where + " needs coordinates of " + std::to_string(bits) + " bits, above --max-bits " +
+                         std::to_string(params.options.max_bits),
+                     "--max-bits");
+}
+
 MeshParams derive_params(const MeshOptions& o) {
   MeshParams p;
   p.options = o;

@@ -34,6 +34,10 @@ struct MeshParams {
   envelope::QualityParams quality;  // tan_phi, rho, mu, depth, rounding for envelope/
 };
 
+// LimitError (limit "--max-bits") when constructed coordinates need more than
+// options.max_bits bits (numerator or denominator), naming where.
+void check_bits(std::size_t bits, const MeshParams& params, const std::string& where);
+
 // InputError naming the option for every value the algorithm cannot honour (rho outside
 // [0, 1), angles above what termination allows, lambda outside [0, 1], mu <= mu_phi).
 MeshParams derive_params(const MeshOptions& options);

@@ -57,6 +57,7 @@ std::optional<Mesh> envelope_and_mesh(const domain::PreparedDomain& prepared, co
     std::optional<LinearMesh> linear;
     {
       auto timer = obs.time(&StepTimes::step3_cdt);
+      obs.enter("step 3 (constrained triangulation)");
       LinearMeshOutcome outcome = constrained_linear_mesh(net, env, prepared.sides, prepared.box_mode, st.elements);
       mismatch = outcome.face_mismatch;
       linear = std::move(outcome.mesh);
@@ -64,10 +65,12 @@ std::optional<Mesh> envelope_and_mesh(const domain::PreparedDomain& prepared, co
     if (!linear) return std::nullopt;
     {
       auto timer = obs.time(&StepTimes::step3_refine);
-      refine_linear_mesh(*linear, params, st.elements);
+      obs.enter("step 3 (Chew's refinement)");
+      refine_linear_mesh(*linear, params, st.elements, obs);
     }
     auto timer = obs.time(&StepTimes::step4_warp);
-    return warp_linear_mesh(*linear, net, params, st.elements);
+    obs.enter("step 4 (warping)");
+    return warp_linear_mesh(*linear, net, params, st.elements, obs);
   } catch (const LimitError&) {
     obs.set_failure(steps34_failure(env));
     throw;

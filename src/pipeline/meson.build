@@ -2,6 +2,7 @@
 # Its private headers (the steps) live beside their sources and are not installed.
 pipeline_sources = files(
   'mesh_params.cpp',
+  'observer.cpp',
   'envelope_set.cpp',
   'envelope_triangles.cpp',
   'step1_corners.cpp',

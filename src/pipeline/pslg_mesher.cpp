@@ -6,6 +6,7 @@
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/exact/tan_bounds.hpp"
+#include "certmesh/pipeline/observer.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -245,6 +246,22 @@ void collect_triangles(PslgMesh& mesh, const ScaledCdt& c, const Pslg& input, co
   }
 }
 
+// A domain of area A with no triangle larger than a needs more than A / a triangles, hence
+// about half as many points: refuse at once what the point limit could never allow.
+void refuse_hopeless_area(const ScaledCdt& c, const Rational& max_area, std::size_t max_points) {
+  Rational area2 = 0;
+  c.t.for_each_triangle([&](TriangleId x) {
+    if (c.t.region_tag(x) < 0) return;
+    const auto v = c.t.vertices(x);
+    area2 += cross(c.t.point(v[1]) - c.t.point(v[0]), c.t.point(v[2]) - c.t.point(v[0]));
+  });
+  const Rational needed = area2 / (2 * max_area) / 2;
+  if (needed > Rational(static_cast<long long>(max_points)))
+    throw LimitError("--max-area needs at least " + to_decimal(needed, 4) + " Steiner points for this domain, above --max-points " +
+                         std::to_string(max_points),
+                     "--max-points");
+}
+
 }  // namespace
 
 PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
@@ -261,10 +278,16 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
 
   // Chew's refinement of the domain (region tags >= 0).
   const auto refine_start = std::chrono::steady_clock::now();
+  if (options.max_area) refuse_hopeless_area(c, *options.max_area * s * s, options.max_inserted_points);
   cdt::RefineOptions ro;
   ro.tan_min_angle = options.tan_min_angle;
   if (options.max_area) ro.max_area = *options.max_area * s * s;
   ro.max_inserted_points = options.max_inserted_points;
+  ro.limit_name = "--max-points";
+  RunObserver clock;
+  if (options.time_limit_seconds) clock.set_time_limit(*options.time_limit_seconds);
+  clock.enter("Chew's refinement");
+  ro.on_insertion = [&clock] { clock.check_time(); };
   ro.rounding_k = options.rounding_k;
   mesh.stats = cdt::refine(c.t, ro);
   mesh.refine_ms = elapsed_ms(refine_start);

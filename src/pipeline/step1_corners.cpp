@@ -84,7 +84,8 @@ void record_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, co
 }
 
 // Runs Algorithm 1 at joint ji from r2_start, halving until every corner warp passes.
-void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, Rational r2_start, const MeshParams& p) {
+void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, Rational r2_start, const MeshParams& p,
+                    const RunObserver& obs) {
   const Joint& j = net.joints[ji];
   JointCorners& jc = set.joints[ji];
   std::vector<BezierCurve> oriented;
@@ -94,6 +95,7 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
     oriented.push_back(std::move(c));
   }
   for (int attempt = 0;; ++attempt) {
+    obs.check_time();
     if (attempt > 200)
       throw LimitError("corner envelope at the joint " + approx(j.point) +
                        " did not reach the quality bounds after 200 radius halvings");
@@ -192,7 +194,7 @@ std::size_t add_virtual_bisectors(CurveNetwork& net, const DomainSides& sides, c
   return added.size();
 }
 
-void build_corner_envelopes(EnvelopeSet& set, const CurveNetwork& net, const MeshParams& p) {
+void build_corner_envelopes(EnvelopeSet& set, const CurveNetwork& net, const MeshParams& p, const RunObserver& obs) {
   set.joints.assign(net.joints.size(), {});
   for (std::size_t ji = 0; ji < net.joints.size(); ++ji) {
     const Joint& j = net.joints[ji];
@@ -208,12 +210,13 @@ void build_corner_envelopes(EnvelopeSet& set, const CurveNetwork& net, const Mes
       jc.corner_ids.push_back(set.corners.size());
       set.corners.push_back({ji, static_cast<std::size_t>(k), {}, false, {}, 0});
     }
-    compute_corner(set, net, ji, smallest_width_squared(net, j), p);
+    compute_corner(set, net, ji, smallest_width_squared(net, j), p, obs);
   }
   make_pieces(set, net);
 }
 
-void shrink_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, const MeshParams& p) {
+void shrink_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, const MeshParams& p,
+                   const RunObserver& obs) {
   ++set.stats.radius_halvings;
   const Joint& j = net.joints[ji];
   JointCorners& jc = set.joints[ji];
@@ -224,7 +227,7 @@ void shrink_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, co
   // of the curves it is given, hence every corner piece at least halves.
   for (std::size_t k = 0; k < j.ends.size(); ++k)
     if (old_in[k]) jc.limit[k] = j.ends[k].at_start ? old_s[k] : Rational(1) - old_s[k];
-  compute_corner(set, net, ji, jc.r_squared / 2, p);
+  compute_corner(set, net, ji, jc.r_squared / 2, p, obs);
   for (std::size_t k = 0; k < j.ends.size(); ++k) {
     if (!old_in[k]) continue;
     const CurveEnd& e = j.ends[k];

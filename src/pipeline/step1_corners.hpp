@@ -13,6 +13,7 @@
 
 #include "envelope_set.hpp"
 #include "mesh_params.hpp"
+#include "certmesh/pipeline/observer.hpp"
 
 namespace certmesh::pipeline {
 
@@ -26,8 +27,10 @@ std::size_t add_virtual_bisectors(CurveNetwork& net, const DomainSides& sides, c
 // Fills the empty `set` (its sides given) with the corner triangles and pieces of a
 // network whose virtual bisectors are in place. LimitError when a corner does not reach
 // the quality bounds after 200 radius halvings (set then holds the corners built so far).
-void build_corner_envelopes(EnvelopeSet& set, const CurveNetwork& net, const MeshParams& params);
+void build_corner_envelopes(EnvelopeSet& set, const CurveNetwork& net, const MeshParams& params,
+                            const RunObserver& observer);
 
-void shrink_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t joint, const MeshParams& params);
+void shrink_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t joint, const MeshParams& params,
+                   const RunObserver& observer);
 
 }  // namespace certmesh::pipeline

@@ -24,10 +24,12 @@ const EnvelopeTriangleView& to_refine(const EnvelopeSet& set, const EnvelopeTria
 
 }  // namespace
 
-void build_curve_envelopes(EnvelopeSet& set, const MeshParams& params, RefinementMarks& marks) {
+void build_curve_envelopes(EnvelopeSet& set, const MeshParams& params, RefinementMarks& marks,
+                           const RunObserver& observer) {
   for (std::size_t pi = 0; pi < set.pieces.size(); ++pi) {
     Piece& p = set.pieces[pi];
     if (!p.alive) continue;
+    observer.check_time();
     for (int s = 0; s < 2; ++s) {
       if (p.corner_side[s] || p.env[s] || !set.sides.borders_domain(p.curve, s)) continue;
       auto o = envelope::apex(p.bez, side_of(s), params.quality);

@@ -14,12 +14,14 @@
 
 #include "envelope_triangles.hpp"
 #include "mesh_params.hpp"
+#include "certmesh/pipeline/observer.hpp"
 
 #include <vector>
 
 namespace certmesh::pipeline {
 
-void build_curve_envelopes(EnvelopeSet& set, const MeshParams& params, RefinementMarks& marks);
+void build_curve_envelopes(EnvelopeSet& set, const MeshParams& params, RefinementMarks& marks,
+                           const RunObserver& observer);
 
 void check_outer_angles(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, const MeshParams& params,
                         RefinementMarks& marks);

@@ -33,9 +33,22 @@ void bisect(EnvelopeSet& set, const CurveNetwork& net, std::size_t pi, const Mes
   set.pieces.push_back(std::move(right));
 }
 
-void refine_marked(EnvelopeSet& set, const CurveNetwork& net, const RefinementMarks& marks, const MeshParams& params) {
+// Every alive piece becomes at least one element: a run whose pieces outnumber
+// --max-elements is stopped here, in step 2, not after it.
+void check_piece_count(const EnvelopeSet& set, const MeshParams& params) {
+  const std::size_t alive = static_cast<std::size_t>(
+      std::count_if(set.pieces.begin(), set.pieces.end(), [](const Piece& p) { return p.alive; }));
+  if (alive > params.options.max_elements)
+    throw LimitError("step 2 has " + std::to_string(alive) + " curve pieces, each at least one element: above --max-elements " +
+                         std::to_string(params.options.max_elements),
+                     "--max-elements");
+}
+
+void refine_marked(EnvelopeSet& set, const CurveNetwork& net, const RefinementMarks& marks, const MeshParams& params,
+                   const RunObserver& obs) {
   for (std::size_t pi : marks.pieces) bisect(set, net, pi, params);
-  for (std::size_t ji : marks.joints) shrink_corner(set, net, ji, params);
+  for (std::size_t ji : marks.joints) shrink_corner(set, net, ji, params, obs);
+  check_piece_count(set, params);
 }
 
 std::string progress_line(const EnvelopeSet& set, std::size_t triangles, const RefinementMarks& marks) {
@@ -50,11 +63,12 @@ std::string progress_line(const EnvelopeSet& set, std::size_t triangles, const R
 void bisection_loop(EnvelopeSet& set, const CurveNetwork& net, const MeshParams& params, RunObserver& obs) {
   DisjointEnvelopes disjoint(net, set, params.options.lambda);
   for (;;) {
+    obs.check_time();
     ++set.stats.iterations;
     RefinementMarks marks;
     {
       auto timer = obs.time(&StepTimes::step2ad);
-      build_curve_envelopes(set, params, marks);
+      build_curve_envelopes(set, params, marks, obs);
     }
     if (marks.empty()) {
       const std::vector<EnvelopeTriangleView> tris = envelope_triangles(set);
@@ -64,7 +78,7 @@ void bisection_loop(EnvelopeSet& set, const CurveNetwork& net, const MeshParams&
       }
       {
         auto timer = obs.time(&StepTimes::step2e);
-        if (marks.empty()) disjoint.check(set, tris, marks);
+        if (marks.empty()) disjoint.check(set, tris, marks, obs);
       }
       if (marks.empty()) {
         obs.progress("step 2: " + std::to_string(tris.size()) + " envelope triangles, done after " +
@@ -73,7 +87,7 @@ void bisection_loop(EnvelopeSet& set, const CurveNetwork& net, const MeshParams&
       }
       obs.progress(progress_line(set, tris.size(), marks));
     }
-    refine_marked(set, net, marks, params);
+    refine_marked(set, net, marks, params, obs);
   }
 }
 
@@ -96,9 +110,11 @@ EnvelopeSet construct_envelopes(CurveNetwork& net, const DomainSides& sides, con
   try {
     {
       auto timer = observer.time(&StepTimes::step1);
+      observer.enter("step 1 (corner envelopes)");
       set.stats.virtual_curves = add_virtual_bisectors(net, sides, params);
-      build_corner_envelopes(set, net, params);
+      build_corner_envelopes(set, net, params, observer);
     }
+    observer.enter("step 2 (envelopes)");
     bisection_loop(set, net, params, observer);
   } catch (const LimitError&) {
     observer.set_failure(failure_of(set));

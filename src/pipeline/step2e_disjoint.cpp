@@ -60,7 +60,8 @@ bool DisjointEnvelopes::across_cusp(const EnvelopeSet& set, const EnvelopeTriang
   return false;
 }
 
-void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, RefinementMarks& marks) {
+void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, RefinementMarks& marks,
+                              const RunObserver& observer) {
   std::vector<BoundingBox> boxes, tight;
   std::vector<Rational> area, longest2;
   for (const EnvelopeTriangleView& t : tris) {
@@ -80,6 +81,7 @@ void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriang
     const Rational dx = std::max({Rational(0), tight[j].lo.x - tight[i].hi.x, tight[i].lo.x - tight[j].hi.x});
     const Rational dy = std::max({Rational(0), tight[j].lo.y - tight[i].hi.y, tight[i].lo.y - tight[j].hi.y});
     if (dx * dx + dy * dy >= lambda2 * std::min(longest2[i], longest2[j]) && (dx > 0 || dy > 0)) continue;
+    observer.check_time();
     test_pair(set, tris, area, i, j, marks);
   }
   for (const EnvelopeTriangleView& t : tris) record_checked(t);

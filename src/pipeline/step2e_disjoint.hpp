@@ -17,6 +17,7 @@
 #pragma once
 
 #include "envelope_triangles.hpp"
+#include "certmesh/pipeline/observer.hpp"
 
 #include <utility>
 #include <vector>
@@ -30,7 +31,8 @@ class DisjointEnvelopes {
 
   // One pass over `tris` (envelope_triangles(set)): marks what a violation refines, then
   // remembers every triangle of `tris` as checked.
-  void check(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, RefinementMarks& marks);
+  void check(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, RefinementMarks& marks,
+             const RunObserver& observer);
 
  private:
   Rational lambda_;

@@ -185,7 +185,7 @@ LinearMeshOutcome constrained_linear_mesh(const CurveNetwork& net, const Envelop
   return out;
 }
 
-void refine_linear_mesh(LinearMesh& m, const MeshParams& params, ElementStats& stats) {
+void refine_linear_mesh(LinearMesh& m, const MeshParams& params, ElementStats& stats, const RunObserver& observer) {
   cdt::RefineOptions ro;
   ro.tan_min_angle = params.tan_linear;
   ro.tan_exempt_corner_below = ro.tan_min_angle;  // only input corners sharper than phi
@@ -193,10 +193,12 @@ void refine_linear_mesh(LinearMesh& m, const MeshParams& params, ElementStats& s
   ro.max_inserted_points = params.options.max_elements;
   ro.limit_name = "--max-elements";
   ro.max_edge = params.options.max_edge;  // envelope sub-triangles fit already (step 2)
+  ro.on_insertion = [&observer] { observer.check_time(); };
   ro.in_domain = [&m](cdt::TriangleId t) { return m.cdt.region_tag(t) > 0; };
   const cdt::RefineStats rs = cdt::refine(m.cdt, ro);
   stats.steiner_points = m.cdt.live_vertex_count() - stats.cdt_vertices;
   stats.max_bits = rs.max_coordinate_bits;
+  check_bits(stats.max_bits, params, "the linear mesh of step 3");
 }
 
 }  // namespace certmesh::pipeline

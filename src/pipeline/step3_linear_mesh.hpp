@@ -18,6 +18,7 @@
 
 #include "envelope_set.hpp"
 #include "mesh_params.hpp"
+#include "certmesh/pipeline/observer.hpp"
 
 #include "certmesh/cdt/triangulation.hpp"
 #include "certmesh/model/mesh.hpp"
@@ -56,7 +57,8 @@ struct LinearMeshOutcome {
 LinearMeshOutcome constrained_linear_mesh(const CurveNetwork& net, const EnvelopeSet& env, const DomainSides& domain,
                                           bool box_mode, ElementStats& stats);
 
-// Chew's refinement of the kept faces; LimitError beyond --max-elements Steiner points.
-void refine_linear_mesh(LinearMesh& mesh, const MeshParams& params, ElementStats& stats);
+// Chew's refinement of the kept faces; LimitError beyond --max-elements Steiner points, at
+// the time limit, or when a coordinate needs more than --max-bits bits.
+void refine_linear_mesh(LinearMesh& mesh, const MeshParams& params, ElementStats& stats, const RunObserver& observer);
 
 }  // namespace certmesh::pipeline

@@ -148,9 +148,20 @@ class TriangleWarper {
   }
 };
 
+std::size_t domain_triangles(const cdt::Triangulation& cdt) {
+  std::size_t n = 0;
+  cdt.for_each_triangle([&](cdt::TriangleId t) { n += cdt.region_tag(t) > 0; });
+  return n;
+}
+
 }  // namespace
 
-Mesh warp_linear_mesh(const LinearMesh& linear, const CurveNetwork& net, const MeshParams& params, ElementStats& stats) {
+Mesh warp_linear_mesh(const LinearMesh& linear, const CurveNetwork& net, const MeshParams& params, ElementStats& stats,
+                      const RunObserver& observer) {
+  if (const std::size_t n = domain_triangles(linear.cdt); n > params.options.max_elements)
+    throw LimitError("the linear mesh of step 3 has " + std::to_string(n) + " triangles, above --max-elements " +
+                         std::to_string(params.options.max_elements),
+                     "--max-elements");
   const std::vector<std::size_t> env = envelope_of_triangles(linear);
   Mesh mesh;
   mesh.order = net.order;
@@ -162,9 +173,13 @@ Mesh warp_linear_mesh(const LinearMesh& linear, const CurveNetwork& net, const M
     const auto v = linear.cdt.vertices(t);
     const std::array<Point2, 3> p{linear.cdt.point(v[0]), linear.cdt.point(v[1]), linear.cdt.point(v[2])};
     for (const Point2& x : p) max_bits = std::max({max_bits, bit_length(x.x), bit_length(x.y)});
+    observer.check_time();
     warper.add(mesh, p, env[t.value], tag - 1);
   });
   stats.max_bits = max_bits;
+  std::size_t control_bits = 0;
+  for (const Point2& q : mesh.points) control_bits = std::max({control_bits, bit_length(q.x), bit_length(q.y)});
+  check_bits(control_bits, params, "the control points of step 4");
   return mesh;
 }
 

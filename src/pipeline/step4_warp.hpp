@@ -13,9 +13,13 @@
 #pragma once
 
 #include "step3_linear_mesh.hpp"
+#include "certmesh/pipeline/observer.hpp"
 
 namespace certmesh::pipeline {
 
-Mesh warp_linear_mesh(const LinearMesh& linear, const CurveNetwork& net, const MeshParams& params, ElementStats& stats);
+// LimitError beyond --max-elements (counted before any warping), at the time limit, or when
+// a control point needs more than --max-bits bits.
+Mesh warp_linear_mesh(const LinearMesh& linear, const CurveNetwork& net, const MeshParams& params, ElementStats& stats,
+                      const RunObserver& observer);
 
 }  // namespace certmesh::pipeline

@@ -290,5 +290,24 @@ expect verify-depth-huge 2 "--depth" -- verify "$data/verify/good_p2.json" --dep
 expect verify-unknown-option 2 "--frob" -- verify "$data/verify/good_p2.json" --frob
 expect verify-no-args 2 "mesh file" -- verify
 
+# --- limits and outputs checked before any work, prompt limits (the reliability findings)
+expect same-output-twice 2 "same file" -- mesh "$disc" -o "$out" -o "$out" --quiet
+expect stats-onto-mesh 2 "same file" -- mesh "$disc" -o "$out" --stats "$out" --quiet
+expect stdout-twice 2 "standard output" -- mesh "$disc" -o - -o - --quiet
+expect same-file-two-spellings 2 "same file" -- mesh "$disc" -o "$out" -o "$outdir/../out/o.json" --quiet
+expect order-12-msh-before-meshing 2 "order 6" "order 12" -- mesh "$disc" -o "$outdir/o.msh" --order 12 --quiet
+# a hole 1e-12 from the boundary: the margin asks for ever smaller envelopes; the element
+# limit stops step 2, promptly (it used to run past 60 s)
+printf '[{"type":"Line","start":[0,0],"end":[1,0]},{"type":"Line","start":[1,0],"end":[1,1]},{"type":"Line","start":[1,1],"end":[0,1]},{"type":"Line","start":[0,1],"end":[0,0]},{"type":"Line","start":[0.25,0.000000000001],"end":[0.25,0.5]},{"type":"Line","start":[0.25,0.5],"end":[0.75,0.5]},{"type":"Line","start":[0.75,0.5],"end":[0.75,0.000000000001]},{"type":"Line","start":[0.75,0.000000000001],"end":[0.25,0.000000000001]}]' > "$tmp/hole_near_side.json"
+case_limit=20 expect hole-near-side-max-elements 3 "--max-elements" -- mesh "$tmp/hole_near_side.json" -o "$out" --quiet --max-elements 2000
+case_limit=20 expect hole-near-side-time-limit 3 "--time-limit" -- mesh "$tmp/hole_near_side.json" -o "$out" --quiet --time-limit 1
+case_limit=20 expect constructed-bits 3 "--max-bits" -- mesh "$data/domains/notched_disc.json" -o "$out" --quiet --max-bits 100
+expect pslg-angle-beyond-chew 2 "28.6" "--force" -- pslg "$data/pslg/square.poly" -o "$outdir/sq" --min-angle 40
+case_limit=20 expect pslg-angle-forced-time-limit 3 "--time-limit" -- pslg "$data/pslg/square.poly" -o "$outdir/sq" --min-angle 59.9 --force --time-limit 1 --quiet
+expect pslg-hopeless-area 3 "--max-points" -- pslg "$data/pslg/square.poly" -o "$outdir/sq" --max-area 1e-30 --quiet
+expect pslg-output-dir-missing 2 "sq.1.node" -- pslg "$data/pslg/square.poly" -o "$tmp/none/sq" --quiet
+expect stats-output-missing-dir 2 "$tmp/none/h.svg" -- stats "$data/verify/good_p2.json" -o "$tmp/none/h.svg"
+expect render-output-missing-dir 2 "$tmp/none/p.svg" -- render "$data/verify/good_p2.json" -o "$tmp/none/p.svg"
+
 echo "hostile: $passed passed, $failed failed"
 [ $failed -eq 0 ]

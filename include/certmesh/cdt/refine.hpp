@@ -53,6 +53,8 @@ struct RefineOptions {
   std::optional<Rational> max_edge;             // optional bound on every edge length
   std::size_t max_inserted_points = 10'000'000;  // safety limit -> LimitError
   std::string limit_name = "max_inserted_points";  // the caller's name for it, in the message
+  // Called before every insertion (may throw, e.g. a time limit); may be empty.
+  std::function<void()> on_insertion;
   int rounding_k = 20;                           // Steiner points within 2^-k r of the center
   // Which live triangles to refine; empty means region_tag(t) >= 0 (see apply_region_tags).
   std::function<bool(TriangleId)> in_domain;

@@ -25,8 +25,10 @@
 
 namespace certmesh::io {
 
-// Highest order accepted on reading (a guard against absurd files, not a limit of the format).
-inline constexpr int kMaxMeshOrder = 64;
+// Highest order accepted on reading: the same as `certmesh mesh --order` allows. Certifying
+// a triangle costs about the square of its net size (an order-64 element took 28 s and
+// 483 MB), and no mesher writes such orders.
+inline constexpr int kMaxMeshOrder = 12;
 
 void write_mesh_json(std::ostream& out, const Mesh& mesh);
 // Atomic (io/atomic_file.hpp); "-" is stdout.

@@ -1,6 +1,8 @@
 // certmesh/pipeline/observer.hpp — the observation layer of a run: progress lines, step
-// times and, when a limit stops the run, the failure state. The steps of Sec. 5.2 get it
-// passed in; they keep no state of their own about being watched.
+// times, the time limit and, when a limit stops the run, the failure state. The steps of
+// Sec. 5.2 get it passed in; they keep no state of their own about being watched.
+// Every loop of every step calls check_time() (a clock read): a --time-limit stops the run
+// within a fraction of a second of being reached, with a LimitError naming the step.
 //
 //   RunObserver obs([](const std::string& s) { std::cerr << s << '\n'; });
 //   try { mesh_curves(input, options, obs); }
@@ -46,12 +48,26 @@ class RunObserver {
   Timer time(long long StepTimes::*slot) { return Timer(*this, slot); }
   const StepTimes& times() const { return times_; }
 
+  // The run may take until `seconds` from now (none: no limit).
+  void set_time_limit(long long seconds) {
+    time_limit_s_ = seconds;
+    deadline_ = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  }
+  // The step that the checks and the failure state name ("step 2", ...).
+  void enter(std::string step) { step_ = std::move(step); }
+  const std::string& step() const { return step_; }
+  // LimitError (limit "--time-limit") once the time limit has passed.
+  void check_time() const;
+
   void set_failure(FailureState state) { failure_ = std::move(state); }
   const std::optional<FailureState>& failure() const { return failure_; }
 
  private:
   Progress progress_;
   StepTimes times_;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
+  long long time_limit_s_ = 0;
+  std::string step_ = "preparation";
   std::optional<FailureState> failure_;
 };
 

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "certmesh/domain/prepare.hpp"
+#include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/number.hpp"
 #include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/point.hpp"
@@ -38,6 +39,9 @@ struct MeshOptions {
   int rounding_k = 20;            // constructed points rounded within 2^-k of local size
   std::size_t max_elements = 5'000'000;
   std::size_t max_bisections = 1'000'000;
+  // Bit length of any constructed coordinate (numerator or denominator); inputs are held to
+  // the same number by the readers (exact/decimal.hpp kDefaultMaxBits).
+  std::size_t max_bits = kDefaultMaxBits;
   BoxMode box = BoxMode::Auto;
   // Which faces of the loop curves are domain (domain/domain_sides.hpp): by default those
   // behind an odd number of loop curves; all_faces makes every bounded face domain

@@ -45,7 +45,8 @@ namespace certmesh::pipeline {
 struct PslgMeshOptions {
   Rational tan_min_angle = kDefaultTanPhi;  // 109/200, just below 28.6°
   std::optional<Rational> max_area;             // in input units
-  std::size_t max_inserted_points = 10'000'000;  // LimitError beyond
+  std::size_t max_inserted_points = 10'000'000;  // LimitError beyond (also predicted from max_area)
+  std::optional<long long> time_limit_seconds;    // LimitError once passed
   int rounding_k = 20;
 };
 
