@@ -6,3 +6,6 @@ executable('bench_certify', 'bench_certify.cpp', dependencies : [quality_dep])
 executable('gen_wavy_pslg', 'gen_wavy_pslg.cpp', dependencies : [io_dep])
 executable('bench_pslg', 'bench_pslg.cpp', dependencies : [pipeline_dep, io_dep])
 executable('bench_mesh', 'bench_mesh.cpp', dependencies : [pipeline_dep, io_dep])
+# Random curve datasets like the paper's A-D (Sec. 6), for bench/run_paper (bench/README.md).
+executable('gen_dataset', 'datasets/gen_dataset.cpp', 'datasets/datasets.cpp', 'datasets/datasets_network.cpp',
+  'datasets/shapes.cpp', dependencies : [domain_dep, io_dep])
