@@ -4,6 +4,7 @@
 #include "failure_dump.hpp"
 #include "guarded.hpp"
 #include "input_domain.hpp"  // .svg input
+#include "mesh_options.hpp"
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
@@ -123,7 +124,7 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << " \"elements\": " << r.mesh.triangles.size() << ", \"corner_elements\": " << a.corner_elements
       << ", \"sharp_corner_elements\": " << a.sharp_corner_elements << ", \"curve_elements\": "
       << a.curve_elements << ", \"free_elements\": " << a.free_elements << ", \"points\": " << r.mesh.points.size()
-      << ",\n \"ms\": {\"validate\": " << ms.validate << ", \"steps_1_2\": " << ms.steps_1_2 << ", \"2a_d\": "
+      << ",\n \"ms\": {\"validate\": " << ms.validate << ", \"steps_1_2\": " << ms.steps_1_2 << ", \"1\": " << ms.step1 << ", \"2a_d\": "
       << ms.step2ad << ", \"2b\": " << ms.step2b << ", \"2e\": " << ms.step2e << ", \"3_cdt\": " << ms.step3_cdt
       << ", \"3_refine\": " << ms.step3_refine << ", \"4_warp\": " << ms.step4_warp << ", \"total\": " << ms.total
       << "},\n \"min_sj\": " << q(a.min_sj) << ", \"max_mips_away_from_corners\": "
@@ -165,7 +166,6 @@ int run(const std::vector<std::string>& argv) {
     const std::string in = args.positional()[0];
     const std::vector<std::string> outs = args.all("-o");
     if (outs.empty()) throw UsageError("no output: give -o OUT.json (or -o - for stdout)");
-    if (args.flag("--box") && args.flag("--no-box")) throw UsageError("--box and --no-box exclude each other");
     for (const auto& o : outs) {
       const std::string ext = ends_with_ext(o);
       if (!known_output(o)) throw UsageError("output " + o + ": unknown extension (use .json, .msh or .vtu)");
@@ -178,29 +178,7 @@ int run(const std::vector<std::string>& argv) {
     if (args.flag("--vtk-bezier") && args.flag("--vtk-lagrange"))
       throw UsageError("--vtk-bezier and --vtk-lagrange exclude each other");
     formats.vtk_bezier = args.flag("--vtk-bezier");  // --vtk-lagrange: the default, kept for old scripts
-    pipeline::MeshOptions opt;
-    if (auto v = args.rational("--mu")) opt.mu = *v;
-    if (auto v = args.rational("--rho")) opt.rho = *v;
-    if (auto v = args.rational("--tan-phi")) opt.tan_phi = *v;
-    if (auto v = args.rational("--tan-phi-outer")) opt.tan_phi_outer = *v;
-    if (auto v = args.rational("--tan-phi-linear")) opt.tan_phi_linear = *v;
-    if (auto v = args.rational("--lambda")) opt.lambda = *v;
-    if (auto v = args.integer("--order", 1, 12)) opt.order = static_cast<int>(*v);
-    if (auto v = args.integer("--max-elements", 1, 1LL << 40)) opt.max_elements = static_cast<std::size_t>(*v);
-    if (auto v = args.integer("--max-bisections", 1, 1LL << 40)) opt.max_bisections = static_cast<std::size_t>(*v);
-    opt.box = args.flag("--box") ? pipeline::BoxMode::Force
-              : args.flag("--no-box") ? pipeline::BoxMode::Refuse
-                                      : pipeline::BoxMode::Auto;
-    opt.all_faces = args.flag("--all-faces");
-    for (const std::string& h : args.all("--hole")) {
-      const std::size_t comma = h.find(',');
-      if (comma == std::string::npos) throw UsageError("--hole needs X,Y, got '" + h + "'");
-      try {
-        opt.hole_points.emplace_back(parse_rational(h.substr(0, comma)), parse_rational(h.substr(comma + 1)));
-      } catch (const std::exception& e) {
-        throw UsageError("--hole " + h + ": " + e.what());
-      }
-    }
+    const pipeline::MeshOptions opt = parse_mesh_options(args);  // mesh_options.hpp, shared with batch
     const bool quiet = args.flag("--quiet");
     pipeline::RunObserver observer;
     if (!quiet) observer = pipeline::RunObserver([](const std::string& s) { std::cerr << "  .. " << s << '\n'; });

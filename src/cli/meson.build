@@ -9,6 +9,12 @@ cli_sources = files(
   'cmd_verify.cpp',
   'cmd_render.cpp',
   'cmd_stats.cpp',
+  'cmd_batch.cpp',
+  'batch_manifest.cpp',
+  'batch_merge.cpp',
+  'batch_process.cpp',
+  'batch_summary.cpp',
+  'mesh_options.cpp',
   'input_domain.cpp',
   'failure_dump.cpp',
 )

@@ -1,0 +1,32 @@
+// src/cli/mesh_options.hpp — (internal to the CLI) the mesher's parameters as options, shared
+// by `certmesh mesh` and `certmesh batch` (which hands them on to one `mesh` per input).
+//
+//   value options  --mu --rho --order --tan-phi --tan-phi-outer --tan-phi-linear --lambda
+//                  --max-elements --max-bisections --hole X,Y (repeatable)
+//   flags          --box --no-box --all-faces
+//
+// Only the parameters of pipeline::MeshOptions (paper Sec. 5.1) are here; the outputs and
+// their formats, --check, --arcs-to-cubics and --quiet stay with each command. Every problem
+// is a UsageError naming the option (exit 2).
+#pragma once
+
+#include "args.hpp"
+
+#include "certmesh/pipeline/options.hpp"
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace certmesh::cli {
+
+const std::set<std::string>& mesh_value_options();
+const std::set<std::string>& mesh_flag_options();
+
+pipeline::MeshOptions parse_mesh_options(const Args& args);
+
+// The mesher options present in `args` as arguments for another `certmesh mesh`: "--name=V"
+// per value (in the order of the option names, values as given) and "--flag".
+std::vector<std::string> mesh_option_arguments(const Args& args);
+
+}  // namespace certmesh::cli
