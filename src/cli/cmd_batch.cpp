@@ -109,17 +109,20 @@ std::string provenance_sha256(const std::string& mesh_path) {
   return at == std::string::npos ? std::string() : tail.substr(at + key.size(), 64);
 }
 
-// The child's standard error without the "certmesh mesh: " prefixes and the usage text.
+// The child's standard error without the "certmesh mesh: " prefixes and the usage text; the
+// notes about failure dumps (failure_dump.hpp) after the message itself.
 std::string child_message(const std::string& log_path) {
   std::ifstream f(log_path);
-  std::string line, msg;
+  std::string line, msg, dumps;
   const std::string prefix = "certmesh mesh: ";
   while (std::getline(f, line)) {
     if (line.rfind("usage:", 0) == 0) break;
     if (line.rfind(prefix, 0) == 0) line = line.substr(prefix.size());
     if (line.rfind("error: ", 0) == 0) line = line.substr(7);
-    if (!line.empty()) msg += (msg.empty() ? "" : "\n") + line;
+    std::string& to = line.rfind("failure dump", 0) == 0 ? dumps : msg;
+    if (!line.empty()) to += (to.empty() ? "" : "\n") + line;
   }
+  if (!dumps.empty()) msg += (msg.empty() ? "" : "\n") + dumps;
   return msg.size() > 4000 ? msg.substr(0, 4000) + " ..." : msg;
 }
 
