@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -21,9 +22,10 @@ std::string batch_work_folder(const std::string& out_dir) { return (fs::path(out
 
 namespace {
 
-// A file can be created (and removed again) in `dir`.
+// A file can be created (and removed again) in `dir`; the name is the process's own, for
+// shards of one manifest that start together into one folder (bench/datasets/run_parallel.sh).
 void check_writable(const fs::path& dir, const std::string& out_dir) {
-  const fs::path probe = dir / ".certmesh-batch-probe";
+  const fs::path probe = dir / (".certmesh-batch-probe-" + std::to_string(getpid()));
   {
     std::ofstream f(probe);
     if (!f) throw InputError("-o " + out_dir + ": the folder is not writable (" + std::strerror(errno) + ")", item_site("-o"));
