@@ -9,3 +9,7 @@ executable('bench_mesh', 'bench_mesh.cpp', dependencies : [pipeline_dep, io_dep]
 # Random curve datasets like the paper's A-D (Sec. 6), for bench/run_paper (bench/README.md).
 executable('gen_dataset', 'datasets/gen_dataset.cpp', 'datasets/datasets.cpp', 'datasets/datasets_network.cpp',
   'datasets/shapes.cpp', dependencies : [domain_dep, io_dep])
+# Step 2e against a plain all-pairs bounding-box method (the paper's Table 1 analogue);
+# uses the pipeline's private step headers, as test_steps does.
+executable('bench_disjoint', 'bench_disjoint.cpp', dependencies : [pipeline_dep, io_dep],
+  include_directories : pipeline_private_inc)
