@@ -44,9 +44,10 @@ std::string csv_field(std::string s) {
   return q + "\"";
 }
 
-// The six counts of a row, in BatchRow's order, from the members named `keys`.
-void read_counts(BatchRow& r, const JsonValue& obj, const std::string& source, const std::array<const char*, 6>& keys) {
-  long long* slots[] = {&r.elements, &r.corner, &r.sharp_corner, &r.curve, &r.free, &r.max_bits};
+// The eight counts of a row, in BatchRow's order, from the members named `keys`.
+void read_counts(BatchRow& r, const JsonValue& obj, const std::string& source, const std::array<const char*, 8>& keys) {
+  long long* slots[] = {&r.elements, &r.corner,          &r.sharp_corner,     &r.curve,
+                        &r.free,     &r.curve_envelopes, &r.corner_envelopes, &r.max_bits};
   for (std::size_t k = 0; k < keys.size(); ++k) *slots[k] = integer_of(obj, keys[k], source);
 }
 
@@ -62,7 +63,9 @@ std::string csv_bound(const std::optional<Rational>& r) { return r ? to_decimal(
 
 void read_mesh_stats(BatchRow& row, const std::string& stats_path) {
   const JsonValue s = io::read_json_file(stats_path);
-  read_counts(row, s, stats_path, {"elements", "corner_elements", "sharp_corner_elements", "curve_elements", "free_elements", "max_bits"});
+  read_counts(row, s, stats_path,
+              {"elements", "corner_elements", "sharp_corner_elements", "curve_elements", "free_elements",
+               "curve_envelopes", "corner_envelopes", "max_bits"});
   row.min_sj = optional_rational(s.find("min_sj"), stats_path, "min_sj");
   row.max_mips = optional_rational(s.find("max_mips_away_from_corners"), stats_path, "max_mips_away_from_corners");
   row.max_mips_sharp_corners = optional_rational(s.find("max_mips_sharp_corners"), stats_path, "max_mips_sharp_corners");
@@ -78,7 +81,9 @@ std::string row_json(const BatchRow& r) {
     << ", \"resumed\": " << (r.resumed ? "true" : "false") << ", \"output\": " << json_quote(r.output)
     << ", \"input_sha256\": " << json_quote(r.input_sha256) << ", \"elements\": " << count(r.elements)
     << ", \"corner\": " << count(r.corner) << ", \"sharp_corner\": " << count(r.sharp_corner)
-    << ", \"curve\": " << count(r.curve) << ", \"free\": " << count(r.free) << ", \"min_sj\": " << exact_or_null(r.min_sj)
+    << ", \"curve\": " << count(r.curve) << ", \"free\": " << count(r.free)
+    << ", \"curve_envelopes\": " << count(r.curve_envelopes) << ", \"corner_envelopes\": " << count(r.corner_envelopes)
+    << ", \"min_sj\": " << exact_or_null(r.min_sj)
     << ", \"max_mips\": " << exact_or_null(r.max_mips)
     << ", \"max_mips_sharp_corners\": " << exact_or_null(r.max_mips_sharp_corners)
     << ", \"max_bits\": " << count(r.max_bits) << ", \"ms\": ";
@@ -108,7 +113,8 @@ BatchRow parse_row(const JsonValue& v, const std::string& source) {
   const JsonValue* elements = v.find("elements");
   r.has_stats = elements != nullptr && !elements->is_null();
   if (r.has_stats) {
-    read_counts(r, v, source, {"elements", "corner", "sharp_corner", "curve", "free", "max_bits"});
+    read_counts(r, v, source,
+                {"elements", "corner", "sharp_corner", "curve", "free", "curve_envelopes", "corner_envelopes", "max_bits"});
     read_times(r, v, source);
   }
   r.min_sj = optional_rational(v.find("min_sj"), source, "min_sj");
@@ -155,7 +161,7 @@ void write_summary(const std::string& dir, const BatchSummary& s) {
   });
   io::write_file_atomically(stem.string() + ".csv", [&](std::ostream& o) {
     o << "index,input,name,exit,message,resumed,output,input_sha256,elements,corner,sharp_corner,curve,free,"
-         "min_sj,max_mips,max_mips_sharp_corners,max_bits";
+         "curve_envelopes,corner_envelopes,min_sj,max_mips,max_mips_sharp_corners,max_bits";
     for (const char* k : kStepTimeKeys) o << ",ms_" << k;
     o << ",wall_ms,peak_rss_kib\n";
     for (const BatchRow& r : s.rows) {
@@ -163,7 +169,8 @@ void write_summary(const std::string& dir, const BatchSummary& s) {
       o << r.index << ',' << csv_field(r.input) << ',' << csv_field(r.name) << ',' << r.exit << ','
         << csv_field(r.message) << ',' << (r.resumed ? "yes" : "no") << ',' << csv_field(r.output) << ','
         << r.input_sha256 << ',' << count(r.elements) << ',' << count(r.corner) << ',' << count(r.sharp_corner)
-        << ',' << count(r.curve) << ',' << count(r.free) << ',' << csv_bound(r.min_sj) << ',' << csv_bound(r.max_mips)
+        << ',' << count(r.curve) << ',' << count(r.free) << ',' << count(r.curve_envelopes) << ','
+        << count(r.corner_envelopes) << ',' << csv_bound(r.min_sj) << ',' << csv_bound(r.max_mips)
         << ',' << csv_bound(r.max_mips_sharp_corners) << ',' << count(r.max_bits);
       for (long long t : r.ms) o << ',' << count(t);
       o << ',' << r.wall_ms << ',' << r.peak_rss_kib << '\n';

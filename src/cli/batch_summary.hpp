@@ -14,7 +14,8 @@
 //
 // Row columns, in this order (JSON keys; the CSV header says ms_1 for "ms": {"1": ...}):
 //   index input name exit message resumed output input_sha256 | elements corner
-//   sharp_corner curve free min_sj max_mips max_mips_sharp_corners max_bits | ms (validate
+//   sharp_corner curve free (elements by tag) curve_envelopes corner_envelopes (after step 2)
+//   min_sj max_mips max_mips_sharp_corners max_bits | ms (validate
 //   1 2a_d 2b 2e 3_cdt 3_refine 4_warp total: pipeline::StepTimes of the run) wall_ms
 //   peak_rss_kib
 // The last eleven are the only columns that vary between runs of the same input: they come
@@ -47,6 +48,7 @@ struct BatchRow {
   // from the mesh run's --stats (absent when it failed)
   bool has_stats = false;
   long long elements = 0, corner = 0, sharp_corner = 0, curve = 0, free = 0, max_bits = 0;
+  long long curve_envelopes = 0, corner_envelopes = 0;
   std::optional<Rational> min_sj, max_mips, max_mips_sharp_corners;
   std::array<long long, kStepTimeKeys.size()> ms{};
   long long wall_ms = 0, peak_rss_kib = 0;
