@@ -53,15 +53,22 @@ def table2(kind, runs, labels):
 
 
 def guarantees(runs):
-    """Per run: meshed instances whose certified bounds break the requested ones (should be 0)."""
-    out = []
+    """Markdown lines: per run, the instances whose row bounds break the requested ones."""
+    parts, details = [], []
     for label, run in runs.items():
-        mu, rho = Fraction(run["mu"]), Fraction(run["rho"])
-        bad = [r["name"] for r in meshed(run["rows"])
-               if (r["min_sj"] is not None and Fraction(r["min_sj"]) < rho)
-               or (r["max_mips"] is not None and Fraction(r["max_mips"]) > mu)]
-        out.append((label, len(meshed(run["rows"])), bad))
-    return out
+        bad = run.get("violations", [])
+        parts.append("%s: %d meshed, %d beyond" % (label, len(meshed(run["rows"])), len(bad)))
+        for v in bad:
+            details.append("- %s, %s: the mesher's certificate says min sj >= %s, max MIPS away from sharp corners <= %s "
+                           "(%.4g); `certmesh verify --mu %s --rho %s`: %s (its bounds: min sj >= %s, max MIPS <= %s)"
+                           % (label, v["name"], v["min_sj"], v["max_mips"], float(Fraction(v["max_mips"] or 0)), run["mu"],
+                              run["rho"], "PASS" if v["verify_pass"] else "FAIL", short(v["verify_min_sj"]),
+                              short(v["verify_max_mips"])))
+    return ["Guarantees (the certified bounds of each row against the requested ones): " + "; ".join(parts) + "."] + details
+
+
+def short(x):
+    return "-" if x is None else "%.6g" % float(Fraction(x))
 
 
 def fig18_numbers(runs, labels):
@@ -205,9 +212,7 @@ def write_all(out, results, mu_series, rho_series, mu_unbounded):
         svg_lines(os.path.join(out, "fig18_%s.svg" % kind), "Fig. 18 analogue, dataset %s" % kind, [p[0] for p in pts],
                   [("envelopes", "#9467bd", [p[1] for p in pts]), ("in envelopes", "#1f77b4", [p[2] for p in pts]),
                    ("all triangles", "#2ca02c", [p[3] for p in pts])])
-        md += ["", "Guarantees (certified bounds in the batch rows against the requested ones): "]
-        md += ["; ".join("%s: %d meshed, %d violating%s" % (l, n, len(bad), " (" + ", ".join(bad) + ")" if bad else "")
-                         for l, n, bad in guarantees(runs)), ""]
+        md += [""] + guarantees(runs) + [""]
         for label, insts in per["verify"].items():
             passed = sum(1 for i in insts if i["pass"])
             md.append("`certmesh verify --curves` on the %s meshes: %d of %d PASS." % (label, passed, len(insts)))
