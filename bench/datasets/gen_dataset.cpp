@@ -74,11 +74,14 @@ std::string curve_json_text(const CurveInput& in, Format f) {
   return o.str();
 }
 
-// The 17-digit grid: 10^-(17 - d) where d is the number of digits of the coordinate bound.
+// The 17-digit grid: 10^-(17 - d), d the number of digits of the largest integer part below
+// the coordinate bound, so that coordinates of that magnitude have 17 significant digits
+// (smaller ones fewer: one grid for all keeps shared points and C1 handles exact).
 Grid grid_for(Format f, Kind kind, int curves) {
   if (f != Format::Digits17) return {Rational(1, 1000)};
-  const Integer bound = numerator_of(coordinate_bound(kind, curves)) / denominator_of(coordinate_bound(kind, curves));
-  int digits = static_cast<int>(bound.str().size());
+  const Rational b = coordinate_bound(kind, curves);
+  const Integer below = numerator_of(b) / denominator_of(b) - 1;
+  const int digits = static_cast<int>(below.str().size());
   Integer den = 1;
   for (int k = 0; k < 17 - digits; ++k) den *= 10;
   return {Rational(1, den)};
