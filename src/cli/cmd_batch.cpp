@@ -70,11 +70,12 @@ class Progress {
   }
   void show() {
     if (!tty_) return;
-    const long long elapsed = seconds();
-    std::string eta = "?";
-    if (done_ > 0) eta = clock_text(elapsed * static_cast<long long>(to_run_ - done_) / static_cast<long long>(done_));
+    const long long elapsed_ms = milliseconds();
+    std::string eta = "?";  // the mean time per input so far, times the inputs left
+    if (done_ > 0)
+      eta = clock_text((elapsed_ms * static_cast<long long>(to_run_ - done_) / static_cast<long long>(done_) + 999) / 1000);
     std::cerr << "\r\033[K  batch: " << done_ << "/" << to_run_ << " done, " << failed_ << " failed, elapsed "
-              << clock_text(elapsed) << ", ETA " << eta << std::flush;
+              << clock_text(elapsed_ms / 1000) << ", ETA " << eta << std::flush;
   }
   void note(const std::string& line) {
     if (quiet_) return;
@@ -87,8 +88,8 @@ class Progress {
   }
 
  private:
-  long long seconds() const {
-    return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::steady_clock::now() - t0_).count();
+  long long milliseconds() const {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0_).count();
   }
   bool tty_, quiet_;
   std::size_t to_run_, done_ = 0, failed_ = 0;
