@@ -24,11 +24,15 @@ std::string svg(const std::string& body) {
   return "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\">\n" + body + "\n</svg>\n";
 }
 
+// Shapes drawn as strokes only: their curves are exactly the segments written (a filled
+// open subpath would get its closing segment).
+std::string stroked(const std::string& body) { return svg("<g fill='none' stroke='black'>" + body + "</g>"); }
+
 std::vector<BezierCurve> curves_of(const std::string& body, bool arcs = false) {
   SvgOptions o;
   o.arcs_to_cubics = arcs;
   std::vector<BezierCurve> out;
-  for (const auto& c : parse_svg(svg(body), "t.svg", o).curves.curves) out.push_back(c.curve);
+  for (const auto& c : parse_svg(stroked(body), "t.svg", o).curves.curves) out.push_back(c.curve);
   return out;
 }
 
@@ -103,7 +107,7 @@ TEST_CASE("svg path: S and T reflect the previous control point, implicit repeat
 }
 
 TEST_CASE("svg path: Z adds no zero-length line; zero-length segments are dropped with a note") {
-  const auto r = parse_svg(svg("<path d='M0 0 L1 0 L0 1 L0 0 Z M5 5 L5 5 L6 5'/>"), "t.svg");
+  const auto r = parse_svg(stroked("<path d='M0 0 L1 0 L0 1 L0 0 Z M5 5 L5 5 L6 5'/>"), "t.svg");
   REQUIRE(r.curves.curves.size() == 4);
   CHECK(r.curves.curves[2].curve.back() == P("0", "0"));
   bool noted = false;
@@ -193,7 +197,7 @@ TEST_CASE("svg arcs and circles: refused without the flag, approximated exactly-
     const int large = round % 3 == 0 ? 1 : 0, sweep = (round / 2) % 2;
     const std::string d = std::string(1, 'M') += dec(a.x) + " " + dec(a.y) + " A5 5 17 " + std::to_string(large) + " " +
                           std::to_string(sweep) + " " + dec(b.x) + " " + dec(b.y);
-    const auto r = parse_svg(svg("<path d='" + d + "'/>"), "t.svg", o);
+    const auto r = parse_svg(stroked("<path d='" + d + "'/>"), "t.svg", o);
     const auto& cs = r.curves.curves;
     REQUIRE(!cs.empty());
     CHECK(cs.size() <= 5);
@@ -222,8 +226,8 @@ TEST_CASE("svg arc flags: the large-arc flag picks the long way, the sweep flag 
   o.arcs_to_cubics = true;
   // Quarter of the unit circle from (1,0) to (0,1): small arc counter-clockwise is one piece;
   // large arc the other way round is three quarters (three pieces).
-  const auto small = parse_svg(svg("<path d='M1 0 A1 1 0 0 1 0 1'/>"), "t.svg", o).curves.curves;
-  const auto large = parse_svg(svg("<path d='M1 0 A1 1 0 1 0 0 1'/>"), "t.svg", o).curves.curves;
+  const auto small = parse_svg(stroked("<path d='M1 0 A1 1 0 0 1 0 1'/>"), "t.svg", o).curves.curves;
+  const auto large = parse_svg(stroked("<path d='M1 0 A1 1 0 1 0 0 1'/>"), "t.svg", o).curves.curves;
   CHECK(small.size() == 1);
   CHECK(large.size() == 3);
   CHECK(large[0].curve.back() == P("0", "-1"));  // clockwise from (1,0) about (0,0)
@@ -235,12 +239,12 @@ TEST_CASE("svg arcs: radii too small are scaled up, x-axis-rotation 90 swaps the
   o.arcs_to_cubics = true;
   // Radius 1 cannot span (0,0)-(4,0): scaled to 2 (spec F.6.6), a half circle about (2,0),
   // counter-clockwise (sweep 1) through the axis point (2,-2).
-  const auto half = parse_svg(svg("<path d='M0 0 A1 1 0 0 1 4 0'/>"), "t.svg", o).curves.curves;
+  const auto half = parse_svg(stroked("<path d='M0 0 A1 1 0 0 1 4 0'/>"), "t.svg", o).curves.curves;
   REQUIRE(half.size() == 2);
   CHECK(half[0].curve.back() == P("2", "-2"));
   CHECK(half[1].curve.back() == P("4", "0"));
   // rx = 1 along y, ry = 2 along x after rotate 90: half ellipse about (2,0) through (2,-1).
-  const auto ell = parse_svg(svg("<path d='M0 0 A1 2 90 0 1 4 0'/>"), "t.svg", o).curves.curves;
+  const auto ell = parse_svg(stroked("<path d='M0 0 A1 2 90 0 1 4 0'/>"), "t.svg", o).curves.curves;
   REQUIRE(ell.size() == 2);
   CHECK(ell[0].curve.back() == P("2", "-1"));
   // Any rotation is fine for circles; not for ellipses.
@@ -249,7 +253,7 @@ TEST_CASE("svg arcs: radii too small are scaled up, x-axis-rotation 90 swaps the
 }
 
 TEST_CASE("svg: skipped elements are listed, hidden ones ignored, nested svg is a group") {
-  const auto r = parse_svg(svg("<defs><path d='M0 0 L9 9'/></defs><text>hi</text>"
+  const auto r = parse_svg(stroked("<defs><path d='M0 0 L9 9'/></defs><text>hi</text>"
                                "<path d='M0 0 L1 0' style='display: none'/><svg><path d='M0 0 L2 0'/></svg>"
                                "<sodipodi:namedview/><use href='#x'/>"),
                            "t.svg");

@@ -72,13 +72,29 @@ void add_segment(PathSegments& out, BezierCurve c) {
   ++out.dropped_zero_length;
 }
 
+std::size_t close_open_subpaths(PathSegments& path) {
+  if (path.open.empty()) return 0;
+  std::vector<BezierCurve> out;
+  out.reserve(path.segments.size() + path.open.size());
+  std::size_t next = 0;
+  for (std::size_t k = 0; k <= path.segments.size(); ++k) {
+    for (; next < path.open.size() && path.open[next].end == k; ++next)
+      out.push_back(BezierCurve({path.open[next].last, path.open[next].first}));
+    if (k < path.segments.size()) out.push_back(std::move(path.segments[k]));
+  }
+  path.segments = std::move(out);
+  const std::size_t added = path.open.size();
+  path.open.clear();
+  return added;
+}
+
 BezierCurve quarter_arc(const Point2& p, const Point2& corner, const Point2& q) {
   return BezierCurve({p, p + kappa() * (corner - p), q + kappa() * (corner - q), q});
 }
 
 void append_arc(PathSegments& out, const Point2& from, Rational rx, Rational ry,
                 const Rational& rotation_degrees, bool large_arc, bool sweep, const Point2& to,
-                const std::string& what) {
+                const std::string& what, const ErrorSite& site) {
   if (from == to) return;  // spec: the arc is omitted
   if (rx < 0) rx = -rx;
   if (ry < 0) ry = -ry;
@@ -92,7 +108,8 @@ void append_arc(PathSegments& out, const Point2& from, Rational rx, Rational ry,
     const Rational quarters = rotation_degrees / 90;
     if (denominator_of(quarters) != 1)
       throw InputError(what + ": elliptical arc with x-axis-rotation " + to_decimal(rotation_degrees, 12) +
-                       " (not a multiple of 90 degrees, and rx != ry) cannot be approximated exactly");
+                       " (not a multiple of 90 degrees, and rx != ry) cannot be approximated exactly",
+                       site);
     turn = quarter_turn(static_cast<long>(numerator_of(quarters) % 4));
   }
   const std::array<int, 2> back{turn[0], -turn[1]};
@@ -144,14 +161,20 @@ void append_arc(PathSegments& out, const Point2& from, Rational rx, Rational ry,
   ++out.approximated_arcs;
 }
 
-PathSegments parse_path_data(std::string_view d, const std::string& what, bool arcs_to_cubics) {
+PathSegments parse_path_data(std::string_view d, const std::string& what, bool arcs_to_cubics,
+                             const ErrorSite& site) {
   PathSegments out;
-  NumberScanner s(d, what);
+  NumberScanner s(d, what, site);
   Point2 current{Rational(0), Rational(0)}, start = current;
   Point2 last_cubic = current, last_quad = current;  // reflected by S and T
   char previous = 0;                                  // command of the previous segment
   bool have_current = false;
   char command = 0;
+  bool drawn = false;  // a drawing command since the subpath began
+  auto end_subpath = [&] {
+    if (drawn && current != start) out.open.push_back({out.segments.size(), current, start});
+    drawn = false;
+  };
   auto point = [&](bool relative) {
     Rational x = s.number();
     Rational y = s.number();
@@ -176,6 +199,8 @@ PathSegments parse_path_data(std::string_view d, const std::string& what, bool a
     const bool rel = command >= 'a' && command <= 'z';
     const char up = static_cast<char>(rel ? command - 'a' + 'A' : command);
     if (!have_current && up != 'M') s.fail("path data must begin with M or m");
+    if (up == 'M') end_subpath();
+    drawn = drawn || (up != 'M' && up != 'Z');
     switch (up) {
       case 'M':
         current = point(rel && have_current);
@@ -237,8 +262,9 @@ PathSegments parse_path_data(std::string_view d, const std::string& what, bool a
         const Point2 p = point(rel);
         if (!arcs_to_cubics)
           throw InputError(what + ": elliptical arc command '" + std::string(1, command) +
-                           "' is not polynomial; use --arcs-to-cubics to approximate it by cubics");
-        append_arc(out, current, std::move(rx), std::move(ry), rot, large, sweep, p, what);
+                           "' is not polynomial; use --arcs-to-cubics to approximate it by cubics",
+                           site);
+        append_arc(out, current, std::move(rx), std::move(ry), rot, large, sweep, p, what, site);
         current = p;
         previous = 'A';
         break;
@@ -247,11 +273,13 @@ PathSegments parse_path_data(std::string_view d, const std::string& what, bool a
         if (current != start) add_segment(out, BezierCurve({current, start}));
         current = start;
         previous = 'Z';
+        drawn = false;
         break;
       default:
         s.fail("unknown path command");
     }
   }
+  end_subpath();
   return out;
 }
 

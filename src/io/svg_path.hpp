@@ -1,12 +1,15 @@
 // src/io/svg_path.hpp — (internal to io) SVG path data and arc approximation.
 //
 // Segments are produced in user space (before transforms), in order, as Bézier curves of
-// degree 1, 2 or 3; zero-length segments are dropped (counted). Arcs follow svg_input.hpp:
+// degree 1, 2 or 3; zero-length segments are dropped (counted). Subpaths not closed by Z
+// (whose end differs from their start) are listed: filling closes them with a straight
+// line (SVG 2 Sec. 13.2, "fill": open subpaths are filled as if closed), see close_open_subpaths. Arcs follow svg_input.hpp:
 // refused unless arcs_to_cubics, then cubic pieces of at most 90 degrees whose end points
 // are exactly the arc's end points.
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
+#include "certmesh/exact/error.hpp"
 
 #include <string>
 #include <string_view>
@@ -14,23 +17,35 @@
 
 namespace certmesh::io::svg_detail {
 
+struct OpenSubpath {
+  std::size_t end;  // index in segments just after the subpath's last segment
+  Point2 last, first;
+};
+
 struct PathSegments {
   std::vector<BezierCurve> segments;
+  std::vector<OpenSubpath> open;  // in order
   std::size_t dropped_zero_length = 0;
   std::size_t approximated_arcs = 0;
 };
 
+// Inserts the straight closing segment of every open subpath after its last segment;
+// returns how many were added.
+std::size_t close_open_subpaths(PathSegments& path);
+
 // Appends a segment unless all its poles are equal (then counts it as dropped).
 void add_segment(PathSegments& out, BezierCurve c);
 
-// `what` names the element in messages, e.g. `<path id="a"> (line 4) attribute d`.
-PathSegments parse_path_data(std::string_view d, const std::string& what, bool arcs_to_cubics);
+// `what` names the element in messages, e.g. `<path id="a"> (line 4) attribute d`; `site`
+// is attached to every InputError.
+PathSegments parse_path_data(std::string_view d, const std::string& what, bool arcs_to_cubics,
+                             const ErrorSite& site = {});
 
 // The SVG elliptical arc from `from` to `to` (spec F.6.5 parameters; rotation in degrees),
 // appended as cubic pieces. Requires arcs_to_cubics to have been checked by the caller.
 void append_arc(PathSegments& out, const Point2& from, Rational rx, Rational ry,
                 const Rational& rotation_degrees, bool large_arc, bool sweep, const Point2& to,
-                const std::string& what);
+                const std::string& what, const ErrorSite& site = {});
 
 // A quarter of an axis-aligned ellipse from p to q whose bounding corner is `corner`
 // (handles kappa * (corner - end)); used for circles, ellipses and rounded rectangles.

@@ -4,6 +4,7 @@
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 namespace certmesh::io::svg_detail {
@@ -22,43 +23,79 @@ class XmlScanner {
 
   std::vector<XmlTag> run() {
     std::vector<XmlTag> tags;
-    std::vector<std::pair<std::string, int>> open;
+    std::vector<std::size_t> open;  // indices into tags of the open start tags
+    int root_end = 0;               // line where the root element ended (0: not yet)
     while (pos_ < s_.size()) {
       if (s_[pos_] != '<') {
-        advance(1);
+        text(tags, open, root_end);
         continue;
       }
       if (starts("<!--")) skip_past("-->", "comment");
-      else if (starts("<![CDATA[")) skip_past("]]>", "CDATA section");
+      else if (starts("<![CDATA[")) cdata(tags, open, root_end);
       else if (starts("<?")) skip_past("?>", "processing instruction");
       else if (starts("<!")) skip_declaration();
       else {
         XmlTag tag = read_tag();
-        if (tag.kind == XmlTag::Kind::Start) open.emplace_back(tag.name, tag.line);
+        if (tag.kind != XmlTag::Kind::End && open.empty() && !tags.empty())
+          fail(tag.line, "a second root element <" + tag.name + "> (the root element <" + tags.front().name +
+                             "> of line " + std::to_string(tags.front().line) + " ended at line " +
+                             std::to_string(root_end) + "); an XML document has exactly one");
         if (tag.kind == XmlTag::Kind::End) {
           if (open.empty()) fail(tag.line, "end tag </" + tag.name + "> without a start tag");
-          if (open.back().first != tag.name)
-            fail(tag.line, "end tag </" + tag.name + "> does not match <" + open.back().first +
-                               "> of line " + std::to_string(open.back().second));
+          const XmlTag& start = tags[open.back()];
+          if (start.name != tag.name)
+            fail(tag.line, "end tag </" + tag.name + "> does not match <" + start.name + "> of line " +
+                               std::to_string(start.line));
           open.pop_back();
         }
+        if (tag.kind == XmlTag::Kind::Start) open.push_back(tags.size());
         tags.push_back(std::move(tag));
+        if (open.empty()) root_end = line_;
       }
     }
     if (!open.empty())
-      fail(open.back().second, "element <" + open.back().first + "> is never closed");
+      fail(tags[open.back()].line, "element <" + tags[open.back()].name + "> is never closed");
     if (tags.empty()) fail(line_, "no XML elements (is this an SVG file?)");
     return tags;
   }
 
  private:
   [[noreturn]] void fail(int line, const std::string& message) const {
-    throw InputError(source_ + ":" + std::to_string(line) + ": " + message);
+    throw InputError(source_ + ":" + std::to_string(line) + ": " + message,
+                     file_site(source_, static_cast<std::size_t>(line)));
   }
   bool starts(std::string_view p) const { return s_.substr(pos_, p.size()) == p; }
   void advance(std::size_t n) {
     for (std::size_t k = 0; k < n && pos_ < s_.size(); ++k, ++pos_)
       if (s_[pos_] == '\n') ++line_;
+  }
+  // Character data up to the next '<': kept in the innermost open element; outside the
+  // root only whitespace is allowed.
+  void text(std::vector<XmlTag>& tags, const std::vector<std::size_t>& open, int root_end) {
+    const int start = line_;
+    const std::size_t at = std::min(s_.find('<', pos_), s_.size());
+    const std::string_view chunk = s_.substr(pos_, at - pos_);
+    advance(at - pos_);
+    if (!open.empty()) {
+      tags[open.back()].text += decode(chunk, start, false);
+      return;
+    }
+    for (std::size_t k = 0; k < chunk.size(); ++k)
+      if (!is_space(chunk[k])) {
+        const int line = start + static_cast<int>(std::count(chunk.begin(), chunk.begin() + static_cast<long>(k), '\n'));
+        if (tags.empty()) fail(line, "text before the root element (is this an SVG file?)");
+        fail(line, "text after the root element <" + tags.front().name + "> (which ended at line " +
+                       std::to_string(root_end) + ")");
+      }
+  }
+  void cdata(std::vector<XmlTag>& tags, const std::vector<std::size_t>& open, int root_end) {
+    const int start = line_;
+    const std::size_t from = pos_ + 9;  // after "<![CDATA["
+    skip_past("]]>", "CDATA section");
+    if (open.empty())
+      fail(start, tags.empty() ? std::string("CDATA before the root element")
+                               : "CDATA after the root element (which ended at line " + std::to_string(root_end) + ")");
+    tags[open.back()].text += s_.substr(from, pos_ - 3 - from);
   }
   void skip_past(std::string_view end, const char* what) {
     const int start = line_;
@@ -103,7 +140,9 @@ class XmlScanner {
     }
     return std::string(s_.substr(b, pos_ - b));
   }
-  std::string decode(std::string_view v, int line) const {
+  // Entity references decoded; unknown ones are an error in attributes (strict) and kept
+  // as written in text (only <style> text is used, and CSS has no entities).
+  std::string decode(std::string_view v, int line, bool strict = true) const {
     std::string out;
     for (std::size_t k = 0; k < v.size(); ++k) {
       if (v[k] != '&') {
@@ -111,6 +150,10 @@ class XmlScanner {
         continue;
       }
       const std::size_t semi = v.find(';', k);
+      if (semi == std::string_view::npos && !strict) {
+        out += v[k];
+        continue;
+      }
       if (semi == std::string_view::npos) fail(line, "unterminated entity reference in attribute value");
       const std::string_view name = v.substr(k + 1, semi - k - 1);
       if (name == "amp") out += '&';
@@ -133,6 +176,8 @@ class XmlScanner {
         }
         // Only ASCII matters for geometry; other characters are kept as '?' in names.
         out += code < 128 ? static_cast<char>(code) : '?';
+      } else if (!strict) {
+        out += v.substr(k, semi + 1 - k);
       } else {
         fail(line, "unknown entity &" + std::string(name) + "; in attribute value");
       }
@@ -219,6 +264,10 @@ bool NumberScanner::at_end() {
 
 bool NumberScanner::at_number() {
   skip_separators();
+  return number_here();
+}
+
+bool NumberScanner::number_here() const {
   if (pos_ >= s_.size()) return false;
   const char c = s_[pos_];
   if (is_digit(c)) return true;
@@ -231,7 +280,8 @@ bool NumberScanner::at_number() {
 void NumberScanner::fail(const std::string& message) const {
   const std::size_t from = pos_ > 12 ? pos_ - 12 : 0;
   throw InputError(what_ + ": " + message + " at offset " + std::to_string(pos_) + " (near \"" +
-                   std::string(s_.substr(from, 24)) + "\")");
+                   std::string(s_.substr(from, 24)) + "\")",
+                   site_);
 }
 
 Rational NumberScanner::number() {
@@ -269,15 +319,15 @@ bool NumberScanner::flag() {
   return c == '1';
 }
 
-Rational length_attribute(const std::string& text, const std::string& what) {
-  NumberScanner s(text, what);
+Rational length_attribute(const std::string& text, const std::string& what, const ErrorSite& site) {
+  NumberScanner s(text, what, site);
   const Rational v = s.number();
   s.skip_whitespace();
   const std::size_t rest = s.position();
   std::string unit(text.substr(rest));
   while (!unit.empty() && is_space(unit.back())) unit.pop_back();
   if (!unit.empty() && unit != "px")
-    throw InputError(what + ": unit '" + unit + "' is not supported (plain numbers or px only)");
+    throw InputError(what + ": unit '" + unit + "' is not supported (plain numbers or px only)", site);
   return v;
 }
 
