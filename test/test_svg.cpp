@@ -1,5 +1,7 @@
 // Tests of the SVG reader (io/svg_input.hpp): path commands, shapes, transforms, arcs,
-// bad files, the intersection report, and SVG icons shipped with Debian packages.
+// bad files, the intersection report, SVG icons shipped with Debian packages, and what is
+// drawn: contour groups (fill rule, filled or stroke only) from the style cascade, <use>,
+// hidden and never-rendered elements, with exact areas (the Green integral of x dy).
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/mesh_reader.hpp"
@@ -37,6 +40,21 @@ std::vector<BezierCurve> curves_of(const std::string& body, bool arcs = false) {
 }
 
 Point2 P(const char* x, const char* y) { return {parse_rational(x), parse_rational(y)}; }
+
+// Does some note of the reader contain `text`?
+bool says(const io::SvgReadResult& r, const std::string& text) {
+  for (const auto& n : r.notes)
+    if (n.find(text) != std::string::npos) return true;
+  return false;
+}
+
+// Each text is in some note (a missing one is reported by itself).
+void check_notes(const io::SvgReadResult& r, std::initializer_list<const char*> texts) {
+  for (const char* t : texts) {
+    CAPTURE(t);
+    CHECK(says(r, t));
+  }
+}
 
 // Decimal text of an exact terminating decimal (k / 1000), as SVG writes numbers.
 std::string dec(const Rational& r) { return to_decimal(r, 40); }
@@ -110,9 +128,7 @@ TEST_CASE("svg path: Z adds no zero-length line; zero-length segments are droppe
   const auto r = parse_svg(stroked("<path d='M0 0 L1 0 L0 1 L0 0 Z M5 5 L5 5 L6 5'/>"), "t.svg");
   REQUIRE(r.curves.curves.size() == 4);
   CHECK(r.curves.curves[2].curve.back() == P("0", "0"));
-  bool noted = false;
-  for (const auto& n : r.notes) noted = noted || n.find("zero-length") != std::string::npos;
-  CHECK(noted);
+  CHECK(says(r, "dropped 1 zero-length segment"));
 }
 
 TEST_CASE("svg shapes: polygon, polyline, rect and line") {
@@ -259,11 +275,8 @@ TEST_CASE("svg: skipped elements are listed, hidden ones ignored, nested svg is 
                            "t.svg");
   REQUIRE(r.curves.curves.size() == 1);
   CHECK(r.curves.curves[0].curve.back() == P("2", "0"));
-  std::string all;
-  for (const auto& n : r.notes) all += n + "\n";
-  CHECK(all.find("<defs>") != std::string::npos);
-  CHECK(all.find("<use>") != std::string::npos);
-  CHECK(all.find("display") != std::string::npos);
+  check_notes(r, {"skipped 1 shape in <defs> (drawn only through <use>)", "1 <use> with a missing target",
+                  "1 display:none", "ignored 1 <text>"});
   CHECK(!r.approximated);
 }
 
@@ -422,4 +435,341 @@ TEST_CASE("svg: seeded random byte mutations of a drawing give a result or an In
     }
   }
   MESSAGE("mutations: " << accepted << " accepted, " << refused << " refused with a message");
+}
+
+// --- What is drawn: contour groups, the style cascade, <use> -------------------------------
+
+namespace {
+
+io::SvgReadResult read_data(const std::string& name) {
+  return io::read_svg(std::string(CERTMESH_TEST_DATA) + "/svg/" + name);
+}
+
+std::vector<std::size_t> curves_in(const CurveInput& in, std::size_t group) {
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < in.curves.size(); ++k)
+    if (in.curves[k].group == group) out.push_back(k);
+  return out;
+}
+
+// The Green integral of x dy over the curves [first, last) of the input: the signed area
+// of closed contours (positive counter-clockwise with the y axis up).
+Rational x_dy(const CurveInput& in, std::size_t first, std::size_t last) {
+  Rational a(0);
+  for (std::size_t k = first; k < last; ++k) a += x_dy_integral(in.curves[k].curve);
+  return a;
+}
+
+Rational group_x_dy(const CurveInput& in, std::size_t group) {
+  Rational a(0);
+  for (std::size_t k : curves_in(in, group)) a += x_dy_integral(in.curves[k].curve);
+  return a;
+}
+
+// Winding number of p (on no curve) with respect to the straight curves of a group.
+int winding(const CurveInput& in, std::size_t group, const Point2& p) {
+  int w = 0;
+  for (std::size_t k : curves_in(in, group)) {
+    const BezierCurve& c = in.curves[k].curve;
+    REQUIRE(c.degree() == 1);
+    const Point2 &a = c.front(), &b = c.back();
+    const Rational side = (b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y);
+    if (a.y <= p.y && p.y < b.y && side > 0) ++w;
+    if (b.y <= p.y && p.y < a.y && side < 0) --w;
+  }
+  return w;
+}
+
+bool filled_at(const CurveInput& in, std::size_t group, const Point2& p) {
+  const int w = winding(in, group, p);
+  return in.groups[group].fill_rule == FillRule::NonZero ? w != 0 : w % 2 != 0;
+}
+
+// The drawn area of polygons with integer corners in [0, n)^2: unit cells whose centre
+// some filled group fills.
+int drawn_cells(const CurveInput& in, int n) {
+  int cells = 0;
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y) {
+      const Point2 centre{Rational(2 * x + 1, 2), Rational(2 * y + 1, 2)};
+      bool drawn = false;
+      for (std::size_t g = 0; g < in.groups.size(); ++g)
+        drawn = drawn || (in.groups[g].filled && filled_at(in, g, centre));
+      cells += drawn ? 1 : 0;
+    }
+  return cells;
+}
+
+}  // namespace
+
+TEST_CASE("svg groups: an invisible background (fill none, no stroke) is skipped, a stroked spine is a feature") {
+  const auto r = read_data("frame_and_shape.svg");
+  const CurveInput& in = r.curves;
+  REQUIRE(in.groups.size() == 2);
+  CHECK(in.groups[0].name == "path#blob (line 14)");
+  CHECK(in.groups[0].filled);
+  CHECK(in.groups[0].fill_rule == FillRule::NonZero);
+  CHECK(!in.groups[1].filled);  // fill: none with a stroke: feature curves
+  CHECK(in.groups[1].name == "path (line 17)");
+  REQUIRE(in.curves.size() == 4 + 1);  // the spine stays open: no closing segment
+  CHECK(curves_in(in, 0).size() == 4);
+  CHECK(curves_in(in, 1) == std::vector<std::size_t>{4});
+  // the patch as drawn: (20,20) (60,20) (60,50) (20,50), counter-clockwise with y up
+  CHECK(group_x_dy(in, 0) == 40 * 30);
+  for (const auto& c : in.curves) CHECK(c.curve.front().x >= 10);  // neither background nor clip rectangle
+  check_notes(r, {"used 1 filled element (nonzero) and 1 stroke-only element as feature curves",
+                  "1 shape in <clipPath>", "1 with neither fill nor stroke", "clip-path on 1 element",
+                  "stroke-linecap"});
+}
+
+TEST_CASE("svg groups: <use> of a <symbol> (viewBox scaled into the use's size) and of a shape in <defs>") {
+  const auto r = read_data("symbol_use.svg");
+  const CurveInput& in = r.curves;
+  REQUIRE(in.groups.size() == 3);
+  REQUIRE(in.curves.size() == 4 + 4 + 3);
+  // viewBox 0 0 10 10 into 20 x 20 at (20, 5): scale 2, then translate
+  CHECK(in.curves[0].curve == BezierCurve({P("20", "5"), P("40", "5")}));
+  CHECK(in.curves[2].curve == BezierCurve({P("40", "25"), P("20", "25")}));
+  CHECK(group_x_dy(in, 0) == 400);
+  CHECK(group_x_dy(in, 1) == 400);
+  CHECK(in.curves[4].curve.front() == P("60", "5"));
+  CHECK(in.groups[0].fill_rule == FillRule::NonZero);
+  CHECK(in.groups[1].fill_rule == FillRule::EvenOdd);  // inherited from the <use>
+  CHECK(in.groups[0].name == "path#sqpath (line 9) via <use> (line 11)");
+  // translate(100 0), then x = 1, y = 2: the triangle (0,0) (6,0) (0,6) at (101, 2)
+  CHECK(in.curves[8].curve == BezierCurve({P("101", "2"), P("107", "2")}));
+  CHECK(group_x_dy(in, 2) == 18);
+  for (const auto& g : in.groups) CHECK(g.filled);
+  for (std::size_t k = 0; k < in.curves.size(); ++k) CHECK(in.curves[k].group == (k < 4 ? 0u : k < 8 ? 1u : 2u));
+  CHECK(says(r, "3 of them drawn through <use>"));
+  CHECK(!says(r, "skipped"));  // the originals were drawn through <use>
+}
+
+TEST_CASE("svg groups: <style> classes: fill none, fill-rule evenodd, display none, specificity, !important") {
+  const auto r = read_data("css_classes.svg");
+  const CurveInput& in = r.curves;
+  REQUIRE(in.groups.size() == 4);
+  CHECK(in.groups[0].name == "path (line 16)");
+  CHECK(!in.groups[0].filled);  // .outline: fill none, stroked
+  CHECK(in.groups[1].filled);
+  CHECK(in.groups[1].fill_rule == FillRule::EvenOdd);  // path.holey
+  CHECK(in.groups[2].name == "rect#keep (line 20)");   // #keep beats rect { fill: none }
+  CHECK(in.groups[2].filled);
+  CHECK(in.groups[3].name == "rect (line 21)");  // !important beats the style attribute
+  CHECK(in.groups[3].filled);
+  CHECK(in.curves.size() == 4 + 8 + 4 + 4);  // .gone and the unfilled, unstroked rect: skipped
+  // the two squares of .holey run the same way: evenodd makes the inner one a hole
+  const std::vector<std::size_t> holey = curves_in(in, 1);
+  REQUIRE(holey.size() == 8);
+  CHECK(x_dy(in, holey[0], holey[0] + 4) == 400);
+  CHECK(x_dy(in, holey[4], holey[4] + 4) == 100);
+  CHECK(filled_at(in, 1, P("7", "7")));
+  CHECK(!filled_at(in, 1, P("15", "15")));
+  check_notes(r, {"1 display:none", "1 with neither fill nor stroke", "a:hover", "@media"});
+}
+
+TEST_CASE("svg groups: two overlapping filled squares are two nonzero groups; the drawing is their union") {
+  const auto r = read_data("overlapping_squares.svg");
+  const CurveInput& in = r.curves;
+  REQUIRE(in.groups.size() == 2);
+  for (std::size_t g = 0; g < 2; ++g) {
+    CHECK(in.groups[g].filled);
+    CHECK(in.groups[g].fill_rule == FillRule::NonZero);
+    CHECK(curves_in(in, g).size() == 4);
+    CHECK(group_x_dy(in, g) == 100);
+  }
+  CHECK(in.groups[1].name == "rect#b (line 5)");
+  CHECK(drawn_cells(in, 20) == 175);  // 100 + 100 - 25: the overlap is drawn (not a hole)
+}
+
+TEST_CASE("svg groups: a figure-eight path: its lobes cancel in x dy, both are filled by either rule") {
+  const auto r = read_data("figure_eight.svg");
+  const CurveInput& in = r.curves;
+  REQUIRE(in.groups.size() == 1);
+  REQUIRE(in.curves.size() == 6);
+  CHECK(group_x_dy(in, 0) == 0);
+  CHECK(winding(in, 0, P("2", "2")) == -winding(in, 0, P("2", "6")));
+  CHECK(std::abs(winding(in, 0, P("2", "2"))) == 1);
+  CHECK(winding(in, 0, P("2", "9")) == 0);
+  CHECK(filled_at(in, 0, P("2", "2")));
+  CHECK(filled_at(in, 0, P("2", "6")));
+}
+
+TEST_CASE("svg groups: a glyph with an overlapping stem: nonzero fills the overlap, evenodd does not") {
+  const auto r = read_data("glyph.svg");
+  const CurveInput& in = r.curves;
+  REQUIRE(in.groups.size() == 2);
+  CHECK(in.groups[0].fill_rule == FillRule::NonZero);
+  CHECK(in.groups[1].fill_rule == FillRule::EvenOdd);
+  for (std::size_t g = 0; g < 2; ++g) {
+    const std::vector<std::size_t> c = curves_in(in, g);
+    REQUIRE(c.size() == 8);
+    CHECK(x_dy(in, c[0], c[0] + 4) == 20);  // the stem
+    CHECK(x_dy(in, c[4], c[4] + 4) == 20);  // the bowl, the same orientation
+    const Rational dx(20 * static_cast<int>(g));
+    CHECK(winding(in, g, Point2{dx + Rational(3, 2), Rational(2)}) == 2);
+    CHECK(filled_at(in, g, Point2{dx + Rational(1, 2), Rational(8)}));
+  }
+  CHECK(filled_at(in, 0, P("1.5", "2")));
+  CHECK(!filled_at(in, 1, P("21.5", "2")));
+  // drawn areas: nonzero 20 + 20 - 4 = 36, evenodd 36 - 4 = 32
+  int nonzero = 0, evenodd = 0;
+  for (int x = 0; x < 40; ++x)
+    for (int y = 0; y < 10; ++y) {
+      const Point2 c{Rational(2 * x + 1, 2), Rational(2 * y + 1, 2)};
+      nonzero += filled_at(in, 0, c) ? 1 : 0;
+      evenodd += filled_at(in, 1, c) ? 1 : 0;
+    }
+  CHECK(nonzero == 36);
+  CHECK(evenodd == 32);
+}
+
+TEST_CASE("svg groups: filled open subpaths are closed, stroked ones are not; a line is never filled") {
+  const auto r = parse_svg(svg("<path d='M0 0 L4 0 L4 3 M10 0 L11 0 L10 1 Z'/>\n"
+                               "<polyline points='0 10 4 10 4 13' stroke='red' fill='none'/>\n"
+                               "<polyline points='0 20 4 20 4 23'/>\n"
+                               "<line x1='0' y1='0' x2='9' y2='9' stroke='black'/>\n"
+                               "<line x1='0' y1='0' x2='9' y2='0'/>"),
+                           "t.svg");
+  const CurveInput& in = r.curves;
+  REQUIRE(in.groups.size() == 4);
+  CHECK(curves_in(in, 0).size() == 3 + 3);  // the closing segment follows its subpath
+  CHECK(in.curves[2].curve == BezierCurve({P("4", "3"), P("0", "0")}));
+  CHECK(x_dy(in, 0, 3) == 6);
+  CHECK(!in.groups[1].filled);
+  CHECK(curves_in(in, 1).size() == 2);
+  CHECK(curves_in(in, 2).size() == 3);
+  CHECK(group_x_dy(in, 2) == 6);
+  CHECK(!in.groups[3].filled);  // the stroked line; the unstroked one draws nothing
+  CHECK(curves_in(in, 3).size() == 1);
+  CHECK(says(r, "closed 2 open subpaths"));
+}
+
+TEST_CASE("svg style: inheritance, visibility, opacity, transparent paint and the cascade keywords") {
+  const auto r = parse_svg(svg("<g fill-rule='evenodd' visibility='hidden'>\n"
+                               "  <rect width='1' height='1'/>\n"                                  // hidden
+                               "  <rect width='2' height='2' visibility='visible'/>\n"             // evenodd
+                               "  <rect width='3' height='3' style='fill-rule: inherit; visibility: inherit'/>\n"
+                               "  <rect width='4' height='4' visibility='visible' style='fill-rule: initial'/>\n"
+                               "</g>\n"
+                               "<g opacity='0'><rect width='5' height='5'/></g>\n"
+                               "<g style='opacity: 0%'><rect width='5' height='5'/></g>\n"
+                               "<rect width='6' height='6' fill='rgba(0, 0, 0, 0)' stroke='#000'/>\n"
+                               "<rect width='7' height='7' fill='#12345600'/>\n"
+                               "<rect width='8' height='8' fill-opacity='0' stroke='blue'/>\n"
+                               "<rect width='9' height='9' fill='transparent' stroke='blue' stroke-width='0'/>\n"
+                               "<rect width='10' height='10' fill='#12' fill-rule='sideways'/>\n"
+                               "<rect width='11' height='11' fill='none' style='fill: url(#gradient)'/>"),
+                           "t.svg");
+  const CurveInput& in = r.curves;
+  REQUIRE(in.groups.size() == 6);
+  CHECK(group_x_dy(in, 0) == 4);
+  CHECK(in.groups[0].fill_rule == FillRule::EvenOdd);  // inherited
+  CHECK(group_x_dy(in, 1) == 16);
+  CHECK(in.groups[1].fill_rule == FillRule::NonZero);  // initial
+  CHECK(group_x_dy(in, 2) == 36);
+  CHECK(!in.groups[2].filled);  // alpha 0: stroke only
+  CHECK(!in.groups[3].filled);  // fill-opacity 0: stroke only
+  CHECK(group_x_dy(in, 4) == 100);  // invalid values are dropped: the inherited black, nonzero
+  CHECK(in.groups[4].filled);
+  CHECK(in.groups[4].fill_rule == FillRule::NonZero);
+  CHECK(group_x_dy(in, 5) == 121);  // a paint server fills
+  CHECK(in.groups[5].filled);
+  // hidden: 1x1 and the inheriting 3x3; neither fill nor stroke: #rrggbb00, stroke-width 0
+  check_notes(r, {"2 hidden (visibility)", "2 with opacity 0", "2 with neither fill nor stroke"});
+}
+
+TEST_CASE("svg style: CSS transform replaces the attribute; units and refusals say where") {
+  const auto c = curves_of("<line x1='1' y1='0' x2='2' y2='0' transform='scale(5)' style='transform: scale(3)'/>"
+                           "<line x1='1' y1='0' x2='2' y2='0' style='transform: translate(1px, 2px) rotate(0.25turn)'/>"
+                           "<line x1='1' y1='0' x2='2' y2='0' "
+                           "style='transform: translateX(4) scaleY(50%) skew(45deg)'/>"
+                           "<line x1='1' y1='0' x2='2' y2='0' style='transform: none' transform='scale(9)'/>");
+  REQUIRE(c.size() == 4);
+  CHECK(c[0] == BezierCurve({P("3", "0"), P("6", "0")}));
+  CHECK(c[1] == BezierCurve({P("1", "3"), P("1", "4")}));
+  CHECK(c[2] == BezierCurve({P("5", "0"), P("6", "0")}));
+  CHECK(c[3] == BezierCurve({P("1", "0"), P("2", "0")}));
+  auto refusal = [](const std::string& style) {
+    return message_of(svg("<path d='M0 0 H1 V1 Z' style='" + style + "'/>"));
+  };
+  CHECK(refusal("transform: rotate(1rad)").find("rad is an irrational") != std::string::npos);
+  CHECK(refusal("transform: translate(10%)").find("percentage") != std::string::npos);
+  CHECK(refusal("transform: rotateX(90deg)").find("unknown transform 'rotatex'") != std::string::npos);
+  const std::string m =
+      message_of(svg("<style>\n.t { transform: rotate(30deg) }\n</style>\n<path class='t' d='M0 0 H1 V1 Z'/>"));
+  CHECK(m.find("rule `.t`") != std::string::npos);
+  CHECK(m.find("bad.svg:6") != std::string::npos);
+  CHECK(message_of(svg("<path d='M0 0 H1 V1 Z' transform='scale(2)' style='transform-origin: center'/>"))
+            .find("transform-origin") != std::string::npos);
+  CHECK(message_of(svg("<rect width='1' height='1' style='width: 5px'/>")).find("width") != std::string::npos);
+  // the same origin, or no transform: fine
+  const auto origin = parse_svg(svg("<path d='M0 0 H1 V1 Z' transform='scale(2)' style='transform-origin: 0 0'/>"
+                                    "<path d='M0 0 H1 V1 Z' style='transform-box: fill-box'/>"),
+                                "t.svg");
+  CHECK(origin.curves.curves.size() == 6);
+  CHECK(origin.curves.curves[0].curve.back() == P("2", "0"));
+}
+
+TEST_CASE("svg <use>: cycles refused with the line, missing and external targets noted, copies multiply") {
+  const std::string cycle = message_of(svg("<g id='a'>\n<use href='#a'/>\n</g><path d='M0 0 H1 V1 Z'/>"));
+  CHECK(cycle.find("refers to itself") != std::string::npos);
+  CHECK(cycle.find("bad.svg:4") != std::string::npos);
+  const auto r = parse_svg(svg("<path id='p' d='M0 0 H1 V1 Z'/><use href='#nowhere'/><use href='other.svg#p'/>"
+                               "<use href='#grad'/><linearGradient id='grad'/>"
+                               "<use href='#p' x='10' style='display: none'/><use href='#p' x='20'/>"),
+                           "t.svg");
+  REQUIRE(r.curves.groups.size() == 2);
+  CHECK(r.curves.curves[3].curve.front() == P("20", "0"));
+  check_notes(r, {"1 <use> with a missing target", "1 <use> of another file",
+                  "1 <use> of an element that is never drawn", "1 display:none"});
+  // ten levels of doubling: 1024 copies of one square, in order, each its own group
+  std::string body = "<defs><path id='u0' d='M0 0 H1 V1 Z'/>";
+  for (int k = 1; k <= 10; ++k) {
+    const std::string prev = "#u" + std::to_string(k - 1);
+    body += "<g id='u" + std::to_string(k) + "'><use href='" + prev + "'/><use href='" + prev + "' x='" +
+            std::to_string(1 << (k - 1)) + "'/></g>";
+  }
+  body += "</defs><use href='#u10'/>";
+  const auto many = parse_svg(svg(body), "t.svg");
+  REQUIRE(many.curves.groups.size() == 1024);
+  for (std::size_t g = 0; g < 1024; ++g)
+    CHECK(many.curves.curves[3 * g].curve.front() == Point2(Rational(static_cast<long>(g)), Rational(0)));
+  // and twenty levels would be a million: refused
+  std::string huge = "<defs><path id='u0' d='M0 0 H1 V1 Z'/>";
+  for (int k = 1; k <= 20; ++k)
+    huge += "<g id='u" + std::to_string(k) + "'><use href='#u" + std::to_string(k - 1) + "'/><use href='#u" +
+            std::to_string(k - 1) + "'/></g>";
+  CHECK(message_of(svg(huge + "</defs><use href='#u20'/>")).find("more than 100000") != std::string::npos);
+}
+
+TEST_CASE("svg strictness: two roots, text after the root, a trailing comma in transform arguments") {
+  auto refusal = [](const std::string& name) {
+    try {
+      read_data(name);
+    } catch (const InputError& e) {
+      return std::make_pair(std::string(e.what()), e.site().line);
+    }
+    return std::make_pair(std::string(), std::size_t{0});
+  };
+  const auto roots = refusal("bad_two_roots.svg");
+  CHECK(roots.first.find("bad_two_roots.svg:5: a second root element <svg>") != std::string::npos);
+  CHECK(roots.second == 5);
+  const auto text = refusal("bad_trailing_text.svg");
+  CHECK(text.first.find("bad_trailing_text.svg:6: text after the root element") != std::string::npos);
+  CHECK(text.second == 6);
+  const auto comma = refusal("bad_transform_comma.svg");
+  CHECK(comma.first.find("<g id=\"moved\"> attribute transform (line 4)") != std::string::npos);
+  CHECK(comma.first.find("trailing comma in the arguments of scale") != std::string::npos);
+  CHECK(comma.second == 4);
+  // comma-wsp between functions is fine; commas before, after or doubled inside are not
+  CHECK(curves_of("<line x1='0' y1='0' x2='1' y2='0' transform=' translate(5) , scale(2) '/>")[0] ==
+        BezierCurve({P("5", "0"), P("7", "0")}));
+  for (const char* t : {"scale(2,)", "scale(,2)", "scale(2,,3)", "translate(5),", ", translate(5)"}) {
+    CAPTURE(t);
+    const std::string m = message_of(svg(std::string("<path d='M0 0 H1 V1 Z' transform='") + t + "'/>"));
+    CHECK(m.find("comma") != std::string::npos);
+  }
+  CHECK(message_of("<svg><path d='M0 0 H1 V1 Z'/></svg><!-- fine -->\n<?pi fine?>\n  ").empty());
+  CHECK(message_of("junk<svg><path d='M0 0 H1 V1 Z'/></svg>").find("text before the root") != std::string::npos);
 }

@@ -9,7 +9,8 @@ namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
 bool is_ident_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || static_cast<unsigned char>(c) >= 0x80;
+  const auto u = static_cast<unsigned char>(c);
+  return std::isalnum(u) != 0 || c == '-' || c == '_' || u >= 0x80;
 }
 
 std::string trim(std::string_view s) {
@@ -221,6 +222,7 @@ void parse_style_sheet(std::string_view text, int line, StyleSheet& sheet) {
     const std::string prelude = s.substr(k, open - k);
     const auto declarations =
         parse_declarations(std::string_view(s).substr(open + 1, close - open - 1), &sheet.malformed_declarations);
+    for (const auto& d : declarations) ++sheet.declared[d.property];
     k = close + 1;
     for (const std::string& text_of : split_top_level(prelude, ',')) {
       auto sel = parse_selector(text_of);

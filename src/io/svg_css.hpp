@@ -57,6 +57,7 @@ struct StyleSheet {
   std::size_t skipped_selectors = 0;
   std::string skipped_example;                          // the first skipped selector
   std::size_t malformed_declarations = 0;
+  std::map<std::string, std::size_t> declared;  // property -> declarations in the sheets
 };
 
 // Appends the rules of one <style> element's text (from line `line`).

@@ -26,8 +26,10 @@ std::vector<std::string> svg_notes(const SvgCounts& c, const StyleSheet& sheet, 
   std::vector<std::string> used;
   const std::size_t filled = c.filled_nonzero + c.filled_evenodd;
   if (filled > 0) {
-    std::string rules = c.filled_evenodd == 0 ? "nonzero" : c.filled_nonzero == 0 ? "evenodd"
-                        : std::to_string(c.filled_nonzero) + " nonzero, " + std::to_string(c.filled_evenodd) + " evenodd";
+    const std::string rules = c.filled_evenodd == 0   ? "nonzero"
+                              : c.filled_nonzero == 0 ? "evenodd"
+                                                      : std::to_string(c.filled_nonzero) + " nonzero, " +
+                                                            std::to_string(c.filled_evenodd) + " evenodd";
     used.push_back(count_of(filled, "filled element") + " (" + rules + ")");
   }
   if (c.stroke_only > 0) used.push_back(count_of(c.stroke_only, "stroke-only element") + " as feature curves");
@@ -68,15 +70,19 @@ std::vector<std::string> svg_notes(const SvgCounts& c, const StyleSheet& sheet, 
                   "`; read are type, *, .class, #id and the combinators ' ' and '>')");
   for (const auto& [name, n] : sheet.skipped_at_rules) css.push_back(count_of(n, name + " rule"));
   if (styles.ignored_var() > 0) css.push_back(count_of(styles.ignored_var(), "declaration") + " using var()");
-  std::size_t others = sheet.malformed_declarations;
+  std::map<std::string, std::size_t> ignored = styles.ignored_properties();
+  for (const auto& [name, n] : sheet.declared)
+    if (!decides_domain(name)) ignored[name] += n;
+  if (sheet.malformed_declarations > 0) ignored["(malformed)"] += sheet.malformed_declarations;
+  std::size_t others = 0;
   std::vector<std::string> names;
-  for (const auto& [name, n] : styles.ignored_properties()) {
+  for (const auto& [name, n] : ignored) {
     others += n;
     if (names.size() < 4) names.push_back(name);
   }
   if (others > 0)
     css.push_back(count_of(others, "declaration") + " of properties that do not decide the domain (" + join(names) +
-                  (styles.ignored_properties().size() > names.size() ? ", ..." : "") + ")");
+                  (ignored.size() > names.size() ? ", ..." : "") + ")");
   if (!css.empty()) notes.push_back("ignored CSS: " + join(css));
 
   if (c.closed_subpaths > 0)

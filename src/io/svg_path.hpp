@@ -3,7 +3,8 @@
 // Segments are produced in user space (before transforms), in order, as Bézier curves of
 // degree 1, 2 or 3; zero-length segments are dropped (counted). Subpaths not closed by Z
 // (whose end differs from their start) are listed: filling closes them with a straight
-// line (SVG 2 Sec. 13.2, "fill": open subpaths are filled as if closed), see close_open_subpaths. Arcs follow svg_input.hpp:
+// line (SVG 2 Sec. 13.2, "fill": open subpaths are filled as if closed), see
+// close_open_subpaths. Arcs follow svg_input.hpp:
 // refused unless arcs_to_cubics, then cubic pieces of at most 90 degrees whose end points
 // are exactly the arc's end points.
 #pragma once

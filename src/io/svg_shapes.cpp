@@ -18,7 +18,8 @@ class ShapeReader {
       if (required) throw InputError(what_ + ": attribute " + key + " is missing", site_);
       return Rational(0);
     }
-    return length_attribute(*v, what_ + " attribute " + key, site_);
+    const AttributeRef ref = attribute_ref(tag_, key, what_, site_);
+    return length_attribute(*v, ref.what, ref.site);
   }
 
   void require_arcs(const std::string& thing) const {
@@ -32,14 +33,16 @@ class ShapeReader {
   PathSegments path() const {
     const auto* d = tag_.attribute("d");
     if (d == nullptr) return {};
-    return parse_path_data(*d, what_ + " attribute d", arcs_, site_);
+    const AttributeRef ref = attribute_ref(tag_, "d", what_, site_);
+    return parse_path_data(*d, ref.what, arcs_, ref.site);
   }
 
   PathSegments points(bool closed) const {
     PathSegments out;
     const auto* pts = tag_.attribute("points");
     if (pts == nullptr) fail("attribute points is missing");
-    NumberScanner s(*pts, what_ + " attribute points", site_);
+    const AttributeRef ref = attribute_ref(tag_, "points", what_, site_);
+    NumberScanner s(*pts, ref.what, ref.site);
     std::vector<Point2> p;
     while (s.at_number()) {
       Rational x = s.number();

@@ -113,20 +113,103 @@ bool zero_origin(const std::string& value) {
   return true;
 }
 
-}  // namespace
-
-ComputedStyle StyleResolver::compute(const XmlTag& tag, const std::string& name, const std::vector<CssElement>& chain,
-                                     const ComputedStyle& parent, const std::string& what, const ErrorSite& site) {
+const std::map<std::string, std::set<std::string>>& geometry_properties() {
   static const std::map<std::string, std::set<std::string>> kGeometry = {
       {"path", {"d"}},
       {"rect", {"x", "y", "width", "height", "rx", "ry"}},
       {"circle", {"cx", "cy", "r"}},
       {"ellipse", {"cx", "cy", "rx", "ry"}},
       {"use", {"x", "y", "width", "height"}}};
+  return kGeometry;
+}
+
+const std::set<std::string>& effect_properties() {
   static const std::set<std::string> kEffects = {"clip-path", "mask", "filter", "marker", "marker-start",
                                                  "marker-mid", "marker-end"};
+  return kEffects;
+}
+
+// Copies property p (inherit, initial, unset).
+void copy_property(int p, const ComputedStyle& from, ComputedStyle& to) {
+  switch (p) {
+    case kFill: to.fill_paint = from.fill_paint; break;
+    case kFillOpacity: to.fill_opacity_zero = from.fill_opacity_zero; break;
+    case kFillRule: to.fill_rule = from.fill_rule; break;
+    case kStroke: to.stroke_paint = from.stroke_paint; break;
+    case kStrokeOpacity: to.stroke_opacity_zero = from.stroke_opacity_zero; break;
+    case kStrokeWidth: to.stroke_width_zero = from.stroke_width_zero; break;
+    case kVisibility: to.visible = from.visible; break;
+    case kDisplay: to.display_none = from.display_none; break;
+    case kOpacity: to.opacity_zero = from.opacity_zero; break;
+    case kTransform: to.transform = from.transform; break;
+    default: to.origin_moved = from.origin_moved; break;
+  }
+}
+
+// Sets property p (not transform) from a declared value; false when the value is not valid
+// for it (the declaration is then dropped).
+bool apply_value(int p, const std::string& value, ComputedStyle& out) {
+  const std::string v = lower(value);
+  switch (p) {
+    case kFill:
+    case kStroke: {
+      const auto paint = paints(value);
+      if (paint) (p == kFill ? out.fill_paint : out.stroke_paint) = *paint;
+      return paint.has_value();
+    }
+    case kFillOpacity:
+    case kStrokeOpacity:
+    case kOpacity: {
+      const auto zero = alpha_zero(value);
+      bool& target = p == kFillOpacity ? out.fill_opacity_zero : p == kStrokeOpacity ? out.stroke_opacity_zero
+                                                                                     : out.opacity_zero;
+      if (zero) target = *zero;
+      return zero.has_value();
+    }
+    case kFillRule:
+      if (v != "nonzero" && v != "evenodd") return false;
+      out.fill_rule = v == "evenodd" ? FillRule::EvenOdd : FillRule::NonZero;
+      return true;
+    case kStrokeWidth: {
+      const auto n = css_number(value);
+      if (!n || n->first < 0) return false;
+      out.stroke_width_zero = n->first == 0;
+      return true;
+    }
+    case kVisibility:
+      if (v != "visible" && v != "hidden" && v != "collapse") return false;
+      out.visible = v == "visible";
+      return true;
+    case kDisplay:
+      out.display_none = v == "none";
+      return true;
+    case kTransformOrigin:
+      out.origin_moved = out.origin_moved || !zero_origin(value);
+      return true;
+    case kTransformBox:
+      out.origin_moved = out.origin_moved || v != "view-box";
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+bool decides_domain(const std::string& property) {
+  if (prop_of(property) >= 0 || effect_properties().count(property) > 0) return true;
+  for (const auto& [element, names] : geometry_properties())
+    if (names.count(property) > 0) return true;
+  return false;
+}
+
+ComputedStyle StyleResolver::compute(const XmlTag& tag, const std::string& name, const std::vector<CssElement>& chain,
+                                     const ComputedStyle& parent, const std::string& what, const ErrorSite& site) {
+  const auto& kGeometry = geometry_properties();
+  const auto& kEffects = effect_properties();
   std::array<std::vector<Candidate>, kPropCount> found;
   std::set<std::string> effects;
+  // origin: 0 presentation attribute, 1 <style> rule, 2 style attribute.
   auto consider = [&](const CssDeclaration& d, int origin, const std::array<int, 3>& specificity,
                       std::size_t order, const std::string& source) {
     const int p = prop_of(d.property);
@@ -136,8 +219,8 @@ ComputedStyle StyleResolver::compute(const XmlTag& tag, const std::string& name,
         throw InputError(what + ": CSS property " + d.property + " (" + source +
                              ") sets geometry; write it as an attribute (SVG 1.1)",
                          site);
-      if (kEffects.count(d.property) > 0) effects.insert(d.property == "marker" ? "markers" : d.property);
-      else ++ignored_properties_[d.property];
+      if (kEffects.count(d.property) > 0) effects.insert(d.property.rfind("marker", 0) == 0 ? "markers" : d.property);
+      else if (origin == 2) ++ignored_properties_[d.property];
       return;
     }
     if (lower(d.value).find("var(") != std::string::npos) {
@@ -167,15 +250,7 @@ ComputedStyle StyleResolver::compute(const XmlTag& tag, const std::string& name,
 
   ComputedStyle out;
   const ComputedStyle initial;
-  // Inherited properties start from the parent, the others from their initial values.
-  out.fill_paint = parent.fill_paint;
-  out.fill_opacity_zero = parent.fill_opacity_zero;
-  out.fill_rule = parent.fill_rule;
-  out.stroke_paint = parent.stroke_paint;
-  out.stroke_opacity_zero = parent.stroke_opacity_zero;
-  out.stroke_width_zero = parent.stroke_width_zero;
-  out.visible = parent.visible;
-  bool has_origin = false, has_box = false;
+  for (int p = 0; p < kFirstNotInherited; ++p) copy_property(p, parent, out);  // inherited by default
   for (int p = 0; p < kPropCount; ++p) {
     auto& list = found[static_cast<std::size_t>(p)];
     std::stable_sort(list.begin(), list.end(), [](const Candidate& a, const Candidate& b) { return a.key > b.key; });
@@ -183,55 +258,20 @@ ComputedStyle StyleResolver::compute(const XmlTag& tag, const std::string& name,
       const std::string v = lower(c.value);
       if (v == "inherit" || v == "initial" || v == "unset" || v == "revert") {
         const bool from_parent = v == "inherit" || (p < kFirstNotInherited && v != "initial");
-        const ComputedStyle& src = from_parent ? parent : initial;
-        switch (p) {
-          case kFill: out.fill_paint = src.fill_paint; break;
-          case kFillOpacity: out.fill_opacity_zero = src.fill_opacity_zero; break;
-          case kFillRule: out.fill_rule = src.fill_rule; break;
-          case kStroke: out.stroke_paint = src.stroke_paint; break;
-          case kStrokeOpacity: out.stroke_opacity_zero = src.stroke_opacity_zero; break;
-          case kStrokeWidth: out.stroke_width_zero = src.stroke_width_zero; break;
-          case kVisibility: out.visible = src.visible; break;
-          case kDisplay: out.display_none = src.display_none; break;
-          case kOpacity: out.opacity_zero = src.opacity_zero; break;
-          case kTransform: out.transform = src.transform; break;
-          default: break;  // origin and box: inherit/initial keep the meaning of transform
-        }
+        copy_property(p, from_parent ? parent : initial, out);
         break;
       }
-      bool valid = true;
-      if (p == kFill || p == kStroke) {
-        const auto paint = paints(c.value);
-        valid = paint.has_value();
-        if (valid) (p == kFill ? out.fill_paint : out.stroke_paint) = *paint;
-      } else if (p == kFillOpacity || p == kStrokeOpacity || p == kOpacity) {
-        const auto zero = alpha_zero(c.value);
-        valid = zero.has_value();
-        if (valid) (p == kFillOpacity ? out.fill_opacity_zero : p == kStrokeOpacity ? out.stroke_opacity_zero : out.opacity_zero) = *zero;
-      } else if (p == kFillRule) {
-        valid = v == "nonzero" || v == "evenodd";
-        if (valid) out.fill_rule = v == "evenodd" ? FillRule::EvenOdd : FillRule::NonZero;
-      } else if (p == kStrokeWidth) {
-        const auto n = css_number(c.value);
-        valid = n.has_value() && n->first >= 0;
-        if (valid) out.stroke_width_zero = n->first == 0;
-      } else if (p == kVisibility) {
-        valid = v == "visible" || v == "hidden" || v == "collapse";
-        if (valid) out.visible = v == "visible";
-      } else if (p == kDisplay) {
-        out.display_none = v == "none";
-      } else if (p == kTransform) {
-        out.transform = parse_transform(c.value, c.css ? TransformSyntax::Css : TransformSyntax::Attribute,
-                                        c.css ? what + " (" + c.source + ")" : what, site);
-      } else if (p == kTransformOrigin) {
-        has_origin = !zero_origin(c.value);
-      } else if (p == kTransformBox) {
-        has_box = v != "view-box";
+      if (p == kTransform) {
+        const AttributeRef ref = c.css ? AttributeRef{what + " CSS transform (" + c.source + ")", site}
+                                       : attribute_ref(tag, "transform", what, site);
+        out.transform = parse_transform(c.value, c.css ? TransformSyntax::Css : TransformSyntax::Attribute, ref.what,
+                                        ref.site);
+        break;
       }
-      if (valid) break;
+      if (apply_value(p, c.value, out)) break;
     }
   }
-  if (!out.transform.is_identity() && (has_origin || has_box))
+  if (!out.transform.is_identity() && out.origin_moved)
     throw InputError(what + ": transform-origin or transform-box other than the top left of the view box is not "
                          "supported (it moves the transform's origin)",
                      site);

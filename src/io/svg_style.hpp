@@ -52,10 +52,14 @@ struct ComputedStyle {
   bool display_none = false;
   bool opacity_zero = false;
   Affine transform;
+  bool origin_moved = false;  // transform-origin or transform-box not the default
 
   bool filled() const { return fill_paint && !fill_opacity_zero; }
   bool stroked() const { return stroke_paint && !stroke_opacity_zero && !stroke_width_zero; }
 };
+
+// Is the CSS property one that this reader applies, refuses or notes as an effect?
+bool decides_domain(const std::string& property);
 
 class StyleResolver {
  public:
@@ -66,8 +70,9 @@ class StyleResolver {
   ComputedStyle compute(const XmlTag& tag, const std::string& name, const std::vector<CssElement>& chain,
                         const ComputedStyle& parent, const std::string& what, const ErrorSite& site);
 
-  // Counted for the notes: CSS properties ignored (name -> declarations), appearance
-  // effects ignored (clip-path, mask, filter, markers -> elements), var() declarations.
+  // Counted for the notes: properties of style attributes ignored (name -> declarations;
+  // those of <style> are in StyleSheet::declared), appearance effects ignored (clip-path,
+  // mask, filter, markers -> elements), var() declarations.
   const std::map<std::string, std::size_t>& ignored_properties() const { return ignored_properties_; }
   const std::map<std::string, std::size_t>& ignored_effects() const { return ignored_effects_; }
   std::size_t ignored_var() const { return ignored_var_; }

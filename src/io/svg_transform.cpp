@@ -53,7 +53,7 @@ struct Argument {
 class TransformParser {
  public:
   TransformParser(const std::string& text, TransformSyntax syntax, const std::string& what, const ErrorSite& site)
-      : s_(text, what + (syntax == TransformSyntax::Css ? " CSS transform" : " attribute transform"), site),
+      : s_(text, what, site),
         text_(text), syntax_(syntax), what_(what), site_(site) {}
 
   Affine run() {
@@ -87,6 +87,7 @@ class TransformParser {
     std::vector<Argument> v;
     s_.skip_whitespace();
     while (s_.peek() != ')') {
+      if (v.empty() && s_.peek() == ',') s_.fail("a comma before the first argument of " + name);
       if (!s_.number_here()) s_.fail(v.empty() ? "expected a number after '('" : "expected a number or ')'");
       Argument a{s_.number(), {}};
       while (std::isalpha(static_cast<unsigned char>(s_.peek())) != 0 || s_.peek() == '%') a.unit += s_.take();
@@ -191,7 +192,7 @@ Affine parse_transform(const std::string& text, TransformSyntax syntax, const st
 }
 
 ViewBox parse_view_box(const std::string& text, const std::string& what, const ErrorSite& site) {
-  NumberScanner s(text, what + " attribute viewBox", site);
+  NumberScanner s(text, what, site);
   ViewBox b;
   b.x = s.number();
   b.y = s.number();

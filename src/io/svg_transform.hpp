@@ -40,7 +40,8 @@ struct Affine {
 
 enum class TransformSyntax { Attribute, Css };
 
-// `what` names the element, e.g. `t.svg:4: <path id="leaf">`; the message adds the attribute.
+// `what` names the attribute or declaration in messages, e.g.
+// `t.svg:4: <path id="leaf"> attribute transform`.
 Affine parse_transform(const std::string& text, TransformSyntax syntax, const std::string& what,
                        const ErrorSite& site);
 
@@ -53,7 +54,7 @@ Affine parse_transform(const std::string& text, TransformSyntax syntax, const st
 struct ViewBox {
   Rational x, y, width, height;
 };
-ViewBox parse_view_box(const std::string& text, const std::string& what, const ErrorSite& site);
+ViewBox parse_view_box(const std::string& text, const std::string& what, const ErrorSite& site);  // what: the attribute
 Affine view_box_transform(const ViewBox& box, const std::string& preserve_aspect_ratio, const Rational& x,
                           const Rational& y, const Rational& width, const Rational& height,
                           const std::string& what, const ErrorSite& site);

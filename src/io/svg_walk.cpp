@@ -72,7 +72,8 @@ class Walker {
     top.viewport = root_viewport();
     visit(0, top);
     for (std::size_t n = 0; n < nodes_.size(); ++n)
-      if (!nodes_[n].container.empty() && !reached_[n] && is_shape(nodes_[n].name)) ++counts_.skipped_in[nodes_[n].container];
+      if (!nodes_[n].container.empty() && !reached_[n] && is_shape(nodes_[n].name))
+        ++counts_.skipped_in[nodes_[n].container];
     result_.notes = svg_notes(counts_, sheet_, styles_);
     return std::move(result_);
   }
@@ -135,13 +136,15 @@ class Walker {
     const std::string* v = tag.attribute(key);
     std::string text = v == nullptr || *v == "auto" ? "100%" : *v;
     while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.pop_back();
-    if (text.empty() || text.back() != '%') return length_attribute(text, what + " attribute " + key, site);
+    const AttributeRef ref = attribute_ref(tag, key, what, site);
+    if (text.empty() || text.back() != '%') return length_attribute(text, ref.what, ref.site);
     if (!reference)
       throw InputError(what + ": its " + key + " is " + text +
-                           " of a viewport of unknown size (give the root <svg> a viewBox, or the element a " + key + ")",
+                           " of a viewport of unknown size (give the root <svg> a viewBox, or the element a " + key +
+                           ")",
                        site);
     text.pop_back();
-    return length_attribute(text, what + " attribute " + key, site) * *reference / 100;
+    return length_attribute(text, ref.what, ref.site) * *reference / 100;
   }
 
   Viewport root_viewport() const {
@@ -149,7 +152,8 @@ class Walker {
     Viewport v;
     const std::string what = label_of(nodes_[0], tag);
     if (const auto* box = tag.attribute("viewBox")) {
-      const ViewBox b = parse_view_box(*box, what, site_of(tag, what));
+      const AttributeRef ref = attribute_ref(tag, "viewBox", what, site_of(tag, what));
+      const ViewBox b = parse_view_box(*box, ref.what, ref.site);
       v.width = b.width;
       v.height = b.height;
       return v;
@@ -175,7 +179,8 @@ class Walker {
       ctx.ctm = ctx.ctm.then_inner(Affine::translation(x, y));
       return true;
     }
-    const ViewBox b = parse_view_box(*box, what, site);
+    const AttributeRef ref = attribute_ref(box_tag, "viewBox", what, site);
+    const ViewBox b = parse_view_box(*box, ref.what, ref.site);
     const Rational w = extent(size_tag, "width", ctx.viewport.width, what, site);
     const Rational h = extent(size_tag, "height", ctx.viewport.height, what, site);
     if (b.width == 0 || b.height == 0 || w <= 0 || h <= 0) return false;  // not rendered
@@ -188,7 +193,9 @@ class Walker {
 
   Rational coordinate(const XmlTag& tag, const char* key, const std::string& what, const ErrorSite& site) const {
     const auto* v = tag.attribute(key);
-    return v == nullptr ? Rational(0) : length_attribute(*v, what + " attribute " + key, site);
+    if (v == nullptr) return Rational(0);
+    const AttributeRef ref = attribute_ref(tag, key, what, site);
+    return length_attribute(*v, ref.what, ref.site);
   }
 
   void visit(std::size_t n, const Context& parent) {
@@ -304,10 +311,13 @@ class Walker {
     }
     ContourGroup group;
     const auto* id = tag.attribute("id");
-    group.name = node.name + (id != nullptr ? "#" + *id : std::string()) + " (line " + std::to_string(tag.line) + ")" + ctx.via;
+    group.name = node.name + (id != nullptr ? "#" + *id : std::string()) + " (line " + std::to_string(tag.line) + ")" +
+                 ctx.via;
     group.fill_rule = ctx.style.fill_rule;
     group.filled = filled;
-    ++(!filled ? counts_.stroke_only : group.fill_rule == FillRule::EvenOdd ? counts_.filled_evenodd : counts_.filled_nonzero);
+    ++(!filled                                    ? counts_.stroke_only
+       : group.fill_rule == FillRule::EvenOdd ? counts_.filled_evenodd
+                                              : counts_.filled_nonzero);
     if (!ctx.via.empty()) ++counts_.instanced;
     const std::size_t g = result_.curves.groups.size();
     result_.curves.groups.push_back(std::move(group));

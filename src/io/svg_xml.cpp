@@ -82,7 +82,8 @@ class XmlScanner {
     }
     for (std::size_t k = 0; k < chunk.size(); ++k)
       if (!is_space(chunk[k])) {
-        const int line = start + static_cast<int>(std::count(chunk.begin(), chunk.begin() + static_cast<long>(k), '\n'));
+        const auto newlines = std::count(chunk.begin(), chunk.begin() + static_cast<long>(k), '\n');
+        const int line = start + static_cast<int>(newlines);
         if (tags.empty()) fail(line, "text before the root element (is this an SVG file?)");
         fail(line, "text after the root element <" + tags.front().name + "> (which ended at line " +
                        std::to_string(root_end) + ")");
@@ -230,6 +231,7 @@ class XmlScanner {
       if (tag.attribute(key) != nullptr)
         fail(attr_line, "attribute " + key + " given twice in <" + tag.name + ">");
       tag.attributes.emplace_back(std::move(key), decode(raw, attr_line));
+      tag.attribute_lines.push_back(attr_line);
     }
   }
 
@@ -240,6 +242,16 @@ class XmlScanner {
 };
 
 }  // namespace
+
+AttributeRef attribute_ref(const XmlTag& tag, std::string_view key, const std::string& what, const ErrorSite& site) {
+  AttributeRef ref{what + " attribute " + std::string(key), site};
+  for (std::size_t k = 0; k < tag.attributes.size() && k < tag.attribute_lines.size(); ++k)
+    if (tag.attributes[k].first == key && tag.attribute_lines[k] != tag.line) {
+      ref.what += " (line " + std::to_string(tag.attribute_lines[k]) + ")";
+      ref.site.line = static_cast<std::size_t>(tag.attribute_lines[k]);
+    }
+  return ref;
+}
 
 std::vector<XmlTag> scan_xml(std::string_view text, const std::string& source_name) {
   return XmlScanner(text, source_name).run();

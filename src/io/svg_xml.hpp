@@ -32,6 +32,7 @@ struct XmlTag {
   std::string name;
   std::vector<std::pair<std::string, std::string>> attributes;
   int line = 0;
+  std::vector<int> attribute_lines;  // line of each attribute (parallel to attributes)
   std::string text;  // character data directly inside (Start tags only)
 
   const std::string* attribute(std::string_view key) const {
@@ -40,6 +41,15 @@ struct XmlTag {
     return nullptr;
   }
 };
+
+// An attribute as messages name it: "WHAT attribute KEY", plus " (line N)" when it is on
+// another line than its element (Inkscape writes one attribute per line), and the site
+// with that line.
+struct AttributeRef {
+  std::string what;
+  ErrorSite site;
+};
+AttributeRef attribute_ref(const XmlTag& tag, std::string_view key, const std::string& what, const ErrorSite& site);
 
 // All tags of the document in order; checks that start and end tags balance.
 std::vector<XmlTag> scan_xml(std::string_view text, const std::string& source_name);

@@ -1,13 +1,34 @@
-// certmesh/io/svg_input.hpp — SVG drawings as input curves.
+// certmesh/io/svg_input.hpp — SVG drawings as input curves, one contour group per drawn shape.
 //
 // What is read (everything exact: decimals of the file are read as written, "0.1" = 1/10):
 //   <path d>     M L H V C S Q T Z, absolute and relative, implicit repeats ("M 0 0 1 1"
 //                is M then L), numbers "1.5e-3", "-.5.5" (= -0.5 0.5), commas/whitespace;
 //   <polygon points>, <polyline points>, <line x1 y1 x2 y2>, <rect x y width height>;
-//   transform="..." on <g>, <svg>, <a> and on shapes: matrix, translate, scale, rotate(a [cx cy])
-//   with a a multiple of 90 degrees, skewX/skewY by a multiple of 45 degrees (tan in {0, 1, -1});
-//   nested groups compose (parent * child). Anything irrational is an InputError naming the
-//   element, e.g. rotate(33).
+//   transform on any element, as attribute or CSS property: matrix, translate, scale,
+//   rotate(a [cx cy]) with a a multiple of 90 degrees, skewX/skewY by a multiple of 45 degrees
+//   (tan in {0, 1, -1}), in CSS also translateX/Y, scaleX/Y, skew and the units px, deg, grad,
+//   turn (src/io/svg_transform.hpp); nested elements compose (parent * child). Anything
+//   irrational is an InputError naming the element, e.g. rotate(33); so is a trailing comma
+//   in the arguments ("scale(2,)").
+//   <use href="#id"> (or xlink:href) with x, y, transform, also of a <symbol> (viewBox,
+//   preserveAspectRatio, the <use>'s width and height); nested <svg> with x, y, viewBox.
+// Which shapes are drawn, and how, follows the computed style (src/io/svg_style.hpp): the
+// cascade of presentation attributes, <style> rules (selectors: type, *, .class, #id, the
+// descendant and child combinators, comma lists; src/io/svg_css.hpp) and style attributes,
+// with inheritance, for fill, fill-rule, fill-opacity, stroke, stroke-opacity, stroke-width,
+// display, visibility, opacity and transform.
+//   filled shape (fill paints): a ContourGroup with filled = true and its fill-rule
+//     (nonzero by default); its open subpaths are closed by a straight segment, as filling
+//     does (a <polyline> too; a <line> is never filled);
+//   stroke-only shape (fill none or fully transparent, stroke paints): filled = false, its
+//     curves are feature curves;
+//   skipped with a note: shapes that paint neither; display none, opacity 0 (with their
+//     subtrees), visibility hidden; shapes inside <defs>, <clipPath>, <mask>, <symbol>,
+//     <marker>, <pattern> not drawn through <use>; <use> of a missing or external target.
+// Ignored with a note (one line per kind, with counts): <text>, <image>, <foreignObject>,
+// unknown elements, clip-path/mask/filter/markers (shapes are used unclipped), CSS
+// selectors and at-rules not read, var(), other CSS properties; foreign elements
+// (inkscape:*, sodipodi:*), metadata, title, desc, script silently.
 // Not polynomial, refused unless SvgOptions::arcs_to_cubics: path arcs A/a, <circle>,
 // <ellipse>, <rect> with rx/ry. With the flag they become cubic Béziers with rational
 // control points, and SvgReadResult::approximated is set:
@@ -18,16 +39,16 @@
 //     90 degrees (any rotation when rx = ry), split at the ellipse's axis points into pieces
 //     of at most 90 degrees, handle 4/3 tan(theta/4) rounded to 2^-40; the arc's end points
 //     stay exactly the path's points (curves still join exactly).
-// Skipped (listed in notes): subtrees of defs, clipPath, mask, symbol, marker, pattern,
-// gradients, filter, metadata, title, desc, style, script, text, foreign elements
-// (inkscape:*, sodipodi:*); <use>, <image>; display="none"; zero-length segments.
+// Malformed XML is refused with the line (src/io/svg_xml.hpp), also a second root element and
+// text after the root.
 //
 // Coordinates are kept as written: SVG's y axis points down, ours up, so the drawing is
 // mirrored, which does not matter to the mesher (orientation is recomputed) and keeps
-// numbers identical to the file. viewBox and width/height units are ignored.
-// Each segment becomes one InputCurve (degree 1, 2 or 3) in document order, id = its index,
-// source_line = the line of its element. A subpath closed with Z gets a closing line segment
-// when its last point differs from its first.
+// numbers identical to the file. The root's viewBox and width/height are not applied (they
+// only size percentages). Each segment becomes one InputCurve (degree 1, 2 or 3) in document
+// order (a <use> copy where the <use> is), id = its index, source_line = the line of its
+// element, group = its shape's ContourGroup. A subpath closed with Z gets a closing line
+// segment when its last point differs from its first.
 //
 // Overlaps and self-intersections are common in real drawings: svg_intersection_report
 // names the elements whose curves cross (bezier/curve_intersection.hpp), so that a refusal
@@ -49,7 +70,7 @@ struct SvgOptions {
 struct SvgReadResult {
   CurveInput curves;
   bool approximated = false;          // some arc was replaced by cubics (the domain differs)
-  std::vector<std::string> notes;     // what was skipped or approximated, one line each
+  std::vector<std::string> notes;     // what was used, skipped, ignored, approximated: one line per kind
   std::vector<std::string> labels;    // per curve: its element, e.g. `<path id="leaf"> (line 7)`
 };
 
