@@ -645,6 +645,15 @@ TEST_CASE("svg groups: filled open subpaths are closed, stroked ones are not; a 
   CHECK(says(r, "closed 2 open subpaths"));
 }
 
+TEST_CASE("svg <switch>: only the first child that applies is drawn") {
+  const auto r = parse_svg(svg("<switch><foreignObject requiredExtensions='http://ns.adobe.com/AdobeIllustrator/10.0/'/>"
+                               "<rect requiredExtensions='http://x' width='1' height='1'/>"
+                               "<rect systemLanguage='en' width='2' height='2'/><rect width='3' height='3'/></switch>"),
+                           "t.svg");
+  REQUIRE(r.curves.groups.size() == 1);
+  CHECK(group_x_dy(r.curves, 0) == 4);
+}
+
 TEST_CASE("svg style: inheritance, visibility, opacity, transparent paint and the cascade keywords") {
   const auto r = parse_svg(svg("<g fill-rule='evenodd' visibility='hidden'>\n"
                                "  <rect width='1' height='1'/>\n"                                  // hidden

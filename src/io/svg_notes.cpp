@@ -62,7 +62,7 @@ std::vector<std::string> svg_notes(const SvgCounts& c, const StyleSheet& sheet, 
   std::vector<std::string> effects;
   for (const auto& [name, n] : styles.ignored_effects()) effects.push_back(name + " on " + count_of(n, "element"));
   if (!effects.empty())
-    notes.push_back("ignored " + join(effects) + " (shapes are used unclipped, unmasked, unfiltered, without markers)");
+    notes.push_back("ignored " + join(effects) + " (the shapes are used without these effects)");
 
   std::vector<std::string> css;
   if (sheet.skipped_selectors > 0)

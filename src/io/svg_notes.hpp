@@ -1,10 +1,11 @@
 // src/io/svg_notes.hpp — (internal to io) what the SVG reader used, skipped and ignored,
 // counted while walking and said in a few lines (SvgReadResult::notes), one line per kind:
 //   used 3 filled elements (2 nonzero, 1 evenodd) and 1 stroke-only element as feature curves
-//   skipped 2 shapes in <defs> (not drawn through <use>), 1 hidden (visibility), ...
+//   skipped 2 shapes in <defs> (drawn only through <use>), 1 hidden (visibility), ...
 //   ignored 1 <text>, 2 <image>
-//   ignored appearance: clip-path on 3 elements (shapes are used unclipped)
-//   ignored CSS: 1 selector (e.g. `a:hover`), 1 @media rule, 4 declarations (font-size, ...)
+//   ignored clip-path on 3 elements (the shapes are used without these effects)
+//   ignored CSS: 1 selector (e.g. `a:hover`; ...), 1 @media rule, 4 declarations of
+//     properties that do not decide the domain (font-size, ...)
 // plus the approximation, closing and zero-length lines.
 #pragma once
 

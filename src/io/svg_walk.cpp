@@ -231,8 +231,18 @@ class Walker {
       const Rational x = coordinate(tag, "x", what, site), y = coordinate(tag, "y", what, site);
       if (!enter_viewport(tag, tag, x, y, ctx, what, site)) return;
     }
-    if (node.name == "g" || node.name == "svg" || node.name == "a" || node.name == "switch") {
+    if (node.name == "g" || node.name == "svg" || node.name == "a") {
       for (std::size_t c : node.children) visit(c, ctx);
+      return;
+    }
+    if (node.name == "switch") {  // the first child whose conditions hold (SVG 2 Sec. 5.8.2)
+      for (std::size_t c : node.children) {
+        const XmlTag& child = tags_[nodes_[c].tag];
+        const auto* extensions = child.attribute("requiredExtensions");
+        if (nodes_[c].foreign || silent(nodes_[c].name) || (extensions != nullptr && !extensions->empty())) continue;
+        visit(c, ctx);
+        return;
+      }
       return;
     }
     if (node.name == "use") return use(n, ctx, what, site);

@@ -6,8 +6,8 @@
 // shapes are drawn only through <use>), <text>, <image>, <foreignObject>, foreign-namespace
 // elements (inkscape:*, sodipodi:*), and elements whose computed style (svg_style.hpp) hides
 // them: display none, opacity 0 (with their subtrees), visibility hidden.
-// Containers: <g>, <a>, <switch> (every child, not only the first that applies), nested
-// <svg> (x, y and viewBox). <use href="#id"> (or xlink:href) draws a copy of the element as
+// Containers: <g>, <a>, nested <svg> (x, y and viewBox), <switch> (its first child without
+// requiredExtensions, as no extension is supported; systemLanguage is taken to match). <use href="#id"> (or xlink:href) draws a copy of the element as
 // its child (SVG 2 Sec. 5.6): transform, then translate(x, y); the copy inherits from the
 // <use>, selectors match it as in its own subtree (not through the <use>); a <symbol> or
 // <svg> gets the viewport of the <use>'s width and height (viewBox, preserveAspectRatio;
