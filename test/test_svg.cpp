@@ -646,12 +646,14 @@ TEST_CASE("svg groups: filled open subpaths are closed, stroked ones are not; a 
 }
 
 TEST_CASE("svg <switch>: only the first child that applies is drawn") {
-  const auto r = parse_svg(svg("<switch><foreignObject requiredExtensions='http://ns.adobe.com/AdobeIllustrator/10.0/'/>"
-                               "<rect requiredExtensions='http://x' width='1' height='1'/>"
-                               "<rect systemLanguage='en' width='2' height='2'/><rect width='3' height='3'/></switch>"),
-                           "t.svg");
-  REQUIRE(r.curves.groups.size() == 1);
-  CHECK(group_x_dy(r.curves, 0) == 4);
+  // as Adobe Illustrator writes: private data for itself first, then the drawing
+  const std::string adobe = "<foreignObject requiredExtensions='http://ns.adobe.com/AdobeIllustrator/10.0/'/>";
+  const CurveInput in = parse_svg(svg("<switch>" + adobe + "<rect requiredExtensions='http://x' width='1' height='1'/>" +
+                                      "<rect systemLanguage='en' width='2' height='2'/><rect width='3' height='3'/></switch>"),
+                                  "t.svg")
+                            .curves;
+  REQUIRE(in.groups.size() == 1);
+  CHECK(group_x_dy(in, 0) == 4);
 }
 
 TEST_CASE("svg style: inheritance, visibility, opacity, transparent paint and the cascade keywords") {
