@@ -783,4 +783,5 @@ TEST_CASE("svg strictness: two roots, text after the root, a trailing comma in t
   }
   CHECK(message_of("<svg><path d='M0 0 H1 V1 Z'/></svg><!-- fine -->\n<?pi fine?>\n  ").empty());
   CHECK(message_of("junk<svg><path d='M0 0 H1 V1 Z'/></svg>").find("text before the root") != std::string::npos);
+  CHECK(message_of("\xEF\xBB\xBF<svg><path d='M0 0 H1 V1 Z'/></svg>").empty());  // a byte order mark is fine
 }

@@ -25,6 +25,7 @@ class XmlScanner {
     std::vector<XmlTag> tags;
     std::vector<std::size_t> open;  // indices into tags of the open start tags
     int root_end = 0;               // line where the root element ended (0: not yet)
+    if (starts("\xEF\xBB\xBF")) pos_ = 3;  // a UTF-8 byte order mark is not text
     while (pos_ < s_.size()) {
       if (s_[pos_] != '<') {
         text(tags, open, root_end);

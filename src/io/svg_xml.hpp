@@ -8,7 +8,8 @@
 // in text, unknown entities are kept as written.
 // Malformed markup is an InputError "NAME:LINE: ..." (ErrorSite file and line): unterminated
 // tags or comments, unbalanced end tags, and what XML 1.0 (Sec. 2.1, "document") forbids
-// around the root: a second root element, or text other than whitespace before or after it.
+// around the root: a second root element, or text other than whitespace before or after it
+// (a UTF-8 byte order mark at the start is allowed).
 //
 // Numbers (SVG 1.1 grammar): [+-] (digits [. digits*] | . digits) [(e|E) [+-] digits];
 // a number ends where the grammar stops, so "-.5.5" is -0.5 then 0.5 and "1-2" is 1, -2.
