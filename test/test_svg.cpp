@@ -645,6 +645,25 @@ TEST_CASE("svg groups: filled open subpaths are closed, stroked ones are not; a 
   CHECK(says(r, "closed 2 open subpaths"));
 }
 
+TEST_CASE("svg style: a CDATA style sheet as Illustrator writes it, comments, descendant selectors, !important") {
+  const auto r = parse_svg(svg("<style type='text/css'>\n<![CDATA[\n\t.st0{fill:none;stroke:#000000;}\n"
+                               "\t.st1{fill:#FFFFFF;} /* .st1{fill:none} */ g .st2 { fill: none }\n"
+                               "\t#a.st1 { fill-rule: evenodd } .st1 { fill-rule: nonzero !important }\n]]>\n"
+                               "</style>\n<rect class='st0' width='1' height='1'/>"
+                               "<rect id='a' class='st1' width='2' height='2'/>"
+                               "<g><rect class='st2' width='3' height='3' stroke='red'/></g>"
+                               "<rect class='st2' width='4' height='4'/>"
+                               "<style type='text/less'>rect { display: none }</style>"),
+                           "t.svg");
+  const CurveInput& in = r.curves;
+  CHECK(says(r, "ignored 1 <style> not of type text/css"));
+  REQUIRE(in.groups.size() == 4);
+  CHECK((!in.groups[0].filled && in.groups[1].filled && !in.groups[2].filled && in.groups[3].filled));
+  CHECK(in.groups[1].fill_rule == FillRule::NonZero);  // !important beats the id's specificity
+  CHECK(group_x_dy(in, 2) == 9);
+  CHECK(group_x_dy(in, 3) == 16);  // not in a <g>: filled
+}
+
 TEST_CASE("svg <switch>: only the first child that applies is drawn") {
   // as Adobe Illustrator writes: private data for itself first, then the drawing
   const std::string adobe = "<foreignObject requiredExtensions='http://ns.adobe.com/AdobeIllustrator/10.0/'/>";

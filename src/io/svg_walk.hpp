@@ -17,6 +17,9 @@
 // Not rendered, with a note: a <use> whose target is missing, in another file, or not
 // drawable (a gradient...).
 //
+// Style sheets: every <style> element (anywhere, also in <defs>) of type text/css or none, in
+// document order; its media attribute is not evaluated.
+//
 // Each drawn shape becomes one ContourGroup: filled when its fill paints (never for <line>),
 // by its fill-rule; stroke-only (filled = false, feature curves) when only its stroke paints;
 // a shape that paints neither is skipped. The open subpaths of a filled shape get their
