@@ -48,6 +48,14 @@ bool says(const io::SvgReadResult& r, const std::string& text) {
   return false;
 }
 
+// The body draws exactly one curve (as a stroke): the segment from a to b.
+void check_segment(const std::string& body, const Point2& a, const Point2& b) {
+  CAPTURE(body);
+  const auto c = curves_of(body);
+  REQUIRE(c.size() == 1);
+  CHECK(c[0] == BezierCurve({a, b}));
+}
+
 // Each text is in some note (a missing one is reported by itself).
 void check_notes(const io::SvgReadResult& r, std::initializer_list<const char*> texts) {
   for (const char* t : texts) {
@@ -664,6 +672,17 @@ TEST_CASE("svg style: a CDATA style sheet as Illustrator writes it, comments, de
   CHECK(group_x_dy(in, 3) == 16);  // not in a <g>: filled
 }
 
+TEST_CASE("svg nested <svg>: x and y translate, the viewBox is fitted by preserveAspectRatio") {
+  const std::string line = "<line x1='0' y1='1' x2='1' y2='1'/></svg>";
+  const std::string box = "<svg width='20' height='10' viewBox='0 0 10 10'";
+  check_segment("<svg x='5' y='1'>" + line, P("5", "2"), P("6", "2"));
+  check_segment(box + ">" + line, P("5", "1"), P("6", "1"));  // meet: scale 1, centred in x
+  check_segment(box + " preserveAspectRatio='none'>" + line, P("0", "1"), P("2", "1"));  // scale (2, 1)
+  check_segment(box + " preserveAspectRatio='xMaxYMax slice'>" + line, P("0", "-8"), P("2", "-8"));  // scale 2
+  CHECK(message_of("<svg><svg viewBox='0 0 1 1' width='50%' height='1'><path d='M0 0 H1 V1 Z'/></svg></svg>")
+            .find("viewport of unknown size") != std::string::npos);
+}
+
 TEST_CASE("svg <switch>: only the first child that applies is drawn") {
   // as Adobe Illustrator writes: private data for itself first, then the drawing
   const std::string adobe = "<foreignObject requiredExtensions='http://ns.adobe.com/AdobeIllustrator/10.0/'/>";
@@ -710,16 +729,11 @@ TEST_CASE("svg style: inheritance, visibility, opacity, transparent paint and th
 }
 
 TEST_CASE("svg style: CSS transform replaces the attribute; units and refusals say where") {
-  const auto c = curves_of("<line x1='1' y1='0' x2='2' y2='0' transform='scale(5)' style='transform: scale(3)'/>"
-                           "<line x1='1' y1='0' x2='2' y2='0' style='transform: translate(1px, 2px) rotate(0.25turn)'/>"
-                           "<line x1='1' y1='0' x2='2' y2='0' "
-                           "style='transform: translateX(4) scaleY(50%) skew(45deg)'/>"
-                           "<line x1='1' y1='0' x2='2' y2='0' style='transform: none' transform='scale(9)'/>");
-  REQUIRE(c.size() == 4);
-  CHECK(c[0] == BezierCurve({P("3", "0"), P("6", "0")}));
-  CHECK(c[1] == BezierCurve({P("1", "3"), P("1", "4")}));
-  CHECK(c[2] == BezierCurve({P("5", "0"), P("6", "0")}));
-  CHECK(c[3] == BezierCurve({P("1", "0"), P("2", "0")}));
+  const std::string line = "<line x1='1' y1='0' x2='2' y2='0' ";
+  check_segment(line + "transform='scale(5)' style='transform: scale(3)'/>", P("3", "0"), P("6", "0"));
+  check_segment(line + "style='transform: translate(1px, 2px) rotate(0.25turn)'/>", P("1", "3"), P("1", "4"));
+  check_segment(line + "style='transform: translateX(4) scaleY(50%) skew(45deg)'/>", P("5", "0"), P("6", "0"));
+  check_segment(line + "style='transform: none' transform='scale(9)'/>", P("1", "0"), P("2", "0"));
   auto refusal = [](const std::string& style) {
     return message_of(svg("<path d='M0 0 H1 V1 Z' style='" + style + "'/>"));
   };
