@@ -10,6 +10,7 @@
 #include <doctest/doctest.h>
 
 #include "certmesh/bezier/curve_shape.hpp"
+#include "certmesh/domain/prepare.hpp"
 #include "certmesh/model/curve_input.hpp"
 #include "certmesh/model/mesh.hpp"
 #include "certmesh/pipeline/options.hpp"
@@ -36,6 +37,7 @@ inline CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipelin
   vo.rho = opt.rho;
   vo.mu = opt.mu;
   vo.curves = &in;
+  vo.curves_not_required = domain::curves_not_required(in, {opt.order, opt.box, opt.all_faces, opt.hole_points, opt.fill_rule});
   const verify::VerifyReport rep = verify::verify_mesh(m, vo);
   if (!rep.findings.empty()) CAPTURE(rep.findings.front().what);
   CHECK(rep.pass());

@@ -383,7 +383,7 @@ TEST_CASE("domain sides of random nested rectangles match their nesting depth") 
     fill(fill, 0, 0, 64, 64, 1);
     if (in.curves.empty()) continue;
     const domain::CurveNetwork net = domain::build_network(in, 0);
-    const domain::DomainSides ds = domain::classify_domain_sides(net, domain::loop_curves(in));
+    const domain::DomainSides ds = domain::classify_domain_sides(net, in, domain::loop_curves(in));
     for (std::size_t c = 0; c < net.curves.size(); ++c) {
       const auto [depth, ccw] = loop_of_curve[net.curves[c].input_index];
       const bool inside_domain = depth % 2 == 1;

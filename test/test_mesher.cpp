@@ -9,6 +9,7 @@
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/io/mesh_json.hpp"
+#include "certmesh/io/svg_input.hpp"
 #include "certmesh/domain/domain_sides.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/pipeline/mesher.hpp"
@@ -204,7 +205,7 @@ TEST_CASE("domain sides: holes, islands in holes, feature curves, stray curves, 
   // the island starts at (9/2, 5), level with the hole's corner (7, 5): the first ray
   // from it runs through that joint and must be replaced
   const domain::CurveNetwork net = domain::build_network(in, 0);
-  const domain::DomainSides ds = domain::classify_domain_sides(net, domain::loop_curves(in));
+  const domain::DomainSides ds = domain::classify_domain_sides(net, in, domain::loop_curves(in));
   REQUIRE(ds.side.size() == net.curves.size());
   using Sides = std::array<bool, 2>;
   auto sides_of_input = [&](std::size_t input) {
@@ -556,4 +557,114 @@ TEST_CASE("--refine: exact 1-to-4 splits keep the curves, the area and never wea
   }
   CHECK(pipeline::refine_uniformly(r.mesh, 2, opt.max_elements).triangles.size() == previous.triangles.size());
   CHECK_THROWS_AS(pipeline::refine_uniformly(r.mesh, 3, 4 * r.mesh.triangles.size()), LimitError);
+}
+
+TEST_CASE("fill rules: overlapping squares, a figure eight and a glyph with an overlapping stem, exact areas") {
+  auto area_with = [](const CurveInput& in, std::optional<FillRule> rule) {
+    pipeline::MeshOptions opt;
+    opt.fill_rule = rule;
+    const auto r = pipeline::mesh_curves(in, opt);
+    return check_mesh(in, r.mesh, opt, true).area;
+  };
+  {  // two CCW squares [0,4]^2 and [2,6]^2: union 28, symmetric difference 24
+    CurveInput in;
+    in.source_name = "two squares";
+    add_polygon(in, {{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+    add_polygon(in, {{2, 2}, {6, 2}, {6, 6}, {2, 6}});
+    CHECK(area_with(in, FillRule::NonZero) == 28);
+    CHECK(area_with(in, FillRule::EvenOdd) == 24);
+    CHECK(area_with(in, std::nullopt) == 24);  // the nesting rule leaves the common part out
+  }
+  {  // a figure eight (a bow tie polygon crossing itself at (2, 2)): lobes of winding +1 and -1
+    CurveInput in;
+    in.source_name = "figure eight";
+    add_polygon(in, {{0, 0}, {4, 4}, {4, 0}, {0, 4}});
+    CHECK(area_with(in, FillRule::NonZero) == 8);
+    CHECK(area_with(in, FillRule::EvenOdd) == 8);
+  }
+  {  // a glyph: a bowl and a stem, both CCW, overlapping in [2,3] x [0,6]: winding 2 there
+    CurveInput in;
+    in.source_name = "glyph";
+    add_polygon(in, {{0, 0}, {3, 0}, {3, 6}, {0, 6}});  // stem: 18
+    add_polygon(in, {{2, 1}, {8, 1}, {8, 5}, {2, 5}});  // bowl: 24, overlap 4
+    CHECK(area_with(in, FillRule::NonZero) == 38);
+    CHECK(area_with(in, FillRule::EvenOdd) == 34);
+    // the same with the groups of a drawing: each contour its own path, nonzero
+    in.groups = {{"stem", FillRule::NonZero, true}, {"bowl", FillRule::NonZero, true}};
+    for (std::size_t c = 4; c < 8; ++c) in.curves[c].group = 1;
+    CHECK(area_with(in, std::nullopt) == 38);
+    in.groups[1].fill_rule = FillRule::EvenOdd;  // each group by its own rule: still a union
+    CHECK(area_with(in, std::nullopt) == 38);
+  }
+  {  // a counter-clockwise square inside a clockwise one: nonzero winding 0 inside (a hole)
+    CurveInput in;
+    in.source_name = "counter";
+    add_polygon(in, {{0, 0}, {8, 0}, {8, 8}, {0, 8}});
+    add_polygon(in, {{2, 2}, {2, 6}, {6, 6}, {6, 2}});  // clockwise
+    CHECK(area_with(in, FillRule::NonZero) == 64 - 16);
+    in.curves.resize(4);
+    add_polygon(in, {{2, 2}, {6, 2}, {6, 6}, {2, 6}});  // counter-clockwise: winding 2 inside
+    CHECK(area_with(in, FillRule::NonZero) == 64);
+    CHECK(area_with(in, FillRule::EvenOdd) == 64 - 16);
+  }
+}
+
+TEST_CASE("fill rules need closed oriented contours; a stroke-only group is a feature curve") {
+  CurveInput in;
+  in.source_name = "network";
+  add_polygon(in, {{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  in.curves.push_back(segment(4, 0, 0, 4, 4));  // a diagonal: a network, no oriented contour
+  pipeline::MeshOptions opt;
+  opt.fill_rule = FillRule::NonZero;
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "do not form closed oriented contours"));
+  // as a stroke-only group the diagonal is a feature curve: two regions, the square's area
+  in.groups = {{"square", FillRule::NonZero, true}, {"diagonal", FillRule::NonZero, false}};
+  in.curves[4].group = 1;
+  const auto r = pipeline::mesh_curves(in, pipeline::MeshOptions{});
+  const CheckReport rep = check_mesh(in, r.mesh, pipeline::MeshOptions{});
+  CHECK(rep.area == 16);
+  CHECK(rep.regions == 2);
+}
+
+TEST_CASE("the nesting rule keeps every input curve in the domain: nested networks and curves in holes") {
+  pipeline::MeshOptions opt;
+  {  // a square with a network nested inside it: the inner square cut by a diagonal. Its two
+     // triangles were holes at depth 2 with the diagonal outside on both sides (refused).
+    CurveInput in;
+    in.source_name = "nested network";
+    add_polygon(in, {{0, 0}, {12, 0}, {12, 12}, {0, 12}});
+    add_polygon(in, {{3, 3}, {9, 3}, {9, 9}, {3, 9}});
+    in.curves.push_back(segment(8, 3, 3, 9, 9));
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(check_mesh(in, r.mesh, opt).area == 144);
+    CHECK(r.stats.curves_outside == 0);
+    CHECK(regions_of(r.mesh) == 3);
+  }
+  {  // a plain hole stays a hole; with a feature curve inside it, the hole face is domain
+    CurveInput in;
+    in.source_name = "hole";
+    add_polygon(in, {{0, 0}, {12, 0}, {12, 12}, {0, 12}});
+    add_polygon(in, {{3, 3}, {9, 3}, {9, 9}, {3, 9}});
+    CHECK(check_mesh(in, pipeline::mesh_curves(in, opt).mesh, opt).area == 144 - 36);
+    in.curves.push_back(segment(8, 4, 4, 5, 5));
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(check_mesh(in, r.mesh, opt).area == 144);
+    opt.hole_points = {Point2(8, 4)};  // unless the user says it is a hole: then the curve is refused
+    CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, opt); }), "lies outside the domain"));
+  }
+}
+
+TEST_CASE("drawings mean what they draw: SVG fill rules, overlapping shapes, invisible frames") {
+  auto meshed_area = [](const std::string& name, std::size_t skipped) {
+    CAPTURE(name);
+    const CurveInput in = io::read_svg(std::string(CERTMESH_TEST_DATA) + "/svg/" + name).curves;
+    pipeline::MeshOptions opt;
+    opt.mu = 10;
+    const auto r = pipeline::mesh_curves(in, opt);
+    CHECK(r.stats.skipped_curves == skipped);
+    return check_mesh(in, r.mesh, opt, true).area;
+  };
+  CHECK(meshed_area("glyph.svg", 0) == 36 + 32);            // nonzero fills the overlap, evenodd not
+  CHECK(meshed_area("overlapping_squares.svg", 0) == 175);  // two shapes: their union
+  CHECK(meshed_area("frame_and_shape.svg", 1) == 1200);     // the spine outside the patch is left out
 }

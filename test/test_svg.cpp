@@ -397,7 +397,11 @@ TEST_CASE("svg: the hand-written leaf drawing (nested translate / scale / rotate
   CHECK(c[2].curve.back() == c[0].curve.front());  // Q ends at the start: Z adds nothing
   // rotate(90, 2.5, 2.5) maps (0,0) to (5,0) and (5,0) to (5,5); then scale(2), translate(45 45).
   CHECK(c[3].curve == BezierCurve({P("55", "45"), P("55", "55")}));
-  CHECK(r.labels[3].find("hole") != std::string::npos);
+  CHECK(r.labels[3].find("inset") != std::string::npos);
+  REQUIRE(r.curves.groups.size() == 2);
+  CHECK(r.curves.groups[0].filled);
+  CHECK_FALSE(r.curves.groups[1].filled);  // stroke only: feature curves
+  CHECK(c[3].group == 1);
   CHECK(io::svg_intersection_report(r).empty());
 }
 

@@ -18,6 +18,7 @@
 #include "certmesh/io/vtk_vtu.hpp"
 #include "certmesh/pipeline/mesher.hpp"
 #include "certmesh/pipeline/uniform_refinement.hpp"
+#include "certmesh/domain/prepare.hpp"
 #include "certmesh/verify/verify_mesh.hpp"
 
 #include <iostream>
@@ -31,15 +32,20 @@ const char* kUsage =
     "usage: certmesh mesh IN.json -o OUT.json|OUT.msh|OUT.vtu [-o ...] [--msh-version 2] [--vtk-bezier] [--mu 5] [--rho 0.5] [--order N]\n"
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
-    "         [--all-faces] [--hole X,Y ...] [--max-edge H] [--refine K] [--check] [--quiet]\n"
+    "         [--all-faces] [--hole X,Y ...] [--fill-rule nonzero|evenodd] [--max-edge H] [--refine K]\n"
+    "         [--check] [--quiet]\n"
     "         [--max-bits B] [--time-limit SECONDS]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
     "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu away from corners sharper\n"
     "than phi. -o - writes the exact JSON to stdout. Exit: 0 done, 2 bad input, 3 limit.\n"
     "IN may be an SVG drawing (IN.svg); --arcs-to-cubics approximates its arcs and circles.\n"
-    "The domain: faces behind an odd number of loops (nesting gives holes); --all-faces meshes\n"
-    "every face inside the loops (inclusions become regions); --hole X,Y makes the face\n"
-    "holding (X, Y) a hole (repeatable).\n"
+    "The domain: curve JSON by nesting (faces behind an odd number of loops; a face stays a\n"
+    "hole only when every curve around it has the domain on its other side); SVG by each\n"
+    "shape's fill-rule (winding numbers, nonzero by default; stroke-only shapes are feature\n"
+    "curves, skipped outside every filled shape). --fill-rule nonzero|evenodd fills every\n"
+    "input by winding numbers (closed oriented contours needed). --all-faces meshes every face\n"
+    "inside the loops (inclusions become regions); --hole X,Y makes the face holding (X, Y) a\n"
+    "hole (repeatable).\n"
     ".vtu files hold Lagrange cells (VTK type 69); --vtk-bezier writes Bezier cells (type 76)\n"
     "with the control points instead (--vtk-lagrange is accepted and changes nothing).\n"
     "--max-edge H: every element's corners at most H apart (certified exactly; without it\n"
@@ -99,6 +105,8 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << "  faces " << s.bounded_faces << " bounded; curve sides outside the domain (no envelope) " << s.exterior_sides
     << (s.both_sides_fallback ? " (fallback: both sides enveloped)" : "") << "; zero angles outside " << s.zero_angles
     << "; curves outside the domain " << s.curves_outside
+    << (s.skipped_curves ? "; stroke-only curves outside the fill, left out " + std::to_string(s.skipped_curves) : "")
+    << (s.kept_faces ? "; even faces kept as domain (they hold curves) " + std::to_string(s.kept_faces) : "")
     << '\n'
     << "  envelopes: " << s.curve_envelopes << " curve, " << s.corner_envelopes << " corner; bisections "
     << e.bisections << ", corner radius halvings " << e.radius_halvings << ", iterations " << e.iterations << '\n'
@@ -175,6 +183,7 @@ void check_fresh_mesh(const Mesh& mesh, const CurveInput& input, const pipeline:
   vo.mu = opt.mu;
   vo.max_edge = opt.max_edge;
   vo.curves = &input;
+  vo.curves_not_required = domain::curves_not_required(input, {opt.order, opt.box, opt.all_faces, opt.hole_points, opt.fill_rule});
   const verify::VerifyReport report = verify::verify_mesh(mesh, vo);
   if (report.pass()) return;
   std::string first = !report.findings.empty() ? "element " + std::to_string(report.findings.front().element) + ": " +

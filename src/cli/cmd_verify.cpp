@@ -23,6 +23,7 @@
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/io/json.hpp"
 #include "certmesh/io/mesh_reader.hpp"
+#include "certmesh/domain/prepare.hpp"
 #include "certmesh/verify/verify_mesh.hpp"
 
 #include <algorithm>
@@ -131,7 +132,9 @@ void print_text(std::ostream& o, const std::string& path, const io::MeshFile& fi
   for (const auto& p : r.edges.problems) o << "    " << p << '\n';
   if (r.curves) {
     o << "  curves: " << r.curves->exact << " curve edges exactly on their input curve, " << r.curves->mismatched
-      << " not; " << r.curves->uncovered_curves << " curves not fully covered\n";
+      << " not; " << r.curves->uncovered_curves << " curves not fully covered"
+      << (r.curves->not_required ? "; " + std::to_string(r.curves->not_required) + " curves left out by the fill (not asked)" : "")
+      << "\n";
     for (const auto& p : r.curves->problems) o << "    " << p << '\n';
   }
   const std::size_t shown = std::min<std::size_t>(r.findings.size(), 20);
@@ -164,6 +167,7 @@ int run(const std::vector<std::string>& argv) {
         throw InputError(path + ": --curves needs curve_edges, which only certmesh JSON meshes carry");
       curves = read_input_domain(*c, args.flag("--arcs-to-cubics")).curves;
       opt.curves = &*curves;
+      opt.curves_not_required = domain::curves_not_required(*curves, {});  // as `mesh` leaves them out
     }
     const verify::VerifyReport report = verify::verify_mesh(file.mesh, opt);
     if (json) print_json(std::cout, path, file, opt, report);

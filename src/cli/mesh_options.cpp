@@ -8,7 +8,8 @@ namespace certmesh::cli {
 const std::set<std::string>& mesh_value_options() {
   static const std::set<std::string> names{"--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer",
                                            "--tan-phi-linear", "--lambda", "--max-elements", "--max-bisections",
-                                           "--hole", "--max-edge", "--max-bits", "--refine", "--time-limit"};
+                                           "--hole", "--max-edge", "--max-bits", "--refine", "--time-limit",
+                                           "--fill-rule"};
   return names;
 }
 
@@ -35,6 +36,11 @@ pipeline::MeshOptions parse_mesh_options(const Args& args) {
             : args.flag("--no-box") ? pipeline::BoxMode::Refuse
                                     : pipeline::BoxMode::Auto;
   opt.all_faces = args.flag("--all-faces");
+  if (auto r = args.value("--fill-rule")) {
+    if (*r == "nonzero") opt.fill_rule = FillRule::NonZero;
+    else if (*r == "evenodd") opt.fill_rule = FillRule::EvenOdd;
+    else throw UsageError("--fill-rule is nonzero or evenodd, got '" + *r + "'");
+  }
   for (const std::string& h : args.all("--hole")) {
     const std::size_t comma = h.find(',');
     if (comma == std::string::npos) throw UsageError("--hole needs X,Y, got '" + h + "'");

@@ -3,7 +3,8 @@
 //
 //   value options  --mu --rho --order --tan-phi --tan-phi-outer --tan-phi-linear --lambda
 //                  --max-elements --max-bisections --max-bits --max-edge --hole X,Y
-//                  (repeatable); --refine and --time-limit (read by each command, handed on)
+//                  (repeatable), --fill-rule nonzero|evenodd; --refine and --time-limit (read by
+//                  each command, handed on)
 //   flags          --box --no-box --all-faces
 //
 // Only the parameters of pipeline::MeshOptions (paper Sec. 5.1) are here; the outputs and

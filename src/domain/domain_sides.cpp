@@ -1,6 +1,8 @@
 // Domain sides of the curves from the faces of their arrangement (domain/domain_sides.hpp).
 #include "certmesh/domain/domain_sides.hpp"
 
+#include "face_arrangement.hpp"
+
 #include "certmesh/bezier/control_hull.hpp"
 #include "certmesh/bezier/curve_ray.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
@@ -20,205 +22,110 @@ namespace {
 
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
-struct Cycle {
-  std::vector<std::size_t> darts;  // dart d: curve d / 2, forward iff d is even
-  Rational area;                   // signed, CCW positive
-  BoundingBox box;
-  std::size_t component = 0;
+// One curve's share of the winding numbers: crossing it from its Right to its Left side
+// raises the winding number of `group` by `sign` (a CCW contour has its inside on the Left).
+struct Contribution {
+  std::size_t group;
+  int sign;
 };
 
-class FaceFinder {
- public:
-  explicit FaceFinder(const CurveNetwork& net) : net_(net) {}
-
-  // Faces and their domain flags; then side[c] for every curve of the network.
-  DomainSides run(const FaceRules& rules) {
-    trace_cycles();
-    find_components();
-    face_ = faces_of_cycles();
-    domain_ = face_depths_odd();
-    if (rules.all_faces)
-      for (std::size_t f = 1; f < domain_.size(); ++f) domain_[f] = true;
-    for (const Point2& h : rules.hole_points) {
-      const std::string where = "hole point (" + to_decimal(h.x, 8) + ", " + to_decimal(h.y, 8) + ")";
-      ErrorSite site = item_site("--hole", rules.source);
-      site.point = std::array<Rational, 2>{h.x, h.y};
-      for (std::size_t c = 0; c < net_.curves.size(); ++c)
-        if (point_on_curve(h, net_.curves[c].curve))
-          throw InputError(rules.source + ": " + where + " lies on " + net_.describe(c), site);
-      const std::size_t f = face_at(h).first;
-      if (f == 0) throw InputError(rules.source + ": " + where + " lies outside every loop", site);
-      domain_[f] = false;
-    }
-    DomainSides out;
-    out.side.resize(net_.curves.size());
-    for (std::size_t c = 0; c < net_.curves.size(); ++c)
-      for (int s = 0; s < 2; ++s)
-        out.side[c][static_cast<std::size_t>(s)] = domain_[face_[cycle_of_[2 * c + static_cast<std::size_t>(s)]]];
-    out.bounded_faces = bounded_count_;
-    return out;
+// Nesting depth of every face: fewest loop curves crossed from the unbounded face (BFS).
+std::vector<long> nesting_depths(const FaceArrangement& arr, const CurveNetwork& loops) {
+  std::vector<std::vector<std::size_t>> adj(arr.face_count());
+  for (std::size_t c = 0; c < loops.curves.size(); ++c) {
+    const std::size_t a = arr.face_beside(c, 0), b = arr.face_beside(c, 1);
+    if (a == b) continue;
+    adj[a].push_back(b);
+    adj[b].push_back(a);
   }
-
-  // The face (0: unbounded) holding a point on no curve: the innermost bounded cycle that
-  // contains it (cycles are nested or apart), and whether that face is domain.
-  std::pair<std::size_t, bool> face_at(const Point2& p) const {
-    std::optional<std::size_t> best;
-    for (std::size_t i = 0; i < cycles_.size(); ++i) {
-      const Cycle& cy = cycles_[i];
-      if (cy.area <= 0 || !in_box(p, cy.box)) continue;
-      if (best && cycles_[*best].area <= cy.area) continue;
-      if (inside(p, cy)) best = i;
-    }
-    const std::size_t f = best ? face_[*best] : 0;
-    return {f, domain_[f]};
-  }
-
- private:
-  const CurveNetwork& net_;
-  std::vector<Cycle> cycles_;
-  std::vector<std::size_t> cycle_of_;        // per dart
-  std::vector<std::size_t> outer_of_;        // per component: its outer cycle
-  std::size_t bounded_count_ = 0;
-  std::vector<std::size_t> face_;            // per cycle
-  std::vector<bool> domain_;                 // per face
-
-  std::size_t end_position(std::size_t joint, std::size_t curve, bool at_start) const {
-    const Joint& j = net_.joints[joint];
-    for (std::size_t k = 0; k < j.ends.size(); ++k)
-      if (j.ends[k].curve == curve && j.ends[k].at_start == at_start) return k;
-    throw std::logic_error("curve end missing at its joint");
-  }
-
-  // The dart that continues the boundary of the face on the Left of dart d.
-  std::size_t next_dart(std::size_t d) const {
-    const std::size_t c = d / 2;
-    const bool forward = d % 2 == 0;
-    const std::size_t ji = forward ? net_.end_joint[c] : net_.start_joint[c];
-    const Joint& j = net_.joints[ji];
-    const std::size_t k = end_position(ji, c, !forward);
-    const CurveEnd& e = j.ends[(k + j.ends.size() - 1) % j.ends.size()];
-    return 2 * e.curve + (e.at_start ? 0 : 1);
-  }
-
-  void trace_cycles() {
-    const std::size_t darts = 2 * net_.curves.size();
-    cycle_of_.assign(darts, kNone);
-    for (std::size_t d0 = 0; d0 < darts; ++d0) {
-      if (cycle_of_[d0] != kNone) continue;
-      Cycle cy;
-      std::vector<Point2> poles;
-      for (std::size_t d = d0; cycle_of_[d] == kNone; d = next_dart(d)) {
-        cycle_of_[d] = cycles_.size();
-        cy.darts.push_back(d);
-        const BezierCurve& c = net_.curves[d / 2].curve;
-        cy.area += d % 2 == 0 ? x_dy_integral(c) : -x_dy_integral(c);
-        poles.insert(poles.end(), c.poles.begin(), c.poles.end());
+  std::vector<long> depth(adj.size(), -1);
+  std::deque<std::size_t> q{0};
+  depth[0] = 0;
+  while (!q.empty()) {
+    const std::size_t f = q.front();
+    q.pop_front();
+    for (std::size_t g : adj[f])
+      if (depth[g] < 0) {
+        depth[g] = depth[f] + 1;
+        q.push_back(g);
       }
-      cy.box = bounding_box(poles);
-      cycles_.push_back(std::move(cy));
-    }
   }
+  return depth;
+}
 
-  void find_components() {
-    std::vector<std::size_t> parent(net_.joints.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](std::size_t x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    for (std::size_t c = 0; c < net_.curves.size(); ++c) parent[find(net_.start_joint[c])] = find(net_.end_joint[c]);
-    std::vector<std::size_t> id(net_.joints.size(), kNone);
-    std::size_t count = 0;
-    for (Cycle& cy : cycles_) {
-      const std::size_t root = find(net_.start_joint[cy.darts.front() / 2]);
-      if (id[root] == kNone) id[root] = count++;
-      cy.component = id[root];
-    }
-    outer_of_.assign(count, kNone);
-    for (std::size_t i = 0; i < cycles_.size(); ++i) {
-      if (cycles_[i].area > 0) {
-        ++bounded_count_;
-        continue;
+// The nesting rule (curve JSON by default): odd depths are domain; an even face stays a
+// hole only if every loop curve around it has the domain on its other side and no feature
+// curve lies in it, so that no input curve ends up with the exterior on both sides.
+std::vector<bool> nesting_rule(const FaceArrangement& arr, const CurveNetwork& loops, const std::vector<bool>& holds_curves,
+                               std::size_t& kept) {
+  const std::vector<long> depth = nesting_depths(arr, loops);
+  std::vector<bool> odd(depth.size()), domain(depth.size());
+  for (std::size_t f = 0; f < depth.size(); ++f) domain[f] = odd[f] = depth[f] % 2 == 1;
+  auto keep = [&](std::size_t f) {
+    if (f == 0 || domain[f]) return;
+    domain[f] = true;
+    ++kept;
+  };
+  for (std::size_t f = 1; f < depth.size(); ++f)
+    if (holds_curves[f]) keep(f);
+  for (std::size_t c = 0; c < loops.curves.size(); ++c) {
+    const std::size_t a = arr.face_beside(c, 0), b = arr.face_beside(c, 1);
+    if (odd[a] || odd[b]) continue;
+    keep(a);
+    keep(b);
+  }
+  return domain;
+}
+
+using Windings = std::map<std::size_t, long>;  // group -> winding number, zeros left out
+
+Windings crossed(Windings w, const std::vector<Contribution>& along, int direction) {
+  for (const Contribution& k : along) {
+    long& v = w[k.group];
+    v += direction * k.sign;
+    if (v == 0) w.erase(k.group);
+  }
+  return w;
+}
+
+// Winding numbers of every face per group (BFS from the unbounded face, where all are 0),
+// InputError when they are not defined (a group's curves are not closed oriented contours:
+// two ways round give two numbers).
+std::vector<Windings> face_windings(const FaceArrangement& arr, const CurveNetwork& loops,
+                                    const std::vector<std::vector<Contribution>>& contributions,
+                                    const std::vector<ContourGroup>& groups, const std::string& source) {
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> adj(arr.face_count());  // (face, curve)
+  for (std::size_t c = 0; c < loops.curves.size(); ++c) {
+    adj[arr.face_beside(c, 1)].push_back({arr.face_beside(c, 0), c});
+    adj[arr.face_beside(c, 0)].push_back({arr.face_beside(c, 1), c});
+  }
+  std::vector<std::optional<Windings>> w(arr.face_count());
+  w[0] = Windings{};
+  std::deque<std::size_t> q{0};
+  while (!q.empty()) {
+    const std::size_t f = q.front();
+    q.pop_front();
+    for (const auto& [g, c] : adj[f]) {
+      const int direction = arr.face_beside(c, 1) == f ? 1 : -1;  // Right to Left raises
+      Windings there = crossed(*w[f], contributions[c], direction);
+      if (!w[g]) {
+        w[g] = std::move(there);
+        q.push_back(g);
+      } else if (*w[g] != there && g != f) {
+        const std::size_t group = contributions[c].empty() ? 0 : contributions[c].front().group;
+        throw InputError(source + ": the curves of " + (group < groups.size() ? groups[group].name : "the input") +
+                             " do not form closed oriented contours (around " + loops.describe(c) +
+                             " the winding number has two values), so its fill rule does not define a domain",
+                         loops.site(source, {c}));
       }
-      if (outer_of_[cycles_[i].component] != kNone)
-        throw std::logic_error("two outer boundaries in one component of the curve network");
-      outer_of_[cycles_[i].component] = i;
     }
   }
+  std::vector<Windings> out;
+  for (auto& x : w) out.push_back(x ? std::move(*x) : Windings{});
+  return out;
+}
 
-  // Whether p lies inside the closed chain of curves of a cycle, by the parity of the
-  // crossings of a ray; rays that are degenerate for some curve are replaced by the next
-  // direction of a fixed sequence (only finitely many directions from p are degenerate).
-  bool inside(const Point2& p, const Cycle& cy) const {
-    for (long i = 0; i < 4096; ++i) {
-      const Point2 dir(Rational(1), Rational(i % 2 == 0 ? i / 2 : -(i + 1) / 2));
-      std::size_t crossings = 0;
-      bool degenerate = false;
-      for (std::size_t d : cy.darts) {
-        const auto n = ray_crossings(p, dir, net_.curves[d / 2].curve);
-        if (!n) {
-          degenerate = true;
-          break;
-        }
-        crossings += static_cast<std::size_t>(*n);
-      }
-      if (!degenerate) return crossings % 2 == 1;
-    }
-    throw std::logic_error("no ray from a joint avoids the joints and tangents of a curve loop");
-  }
-
-  static bool in_box(const Point2& p, const BoundingBox& b) {
-    return b.lo.x <= p.x && p.x <= b.hi.x && b.lo.y <= p.y && p.y <= b.hi.y;
-  }
-
-  // Face index per cycle: 0 the unbounded face, then one per bounded cycle.
-  std::vector<std::size_t> faces_of_cycles() const {
-    std::vector<std::size_t> face(cycles_.size(), 0);
-    std::size_t next = 1;
-    for (std::size_t i = 0; i < cycles_.size(); ++i)
-      if (cycles_[i].area > 0) face[i] = next++;
-    for (std::size_t comp = 0; comp < outer_of_.size(); ++comp) {
-      const std::size_t outer = outer_of_[comp];
-      const Point2& p = net_.curves[cycles_[outer].darts.front() / 2].curve.front();
-      std::optional<std::size_t> best;
-      for (std::size_t i = 0; i < cycles_.size(); ++i) {
-        const Cycle& cy = cycles_[i];
-        if (cy.area <= 0 || cy.component == comp || !in_box(p, cy.box)) continue;
-        if (best && cycles_[*best].area <= cy.area) continue;
-        if (inside(p, cy)) best = i;
-      }
-      face[outer] = best ? face[*best] : 0;
-    }
-    return face;
-  }
-
-  // Depth = fewest curves crossed from the unbounded face (BFS over faces); odd depths are
-  // the domain. Faces are indexed as in faces_of_cycles.
-  std::vector<bool> face_depths_odd() const {
-    std::vector<std::vector<std::size_t>> adj(bounded_count_ + 1);
-    for (std::size_t c = 0; c < net_.curves.size(); ++c) {
-      const std::size_t a = face_[cycle_of_[2 * c]], b = face_[cycle_of_[2 * c + 1]];
-      if (a == b) continue;
-      adj[a].push_back(b);
-      adj[b].push_back(a);
-    }
-    std::vector<long> depth(adj.size(), -1);
-    std::deque<std::size_t> q{0};
-    depth[0] = 0;
-    while (!q.empty()) {
-      const std::size_t f = q.front();
-      q.pop_front();
-      for (std::size_t g : adj[f])
-        if (depth[g] < 0) {
-          depth[g] = depth[f] + 1;
-          q.push_back(g);
-        }
-    }
-    std::vector<bool> odd(depth.size());
-    for (std::size_t f = 0; f < depth.size(); ++f) odd[f] = depth[f] % 2 == 1;
-    return odd;
-  }
-};
+bool fills(FillRule rule, long winding) { return rule == FillRule::NonZero ? winding != 0 : winding % 2 != 0; }
 
 }  // namespace
 
@@ -292,34 +199,135 @@ std::vector<bool> loop_curves(const CurveInput& input) {
   return on_cycle;
 }
 
-DomainSides classify_domain_sides(const CurveNetwork& net, const std::vector<bool>& loop_input,
-                                  const FaceRules& rules) {
-  CurveNetwork loops;
-  loops.order = net.order;
-  std::vector<std::size_t> in_loops(net.curves.size(), kNone);
-  for (std::size_t c = 0; c < net.curves.size(); ++c) {
-    const NetworkCurve& nc = net.curves[c];
-    if (nc.is_virtual || !loop_input.at(nc.input_index)) continue;
-    in_loops[c] = loops.curves.size();
-    loops.curves.push_back(nc);
+namespace {
+
+// Whether the input fills by winding numbers: it has contour groups, or a fill rule is asked.
+bool by_winding(const CurveInput& input, const FaceRules& rules) { return !input.groups.empty() || rules.fill_rule; }
+
+bool group_filled(const CurveInput& input, std::size_t input_curve) {
+  if (input.groups.empty()) return true;
+  const std::size_t g = input.curves[input_curve].group;
+  return g < input.groups.size() && input.groups[g].filled;
+}
+
+// The group contributions of a loop-network curve: its own input curve and its aliases
+// (coinciding input curves, domain/network.hpp), each by its direction along the curve.
+std::vector<Contribution> contributions_of(const NetworkCurve& nc, const CurveInput& input) {
+  std::vector<Contribution> out;
+  auto add = [&](std::size_t input_curve, bool forward) {
+    if (!group_filled(input, input_curve)) return;
+    out.push_back({input.groups.empty() ? 0 : input.curves[input_curve].group, forward ? 1 : -1});
+  };
+  add(nc.input_index, nc.input_t0 < nc.input_t1);
+  for (const CurveAlias& al : nc.aliases) add(al.input_index, al.input_t_start < al.input_t_end);
+  return out;
+}
+
+// Domain faces by the groups' fill rules: inside some filled group.
+std::vector<bool> winding_rule(const FaceArrangement& arr, const CurveNetwork& loops,
+                               const std::vector<std::vector<Contribution>>& contributions, const CurveInput& input,
+                               const FaceRules& rules) {
+  const std::vector<Windings> w = face_windings(arr, loops, contributions, input.groups, rules.source);
+  std::vector<bool> domain(arr.face_count(), false);
+  for (std::size_t f = 1; f < w.size(); ++f)
+    for (const auto& [group, winding] : w[f]) {
+      const FillRule rule = rules.fill_rule ? *rules.fill_rule
+                            : group < input.groups.size() ? input.groups[group].fill_rule
+                                                          : FillRule::EvenOdd;
+      if (fills(rule, winding)) domain[f] = true;
+    }
+  return domain;
+}
+
+// --hole points make their faces holes (InputError on a curve or outside every loop).
+void apply_hole_points(std::vector<bool>& domain, const FaceArrangement& arr, const CurveNetwork& loops,
+                       const FaceRules& rules) {
+  for (const Point2& h : rules.hole_points) {
+    const std::string where = "hole point (" + to_decimal(h.x, 8) + ", " + to_decimal(h.y, 8) + ")";
+    ErrorSite site = item_site("--hole", rules.source);
+    site.point = std::array<Rational, 2>{h.x, h.y};
+    for (std::size_t c = 0; c < loops.curves.size(); ++c)
+      if (point_on_curve(h, loops.curves[c].curve))
+        throw InputError(rules.source + ": " + where + " lies on " + loops.describe(c), site);
+    const std::size_t f = arr.face_at(h);
+    if (f == 0) throw InputError(rules.source + ": " + where + " lies outside every loop", site);
+    domain[f] = false;
   }
-  loops.rebuild_joints();
-  FaceFinder faces(loops);
-  const DomainSides of_loops = faces.run(rules);
+}
+
+}  // namespace
+
+namespace {
+
+// The faces of the loop curves of a network and which of them are domain.
+struct FaceClassification {
+  CurveNetwork loops;
+  std::vector<std::size_t> in_loops;  // per network curve: its index in loops, or kNone
+  std::vector<std::size_t> feature_face;  // per network curve that is a feature curve
+  std::optional<FaceArrangement> arr;
+  std::vector<bool> domain;  // per face
+  std::size_t kept_faces = 0;
+
+  FaceClassification(const CurveNetwork& net, const CurveInput& input, const std::vector<bool>& loop_input,
+                     const FaceRules& rules) {
+    const bool winding = by_winding(input, rules);
+    loops.order = net.order;
+    in_loops.assign(net.curves.size(), kNone);
+    std::vector<std::vector<Contribution>> contributions;
+    for (std::size_t c = 0; c < net.curves.size(); ++c) {
+      const NetworkCurve& nc = net.curves[c];
+      if (nc.is_virtual || !loop_input.at(nc.input_index)) continue;
+      if (winding && contributions_of(nc, input).empty()) continue;  // stroke only: a feature curve
+      in_loops[c] = loops.curves.size();
+      loops.curves.push_back(nc);
+      contributions.push_back(contributions_of(nc, input));
+    }
+    loops.rebuild_joints();
+    arr.emplace(loops);
+    // feature curves touch loop curves at most at their ends: their middles lie in faces
+    feature_face.assign(net.curves.size(), kNone);
+    std::vector<bool> holds_curves(arr->face_count(), false);
+    for (std::size_t c = 0; c < net.curves.size(); ++c)
+      if (in_loops[c] == kNone && !net.curves[c].is_virtual) {
+        feature_face[c] = arr->face_at(evaluate(net.curves[c].curve, Rational(1, 2)));
+        holds_curves[feature_face[c]] = true;
+      }
+    domain = winding ? winding_rule(*arr, loops, contributions, input, rules)
+                     : nesting_rule(*arr, loops, holds_curves, kept_faces);
+    if (rules.all_faces)
+      for (std::size_t f = 1; f < domain.size(); ++f) domain[f] = true;
+    apply_hole_points(domain, *arr, loops, rules);
+  }
+};
+
+}  // namespace
+
+DomainSides classify_domain_sides(const CurveNetwork& net, const CurveInput& input, const std::vector<bool>& loop_input,
+                                  const FaceRules& rules) {
+  const FaceClassification fc(net, input, loop_input, rules);
   DomainSides out;
-  out.bounded_faces = of_loops.bounded_faces;
+  out.kept_faces = fc.kept_faces;
+  out.bounded_faces = fc.arr->bounded_faces();
   out.side.resize(net.curves.size());
   for (std::size_t c = 0; c < net.curves.size(); ++c) {
-    if (in_loops[c] != kNone) {
-      out.side[c] = of_loops.side[in_loops[c]];
+    if (fc.in_loops[c] != kNone) {
+      out.side[c] = {fc.domain[fc.arr->face_beside(fc.in_loops[c], 0)], fc.domain[fc.arr->face_beside(fc.in_loops[c], 1)]};
+    } else if (fc.feature_face[c] != kNone) {
+      out.side[c] = {fc.domain[fc.feature_face[c]], fc.domain[fc.feature_face[c]]};
+      out.unenclosed += fc.feature_face[c] == 0;
     } else {
-      // a feature curve touches loop curves at most at its ends: its middle lies in a face
-      const auto [face, domain] = faces.face_at(evaluate(net.curves[c].curve, Rational(1, 2)));
-      out.side[c] = {domain, domain};
-      out.unenclosed += face == 0;
+      out.side[c] = {true, true};  // a virtual curve (none exist before step 1)
     }
     out.exterior_sides += !out.side[c][0] + !out.side[c][1];
   }
+  return out;
+}
+
+std::vector<bool> points_in_domain(const CurveNetwork& net, const CurveInput& input, const std::vector<bool>& loop_input,
+                                   const FaceRules& rules, const std::vector<Point2>& points) {
+  const FaceClassification fc(net, input, loop_input, rules);
+  std::vector<bool> out;
+  for (const Point2& p : points) out.push_back(fc.domain[fc.arr->face_at(p)]);
   return out;
 }
 

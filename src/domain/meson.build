@@ -3,6 +3,7 @@ domain_sources = files(
   'network.cpp',
   'split_crossings.cpp',
   'validate.cpp',
+  'face_arrangement.cpp',
   'domain_sides.cpp',
   'prepare.cpp',
 )

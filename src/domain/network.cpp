@@ -137,13 +137,14 @@ ErrorSite curve_site(const CurveInput& input, std::size_t i) {
 
 }  // namespace
 
-CurveNetwork build_network(const CurveInput& input, int order) {
+CurveNetwork build_network(const CurveInput& input, int order, const std::vector<bool>* skip) {
   CurveNetwork net;
   int max_degree = 1;
   for (const InputCurve& c : input.curves) max_degree = std::max(max_degree, c.curve.degree());
   net.order = order == 0 ? max_degree : order;
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     const InputCurve& in = input.curves[i];
+    if (skip && (*skip)[i]) continue;
     const std::string name = "curve " + std::to_string(i) + " (curve_id " + std::to_string(in.id) + ")";
     if (in.curve.poles.size() < 2 || is_constant(in.curve))
       throw InputError(input.source_name + ": " + name + " has zero length (all poles equal)", curve_site(input, i));

@@ -1,11 +1,13 @@
 // The input preparation of Sec. 3.1 (domain/prepare.hpp).
 #include "certmesh/domain/prepare.hpp"
 
+#include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/domain/split_crossings.hpp"
 #include "certmesh/exact/error.hpp"
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 namespace certmesh::domain {
 
@@ -27,7 +29,8 @@ bool decide_sides(PreparedDomain& d, const CurveInput& input, const DomainOption
   d.box_mode = options.box == BoxMode::Force || !loops;
   bool for_unenclosed = false;
   if (!d.box_mode) {
-    d.sides = classify_domain_sides(d.net, loop_input, FaceRules{options.all_faces, options.hole_points, input.source_name});
+    d.sides = classify_domain_sides(d.net, input, loop_input,
+                                    FaceRules{options.all_faces, options.hole_points, input.source_name, options.fill_rule});
     if (d.sides.unenclosed > 0 && options.box == BoxMode::Auto) {
       // "curves not enclosed by any loop get a padded bounding box"
       tell(progress, std::to_string(d.sides.unenclosed) + " curve pieces are enclosed by no loop");
@@ -44,7 +47,9 @@ bool decide_sides(PreparedDomain& d, const CurveInput& input, const DomainOption
 }
 
 // A curve with the exterior on both sides (in a hole, or outside with --no-box) would
-// silently vanish from the mesh: refuse it, naming the input curves (whole or partly).
+// silently vanish from the mesh: under the nesting rule refuse it, naming the input curves
+// (whole or partly). Filled by winding numbers (a drawing), such pieces are what the
+// drawing means: a piece between two unfilled areas bounds nothing and is left out.
 void refuse_curves_outside(PreparedDomain& d, const CurveInput& input, const DomainOptions& options) {
   std::map<std::size_t, std::pair<std::size_t, std::size_t>> pieces_outside;  // input -> (outside, all)
   for (std::size_t c = 0; c < d.sides.side.size(); ++c) {
@@ -52,6 +57,14 @@ void refuse_curves_outside(PreparedDomain& d, const CurveInput& input, const Dom
     ++all;
     if (!d.sides.side[c][0] && !d.sides.side[c][1]) ++out, ++d.curves_outside;
   }
+  std::set<std::size_t> partly;  // with the aliases: coinciding input curves left out too
+  for (std::size_t c = 0; c < d.sides.side.size(); ++c)
+    if (!d.sides.side[c][0] && !d.sides.side[c][1]) {
+      partly.insert(d.net.curves[c].input_index);
+      for (const CurveAlias& al : d.net.curves[c].aliases) partly.insert(al.input_index);
+    }
+  d.partly_outside.assign(partly.begin(), partly.end());
+  if (!input.groups.empty() || options.fill_rule) return;
   std::string outside;
   std::size_t named = 0;
   ErrorSite site = file_site(input.source_name);
@@ -77,7 +90,13 @@ PreparedDomain prepare_domain(const CurveInput& input, const DomainOptions& opti
                               const std::function<void(const std::string&)>& progress) {
   if (input.curves.empty()) throw InputError(input.source_name + ": no curves", file_site(input.source_name));
   PreparedDomain d;
-  d.net = build_network(input, options.order);
+  const std::vector<bool> skip = strokes_outside_fill(input, options);
+  for (std::size_t i = 0; i < skip.size(); ++i)
+    if (skip[i]) d.skipped_curves.push_back(i);
+  if (!d.skipped_curves.empty())
+    tell(progress, std::to_string(d.skipped_curves.size()) + " stroke-only curves outside every filled shape left out");
+  d.net = build_network(input, options.order, &skip);
+  if (d.net.curves.empty()) throw InputError(input.source_name + ": no curves left to mesh", file_site(input.source_name));
   d.split_points = split_straight_crossings(d.net);
   d.merged_duplicates = merge_duplicate_curves(d.net);
   d.zero_angles = validate_network(d.net, input.source_name);
@@ -94,6 +113,44 @@ PreparedDomain prepare_domain(const CurveInput& input, const DomainOptions& opti
   }
   refuse_curves_outside(d, input, options);
   return d;
+}
+
+std::vector<bool> curves_not_required(const CurveInput& input, const DomainOptions& options) {
+  std::vector<bool> out(input.curves.size(), false);
+  try {
+    const PreparedDomain d = prepare_domain(input, options);
+    for (std::size_t i : d.skipped_curves) out[i] = true;
+    for (std::size_t i : d.partly_outside) out[i] = true;
+  } catch (const InputError&) {
+    // an input the mesher refuses: every curve's cover is asked, as for any mesh
+  }
+  return out;
+}
+
+std::vector<bool> strokes_outside_fill(const CurveInput& input, const DomainOptions& options) {
+  std::vector<bool> outside(input.curves.size(), false);
+  if (input.groups.empty()) return outside;
+  CurveInput filled;
+  filled.source_name = input.source_name;
+  filled.groups = input.groups;
+  std::vector<std::size_t> strokes;
+  for (std::size_t i = 0; i < input.curves.size(); ++i) {
+    const std::size_t g = input.curves[i].group;
+    if (g < input.groups.size() && input.groups[g].filled) filled.curves.push_back(input.curves[i]);
+    else strokes.push_back(i);
+  }
+  if (filled.curves.empty() || strokes.empty()) return outside;
+  CurveNetwork net = build_network(filled, options.order);
+  split_straight_crossings(net);
+  merge_duplicate_curves(net);
+  validate_network(net, input.source_name);
+  std::vector<Point2> middles;
+  for (std::size_t i : strokes) middles.push_back(evaluate(input.curves[i].curve, Rational(1, 2)));
+  const std::vector<bool> inside = points_in_domain(
+      net, filled, loop_curves(filled),
+      FaceRules{options.all_faces, options.hole_points, input.source_name, options.fill_rule}, middles);
+  for (std::size_t k = 0; k < strokes.size(); ++k) outside[strokes[k]] = !inside[k];
+  return outside;
 }
 
 DomainSides both_sides_except_zero_sectors(const PreparedDomain& d) {

@@ -86,6 +86,8 @@ void record_preparation(MeshStats& st, const CurveInput& input, const domain::Pr
   st.bounded_faces = d.sides.bounded_faces;
   st.curves_outside = d.curves_outside;
   st.exterior_sides = d.sides.exterior_sides;
+  st.skipped_curves = d.skipped_curves.size();
+  st.kept_faces = d.sides.kept_faces;
 }
 
 MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& options, RunObserver& obs) {
@@ -94,7 +96,7 @@ MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& o
   {
     auto timer = obs.time(&StepTimes::validate);
     prepared = domain::prepare_domain(
-        input, domain::DomainOptions{options.order, options.box, options.all_faces, options.hole_points},
+        input, domain::DomainOptions{options.order, options.box, options.all_faces, options.hole_points, options.fill_rule},
         [&obs](const std::string& s) { obs.progress(s); });
   }
   MeshResult result;

@@ -49,7 +49,7 @@ std::string unfit(const CurveEdge& ce, const Mesh& mesh, const CurveInput& input
 
 }  // namespace
 
-CurveConformity check_curve_edges(const Mesh& mesh, const CurveInput& input) {
+CurveConformity check_curve_edges(const Mesh& mesh, const CurveInput& input, const std::vector<bool>& not_required) {
   CurveConformity r;
   auto note = [&](const std::string& s) {
     if (r.problems.size() < 20) r.problems.push_back(s);
@@ -93,6 +93,10 @@ CurveConformity check_curve_edges(const Mesh& mesh, const CurveInput& input) {
   for (std::size_t c = 0; c < both.size(); ++c) {
     const Rational reach = cover_of(both[c]).reach;
     if (reach == 1) continue;
+    if (c < not_required.size() && not_required[c]) {
+      ++r.not_required;
+      continue;
+    }
     ++r.uncovered_curves;
     note("curve " + std::to_string(c) + " (curve_id " + std::to_string(input.curves[c].id) +
          ") is covered by curve_edges only on [0, " + to_fraction_string(reach) + "]");

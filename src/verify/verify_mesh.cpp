@@ -94,7 +94,7 @@ VerifyReport verify_mesh(const Mesh& mesh, const VerifyOptions& options) {
     r.elements.push_back(std::move(e));
   }
   r.edges = check_shared_edges(mesh);
-  if (options.curves) r.curves = check_curve_edges(mesh, *options.curves);
+  if (options.curves) r.curves = check_curve_edges(mesh, *options.curves, options.curves_not_required);
   return r;
 }
 

@@ -90,6 +90,8 @@ struct CurveNetwork {
 // Elevates to `order` (0: max degree; smaller than a curve's degree is an InputError),
 // splits closed curves, builds joints. Throws InputError naming the curve for constant
 // curves.
-CurveNetwork build_network(const CurveInput& input, int order);
+// `skip` (may be null): input curves left out of the network (stroke-only curves outside
+// every filled shape, prepare.hpp); their indices stay those of the input.
+CurveNetwork build_network(const CurveInput& input, int order, const std::vector<bool>* skip = nullptr);
 
 }  // namespace certmesh::domain

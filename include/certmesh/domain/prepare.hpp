@@ -20,6 +20,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,7 @@ struct DomainOptions {
   // regions); a hole point makes the face holding it a hole.
   bool all_faces = false;
   std::vector<Point2> hole_points;
+  std::optional<FillRule> fill_rule;  // domain by winding numbers (domain_sides.hpp)
 };
 
 struct PreparedDomain {
@@ -49,6 +51,10 @@ struct PreparedDomain {
   std::size_t split_points = 0;      // where straight input segments crossed
   std::size_t merged_duplicates = 0;  // network curves identical to another one
   std::size_t curves_outside = 0;    // network curves with the exterior on both sides
+  std::vector<std::size_t> skipped_curves;  // stroke-only input curves outside every filled shape
+  // input curves with some piece between two non-domain faces: a piece that bounds nothing
+  // of a drawing (left out, filled by winding numbers), else refused before this is read
+  std::vector<std::size_t> partly_outside;
 
   // Topology first (sides per curve, zero angles at real sectors), then the geometry that
   // the steps rely on: the network's own is_valid() and no zero angle inside the domain.
@@ -60,6 +66,17 @@ struct PreparedDomain {
 // refusals above. `progress` (may be empty) receives one line per decision worth telling.
 PreparedDomain prepare_domain(const CurveInput& input, const DomainOptions& options,
                               const std::function<void(const std::string&)>& progress = {});
+
+// Input curves of stroke-only contour groups (CurveInput::groups) whose middle lies outside
+// the domain of the filled groups: a drawing's frames and axis lines around the filled
+// shapes, which are not part of the region (prepare_domain leaves them out, and says so).
+// All false without groups or without a filled group.
+std::vector<bool> strokes_outside_fill(const CurveInput& input, const DomainOptions& options);
+
+// Per input curve: whether a mesh of it need not cover it all (skipped or partly outside,
+// as prepare_domain decides with these options): what `certmesh verify --curves` does not
+// ask. All false for an input prepare_domain refuses.
+std::vector<bool> curves_not_required(const CurveInput& input, const DomainOptions& options);
 
 // Every side of every curve is domain, except the two sides facing a zero-angle sector
 // outside the domain: the envelopes of the fallback of Sec. 5.2 (pipeline/mesher.cpp) when

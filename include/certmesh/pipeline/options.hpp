@@ -48,6 +48,9 @@ struct MeshOptions {
   // (inclusions become regions); a hole point makes the face holding it a hole.
   bool all_faces = false;
   std::vector<Point2> hole_points;
+  // Fill by winding numbers with this rule (domain/domain_sides.hpp); none: the contour
+  // groups' own rules (SVG), or the nesting rule for inputs without groups (curve JSON).
+  std::optional<FillRule> fill_rule;
 };
 
 }  // namespace certmesh::pipeline

@@ -52,6 +52,8 @@ struct MeshStats {
   std::size_t zero_angles = 0;       // at joints, all outside the domain
   std::size_t merged_duplicates = 0;  // network curves identical to another one (shared sides)
   std::size_t curves_outside = 0;    // network curves with the exterior on both sides
+  std::size_t skipped_curves = 0;    // stroke-only input curves outside every filled shape
+  std::size_t kept_faces = 0;        // even faces kept as domain by the nesting rule
   EnvelopeStats envelopes;
   ElementStats elements;
   StepTimes ms;

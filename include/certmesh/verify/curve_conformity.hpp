@@ -31,11 +31,13 @@ struct CurveConformity {
   std::size_t overlapping_sides = 0;  // a side with overlapping parameter intervals
   std::size_t covered_sides = 0;     // (curve, side) pairs with at least one curve_edge
   std::size_t partial_sides = 0;     // of those, the ones not covered over all of [0, 1]
+  std::size_t not_required = 0;      // curves (partly) left out by the domain rules, not fully covered
   std::vector<std::string> problems;  // the first 20, in words
 
   bool conforming() const { return mismatched + duplicates + uncovered_curves + overlapping_sides == 0; }
 };
 
-CurveConformity check_curve_edges(const Mesh& mesh, const CurveInput& input);
+// not_required (may be empty): input curves whose cover is not asked (counted apart).
+CurveConformity check_curve_edges(const Mesh& mesh, const CurveInput& input, const std::vector<bool>& not_required = {});
 
 }  // namespace certmesh::verify

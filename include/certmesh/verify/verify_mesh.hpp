@@ -35,6 +35,10 @@ struct VerifyOptions {
   bool tags_known = true;           // element tags and curve_edges are meaningful
   int depth = 10;                   // adaptive subdivision levels
   const CurveInput* curves = nullptr;  // the input, for curve conformity (may be null)
+  // Input curves that need not be covered all (a drawing's stroke-only curves outside every
+  // filled shape, pieces between unfilled areas: domain/prepare.hpp curves_not_required);
+  // their curve_edges must still be exact. Empty: every curve must be covered.
+  std::vector<bool> curves_not_required;
 };
 
 // Totals over a set of elements.
