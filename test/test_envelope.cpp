@@ -518,24 +518,38 @@ TEST_CASE("corner envelopes reject bad input and report limits") {
   CHECK_THROWS_AS(corner_envelopes(p0, curves, {0}, Rational(1000), kParams, 0), LimitError);
 }
 
-TEST_CASE("sharp corners are recognised; corner warps are checked") {
+TEST_CASE("sharp corners are recognised; corner warps are checked against their own limit") {
   const Point2 p0 = P(0, 0);
-  const Rational mu_g = *mu_g_lower(Rational(10), kParams.tan_phi);
-  for (const int deg : {10, 90}) {
+  const Rational mu(5);
+  // 10°: mu_phi(10°) = 9.9 > 5, exempt; 20°: mu_phi(20°) = 4.97 < 5, compensated (Sec. 5.4.1);
+  // 90°: not sharp.
+  for (const int deg : {10, 20, 90}) {
+    CAPTURE(deg);
     const std::vector<BezierCurve> curves = {arc_from(p0, direction_deg(0), Rational(-1, 5)),
                                              arc_from(p0, direction_deg(deg), Rational(1, 5))};
     // The pipeline's loop: recompute from a halved radius until the corner warp passes.
     CornerResult res = corner_envelopes(p0, curves, {0}, Rational(9), kParams);
+    const bool reachable = corner_mips_limit_at_zero_radius(res.triangles[0], mu, kParams.tan_phi).has_value();
+    CHECK(reachable == (deg != 10));
+    auto limit = [&] { return reachable ? corner_mips_limit(res.triangles[0], mu, kParams.tan_phi) : std::nullopt; };
     int restarts = 0;
-    while (!check_corner_warp(res.triangles[0], kParams, mu_g).ok && restarts < 20) {
+    while ((reachable && !limit()) || !check_corner_warp(res.triangles[0], kParams, limit()).ok) {
+      if (++restarts > 30) break;
       res = corner_envelopes(p0, curves, {0}, res.r_squared / 2, kParams);
-      ++restarts;
     }
-    CHECK(restarts < 20);
+    CHECK(restarts <= 30);
     const EnvelopeTriangle& t = res.triangles[0];
-    CHECK(corner_is_sharp(t, kParams.tan_phi) == (deg == 10));
+    CHECK(corner_is_sharp(t, kParams.tan_phi) == (deg < 28));
     CHECK(scaled_jacobian_at_least(t.warp, kParams.rho).answer == Certainty::Holds);
-    if (deg == 90) CHECK(warp_mips_at_most(t.warp, t.domain, mu_g, kParams.quality_depth) == Certainty::Holds);
+    if (!reachable) continue;
+    const Rational mu_g = *limit();
+    CHECK(warp_mips_at_most(t.warp, t.domain, mu_g, kParams.quality_depth) == Certainty::Holds);
+    // The compensation: the warp limit composed with the worst linear triangle whose angles
+    // are at least the domain's smallest (and at least phi's) stays below mu.
+    const Rational tan_min = std::min(*tan_of_smallest_angle(t.domain[0], t.domain[1], t.domain[2]), kParams.tan_phi);
+    CHECK(composed_mips_upper(mu_g, worst_mips_squared_for_min_angle(tan_min)) < mu);
+    if (deg == 90) CHECK(mu_g == *mu_g_lower(mu, kParams.tan_phi));
+    if (deg == 20) CHECK(mu_g < *mu_g_lower(mu, kParams.tan_phi));
   }
 }
 

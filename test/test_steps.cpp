@@ -38,7 +38,13 @@ void check_envelopes(const CurveNetwork& net, const EnvelopeSet& env, const Mesh
   for (const Piece& piece : env.pieces)
     for (const auto& e : piece.env)
       if (e) CHECK(envelope::check_warp(*e, p.quality, p.mu_g).ok);
-  for (const CornerTriangle& c : env.corners) CHECK(envelope::check_corner_warp(c.tri, p.quality, p.mu_g).ok);
+  for (const CornerTriangle& c : env.corners) {
+    CHECK(envelope::check_corner_warp(c.tri, p.quality, c.mips_limit).ok);
+    // only corners sharper than phi may go without a limit; a limit is the corner's own
+    // compensated one (Sec. 5.4.1), never the general mu_g when the domain angles are smaller
+    if (!c.mips_limit) CHECK(c.sharp);
+    if (c.mips_limit) CHECK(*c.mips_limit == envelope::corner_mips_limit(c.tri, p.options.mu, p.tan_smallest));
+  }
 }
 
 // Step 3 postconditions: a valid CDT whose region tags agree across every unconstrained

@@ -102,6 +102,16 @@ void print_json(std::ostream& o, const std::string& path, const io::MeshFile& fi
   o << "]}\n";
 }
 
+// Which elements verify exempts from mu (verify/element_check.hpp element_exempt_from_mu).
+std::string mu_exemption_note(const io::MeshFile& file) {
+  std::size_t flagged = 0;
+  for (std::size_t t = 0; t < file.mesh.triangles.size(); ++t)
+    flagged += verify::element_exempt_from_mu(file.mesh, t, file.tags_known);
+  if (file.tags_known && !file.mesh.sharp_corner_known)
+    return "no sharp_corner flags (older file): all " + std::to_string(flagged) + " corner elements exempt";
+  return std::to_string(flagged) + " sharp-corner elements exempt";
+}
+
 void print_text(std::ostream& o, const std::string& path, const io::MeshFile& file, const verify::VerifyOptions& opt,
                 const verify::VerifyReport& r) {
   const Mesh& mesh = file.mesh;
@@ -119,8 +129,8 @@ void print_text(std::ostream& o, const std::string& path, const io::MeshFile& fi
     for (const auto& [tag, s] : r.per_tag) line("tag " + tag, s);
   if (opt.rho) o << "  scaled Jacobian >= " << dec(*opt.rho) << ": " << r.rho_failed << " fail, " << r.rho_undecided << " undecided\n";
   if (opt.mu)
-    o << "  MIPS <= " << dec(*opt.mu) << (file.tags_known ? " (corner elements exempt)" : "") << ": " << r.mu_failed
-      << " fail, " << r.mu_undecided << " undecided\n";
+    o << "  MIPS <= " << dec(*opt.mu) << " (" << mu_exemption_note(file) << "): " << r.mu_failed << " fail, "
+      << r.mu_undecided << " undecided\n";
   if (opt.max_edge)
     o << "  corners at most " << dec(*opt.max_edge) << " apart: " << r.size_failed << " elements fail\n";
   if (r.claims_verified + r.claims_refuted + r.claims_undecided > 0)

@@ -6,12 +6,14 @@
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/envelope/warp_quality.hpp"
 #include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/predicates.hpp"
 #include "certmesh/quality/certified_tests.hpp"
 
 #include <string>
+#include <utility>
 
 namespace certmesh::envelope {
 
@@ -197,20 +199,50 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
   return result;
 }
 
+namespace {
+
+// The corner's tangents at p0: along edge 0 and back along edge 2.
+std::pair<Point2, Point2> corner_tangents(const EnvelopeTriangle& t) {
+  return {start_tangent(edge_curve(t.warp, 0)), end_tangent(edge_curve(t.warp, 2))};
+}
+
+// mu_g_lower for an angle of tangent tan_angle (nullopt: >= 90°, no compensation needed).
+std::optional<Rational> limit_for_angle(const std::optional<Rational>& tan_angle, const Rational& mu,
+                                        const Rational& tan_smallest) {
+  if (!tan_angle || *tan_angle >= tan_smallest) return mu_g_lower(mu, tan_smallest);
+  if (tan_angle->sign() <= 0) return std::nullopt;
+  // ~40 significant bits, rounded down (a smaller angle: the safe side), keep mu_g_lower cheap.
+  const Rational t = floor_to_dyadic(*tan_angle, 40 - floor_log2(*tan_angle));
+  if (t.sign() <= 0) return std::nullopt;
+  return mu_g_lower(mu, t);
+}
+
+}  // namespace
+
 bool corner_is_sharp(const EnvelopeTriangle& t, const Rational& tan_phi) {
-  const Point2 u = start_tangent(edge_curve(t.warp, 0));
-  const Point2 v = end_tangent(edge_curve(t.warp, 2));
+  const auto [u, v] = corner_tangents(t);
   return !angle_at_least(u, v, angle_from_tan(tan_phi));
 }
 
-WarpCheck check_corner_warp(const EnvelopeTriangle& t, const QualityParams& params, const Rational& mu_g) {
+std::optional<Rational> corner_mips_limit(const EnvelopeTriangle& t, const Rational& mu, const Rational& tan_smallest) {
+  const std::optional<Rational> tan_min = tan_of_smallest_angle(t.domain[0], t.domain[1], t.domain[2]);
+  if (!tan_min) return std::nullopt;
+  return limit_for_angle(tan_min, mu, tan_smallest);
+}
+
+std::optional<Rational> corner_mips_limit_at_zero_radius(const EnvelopeTriangle& t, const Rational& mu,
+                                                         const Rational& tan_smallest) {
+  const auto [u, v] = corner_tangents(t);
+  const RationalAngle a = angle_between(u, v);  // (u.v, |u x v|)
+  return limit_for_angle(a.c.sign() > 0 ? std::optional<Rational>(a.s / a.c) : std::nullopt, mu, tan_smallest);
+}
+
+WarpCheck check_corner_warp(const EnvelopeTriangle& t, const QualityParams& params,
+                            const std::optional<Rational>& mips_limit) {
   const SubdivisionLimits limits{params.quality_depth, SubdivisionLimits{}.max_subnets};
   if (scaled_jacobian_at_least(t.warp, params.rho, limits).answer != Certainty::Holds)
     return {false, WarpCheck::ScaledJacobian};
-  // Below phi the limit triangle itself has MIPS > mu_g can allow (Sec. 5.4.1): such corners
-  // are certified for the scaled Jacobian only and reported separately by the caller.
-  if (!corner_is_sharp(t, params.tan_phi) &&
-      warp_mips_at_most(t.warp, t.domain, mu_g, params.quality_depth) != Certainty::Holds)
+  if (mips_limit && warp_mips_at_most(t.warp, t.domain, *mips_limit, params.quality_depth) != Certainty::Holds)
     return {false, WarpCheck::Mips};
   return {true, WarpCheck::None};
 }

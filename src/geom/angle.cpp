@@ -1,6 +1,8 @@
 #include "certmesh/geom/angle.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace certmesh {
 
@@ -68,15 +70,29 @@ int compare_ccw_angle(const Point2& u, const Point2& v, const RationalAngle& a) 
   return compare_angles(angle_between(u, v), a);
 }
 
+namespace {
+
+// Doubled signed area D and the largest dot product of the two edge vectors at a vertex.
+std::pair<Rational, Rational> area_and_largest_dot(const Point2& a, const Point2& b, const Point2& c) {
+  const Point2 ab = b - a, bc = c - b, ca = a - c;
+  const Rational da = -dot(ab, ca), db = -dot(bc, ab), dc = -dot(ca, bc);
+  return {cross(ab, -ca), std::max(da, std::max(db, dc))};
+}
+
+}  // namespace
+
 bool triangle_all_angles_at_least(const Point2& a, const Point2& b, const Point2& c,
                                   const Rational& tan_phi) {
   if (tan_phi.sign() <= 0) throw std::invalid_argument("triangle_all_angles_at_least: tan(phi) must be > 0");
-  const Point2 ab = b - a, bc = c - b, ca = a - c;
-  const Rational area2 = cross(ab, -ca);
+  const auto [area2, worst] = area_and_largest_dot(a, b, c);
   if (area2.sign() <= 0) return false;
-  const Rational da = -dot(ab, ca), db = -dot(bc, ab), dc = -dot(ca, bc);
-  const Rational worst = std::max(da, std::max(db, dc));
   return tan_phi * worst <= area2;
+}
+
+std::optional<Rational> tan_of_smallest_angle(const Point2& a, const Point2& b, const Point2& c) {
+  const auto [area2, worst] = area_and_largest_dot(a, b, c);
+  if (area2.sign() <= 0) return std::nullopt;
+  return area2 / worst;  // worst > 0: a non-degenerate triangle has at least two acute angles
 }
 
 }  // namespace certmesh

@@ -45,6 +45,8 @@ struct RawMesh {
   std::map<std::pair<int, int>, std::string> names;         // (dim, tag) -> physical name
   std::map<long long, std::vector<int>> curve_physicals;    // 4.1 curve entity -> tags
   std::map<long long, int> surface_region;                  // 4.1 surface entity -> region
+  std::map<long long, bool> sharp_corner;                   // $ElementData "sharp_corner"
+  int sharp_corner_line = 0;
 };
 
 // One node's coordinates, alone on their line: x y z (and u [v] when parametric).
@@ -293,6 +295,35 @@ std::vector<Point2> element_points(const RawMesh& raw, const RawElement& e, cons
   return nodes;
 }
 
+// $ElementData (the same in 2.2 and 4.1): string tags (the view name first), real tags
+// (time), integer tags (time step, components, count), then "tag value..." per element.
+// Only our view "sharp_corner" (one component, 0 or 1) is read; other views are skipped.
+void read_element_data(Tokens& in, RawMesh& raw) {
+  const int head = in.line();
+  const long long strings = in.integer("number of string tags", 0, 100);
+  std::string name;
+  for (long long k = 0; k < strings; ++k) {
+    const std::string_view s = in.next("a string tag");
+    if (k == 0) name = std::string(s.size() >= 2 && s.front() == '"' ? s.substr(1, s.size() - 2) : s);
+  }
+  if (name != "sharp_corner" || raw.sharp_corner_line != 0) return in.skip_section("$ElementData");
+  raw.sharp_corner_line = head;
+  const long long reals = in.integer("number of real tags", 0, 100);
+  for (long long k = 0; k < reals; ++k) in.number("a real tag");
+  const long long ints = in.integer("number of integer tags", 3, 100);
+  in.integer("time step");
+  const long long components = in.integer("number of components");
+  if (components != 1) in.fail("ElementData \"sharp_corner\" must have 1 component, found " + std::to_string(components));
+  const long long count = in.integer("number of elements", 0);
+  for (long long k = 3; k < ints; ++k) in.integer("an integer tag");
+  for (long long k = 0; k < count; ++k) {
+    const long long tag = in.integer("element tag");
+    const long long v = in.integer("sharp_corner value (0 or 1)", 0, 1);
+    raw.sharp_corner[tag] = v == 1;
+  }
+  in.expect("$EndElementData");
+}
+
 // Triangles are taken in element tag order (4.1 files group them by entity).
 Mesh to_bernstein_mesh(RawMesh& raw, const std::string& name) {
   Mesh mesh;
@@ -313,6 +344,7 @@ Mesh to_bernstein_mesh(RawMesh& raw, const std::string& name) {
     const BezierTriangle b = bernstein_from_lagrange(t.order, element_points(raw, t, name));
     MeshElement e;
     e.region = t.region_or_entity;
+    if (auto f = raw.sharp_corner.find(t.tag); f != raw.sharp_corner.end()) e.sharp_corner = f->second;
     for (const Point2& p : b.net) {
       auto [it, fresh] = index.emplace(p, mesh.points.size());
       if (fresh) mesh.points.push_back(p);
@@ -390,6 +422,8 @@ MshContents parse_msh_contents(std::string_view text, const std::string& source_
       read_entities_v41(in, raw);
     } else if (section == "$PhysicalNames") {
       read_physical_names(in, raw);
+    } else if (section == "$ElementData") {
+      read_element_data(in, raw);
     } else {
       in.skip_section(section);
     }

@@ -117,6 +117,18 @@ void write_v41(std::ostream& out, const Model& m) {
   out << "$EndElements\n";
 }
 
+// Elements exempt from mu (MeshElement::sharp_corner) as the element view "sharp_corner"
+// (0 or 1 per triangle; Gmsh shows it as a view, meshio reads it as cell data); only when
+// some element is flagged, so that other meshes' files stay as they were. Triangle t is
+// element t + 1 in both versions.
+void write_sharp_corner_data(std::ostream& out, const Mesh& mesh) {
+  if (std::none_of(mesh.triangles.begin(), mesh.triangles.end(), [](const MeshElement& e) { return e.sharp_corner; }))
+    return;
+  out << "$ElementData\n1\n\"sharp_corner\"\n1\n0\n3\n0\n1\n" << mesh.triangles.size() << '\n';
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) out << t + 1 << ' ' << (mesh.triangles[t].sharp_corner ? 1 : 0) << '\n';
+  out << "$EndElementData\n";
+}
+
 // MSH 2.2 gives each element one physical tag: a line element on coinciding input curves
 // is written once, in the group of the lowest-index curve (the first of its entity's
 // tags). Listing it once per group, as Gmsh writes 2.2, makes `gmsh -check` report
@@ -166,6 +178,7 @@ void write_msh(std::ostream& out, const Mesh& mesh, const MshWriteOptions& optio
   const Model model = msh::build_model(mesh);
   if (options.version == 4) write_v41(out, model);
   else write_v22(out, model);
+  write_sharp_corner_data(out, mesh);
 }
 
 void write_msh_file(const std::string& path, const Mesh& mesh, const MshWriteOptions& options) {

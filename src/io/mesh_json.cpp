@@ -102,7 +102,8 @@ void write_mesh_json(std::ostream& out, const Mesh& mesh) {
     for (std::size_t k = 0; k < e.nodes.size(); ++k) out << (k ? ", " : "") << e.nodes[k];
     out << "], \"tag\": \"" << to_string(e.tag) << "\", \"region\": " << e.region
         << ", \"sj_lower\": " << optional_rational(e.sj_lower)
-        << ", \"mips_upper\": " << optional_rational(e.mips_upper) << '}';
+        << ", \"mips_upper\": " << optional_rational(e.mips_upper)
+        << ", \"sharp_corner\": " << (e.sharp_corner ? "true" : "false") << '}';
   }
   out << (mesh.triangles.empty() ? "],\n" : "\n ],\n");
   out << " \"curve_edges\": [";
@@ -189,6 +190,22 @@ Mesh parse_mesh_json(std::string_view text, const std::string& source) {
                                              std::numeric_limits<int>::max()));
     e.sj_lower = optional_bound(v, "sj_lower", source, what);
     e.mips_upper = optional_bound(v, "mips_upper", source, what);
+    // All or none: a file of an older writer has the flag on no element (every corner
+    // element then counts as exempt from mu, as those writers meant, Mesh::sharp_corner_known).
+    const JsonValue* sharp = v.find("sharp_corner");
+    if (t == 0) mesh.sharp_corner_known = sharp != nullptr;
+    if ((sharp != nullptr) != mesh.sharp_corner_known)
+      throw InputError(json_location(source, v) + what + ": \"sharp_corner\" " +
+                       (sharp ? "given, but triangle 0 has none" : "missing, but triangle 0 has it") +
+                       " (a flag of every triangle or of none)");
+    if (sharp) {
+      if (sharp->kind != JsonValue::Kind::Boolean)
+        throw InputError(json_location(source, *sharp) + what + ": \"sharp_corner\" must be true or false");
+      if (sharp->boolean && e.tag != ElementTag::Corner)
+        throw InputError(json_location(source, *sharp) + what + ": \"sharp_corner\" is true for a " +
+                         to_string(e.tag) + " element (only corner elements can be in a sharp corner)");
+      e.sharp_corner = sharp->boolean;
+    }
     mesh.triangles.push_back(std::move(e));
   }
 

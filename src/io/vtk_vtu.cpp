@@ -95,6 +95,9 @@ void write_vtu(std::ostream& out, const Mesh& mesh, VtkCellKind kind) {
   open_array(out, "Int32", "tag", 1);
   values(out, mesh.triangles, [&](const MeshElement& e) { out << tag_code(e.tag); });
   close_array(out);
+  open_array(out, "Int32", "sharp_corner", 1);  // 1: exempt from mu (FORMATS.md)
+  values(out, mesh.triangles, [&](const MeshElement& e) { out << (e.sharp_corner ? 1 : 0); });
+  close_array(out);
   open_array(out, "Int32", "region", 1);
   values(out, mesh.triangles, [&](const MeshElement& e) { out << e.region; });
   close_array(out);

@@ -72,7 +72,11 @@ struct CornerTriangle {
   std::size_t joint = 0;
   std::size_t sector = 0;     // sector index at the joint
   envelope::EnvelopeTriangle tri;
-  bool sharp = false;         // corner angle < phi: MIPS beyond mu is inevitable there
+  bool sharp = false;         // corner angle (curve tangents at the joint) < phi
+  // The warp MIPS limit met by tri (Sec. 5.4.1, compensated for this corner's domain
+  // angles: envelope::corner_mips_limit); none: the corner is exempt from mu (sharp, and
+  // mu_phi(corner angle) >= mu or its compensation ran out of radius halvings).
+  std::optional<Rational> mips_limit;
   // edges 0 (p0 -> q_i) and 2 (q_j -> p0) lie on curves; edge 1 is straight
   std::array<std::optional<EdgeOnCurve>, 3> on_curve;
   std::size_t generation = 0;  // how often it was rebuilt (step 2e tests new ones only)

@@ -54,7 +54,7 @@ NetworkCurve virtual_bisector_segment(const CurveNetwork& net, const Joint& j, c
 // Per-end parameters of the new corner: where q lies on each curve, and the edges of the
 // corner triangles that lie on curves.
 void record_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, const envelope::CornerResult& res,
-                   const Rational& tan_phi) {
+                   const std::vector<std::optional<Rational>>& limits, const Rational& tan_phi) {
   const Joint& j = net.joints[ji];
   JointCorners& jc = set.joints[ji];
   jc.r_squared = res.r_squared;
@@ -66,6 +66,7 @@ void record_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, co
     ct.tri = res.triangles[s];
     ++ct.generation;
     ct.sharp = envelope::corner_is_sharp(ct.tri, tan_phi);
+    ct.mips_limit = limits[s];
   }
   for (std::size_t k = 0; k < j.ends.size(); ++k)
     if (jc.end_in_corner[k]) {
@@ -83,7 +84,15 @@ void record_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, co
   }
 }
 
-// Runs Algorithm 1 at joint ji from r2_start, halving until every corner warp passes.
+// Radius halvings a corner sharper than phi spends on Sec. 5.4.1's compensation before it
+// is left exempt from mu (the limit tends to 2 as mu_phi(corner angle) approaches mu, and
+// the halvings needed grow without bound); a corner that is not sharp is never exempt.
+constexpr int kSharpCompensationHalvings = 16;
+
+// Runs Algorithm 1 at joint ji from r2_start, halving until every corner warp passes:
+// scaled Jacobian >= rho, and MIPS <= the corner's own compensated limit (Sec. 5.4.1,
+// envelope::corner_mips_limit) unless the corner is sharp and mu_phi(corner angle) >= mu,
+// or its compensation ran out of halvings; such corners alone are exempt from mu.
 void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, Rational r2_start, const MeshParams& p,
                     const RunObserver& obs) {
   const Joint& j = net.joints[ji];
@@ -94,26 +103,39 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
     if (jc.limit[k] != 1) c = restrict_to(c, Rational(0), jc.limit[k]);
     oriented.push_back(std::move(c));
   }
+  int sharp_compensation_failures = 0;
   for (int attempt = 0;; ++attempt) {
     obs.check_time();
     if (attempt > 200)
       throw LimitError("corner envelope at the joint " + approx(j.point) +
                        " did not reach the quality bounds after 200 radius halvings");
     const envelope::CornerResult res = envelope::corner_envelopes(j.point, oriented, jc.sectors, r2_start, p.quality);
-    bool ok = true;
+    std::vector<std::optional<Rational>> limits(jc.sectors.size());
+    bool ok = true, sharp_failed = false;
     for (std::size_t s = 0; s < jc.sectors.size() && ok; ++s) {
-      if (!net_within_size(res.triangles[s].warp, p.options)) {
+      const envelope::EnvelopeTriangle& tri = res.triangles[s];
+      if (!net_within_size(tri.warp, p.options)) {
         ok = false;
         ++set.stats.fail_size;
         break;
       }
-      const envelope::WarpCheck chk = envelope::check_corner_warp(res.triangles[s], p.quality, p.mu_g);
+      const bool sharp = envelope::corner_is_sharp(tri, p.tan_phi);
+      const bool compensate = !sharp || (sharp_compensation_failures < kSharpCompensationHalvings &&
+                                         envelope::corner_mips_limit_at_zero_radius(tri, p.options.mu, p.tan_smallest));
+      limits[s] = compensate ? envelope::corner_mips_limit(tri, p.options.mu, p.tan_smallest) : std::nullopt;
+      envelope::WarpCheck chk{false, envelope::WarpCheck::Mips};
+      if (!compensate || limits[s]) chk = envelope::check_corner_warp(tri, p.quality, limits[s]);
       if (chk.ok) continue;
       ok = false;
-      if (chk.reason == envelope::WarpCheck::ScaledJacobian) ++set.stats.fail_sj;
-      else ++set.stats.fail_mips;
+      if (chk.reason == envelope::WarpCheck::ScaledJacobian) {
+        ++set.stats.fail_sj;
+      } else {
+        ++set.stats.fail_mips;
+        sharp_failed = sharp_failed || sharp;
+      }
     }
-    if (ok) return record_corner(set, net, ji, res, p.tan_phi);
+    if (ok) return record_corner(set, net, ji, res, limits, p.tan_phi);
+    sharp_compensation_failures += sharp_failed;
     // Algorithm 1 takes the first q that passes its angle tests, whatever the radius, so
     // a smaller radius alone can return the same q (seen at a 90° corner of strongly
     // curved arcs); confining the search to the failed corner pieces halves them at least.
@@ -208,7 +230,7 @@ void build_corner_envelopes(EnvelopeSet& set, const CurveNetwork& net, const Mes
     if (jc.sectors.empty()) continue;
     for (int k : jc.sectors) {
       jc.corner_ids.push_back(set.corners.size());
-      set.corners.push_back({ji, static_cast<std::size_t>(k), {}, false, {}, 0});
+      set.corners.push_back({ji, static_cast<std::size_t>(k), {}, false, {}, {}, 0});
     }
     compute_corner(set, net, ji, smallest_width_squared(net, j), p, obs);
   }

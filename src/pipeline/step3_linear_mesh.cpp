@@ -30,7 +30,7 @@ std::vector<EnvelopeElement> envelope_elements(const EnvelopeSet& env) {
     e.tri = &c.tri;
     e.on_curve = c.on_curve;
     e.tag = ElementTag::Corner;
-    e.sharp = c.sharp;
+    e.corner_mips_limit = c.mips_limit;
     out.push_back(std::move(e));
   }
   return out;

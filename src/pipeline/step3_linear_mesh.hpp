@@ -38,7 +38,10 @@ struct EnvelopeElement {
   const envelope::EnvelopeTriangle* tri = nullptr;
   std::array<std::optional<EdgeOnCurve>, 3> on_curve;
   ElementTag tag = ElementTag::Curve;
-  bool sharp = false;
+  // Corner triangles: the warp MIPS limit they meet (CornerTriangle::mips_limit; none:
+  // exempt from mu). Curve envelopes meet MeshParams::mu_g.
+  std::optional<Rational> corner_mips_limit;
+  bool exempt() const { return tag == ElementTag::Corner && !corner_mips_limit; }
 };
 
 struct LinearMesh {

@@ -10,6 +10,7 @@
 #include "certmesh/exact/sqrt_bounds.hpp"
 #include "certmesh/geom/mips.hpp"
 #include "certmesh/geom/predicates.hpp"
+#include "certmesh/quality/element_certificate.hpp"
 
 #include <deque>
 #include <unordered_map>
@@ -98,7 +99,6 @@ class TriangleWarper {
     me.region = region;
     const Rational lin2 = linear_mips_squared(p[0], p[1], p[2]).value();
     BezierTriangle bez;
-    bool sharp = false;
     if (ei == kNone) {
       bez = linear_triangle(p[0], p[1], p[2], net_.order);
       me.tag = ElementTag::Free;
@@ -112,13 +112,21 @@ class TriangleWarper {
       me.tag = e.tag;
       me.sj_lower = params_.options.rho;  // certified on the whole envelope triangle by step 2d
       me.mips_upper = warped_mips_upper(ei, lin2);
-      sharp = e.sharp;
-      stats_.sharp_corner_elements += sharp;
+      // The composition bound assumes the element's angles are at least its envelope's
+      // (Sec. 5.4.1); the refinement's sharp-corner exemption can keep a triangle whose
+      // shortest edge spans two envelope edges at a corner without that (cdt/refine.hpp):
+      // such an element gets its own certificate of the Bézier triangle instead.
+      if (!e.exempt() && me.mips_upper && *me.mips_upper > params_.options.mu) {
+        const ElementCertificate own = certify_element(bez, {}, 32);
+        if (own.mips_upper && *own.mips_upper < *me.mips_upper) me.mips_upper = own.mips_upper;
+      }
+      me.sharp_corner = e.exempt();
+      stats_.sharp_corner_elements += me.sharp_corner;
       (e.tag == ElementTag::Corner ? stats_.corner_elements : stats_.curve_elements)++;
       add_curve_edges(mesh, mesh.triangles.size(), p, e, net_);
     }
     if (!stats_.min_sj || *me.sj_lower < *stats_.min_sj) stats_.min_sj = me.sj_lower;
-    auto& worst = me.tag == ElementTag::Corner && sharp ? stats_.max_mips_sharp_corners : stats_.max_mips_away_from_corners;
+    auto& worst = me.sharp_corner ? stats_.max_mips_sharp_corners : stats_.max_mips_away_from_corners;
     if (me.mips_upper && (!worst || *me.mips_upper > *worst)) worst = me.mips_upper;
     for (const Point2& q : bez.net) me.nodes.push_back(point_index(mesh, q));
     mesh.triangles.push_back(std::move(me));
@@ -129,7 +137,7 @@ class TriangleWarper {
   const CurveNetwork& net_;
   const MeshParams& params_;
   ElementStats& stats_;
-  // per element: certified warp MIPS bound for sharp corners (computed once)
+  // per element: certified warp MIPS bound for exempt corners (computed once)
   std::vector<std::optional<std::optional<Rational>>> sharp_warp_mips_;
   // Exact points to their index (hashed: one exact comparison per lookup, not log n).
   struct PointHash {
@@ -139,7 +147,8 @@ class TriangleWarper {
 
   std::optional<Rational> warped_mips_upper(std::size_t ei, const Rational& lin2) {
     const EnvelopeElement& e = m_.elements[ei];
-    if (!e.sharp) return envelope::composed_mips_upper(params_.mu_g, lin2);
+    if (e.tag != ElementTag::Corner) return envelope::composed_mips_upper(params_.mu_g, lin2);
+    if (e.corner_mips_limit) return envelope::composed_mips_upper(*e.corner_mips_limit, lin2);
     if (!sharp_warp_mips_[ei]) sharp_warp_mips_[ei] = envelope::warp_mips_upper(e.tri->warp, e.tri->domain, params_.options.quality_depth);
     if (!*sharp_warp_mips_[ei]) return std::nullopt;
     return envelope::composed_mips_upper(**sharp_warp_mips_[ei], lin2);

@@ -6,7 +6,8 @@
 //  - Certified bounds: free: scaled Jacobian 1, MIPS of the linear triangle; warped: rho
 //    (E's scaled Jacobian is certified >= rho by step 2d, and a sub-domain cannot lower
 //    min/max det J) and the composition bound s(g o l) <= s(g) s(l) of Sec. 5.4.1 with
-//    mu_g (sharp corners: E's own certified warp MIPS bound).
+//    mu_g (corners: the corner's own compensated limit, step 1; corners exempt from mu:
+//    E's own certified warp MIPS bound, and the element is flagged sharp_corner).
 //  - curve_edges: each element edge on a curve edge of E, once per input curve lying
 //    along it (aliases, domain/network.hpp), with parameters on the input curve.
 // Points are stored once (exact positions); element order is the CDT's triangle order.

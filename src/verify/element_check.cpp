@@ -26,13 +26,19 @@ ElementCheck check_element(const Mesh& mesh, std::size_t t, const ElementRequest
   if (r.cert.mips_squared.valid_corners) r.mips_lower = sqrt_lower(r.cert.mips_squared.lower, 20);
   const MeshElement& e = mesh.triangles[t];
   if (request.rho) r.rho = scaled_jacobian_at_least(nets, *request.rho, limits).answer;
-  const bool mu_applies = !(request.tags_known && e.tag == ElementTag::Corner);
+  const bool mu_applies = !element_exempt_from_mu(mesh, t, request.tags_known);
   if (request.mu && mu_applies) r.mu = mips_at_most(nets, *request.mu, limits).answer;
   if (request.check_claims) {
     if (e.sj_lower) r.sj_claim = scaled_jacobian_at_least(nets, *e.sj_lower, limits).answer;
     if (e.mips_upper) r.mips_claim = mips_at_most(nets, *e.mips_upper, limits).answer;
   }
   return r;
+}
+
+bool element_exempt_from_mu(const Mesh& mesh, std::size_t t, bool tags_known) {
+  const MeshElement& e = mesh.triangles[t];
+  if (e.sharp_corner) return true;
+  return tags_known && !mesh.sharp_corner_known && e.tag == ElementTag::Corner;
 }
 
 }  // namespace certmesh::verify

@@ -42,6 +42,7 @@
 #include "certmesh/envelope/params.hpp"
 #include "certmesh/envelope/warp.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace certmesh::envelope {
@@ -63,12 +64,34 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
                               int max_halvings = 200);
 
 // The corner angle of a corner triangle (angle at p0 between its two curved edges'
-// tangents) is below phi: its MIPS cannot be bounded by mu_g (Sec. 5.4.1, Fig. 17).
+// tangents) is below phi: MIPS <= mu at such a corner needs compensation (Sec. 5.4.1).
 bool corner_is_sharp(const EnvelopeTriangle& t, const Rational& tan_phi);
 
-// Scaled Jacobian >= rho always; MIPS <= mu_g (relative to the domain) only when the
-// corner is not sharp. Undecided counts as failure.
+// Sec. 5.4.1's compensation, per corner. Every element of the output inside corner triangle
+// t is a linear triangle of its domain with angles >= min(phi_smallest, the smallest angle
+// of t.domain): step 3 refines to phi_smallest and keeps smaller angles only at envelope
+// corners sharper than that, where the kept triangle's small angle is the corner's own angle
+// (cdt/refine.hpp). So with t_min = min(tan_smallest, tan of the smallest domain angle),
+// rounded down to about 40 significant bits, warp MIPS <= mu_g_lower(mu, t_min) keeps every
+// such element at MIPS <= mu (params.hpp). nullopt when mu <= mu_phi(t_min): no warp limit
+// can compensate that domain triangle.
+//
+//      q_j                 the chord angle at p0 and the angles at q_i, q_j of the straight
+//      | ` .               domain triangle differ from the curved triangle's (Algorithm 1
+//      |     ` .           bounds the curved ones): they tend to them as the radius
+//      p0 ------- q_i      shrinks, so a smaller radius eventually meets the limit.
+std::optional<Rational> corner_mips_limit(const EnvelopeTriangle& t, const Rational& mu, const Rational& tan_smallest);
+
+// The limit the domain triangles of ever smaller radii tend to (the corner angle from the
+// curve tangents at p0 in place of the chord angle): nullopt when even that corner angle
+// leaves no limit, i.e. when mu_phi(corner angle) >= mu. Only then is MIPS <= mu out of
+// reach at this corner (Sec. 5.4.1: "at corner angles where mu_phi is larger than mu").
+std::optional<Rational> corner_mips_limit_at_zero_radius(const EnvelopeTriangle& t, const Rational& mu,
+                                                         const Rational& tan_smallest);
+
+// Scaled Jacobian >= rho always; MIPS <= mips_limit (relative to the domain) when a limit
+// is given (none: the corner is exempt from mu). Undecided counts as failure.
 WarpCheck check_corner_warp(const EnvelopeTriangle& t, const QualityParams& params,
-                            const Rational& mu_g);
+                            const std::optional<Rational>& mips_limit);
 
 }  // namespace certmesh::envelope

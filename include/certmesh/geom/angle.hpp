@@ -25,6 +25,8 @@
 #include "certmesh/exact/number.hpp"
 #include "certmesh/geom/point.hpp"
 
+#include <optional>
+
 namespace certmesh {
 
 inline const Rational kDefaultTanPhi{109, 200};
@@ -61,5 +63,10 @@ int compare_ccw_angle(const Point2& u, const Point2& v, const RationalAngle& a);
 // false for CW and degenerate triangles. Requires t > 0 (std::invalid_argument).
 bool triangle_all_angles_at_least(const Point2& a, const Point2& b, const Point2& c,
                                   const Rational& tan_phi);
+
+// tan of the smallest angle of a CCW triangle, exactly: D / max(d_a, d_b, d_c) (the cross
+// product of the two edge vectors at every vertex is the same D, and the smallest angle has
+// the largest dot product, which is > 0). nullopt for CW and degenerate triangles.
+std::optional<Rational> tan_of_smallest_angle(const Point2& a, const Point2& b, const Point2& c);
 
 }  // namespace certmesh

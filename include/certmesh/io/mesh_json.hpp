@@ -3,7 +3,8 @@
 //   {"format": "certmesh-mesh", "version": 1, "order": n,
 //    "points": [["p", "p/q"], ...],                        one point per line
 //    "triangles": [{"nodes": [...], "tag": "curve", "region": 0,
-//                   "sj_lower": "1/2", "mips_upper": null}, ...],   one per line
+//                   "sj_lower": "1/2", "mips_upper": null,
+//                   "sharp_corner": false}, ...],                   one per line
 //    "curve_edges": [{"curve": c, "t0": "0", "t1": "1/2", "triangle": t, "edge": l}, ...],
 //    "params": {...}, "provenance": {...}}
 //
@@ -13,7 +14,9 @@
 // FORMATS.md shows, and read back into the same flat keys.
 // Reading is exact and validates: node count = (n+1)(n+2)/2 per triangle, indices in
 // range, tags known, at least one triangle ("no triangles", as the MSH reader), curve_edges
-// refer to existing triangles and edges 0..2; errors are
+// refer to existing triangles and edges 0..2, "sharp_corner" on every triangle or on none
+// (none: a file of an older writer, Mesh::sharp_corner_known false), true only for corner
+// elements; errors are
 // InputError "FILE:LINE:COLUMN: ...".
 #pragma once
 

@@ -29,6 +29,9 @@ struct MeshElement {
   int region = 0;
   std::optional<Rational> sj_lower;     // certified scaled Jacobian lower bound
   std::optional<Rational> mips_upper;   // certified MIPS upper bound (vs equilateral)
+  // In a corner sharper than phi where MIPS <= mu cannot be guaranteed (paper Sec. 5.4.1):
+  // the only elements exempt from mu (FORMATS.md "sharp_corner").
+  bool sharp_corner = false;
 };
 
 struct CurveEdge {
@@ -45,6 +48,10 @@ struct Mesh {
   std::vector<CurveEdge> curve_edges;
   // Free-form, deterministic (sorted) key/values: "mu", "rho", "tan_phi", "lambda".
   std::map<std::string, std::string> params;
+  // Whether the elements' sharp_corner flags were recorded: true for every mesh the mesher
+  // makes and every file that has them; false for the exact JSON of older writers (no flag),
+  // whose corner elements were all exempt from mu: verify treats them so (verify_mesh.hpp).
+  bool sharp_corner_known = true;
   // Provenance (FORMATS.md): certmesh version, input name and sha256, options.
   std::map<std::string, std::string> provenance;
 

@@ -7,7 +7,9 @@
 //               Undecided at the subdivision depth;
 //   cert        certified enclosures of the scaled Jacobian and of max MIPS^2;
 //   rho / mu    the requested bounds, tested directly (sharper than the enclosures); mu is
-//               not required of elements tagged corner (FORMATS.md) when tags are known;
+//               not required of elements flagged sharp_corner (FORMATS.md; in a corner
+//               sharper than phi, paper Sec. 5.4.1) nor, in files of older writers without
+//               the flag (Mesh::sharp_corner_known false), of any element tagged corner;
 //   claims      the file's own sj_lower / mips_upper (our JSON), re-proven: a refuted claim
 //               means the writer certified something false.
 // MIPS is relative to the equilateral triangle (2 = similar to it). Paper Sec. 3.3, 5.2.1.
@@ -24,7 +26,7 @@ struct ElementRequest {
   std::optional<Rational> rho;
   std::optional<Rational> mu;
   bool check_claims = false;
-  bool tags_known = false;  // corner elements are exempt from mu
+  bool tags_known = false;  // element tags are meaningful (older files: corners exempt)
   int depth = 10;           // adaptive subdivision levels
 };
 
@@ -39,5 +41,9 @@ struct ElementCheck {
 };
 
 ElementCheck check_element(const Mesh& mesh, std::size_t t, const ElementRequest& request);
+
+// Whether element t is exempt from the MIPS bound mu: flagged sharp_corner, or tagged corner
+// in a file without the flags (tags_known: the tags are meaningful).
+bool element_exempt_from_mu(const Mesh& mesh, std::size_t t, bool tags_known);
 
 }  // namespace certmesh::verify

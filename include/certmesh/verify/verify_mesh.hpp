@@ -10,8 +10,9 @@
 // With max_edge: the exact corner-to-corner distances of every element are compared.
 // pass(): every element certified valid, every requested bound and claim proven, edges
 // conforming and, with curves, curve edges conforming. Undecided counts as not passing.
-// MIPS relative to the equilateral triangle; `tags_known` exempts corner elements from mu
-// (FORMATS.md tags; Gmsh files carry none).
+// MIPS relative to the equilateral triangle; mu is not asked of elements flagged
+// sharp_corner (FORMATS.md; our Gmsh and VTK files carry the flag too) and, in exact JSON of
+// older writers without the flag, of elements tagged corner (element_exempt_from_mu).
 #pragma once
 
 #include "certmesh/model/curve_input.hpp"
@@ -29,7 +30,7 @@
 namespace certmesh::verify {
 
 struct VerifyOptions {
-  std::optional<Rational> rho, mu;  // bounds to prove for every element (mu: not corners)
+  std::optional<Rational> rho, mu;  // bounds to prove for every element (mu: not exempt ones)
   std::optional<Rational> max_edge;  // every element's corners at most this far apart (exact)
   bool check_claims = true;         // re-prove each element's sj_lower / mips_upper
   bool tags_known = true;           // element tags and curve_edges are meaningful
