@@ -48,11 +48,12 @@ inline CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipelin
   std::set<int> regions;
   for (const MeshElement& e : m.triangles) {
     regions.insert(e.region);
-    // every element carries its certificate: rho always, mu except in sharp corners
+    // every element carries its certificate: rho always, mu unless flagged as lying in a
+    // corner sharper than phi that Sec. 5.4.1's compensation cannot reach (only corners)
     REQUIRE(e.sj_lower.has_value());
     CHECK(*e.sj_lower >= opt.rho);
-    const bool sharp_corner = e.tag == ElementTag::Corner && (!e.mips_upper || *e.mips_upper > opt.mu);
-    if (!sharp_corner) {
+    if (e.sharp_corner) CHECK(e.tag == ElementTag::Corner);
+    if (!e.sharp_corner) {
       REQUIRE(e.mips_upper.has_value());
       CHECK(*e.mips_upper <= opt.mu);
     }

@@ -475,6 +475,7 @@ Point2 direction_deg(int deg) {  // rational directions near the named angles
   switch (deg) {
     case 0: return P(1, 0);
     case 10: return P(Rational(1), Rational(1763, 10000));
+    case 20: return P(Rational(1), Rational(3640, 10000));
     case 30: return P(Rational(1), Rational(5774, 10000));
     case 40: return P(Rational(1), Rational(8391, 10000));
     case 80: return P(Rational(1763, 10000), Rational(1));

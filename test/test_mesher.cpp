@@ -18,6 +18,7 @@
 #include "mesh_checks.hpp"
 #include "test_util.hpp"
 
+#include <cmath>
 #include <map>
 #include <random>
 #include <set>
@@ -42,6 +43,21 @@ CurveInput load(const std::string& name) { return io::read_curve_json(domain_fil
 
 pipeline::MeshResult run(const std::string& file, pipeline::MeshOptions opt = {}) {
   return pipeline::mesh_curves(load(file), opt);
+}
+
+// Meshes at mu (rho 1/2) and checks the mesh: verify_mesh asks mu of every element not
+// flagged sharp_corner and each of them claims mips_upper <= mu (check_mesh); the flags
+// are the elements the summary counts as sharp.
+pipeline::MeshResult mesh_outside_sharp_corners(const CurveInput& in, const Rational& mu) {
+  pipeline::MeshOptions opt;
+  opt.mu = mu;
+  opt.rho = Rational(1, 2);
+  pipeline::MeshResult r = pipeline::mesh_curves(in, opt);
+  check_mesh(in, r.mesh, opt);
+  std::size_t flagged = 0;
+  for (const MeshElement& e : r.mesh.triangles) flagged += e.sharp_corner;
+  CHECK(flagged == r.stats.elements.sharp_corner_elements);
+  return r;
 }
 
 }  // namespace
@@ -149,6 +165,80 @@ TEST_CASE("curve network with joints of 3 to 6 curves: interface curves make reg
   std::set<int> regions;
   for (const MeshElement& e : r.mesh.triangles) regions.insert(e.region);
   CHECK(regions.size() == 6);  // six spokes cut the square into six faces
+}
+
+// A joint of 6 curves with sectors of 66.6, 13.6, 104.4, 30.4, 53.6 and 91.4 degrees under
+// one corner radius: the straight corner triangles' chord angles were below phi where the
+// curves' tangents are not, and the corners' elements were composed with the general mu_g
+// (MIPS up to 6.35 at mu 5). Every element outside the 13.6° corner must meet mu.
+TEST_CASE("regression: complex joint mixing sharp and non-sharp sectors keeps MIPS <= mu outside sharp corners") {
+  const CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/regressions/complex_joint_mips.json");
+  const pipeline::MeshResult r = mesh_outside_sharp_corners(in, 5);
+  CHECK(*r.stats.elements.max_mips_away_from_corners <= 5);
+  CHECK(r.stats.elements.sharp_corner_elements > 0);  // the 13.6° corner: mu_phi(13.6°) = 7.2 > 5
+  // at mu 10 the 13.6° corner is compensated too: mu_phi(13.6°) < 10 (Sec. 5.4.1)
+  CHECK(mesh_outside_sharp_corners(in, 10).stats.elements.sharp_corner_elements == 0);
+}
+
+// Random complex joints: m = 3..6 cubic spokes from the origin, slightly bent, with random
+// sector angles (some below phi = 28.59°, some above), closed by a polygon through their
+// ends. Every element not flagged sharp_corner must be certified MIPS <= mu (by its own
+// mips_upper and by verify_mesh); with no sector sharper than phi nothing is flagged; at
+// mu 10 sectors of 20° and more are within the compensation's reach (mu_phi(16°) = 6.3).
+TEST_CASE("property: random complex joints keep MIPS <= mu outside sharp corners") {
+  std::mt19937 gen(20261217);
+  for (int trial = 0; trial < 6; ++trial) {
+    CAPTURE(trial);
+    const int m = 3 + trial % 4;
+    std::vector<double> sector(static_cast<std::size_t>(m));
+    bool any_sharp = false;  // by the spoke directions; bending turns each tangent by < 2.1°
+    double smallest = 360;
+    for (int tries = 0;; ++tries) {
+      double sum = 0;
+      for (double& a : sector) {
+        a = std::uniform_real_distribution<double>(0, 1)(gen) < 0.4 ? std::uniform_real_distribution<double>(14, 25)(gen)
+                                                                     : std::uniform_real_distribution<double>(35, 140)(gen);
+        sum += a;
+      }
+      const double scale = 360 / sum;
+      bool ok = true;
+      any_sharp = false;
+      smallest = 360;
+      for (double& a : sector) {
+        a *= scale;
+        ok = ok && a >= 14 && a <= 150;
+        any_sharp = any_sharp || a < 33;
+        smallest = std::min(smallest, a);
+      }
+      if (ok) break;
+      REQUIRE(tries < 1000);
+    }
+    CurveInput in;
+    std::vector<Point2> ends;
+    double theta = std::uniform_real_distribution<double>(0, 360)(gen);
+    auto grid = [](double x) { return Rational(static_cast<long long>(std::llround(x * 4096)), 4096); };
+    for (int k = 0; k < m; ++k) {
+      const double rad = theta * 3.14159265358979 / 180;
+      const double ux = std::cos(rad), uy = std::sin(rad);
+      const double bend = std::uniform_real_distribution<double>(-0.012, 0.012)(gen);
+      const Point2 e(grid(ux), grid(uy));
+      const Point2 c1(grid(ux / 3 - bend * uy), grid(uy / 3 + bend * ux));
+      const Point2 c2(grid(2 * ux / 3 - bend * uy), grid(2 * uy / 3 + bend * ux));
+      in.curves.push_back({static_cast<long long>(in.curves.size()), BezierCurve(std::vector<Point2>{Point2(0, 0), c1, c2, e}), 0});
+      ends.push_back(e);
+      theta += sector[static_cast<std::size_t>(k)];
+    }
+    for (int k = 0; k < m; ++k) {
+      const Point2& a = ends[static_cast<std::size_t>(k)];
+      const Point2& b = ends[static_cast<std::size_t>((k + 1) % m)];
+      in.curves.push_back(segment(static_cast<long long>(in.curves.size()), a.x, a.y, b.x, b.y));
+    }
+    for (const Rational mu : {Rational(5), Rational(10)}) {
+      CAPTURE(to_decimal(mu, 3));
+      const std::size_t exempt = mesh_outside_sharp_corners(in, mu).stats.elements.sharp_corner_elements;
+      if (!any_sharp || (mu == 10 && smallest >= 20)) CHECK(exempt == 0);
+    }
+  }
 }
 
 TEST_CASE("quality parameters: mu in {4, 10, 50}, rho in {0, 0.7}, order up to 5") {

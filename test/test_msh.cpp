@@ -405,3 +405,48 @@ TEST_CASE("gmsh -check opens our files without a warning (skipped without gmsh)"
     }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("sharp_corner flags: exact JSON, MSH 4.1 and 2.2 element view, VTU cell data; files without them") {
+  LMesh l = l_mesh(2, Rational(1));
+  for (MeshElement& e : l.mesh.triangles) e.tag = ElementTag::Curve;
+  l.mesh.triangles[l.B1].tag = l.mesh.triangles[l.Q2].tag = ElementTag::Corner;
+  l.mesh.triangles[l.Q2].sharp_corner = true;
+  // exact JSON: the key on every element, read back as written
+  std::ostringstream js;
+  io::write_mesh_json(js, l.mesh);
+  CHECK(contains(js.str(), "\"sharp_corner\": true"));
+  const Mesh back = io::parse_mesh_json(js.str(), "flags.json");
+  CHECK(back.sharp_corner_known);
+  for (std::size_t t = 0; t < back.triangles.size(); ++t) CHECK(back.triangles[t].sharp_corner == (t == l.Q2));
+  // an older writer's file (no key anywhere): read as before, not known
+  std::string old = js.str();
+  for (const char* flag : {", \"sharp_corner\": true", ", \"sharp_corner\": false"})
+    for (std::size_t at; (at = old.find(flag)) != std::string::npos;) old.erase(at, std::string(flag).size());
+  const Mesh older = io::parse_mesh_json(old, "old.json");
+  CHECK_FALSE(older.sharp_corner_known);
+  for (const MeshElement& e : older.triangles) CHECK_FALSE(e.sharp_corner);
+  // some elements with the key and some without, or the flag on a curve element: refused by name
+  std::string mixed = js.str();
+  mixed.erase(mixed.rfind(", \"sharp_corner\": false"), std::string(", \"sharp_corner\": false").size());
+  CHECK(contains(input_error_of([&] { io::parse_mesh_json(mixed, "mixed.json"); }), "sharp_corner"));
+  std::string on_curve = js.str();
+  on_curve.replace(on_curve.find("\"sharp_corner\": false"), std::string("\"sharp_corner\": false").size(),
+                   "\"sharp_corner\": true");
+  CHECK(contains(input_error_of([&] { io::parse_mesh_json(on_curve, "curve.json"); }), "only corner elements"));
+  // MSH: the element view, in both versions, read back by our reader
+  for (const int version : {4, 2}) {
+    CAPTURE(version);
+    std::ostringstream ms;
+    io::write_msh(ms, l.mesh, {version});
+    CHECK(contains(ms.str(), "$ElementData\n1\n\"sharp_corner\"\n"));
+    const io::MeshFile f = io::parse_mesh_any(ms.str(), "flags.msh");
+    std::size_t flagged = 0;
+    for (const MeshElement& e : f.mesh.triangles) flagged += e.sharp_corner;
+    CHECK(flagged == 1);
+  }
+  // no flagged element: no view (other files unchanged)
+  l.mesh.triangles[l.Q2].sharp_corner = false;
+  std::ostringstream none;
+  io::write_msh(none, l.mesh, {4});
+  CHECK_FALSE(contains(none.str(), "$ElementData"));
+}

@@ -36,6 +36,8 @@ struct EnvelopeStats {
 struct ElementStats {
   std::size_t cdt_vertices = 0, steiner_points = 0;
   std::size_t corner_elements = 0, curve_elements = 0, free_elements = 0;
+  // elements flagged sharp_corner (exempt from mu: model/mesh.hpp); the two MIPS maxima are
+  // over the other elements (all <= mu) and over the flagged ones
   std::size_t sharp_corner_elements = 0;
   std::size_t max_bits = 0;     // largest coordinate bit length in the linear mesh
   std::optional<Rational> min_sj, max_mips_away_from_corners, max_mips_sharp_corners;
