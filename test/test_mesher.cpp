@@ -182,11 +182,12 @@ TEST_CASE("regression: complex joint mixing sharp and non-sharp sectors keeps MI
 
 // Random complex joints: m = 3..6 cubic spokes from the origin, slightly bent, with random
 // sector angles (some below phi = 28.59°, some above), closed by a polygon through their
-// ends. Every element not flagged sharp_corner must be certified MIPS <= mu (by its own
+// ends (whose corners at the spoke ends are (180° - sector) / 2, sharp for wide sectors). Every element not flagged sharp_corner must be certified MIPS <= mu (by its own
 // mips_upper and by verify_mesh); with no sector sharper than phi nothing is flagged; at
 // mu 10 sectors of 20° and more are within the compensation's reach (mu_phi(16°) = 6.3).
 TEST_CASE("property: random complex joints keep MIPS <= mu outside sharp corners") {
   std::mt19937 gen(20261217);
+  int exempt_runs = 0, compensated_runs = 0;  // the seeds reach both cases
   for (int trial = 0; trial < 6; ++trial) {
     CAPTURE(trial);
     const int m = 3 + trial % 4;
@@ -207,8 +208,10 @@ TEST_CASE("property: random complex joints keep MIPS <= mu outside sharp corners
       for (double& a : sector) {
         a *= scale;
         ok = ok && a >= 14 && a <= 150;
-        any_sharp = any_sharp || a < 33;
-        smallest = std::min(smallest, a);
+        // the joint's sector and the two corners (180 - a) / 2 of the closing polygon's
+        // isosceles triangle at the spoke ends
+        smallest = std::min({smallest, a, (180 - a) / 2});
+        any_sharp = smallest < 33;
       }
       if (ok) break;
       REQUIRE(tries < 1000);
@@ -233,12 +236,16 @@ TEST_CASE("property: random complex joints keep MIPS <= mu outside sharp corners
       const Point2& b = ends[static_cast<std::size_t>((k + 1) % m)];
       in.curves.push_back(segment(static_cast<long long>(in.curves.size()), a.x, a.y, b.x, b.y));
     }
-    for (const Rational mu : {Rational(5), Rational(10)}) {
+    for (const Rational& mu : {Rational(5), Rational(10)}) {
       CAPTURE(to_decimal(mu, 3));
       const std::size_t exempt = mesh_outside_sharp_corners(in, mu).stats.elements.sharp_corner_elements;
       if (!any_sharp || (mu == 10 && smallest >= 20)) CHECK(exempt == 0);
+      exempt_runs += exempt > 0;
+      compensated_runs += any_sharp && exempt == 0;
     }
   }
+  CHECK(exempt_runs > 0);
+  CHECK(compensated_runs > 0);
 }
 
 TEST_CASE("quality parameters: mu in {4, 10, 50}, rho in {0, 0.7}, order up to 5") {
