@@ -109,10 +109,10 @@ int main(int argc, char** argv) {
       EnvelopeSet set = construct_envelopes(d.net, d.sides, params, obs);
       const std::vector<EnvelopeTriangleView> tris = envelope_triangles(set);
       RefinementMarks marks;
-      DisjointEnvelopes fresh(d.net, set, options.lambda);
+      DisjointEnvelopes fresh(d.net, set, options.lambda, "bench");
       const std::size_t before = set.stats.fail_overlap;
       auto t0 = Clock::now();
-      fresh.check(set, tris, marks, obs);
+      fresh.check(set, tris, marks, obs, options.threads);
       const long long ours = ns_since(t0);
       std::size_t box_hits = 0;
       t0 = Clock::now();

@@ -6,6 +6,7 @@
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/jacobian.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
+#include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/io/mesh_json.hpp"
@@ -450,10 +451,26 @@ TEST_CASE("separate angles (Fig. 26): outer and linear-mesh angles; the MIPS bou
   outer.tan_phi_outer = Rational(10);  // above tan(phi): bisection cannot promise it
   CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, outer); }), "--tan-phi-outer"));
   pipeline::MeshOptions wide;
-  wide.tan_phi = Rational(3, 5);  // envelopes at 31 degrees: Chew needs its own angle
+  wide.tan_phi = Rational(3, 5);  // envelopes at 31 degrees: Chew keeps 28.6 inside them
+  check_mesh(in, pipeline::mesh_curves(in, wide).mesh, wide);
+  wide.tan_phi_linear = Rational(3, 5);  // but is not known to terminate beyond it
   CHECK(contains(input_error_of([&] { pipeline::mesh_curves(in, wide); }), "109/200"));
   wide.tan_phi_linear = Rational(1, 2);
   check_mesh(in, pipeline::mesh_curves(in, wide).mesh, wide);
+  // the default phi_l (the smallest that mu allows) against the paper's phi_l = phi: fewer
+  // elements under the same certified bounds, the same envelopes
+  for (const int mu : {5, 10, 50}) {
+    CAPTURE(mu);
+    pipeline::MeshOptions ours, paper;
+    ours.mu = paper.mu = mu;
+    paper.tan_phi_linear = kDefaultTanPhi;
+    const auto a = pipeline::mesh_curves(in, ours), b = pipeline::mesh_curves(in, paper);
+    check_mesh(in, a.mesh, ours);
+    check_mesh(in, b.mesh, paper);
+    CHECK(a.mesh.triangles.size() < b.mesh.triangles.size());
+    CHECK(a.stats.curve_envelopes == b.stats.curve_envelopes);
+    CHECK(*a.stats.elements.max_mips_away_from_corners <= mu);
+  }
 }
 
 TEST_CASE("what is a hole: nesting of loops, not touching; feature curves never make one") {
@@ -569,6 +586,63 @@ TEST_CASE("adjacent polygons listing their common side twice: split, merged, bot
     const CheckReport rep = check_mesh(in, r.mesh, opt, true);  // x = 4 borders the small square in part
     CHECK(rep.area == 16 + 4);
     CHECK(regions_of(r.mesh) == 2);
+  }
+}
+
+TEST_CASE("two layers 2^-22 apart along a stretch: the closed domain meshes, the padded box is refused by name") {
+  CurveInput in;
+  in.source_name = "layers";
+  const Rational gap = power_of_two(-22);  // the drawing is 8 wide: below 8 * 2^-20
+  add_polygon(in, {{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  const std::vector<Point2> p = {{4 + gap, 1}, {8, 1}, {8, 3}, {4 + gap, 3}};
+  for (std::size_t k = 0; k < 4; ++k)
+    in.curves.push_back(segment(static_cast<long long>(4 + k), p[k].x, p[k].y, p[(k + 1) % 4].x, p[(k + 1) % 4].y));
+  pipeline::MeshOptions opt;
+  const auto closed = pipeline::mesh_curves(in, opt);  // the gap is exterior: no margin across it
+  CHECK(check_mesh(in, closed.mesh, opt).area == 16 + 2 * (4 - gap));
+  opt.box = pipeline::BoxMode::Force;
+  const std::string msg = input_error_of([&] { pipeline::mesh_curves(in, opt); });
+  CHECK(contains(msg, "curve 1 (curve_id 1) and curve "));  // the side x = 4 and a side of the other square
+  CHECK(contains(msg, "come within about 2.3"));  // 2^-22 = 2.38e-7, bracketed from above
+  CHECK(contains(msg, "e-7 of each other near (4, "));
+}
+
+TEST_CASE("coinciding input curves: one curve_edge each per (triangle, edge), and verify asks for exactly that") {
+  CurveInput in;
+  in.source_name = "two squares";
+  add_polygon(in, {{0, 0}, {4, 0}, {4, 4}, {0, 4}});  // curve 1 runs (4, 0) -> (4, 4)
+  add_polygon(in, {{4, 0}, {8, 0}, {8, 4}, {4, 4}});  // curve 7 runs (4, 4) -> (4, 0)
+  const Mesh mesh = pipeline::mesh_curves(in, pipeline::MeshOptions{}).mesh;
+  std::map<std::pair<std::size_t, int>, std::vector<std::size_t>> per_edge;  // (triangle, edge) -> curves
+  for (const CurveEdge& ce : mesh.curve_edges) per_edge[{ce.triangle, ce.edge}].push_back(ce.curve);
+  std::size_t shared = 0;
+  for (const auto& [edge, curves] : per_edge)
+    if (curves.size() > 1) {
+      CHECK(curves == std::vector<std::size_t>{1, 7});
+      ++shared;
+    }
+  CHECK(shared >= 2);  // the common side has elements on both of its sides
+  verify::VerifyOptions o;
+  o.curves = &in;
+  CHECK(verify::verify_mesh(mesh, o).pass());
+  auto entry_of_curve_7 = std::find_if(mesh.curve_edges.begin(), mesh.curve_edges.end(),
+                                       [](const CurveEdge& ce) { return ce.curve == 7; });
+  REQUIRE(entry_of_curve_7 != mesh.curve_edges.end());
+  {  // the same (triangle, edge) twice for curve 7: a duplicate
+    Mesh m = mesh;
+    m.curve_edges.push_back(*entry_of_curve_7);
+    const auto r = verify::verify_mesh(m, o);
+    CHECK(r.curves->duplicates == 1);
+    CHECK_FALSE(r.pass());
+  }
+  {  // curve 7's entry left out where curve 1's is kept: the other side still covers curve 7,
+     // so only the per-curve rule finds it
+    Mesh m = mesh;
+    m.curve_edges.erase(m.curve_edges.begin() + (entry_of_curve_7 - mesh.curve_edges.begin()));
+    const auto r = verify::verify_mesh(m, o);
+    CHECK(r.curves->missing_coincident == 1);
+    CHECK(r.curves->duplicates == 0);
+    CHECK_FALSE(r.pass());
   }
 }
 
@@ -764,4 +838,69 @@ TEST_CASE("drawings mean what they draw: SVG fill rules, overlapping shapes, inv
   CHECK(meshed_area("glyph.svg", 0) == 36 + 32);            // nonzero fills the overlap, evenodd not
   CHECK(meshed_area("overlapping_squares.svg", 0) == 175);  // two shapes: their union
   CHECK(meshed_area("frame_and_shape.svg", 1) == 1200);     // the spine outside the patch is left out
+}
+
+TEST_CASE("threads: 1 and 4 threads give byte-identical meshes, statistics and verify reports") {
+  for (const char* name : {"disc4.json", "notched_disc.json", "network6.json", "corner1.json", "cusp_outside.json",
+                           "degrees1to5.json", "../bezier-guarding/example1.json"}) {
+    CAPTURE(name);
+    const CurveInput in = load(name);
+    pipeline::MeshOptions one, four;
+    four.threads = 4;
+    const pipeline::MeshResult a = pipeline::mesh_curves(in, one), b = pipeline::mesh_curves(in, four);
+    std::ostringstream ja, jb;
+    io::write_mesh_json(ja, a.mesh);
+    io::write_mesh_json(jb, b.mesh);
+    CHECK(ja.str() == jb.str());
+    const auto &ea = a.stats.elements, &eb = b.stats.elements;
+    CHECK(a.stats.envelopes.bisections == b.stats.envelopes.bisections);
+    CHECK(a.stats.envelopes.fail_overlap == b.stats.envelopes.fail_overlap);
+    CHECK(a.stats.envelopes.fail_mips + a.stats.envelopes.fail_sj == b.stats.envelopes.fail_mips + b.stats.envelopes.fail_sj);
+    CHECK(ea.curve_elements == eb.curve_elements);
+    CHECK(ea.sharp_corner_elements == eb.sharp_corner_elements);
+    CHECK(ea.max_mips_sharp_corners == eb.max_mips_sharp_corners);
+    verify::VerifyOptions v1, v4;
+    v1.rho = v4.rho = Rational(1, 2);
+    v1.curves = v4.curves = &in;
+    v4.threads = 4;
+    const verify::VerifyReport r1 = verify::verify_mesh(a.mesh, v1), r4 = verify::verify_mesh(a.mesh, v4);
+    CHECK(r1.pass());
+    CHECK(r4.pass());
+    CHECK(r1.area == r4.area);
+    CHECK(r1.claims_verified == r4.claims_verified);
+    CHECK(r1.all.min_sj == r4.all.min_sj);
+    CHECK(r1.all.max_mips == r4.all.max_mips);
+    REQUIRE(r1.elements.size() == r4.elements.size());
+    bool same = true;
+    for (std::size_t t = 0; t < r1.elements.size(); ++t)
+      same = same && r1.elements[t].cert.sj_lower == r4.elements[t].cert.sj_lower &&
+             r1.elements[t].cert.mips_upper == r4.elements[t].cert.mips_upper;
+    CHECK(same);
+  }
+}
+
+TEST_CASE("threads: a limit hit inside step 4's workers stops the run with the sequential run's error") {
+  // --max-bits between the linear mesh's coordinates and the warped control points: the
+  // first element (by index) with too wide a control point names itself, on any thread count
+  const CurveInput in = load("notched_disc.json");
+  const pipeline::MeshResult ok = pipeline::mesh_curves(in, {});
+  std::size_t control_bits = 0;
+  for (const Point2& q : ok.mesh.points) control_bits = std::max({control_bits, bit_length(q.x), bit_length(q.y)});
+  REQUIRE(ok.stats.elements.max_bits < control_bits);
+  pipeline::MeshOptions one;
+  one.max_bits = ok.stats.elements.max_bits;
+  std::string messages[2];
+  for (const unsigned threads : {1u, 4u}) {
+    pipeline::MeshOptions opt = one;
+    opt.threads = threads;
+    try {
+      pipeline::mesh_curves(in, opt);
+      FAIL("no limit reached");
+    } catch (const LimitError& e) {
+      CHECK(e.limit() == "--max-bits");
+      messages[threads == 4] = e.what();
+    }
+  }
+  CHECK(contains(messages[0], "control points of step 4 (element "));
+  CHECK(messages[0] == messages[1]);
 }

@@ -78,6 +78,16 @@ struct RefineOptions {
   std::optional<Rational> tan_exempt_corner_below;
   // Off-centers instead of circumcenters for triangles with a small angle (see above).
   bool offcenters = false;
+  // Per-triangle angle bounds: when set, triangle t must have all angles >= atan of
+  // tan_min_angle_of(t) instead of tan_min_angle (the curved mesher asks phi inside envelopes,
+  // which are warped, and a smaller angle outside them). Every value must be positive and at
+  // most tan 28.6° for Chew's termination argument, which bounds each triangle's own
+  // circumradius-to-shortest-edge ratio; off-centers use tan_min_angle's scale.
+  std::function<const Rational&(TriangleId)> tan_min_angle_of;
+  // The fine order key (2^-20 in log2 R^2, kernel_circumradius_key) also for dyadic points
+  // beyond 62 bits, e.g. 17-digit input scaled to 111-bit integers (8% fewer triangles there);
+  // off keeps the order that wide points had before (floor log2 R^2 only).
+  bool fine_order_at_any_width = false;
 };
 
 struct RefineStats {
