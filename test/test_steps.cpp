@@ -44,7 +44,7 @@ void check_envelopes(const CurveNetwork& net, const EnvelopeSet& env, const Mesh
     // only corners sharper than phi may go without a limit; a limit is the corner's own
     // compensated one (Sec. 5.4.1), never the general mu_g when the domain angles are smaller
     if (!c.mips_limit) CHECK(c.sharp);
-    if (c.mips_limit) CHECK(*c.mips_limit == envelope::corner_mips_limit(c.tri, p.options.mu, p.tan_smallest));
+    if (c.mips_limit) CHECK(*c.mips_limit == envelope::corner_mips_limit(c.tri, p.options.mu, p.tan_inside));
   }
 }
 

@@ -121,8 +121,8 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
       }
       const bool sharp = envelope::corner_is_sharp(tri, p.tan_phi);
       const bool compensate = !sharp || (sharp_compensation_failures < kSharpCompensationHalvings &&
-                                         envelope::corner_mips_limit_at_zero_radius(tri, p.options.mu, p.tan_smallest));
-      limits[s] = compensate ? envelope::corner_mips_limit(tri, p.options.mu, p.tan_smallest) : std::nullopt;
+                                         envelope::corner_mips_limit_at_zero_radius(tri, p.options.mu, p.tan_inside));
+      limits[s] = compensate ? envelope::corner_mips_limit(tri, p.options.mu, p.tan_inside) : std::nullopt;
       envelope::WarpCheck chk{false, envelope::WarpCheck::Mips};
       if (!compensate || limits[s]) chk = envelope::check_corner_warp(tri, p.quality, limits[s]);
       if (chk.ok) continue;
