@@ -10,19 +10,7 @@ bin=${1:?certmesh binary}
 data=${2:?data dir}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# expect CODE PATTERN -- command...: exit code and a pattern in stdout+stderr
-expect() {
-  local code=$1 pattern=$2
-  shift 2
-  local out rc
-  out=$("$@" 2>&1)
-  rc=$?
-  if [ "$rc" != "$code" ]; then fail "exit $rc (want $code): $*"; echo "$out" | tail -20; return; fi
-  if [ -n "$pattern" ] && ! grep -q -- "$pattern" <<<"$out"; then fail "no '$pattern' in output of: $*"; echo "$out" | tail -20; fi
-}
+. "$(dirname "$0")/lib/expect.sh"
 
 D=$data/domains
 for case in "disc4 3" "network6 2" "network6 3"; do

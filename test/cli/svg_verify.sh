@@ -9,22 +9,7 @@ V=$DATA/verify
 S=$DATA/svg
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-failures=0
-passes=0
-pass() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# expect CODE PATTERN -- command...: exit code and a pattern in stdout+stderr
-expect() {
-  local code=$1 pattern=$2
-  shift 2
-  local out rc
-  out=$("$@" 2>&1)
-  rc=$?
-  if [ "$rc" != "$code" ]; then fail "exit $rc (want $code): $*"; echo "$out" | head -20; return; fi
-  if [ -n "$pattern" ] && ! grep -q -- "$pattern" <<<"$out"; then fail "no '$pattern' in output of: $*"; echo "$out" | head -20; return; fi
-  pass
-}
+. "$(dirname "$0")/lib/expect.sh"
 
 # --- verify: correct meshes pass, folded / gapped / falsely certified ones fail with the reason
 expect 0 "PASS" "$BIN" verify "$V/good_p2.json" --rho 0.5 --mu 5
