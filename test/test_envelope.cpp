@@ -22,6 +22,7 @@
 #include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/mips.hpp"
 #include "certmesh/geom/predicates.hpp"
+#include "certmesh/geom/segment.hpp"
 #include "certmesh/quality/certified_tests.hpp"
 
 #include <random>
@@ -652,6 +653,75 @@ TEST_CASE("interiors_overlap agrees with exact clipping on random triangles") {
     const Triangle2 b{rnd_point(gen, 4, 1), rnd_point(gen, 4, 1), rnd_point(gen, 4, 1)};
     CHECK(interiors_overlap(a, b) == (intersection_area2(a, b).sign() > 0));
   }
+}
+
+namespace {
+
+// Test oracle for closer_than_margin, in Rational arithmetic from geom's segment functions:
+// the distance of the closed triangles is 0 when they overlap or two edges cross or overlap,
+// and otherwise the smallest vertex-to-edge distance that is not between on-curve points.
+bool closer_oracle(const Triangle2& a, const std::array<bool, 3>& a_on, const Triangle2& b,
+                   const std::array<bool, 3>& b_on, const Rational& lambda) {
+  auto longest = [](const Triangle2& t) {
+    return std::max({squared_distance(t[0], t[1]), squared_distance(t[1], t[2]), squared_distance(t[2], t[0])});
+  };
+  const Rational threshold = lambda * lambda * std::min(longest(a), longest(b));
+  if (threshold.sign() <= 0) return false;
+  if (interiors_overlap(a, b)) return true;
+  for (std::size_t k = 0; k < 3; ++k)
+    for (std::size_t m = 0; m < 3; ++m) {
+      const SegmentRelation r = segment_relation(a[k], a[(k + 1) % 3], b[m], b[(m + 1) % 3]);
+      if (r == SegmentRelation::Crossing || r == SegmentRelation::Overlapping) return true;
+    }
+  auto near = [&](const Triangle2& s, const std::array<bool, 3>& s_on, const Triangle2& t,
+                  const std::array<bool, 3>& t_on) {
+    for (std::size_t k = 0; k < 3; ++k)
+      for (std::size_t m = 0; m < 3; ++m) {
+        const Point2 &e0 = t[m], &e1 = t[(m + 1) % 3];
+        const Rational d = point_segment_squared_distance(s[k], e0, e1);
+        const bool at0 = squared_distance(s[k], e0) == d, at1 = squared_distance(s[k], e1) == d;
+        const bool exempt = s_on[k] && ((at0 && t_on[m]) || (at1 && t_on[(m + 1) % 3]));
+        if (!exempt && d < threshold) return true;
+      }
+    return false;
+  };
+  return near(a, a_on, b, b_on) || near(b, b_on, a, a_on);
+}
+
+// A random triangle near (cx, cy) in units of 1 / den, scaled by 2^shift.
+Triangle2 rnd_triangle(std::mt19937& g, int den, int shift) {
+  const Rational scale(Integer(1) << shift);
+  Triangle2 t;
+  for (Point2& p : t) p = rnd_point(g, 6, den) * scale;
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("closer_than_margin agrees with the Rational oracle in every integer tier") {
+  std::mt19937 gen(29);
+  // den 4: dyadic, small (FixedInt<4>); 21: odd common denominator; shift 60 and 130: the
+  // 512-bit tier and GMP integers; den 1000003 and two primes near 2^32: lcm beyond 2^62.
+  const int dens[] = {4, 21, 4, 4, 1000003};
+  const int shifts[] = {0, 0, 60, 130, 0};
+  int close = 0, total = 0;
+  for (int c = 0; c < 5; ++c)
+    for (int trial = 0; trial < 150; ++trial) {
+      Triangle2 a = rnd_triangle(gen, dens[c], shifts[c]), b = rnd_triangle(gen, dens[c], shifts[c]);
+      if (c == 4) {  // two more large odd denominators: no common one below 2^62
+        b[0].x = b[0].x + Rational(1, 4294967291LL);
+        b[1].y = b[1].y + Rational(1, 4294967279LL);
+      }
+      if (trial % 3 == 0) b[0] = a[1];                     // a shared vertex
+      const std::array<bool, 3> a_on{trial % 2 == 0, true, false}, b_on{true, trial % 4 < 2, false};
+      const Rational lambda(1 + trial % 5, 7);
+      const bool got = closer_than_margin(a, a_on, b, b_on, lambda);
+      CHECK(got == closer_oracle(a, a_on, b, b_on, lambda));
+      close += got;
+      ++total;
+    }
+  CHECK(close > total / 10);  // both outcomes are exercised
+  CHECK(close < total - total / 10);
 }
 
 TEST_CASE("closer_than_margin: near but apart, margin decides; on-curve vertex pairs exempt") {

@@ -24,7 +24,7 @@ KernelPoint make_kernel_point(const Point2& p) {
   std::uint64_t ox = 1, oy = 1;
   int ex = 0, ey = 0;
   if (!denominator_split(p.x, ox, ex) || !denominator_split(p.y, oy, ey)) return k;
-  const std::uint64_t o = detail::lcm_below_2_62(ox, oy);
+  const std::uint64_t o = lcm_below_2_62(ox, oy);
   if (o == 0) return k;
   const int e = std::max(ex, ey);
   int bx = 0, by = 0;

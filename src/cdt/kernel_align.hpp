@@ -29,17 +29,6 @@ struct Plan {
   int s[K];
 };
 
-inline int bit_length_u64(std::uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
-
-// lcm of a and b when below 2^62, else 0.
-inline std::uint64_t lcm_below_2_62(std::uint64_t a, std::uint64_t b) {
-  if (a % b == 0) return a;
-  if (b % a == 0) return b;
-  const std::uint64_t g = std::gcd(a, b);
-  unsigned __int128 l = static_cast<unsigned __int128>(a / g) * b;
-  return l < (static_cast<unsigned __int128>(1) << 62) ? static_cast<std::uint64_t>(l) : 0;
-}
-
 template <std::size_t K>
 bool plan(const KernelPoint* const (&pts)[K], Plan<K>& pl) {
   int E = 0;

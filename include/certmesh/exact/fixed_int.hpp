@@ -25,6 +25,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <numeric>
 
 namespace certmesh {
 
@@ -271,6 +272,17 @@ inline long floor_log2_ratio(const FixedInt<N>& n, const FixedInt<M>& d) {
   const int c = e >= 0 ? compare(nw, shifted_left(dw, static_cast<int>(e)))
                        : compare(shifted_left(nw, static_cast<int>(-e)), dw);
   return c >= 0 ? e : e - 1;
+}
+
+inline int bit_length_u64(std::uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
+
+// lcm of a and b when below 2^62, else 0 (common odd denominator parts of aligned points).
+inline std::uint64_t lcm_below_2_62(std::uint64_t a, std::uint64_t b) {
+  if (a % b == 0) return a;
+  if (b % a == 0) return b;
+  const std::uint64_t g = std::gcd(a, b);
+  unsigned __int128 l = static_cast<unsigned __int128>(a / g) * b;
+  return l < (static_cast<unsigned __int128>(1) << 62) ? static_cast<std::uint64_t>(l) : 0;
 }
 
 // The numerator or the denominator of x as FixedInt<N> (read in place, no copy), when its
