@@ -95,7 +95,7 @@ class TriangleWarper {
     if (!stats.min_sj || *me.sj_lower < *stats.min_sj) stats.min_sj = me.sj_lower;
     auto& worst = w.sharp ? stats.max_mips_sharp_corners : stats.max_mips_away_from_corners;
     if (me.mips_upper && (!worst || *me.mips_upper > *worst)) worst = me.mips_upper;
-    for (const Point2& q : w.bez.net) me.nodes.push_back(point_index(mesh, q));
+    for (Point2& q : w.bez.net) me.nodes.push_back(point_index(mesh, std::move(q)));
     for (CurveEdge& c : w.curve_edges) mesh.curve_edges.push_back(std::move(c));
     mesh.triangles.push_back(std::move(me));
   }
@@ -147,9 +147,10 @@ class TriangleWarper {
     return w;
   }
 
-  std::size_t point_index(Mesh& mesh, const Point2& p) {
-    auto [it, fresh] = index_.emplace(p, mesh.points.size());
-    if (fresh) mesh.points.push_back(p);
+  // Most nodes are shared with earlier elements: try_emplace copies nothing for those.
+  std::size_t point_index(Mesh& mesh, Point2&& p) {
+    auto [it, fresh] = index_.try_emplace(std::move(p), mesh.points.size());
+    if (fresh) mesh.points.push_back(it->first);
     return it->second;
   }
 };
