@@ -188,6 +188,9 @@ TEST_CASE("bad .poly input: each error names the file, the line and the item") {
       {"3 2 0 0\n0 0 0\n1 1 0\n2 1 1\n1 0\n0 2 2\n0\n", {"bad.poly:6:", "segment 0", "zero length"}},
       {"4 2 0 0\n0 0 0\n1 2 2\n2 2 0\n3 0 2\n2 0\n0 0 1\n1 2 3\n0\n",
        {"bad.poly:8:", "segment 1 crosses segment 0 (line 7)", "at (1, 1)"}},
+      // The same crossing at 300-bit coordinates (beyond the fixed-width tier of the sweep).
+      {"4 2 0 0\n0 0 0\n1 2000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000 2000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000\n2 2000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000 0\n3 0 2000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000\n2 0\n0 0 1\n1 2 3\n0\n",
+       {"bad.poly:8:", "segment 1 crosses segment 0 (line 7)", "at (1"}},
       {"3 2 0 0\n2 0 0\n3 1 0\n4 1 1\n0 0\n0\n", {"bad.poly:2:", "first vertex", "0 or 1"}},
       {"3 2 0 0\n0 0 0\n2 1 0\n3 1 1\n0 0\n0\n", {"bad.poly:3:", "consecutively", "expected vertex 1"}},
       {"3 3 0 0\n0 0 0 0\n1 1 0 0\n2 1 1 0\n0 0\n0\n", {"bad.poly:1:", "dimension", "found \"3\""}},

@@ -2,8 +2,10 @@
 // where the formats and reader decisions are documented); the writers are in triangle_files.cpp.
 #include "certmesh/io/triangle_files.hpp"
 
+#include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/geom/integer_predicates.hpp"
 #include "certmesh/geom/segment.hpp"
 #include "certmesh/io/read_file.hpp"
 
@@ -316,6 +318,41 @@ void check_zero_length(const Pslg& g) {
   }
 }
 
+// Vertex coordinates as integer numerators over one common denominator (a scaling by a
+// positive factor, so every orientation sign is unchanged), in FixedInt<4> when they fit
+// fixed_tier_max_bits<4>; the crossing test then runs without GMP (it was most of reading a
+// PSLG with 17-digit decimal coordinates). Empty when they do not fit.
+struct AlignedVertices {
+  std::vector<FixedInt<4>> x, y;
+
+  explicit AlignedVertices(const Pslg& g) {
+    std::vector<const Rational*> c;
+    c.reserve(2 * g.vertices.size());
+    for (const PslgVertex& v : g.vertices) c.insert(c.end(), {&v.p.x, &v.p.y});
+    const CommonDenominator cd = common_denominator_of(c);
+    x.resize(g.vertices.size());
+    y.resize(g.vertices.size());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const Integer& n = cd.num[i];
+      if (!n.is_zero() && msb(abs(n)) + 1 > static_cast<unsigned>(fixed_tier_max_bits<4>)) {
+        x.clear();
+        y.clear();
+        return;
+      }
+      to_fixed(n, i % 2 == 0 ? x[i / 2] : y[i / 2]);
+    }
+  }
+  bool usable() const { return !x.empty(); }
+  int orient(std::size_t a, std::size_t b, std::size_t c) const {
+    return orient2d_fixed(x[a], y[a], x[b], y[b], x[c], y[c]);
+  }
+  // segment_relation(...) == Crossing: a common point interior to both segments.
+  bool cross(std::size_t a, std::size_t b, std::size_t c, std::size_t d) const {
+    if (orient(a, b, c) * orient(a, b, d) >= 0) return false;
+    return orient(c, d, a) * orient(c, d, b) < 0;
+  }
+};
+
 void check_crossings(const Pslg& g) {
   struct Box {
     Rational xlo, xhi, ylo, yhi;
@@ -334,6 +371,7 @@ void check_crossings(const Pslg& g) {
     if (box[i].xlo != box[j].xlo) return box[i].xlo < box[j].xlo;
     return i < j;
   });
+  const AlignedVertices aligned(g);
   // Sweep in x: only segments whose x ranges overlap can meet.
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t i = order[k];
@@ -344,7 +382,9 @@ void check_crossings(const Pslg& g) {
       const PslgSegment& t = g.segments[j];
       const Point2 &a = g.vertices[s.a].p, &b = g.vertices[s.b].p;
       const Point2 &c = g.vertices[t.a].p, &d = g.vertices[t.b].p;
-      if (segment_relation(a, b, c, d) != SegmentRelation::Crossing) continue;
+      if (aligned.usable() ? !aligned.cross(s.a, s.b, t.a, t.b)
+                           : segment_relation(a, b, c, d) != SegmentRelation::Crossing)
+        continue;
       const std::size_t first = std::min(i, j), second = std::max(i, j);
       const std::optional<Point2> x = segment_intersection_point(a, b, c, d);
       fail(g.source_name, g.segments[second].source_line,
