@@ -700,15 +700,16 @@ Triangle2 rnd_triangle(std::mt19937& g, int den, int shift) {
 
 TEST_CASE("closer_than_margin agrees with the Rational oracle in every integer tier") {
   std::mt19937 gen(29);
-  // den 4: dyadic, small (FixedInt<4>); 21: odd common denominator; shift 60 and 130: the
-  // 512-bit tier and GMP integers; den 1000003 and two primes near 2^32: lcm beyond 2^62.
-  const int dens[] = {4, 21, 4, 4, 1000003};
-  const int shifts[] = {0, 0, 60, 130, 0};
+  // den 4: dyadic, small (FixedInt<2>); 21: odd common denominator; shift 35, 60 and 130:
+  // the 256- and 512-bit tiers and GMP integers; den 1000003 and two primes near 2^32: lcm
+  // beyond 2^62.
+  const int dens[] = {4, 21, 4, 4, 4, 1000003};
+  const int shifts[] = {0, 0, 35, 60, 130, 0};
   int close = 0, total = 0;
-  for (int c = 0; c < 5; ++c)
+  for (int c = 0; c < 6; ++c)
     for (int trial = 0; trial < 150; ++trial) {
       Triangle2 a = rnd_triangle(gen, dens[c], shifts[c]), b = rnd_triangle(gen, dens[c], shifts[c]);
-      if (c == 4) {  // two more large odd denominators: no common one below 2^62
+      if (c == 5) {  // two more large odd denominators: no common one below 2^62
         b[0].x = b[0].x + Rational(1, 4294967291LL);
         b[1].y = b[1].y + Rational(1, 4294967279LL);
       }

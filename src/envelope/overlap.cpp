@@ -6,7 +6,7 @@
 // brought to one common denominator first (an exact similarity with a positive factor, so
 // every sign and every comparison of squared distances is unchanged), and the tests run
 // on the integer numerators:
-//   - in FixedInt<4> or FixedInt<8> (exact/fixed_int.hpp, no allocation) when the bit
+//   - in FixedInt<2>, <4> or <8> (exact/fixed_int.hpp, no allocation) when the bit
 //     lengths known in advance fit: with |coordinate| < 2^b and lambda = ln / ld of at
 //     most l bits, the largest value formed is cross^2 * ld^2 or ln^2 * L * |s|^2 with
 //     cross, L, |s|^2 < 2^(2b+3), so below 2^(4b+2l+6); the tier needs 4b + 2l + 7 <= 64N - 2;
@@ -230,6 +230,7 @@ bool on_integers(const Triangle2& a, const Triangle2& b, const Rational& lambda,
       return test(ta, tb, Wide<N>{resized<N>(FixedInt<1>{{static_cast<std::uint64_t>(ln)}})},
                   Wide<N>{resized<N>(FixedInt<1>{{static_cast<std::uint64_t>(ld)}})});
     };
+    if (need <= 64 * 2 - 2) return run(std::integral_constant<int, 2>{});
     if (need <= 64 * 4 - 2) return run(std::integral_constant<int, 4>{});
     if (need <= 64 * 8 - 2) return run(std::integral_constant<int, 8>{});
   }
