@@ -80,10 +80,15 @@ void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriang
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (const auto& [i, j] : overlapping_pairs(boxes, checked)) {
     // boxes at least the margin apart: neither overlap nor too close, without the exact
-    // triangle tests (the expensive part of step 2e)
-    const Rational dx = std::max({Rational(0), tight[j].lo.x - tight[i].hi.x, tight[i].lo.x - tight[j].hi.x});
-    const Rational dy = std::max({Rational(0), tight[j].lo.y - tight[i].hi.y, tight[i].lo.y - tight[j].hi.y});
-    if (dx * dx + dy * dy >= lambda2 * std::min(longest2[i], longest2[j]) && (dx > 0 || dy > 0)) continue;
+    // triangle tests (the expensive part of step 2e); touching or overlapping tight boxes
+    // (distance 0) always go to the tests, decided by comparisons alone
+    const BoundingBox &bi = tight[i], &bj = tight[j];
+    const bool apart_x = bj.lo.x > bi.hi.x || bi.lo.x > bj.hi.x, apart_y = bj.lo.y > bi.hi.y || bi.lo.y > bj.hi.y;
+    if (apart_x || apart_y) {
+      const Rational dx = !apart_x ? Rational(0) : bj.lo.x > bi.hi.x ? bj.lo.x - bi.hi.x : bi.lo.x - bj.hi.x;
+      const Rational dy = !apart_y ? Rational(0) : bj.lo.y > bi.hi.y ? bj.lo.y - bi.hi.y : bi.lo.y - bj.hi.y;
+      if (dx * dx + dy * dy >= lambda2 * std::min(longest2[i], longest2[j])) continue;
+    }
     pairs.emplace_back(i, j);
   }
   // The exact tests of the pairs whose marks could still change (on any thread), then the
