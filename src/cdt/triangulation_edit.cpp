@@ -159,15 +159,37 @@ bool Triangulation::remove_constraint(VertexId a, VertexId b, ConstraintOwner ow
   return true;
 }
 
-void Triangulation::remove_vertex(VertexId v) {
+void Triangulation::require_free_vertex(VertexId v, const char* what) const {
   if (v.value >= points_.size() || !vertex_tri_[v.value].valid())
-    throw std::invalid_argument("cdt::remove_vertex: unknown vertex " + std::to_string(v.value));
+    throw std::invalid_argument(std::string("cdt::") + what + ": unknown vertex " + std::to_string(v.value));
   if (is_box_vertex(v) || constrained_degree_[v.value] != 0)
-    throw std::invalid_argument("cdt::remove_vertex: vertex " + std::to_string(v.value) +
+    throw std::invalid_argument(std::string("cdt::") + what + ": vertex " + std::to_string(v.value) +
                                 " is not free (box vertex or on a constraint)");
+}
+
+std::vector<VertexId> Triangulation::link(VertexId v) const {
+  require_free_vertex(v, "link");
+  std::vector<VertexId> poly;
+  for (TriangleId t : star(v)) poly.push_back(tris_[t.value].v[next(index_in(tris_[t.value].v, v))]);
+  return poly;
+}
+
+void Triangulation::replace_star(VertexId v, const std::vector<std::array<VertexId, 3>>& fresh) {
+  require_free_vertex(v, "replace_star");
   const std::vector<TriangleId> around = star(v);
-  std::vector<VertexId> poly;  // link polygon, CCW
-  for (TriangleId t : around) poly.push_back(tris_[t.value].v[next(index_in(tris_[t.value].v, v))]);
+  if (fresh.size() + 2 != around.size())
+    throw std::invalid_argument("cdt::replace_star: " + std::to_string(fresh.size()) + " triangles for a link of " +
+                                std::to_string(around.size()) + " vertices");
+  const int region = tris_[around.front().value].region;
+  vertex_tri_[v.value] = kNoTriangle;
+  --live_vertices_;
+  replace(around, fresh, region);
+  delaunay_ = false;
+}
+
+void Triangulation::remove_vertex(VertexId v) {
+  std::vector<VertexId> poly = link(v);  // CCW; checks that v is free
+  const std::vector<TriangleId> around = star(v);
   const int region = tris_[around.front().value].region;
   // Ear clipping: an ear is a strictly convex corner whose closed triangle holds no other
   // link vertex; a simple polygon always has one. Lawson flips then make it Delaunay.

@@ -67,7 +67,7 @@ bool Triangulation::is_valid(std::string* why) const {
         return fail(name + ": neighbour " + std::to_string(u.value) + " is not symmetric");
       if ((((tu.constrained >> j) & 1u) != 0) != cons)
         return fail(name + ": constraint mark differs between the two sides");
-      if (!cons && incircle(tr.v[0], tr.v[1], tr.v[2], tu.v[j]) > 0)
+      if (!cons && delaunay_ && incircle(tr.v[0], tr.v[1], tr.v[2], tu.v[j]) > 0)
         return fail(name + ": not constrained Delaunay across edge " + std::to_string(i));
     }
   }

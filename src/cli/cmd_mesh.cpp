@@ -33,7 +33,7 @@ const char* kUsage =
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
     "         [--all-faces] [--hole X,Y ...] [--fill-rule nonzero|evenodd] [--max-edge H] [--refine K]\n"
-    "         [--check] [--quiet]\n"
+    "         [--coarsen] [--check] [--quiet]\n"
     "         [--max-bits B] [--time-limit SECONDS] [--threads N]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
     "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu except in corners sharper\n"
@@ -50,6 +50,9 @@ const char* kUsage =
     "input by winding numbers (closed oriented contours needed). --all-faces meshes every face\n"
     "inside the loops (inclusions become regions); --hole X,Y makes the face holding (X, Y) a\n"
     "hole (repeatable).\n"
+    "--coarsen: after Chew's refinement remove Steiner points outside the envelopes where the\n"
+    "re-triangulated hole keeps every bound (MIPS <= mu exactly, --max-edge); curve, envelope,\n"
+    "boundary and corner vertices never move. Fewer elements, same certificates (Sec. 7).\n"
     "--tan-phi-linear P/Q: Chew's angle outside the envelopes (Fig. 26's phi_l; those elements\n"
     "are linear triangles, of MIPS at most mu_phi(phi_l) < mu). Default: the smallest that mu\n"
     "allows (fewest elements; 19.9 degrees at mu 5, 9.9 at mu 10); the paper's phi_l = phi is\n"
@@ -125,7 +128,7 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << "  elements " << a.corner_elements + a.curve_elements + a.free_elements << ": corner " << a.corner_elements << " (sharp "
     << a.sharp_corner_elements << "), curve " << a.curve_elements << ", free " << a.free_elements << "; points "
     << r.mesh.points.size() << ", linear vertices " << a.cdt_vertices + a.steiner_points << " ("
-    << a.steiner_points << " Steiner)\n"
+    << a.steiner_points << " Steiner" << (r.mesh.params.count("coarsen") ? ", " + std::to_string(a.coarsened_vertices) + " removed by --coarsen" : std::string()) << ")\n"
     << "  time ms: validate " << ms.validate << ", steps 1+2 " << ms.steps_1_2 << " (2a-d " << ms.step2ad
     << ", 2b " << ms.step2b << ", 2e " << ms.step2e << "), 3 cdt " << ms.step3_cdt << " + refine " << ms.step3_refine
     << ", 4 warp " << ms.step4_warp << ", total " << ms.total << '\n'

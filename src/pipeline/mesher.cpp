@@ -5,6 +5,7 @@
 #include "certmesh/exact/error.hpp"
 #include "mesh_params.hpp"
 #include "step2_loop.hpp"
+#include "step3_coarsen.hpp"
 #include "step3_linear_mesh.hpp"
 #include "step4_warp.hpp"
 
@@ -69,6 +70,11 @@ std::optional<Mesh> envelope_and_mesh(const domain::PreparedDomain& prepared, co
       obs.enter("step 3 (Chew's refinement)");
       refine_linear_mesh(*linear, params, st.elements, obs);
     }
+    if (params.options.coarsen) {
+      auto timer = obs.time(&StepTimes::step3_coarsen);
+      obs.enter("step 3 (coarsening)");
+      st.elements.coarsened_vertices = coarsen_linear_mesh(*linear, params, obs);
+    }
     auto timer = obs.time(&StepTimes::step4_warp);
     obs.enter("step 4 (warping)");
     return warp_linear_mesh(*linear, net, params, st.elements, obs);
@@ -125,6 +131,7 @@ MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& o
                         {"tan_phi", to_fraction_string(options.tan_phi)},
                         {"lambda", to_fraction_string(options.lambda)}};
   if (options.max_edge) result.mesh.params["max_edge"] = to_fraction_string(*options.max_edge);
+  if (options.coarsen) result.mesh.params["coarsen"] = "1";
   result.mesh.params["tan_phi_linear"] = to_fraction_string(params.tan_linear);
   return result;
 }

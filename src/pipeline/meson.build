@@ -11,6 +11,7 @@ pipeline_sources = files(
   'step2e_disjoint.cpp',
   'step2_loop.cpp',
   'step3_linear_mesh.cpp',
+  'step3_coarsen.cpp',
   'step4_warp.cpp',
   'mesher.cpp',
   'uniform_refinement.cpp',

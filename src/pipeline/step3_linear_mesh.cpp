@@ -4,6 +4,7 @@
 #include "certmesh/cdt/refine.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/sqrt_bounds.hpp"
 #include "certmesh/geom/bounding_box.hpp"
 #include "certmesh/geom/predicates.hpp"
 
@@ -221,13 +222,25 @@ std::vector<std::size_t> envelope_of_triangles(const LinearMesh& m) {
   return env;
 }
 
-void refine_linear_mesh(LinearMesh& m, const MeshParams& params, ElementStats& stats, const RunObserver& observer) {
-  // Envelope interiors are marked by negated region tags while refining: an insertion gives
-  // the new triangles the tag of the triangle they replace, so the mark follows the splits.
+Rational free_mips_upper(const Rational& lin2) { return sqrt_upper(lin2, 32); }
+
+void mark_envelope_interiors(LinearMesh& m) {
   const std::vector<std::size_t> env = envelope_of_triangles(m);
   m.cdt.for_each_triangle([&](cdt::TriangleId t) {
     if (env[t.value] != kNone) m.cdt.set_region_tag(t, -m.cdt.region_tag(t));
   });
+}
+
+void unmark_envelope_interiors(LinearMesh& m) {
+  m.cdt.for_each_triangle([&](cdt::TriangleId t) {
+    if (m.cdt.region_tag(t) < 0) m.cdt.set_region_tag(t, -m.cdt.region_tag(t));
+  });
+}
+
+void refine_linear_mesh(LinearMesh& m, const MeshParams& params, ElementStats& stats, const RunObserver& observer) {
+  // an insertion gives the new triangles the tag of the triangle they replace, so the
+  // envelope marks follow the splits
+  mark_envelope_interiors(m);
   cdt::RefineOptions ro;
   ro.tan_min_angle = std::min(params.tan_inside, params.tan_linear);
   ro.tan_min_angle_of = [&](cdt::TriangleId t) -> const Rational& {
@@ -242,9 +255,7 @@ void refine_linear_mesh(LinearMesh& m, const MeshParams& params, ElementStats& s
   ro.on_insertion = [&observer] { observer.check_time(); };
   ro.in_domain = [&m](cdt::TriangleId t) { return m.cdt.region_tag(t) != 0; };
   const cdt::RefineStats rs = cdt::refine(m.cdt, ro);
-  m.cdt.for_each_triangle([&](cdt::TriangleId t) {
-    if (m.cdt.region_tag(t) < 0) m.cdt.set_region_tag(t, -m.cdt.region_tag(t));
-  });
+  unmark_envelope_interiors(m);
   stats.steiner_points = m.cdt.live_vertex_count() - stats.cdt_vertices;
   stats.max_bits = rs.max_coordinate_bits;
   check_bits(stats.max_bits, params, "the linear mesh of step 3");

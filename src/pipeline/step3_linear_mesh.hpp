@@ -67,6 +67,16 @@ LinearMeshOutcome constrained_linear_mesh(const CurveNetwork& net, const Envelop
 // envelope, a free element).
 std::vector<std::size_t> envelope_of_triangles(const LinearMesh& m);
 
+// The certified MIPS bound of a free element (its straight triangle, MIPS^2 = lin2), as
+// step 4 writes it: the square root rounded up on a 2^-32 grid.
+Rational free_mips_upper(const Rational& lin2);
+
+// Marks the triangles inside envelopes by negating their region tags (while steps that
+// insert or remove points run: new triangles take the tag of those they replace, so the
+// marks follow), and takes the marks off again.
+void mark_envelope_interiors(LinearMesh& m);
+void unmark_envelope_interiors(LinearMesh& m);
+
 // Chew's refinement of the kept faces; LimitError beyond --max-elements Steiner points, at
 // the time limit, or when a coordinate needs more than --max-bits bits.
 void refine_linear_mesh(LinearMesh& mesh, const MeshParams& params, ElementStats& stats, const RunObserver& observer);

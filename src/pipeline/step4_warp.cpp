@@ -8,7 +8,6 @@
 #include "certmesh/envelope/warp_quality.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/parallel.hpp"
-#include "certmesh/exact/sqrt_bounds.hpp"
 #include "certmesh/geom/mips.hpp"
 #include "certmesh/geom/predicates.hpp"
 #include "certmesh/quality/element_certificate.hpp"
@@ -120,7 +119,7 @@ class TriangleWarper {
       w.bez = linear_triangle(p[0], p[1], p[2], net_.order);
       w.me.tag = ElementTag::Free;
       w.me.sj_lower = Rational(1);
-      w.me.mips_upper = sqrt_upper(lin2, 32);
+      w.me.mips_upper = free_mips_upper(lin2);
       return w;
     }
     const EnvelopeElement& e = m_.elements[t.envelope];

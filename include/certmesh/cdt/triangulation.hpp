@@ -82,6 +82,15 @@ class Triangulation {
   // Removes a free vertex (not a box vertex, on no constrained edge); its cavity is
   // re-triangulated and made constrained Delaunay again. The id is never reused.
   void remove_vertex(VertexId v);
+  // The link polygon of a free vertex v (the other corners of its star, CCW), the polygon
+  // that remove_vertex and replace_star re-triangulate.
+  std::vector<VertexId> link(VertexId v) const;
+  // Removes free vertex v (as remove_vertex) and triangulates its link polygon by `fresh`
+  // (CCW triples of link vertices covering it, as the caller chose them) without Delaunay
+  // flips: for bound-preserving coarsening (pipeline), which picks the re-triangulation by
+  // quality instead. The triangulation stays conforming and constrained but is no longer
+  // constrained Delaunay: is_valid() stops checking that property from then on.
+  void replace_star(VertexId v, const std::vector<std::array<VertexId, 3>>& fresh);
 
   // ---- queries
   std::size_t vertex_count() const { return points_.size(); }  // ids ever issued
@@ -133,8 +142,8 @@ class Triangulation {
   std::optional<EdgeRef> first_constraint_crossed(TriangleId from, const Point2& p) const;
   std::optional<EdgeRef> first_constraint_crossed(TriangleId from, const KernelPoint& p) const;
 
-  // Topology, orientation, coverage of the box and the constrained Delaunay property, all
-  // exact. On failure `why` (if given) says what and where.
+  // Topology, orientation, coverage of the box and the constrained Delaunay property (unless
+  // replace_star was used), all exact. On failure `why` (if given) says what and where.
   bool is_valid(std::string* why = nullptr) const;
 
   // Journal of changed triangles: while enabled, every triangle slot written is appended
@@ -182,6 +191,8 @@ class Triangulation {
   void legalize_around(VertexId p, std::vector<TriangleId> stack);
   bool edge_is_locally_delaunay(TriangleId t, int i) const;
   void legalize_edges(std::vector<std::array<VertexId, 2>> edges);
+  // invalid_argument unless v is a live free vertex (`what` names the caller).
+  void require_free_vertex(VertexId v, const char* what) const;
   // Replaces the triangles `old` by triangles `fresh` (CCW vertex triples) covering the same
   // polygon; neighbours are stitched by edges, constraint marks of the boundary kept.
   std::vector<TriangleId> replace(const std::vector<TriangleId>& old,
@@ -198,6 +209,7 @@ class Triangulation {
   mutable TriangleId last_{0};
   mutable std::uint64_t rng_ = 0x9e3779b97f4a7c15ull;
   bool journal_on_ = false;
+  bool delaunay_ = true;  // false after replace_star
   std::vector<TriangleId> journal_;
 };
 

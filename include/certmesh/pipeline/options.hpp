@@ -38,6 +38,9 @@ struct MeshOptions {
   // (envelopes are bisected until their control nets fit, Chew's refinement bounds the
   // linear edges). None: the graded mesh of the paper.
   std::optional<Rational> max_edge;
+  // Bound-preserving coarsening of the linear mesh outside the envelopes before the warp
+  // (src/pipeline/step3_coarsen.hpp; paper Sec. 7): fewer elements, the same certificates.
+  bool coarsen = false;
   int order = 0;                  // 0: the largest input degree
   int quality_depth = 10;         // adaptive subdivision levels of the certified tests
   int rounding_k = 20;            // constructed points rounded within 2^-k of local size

@@ -1,0 +1,122 @@
+// Bound-preserving coarsening of step 3's linear mesh (src/pipeline/step3_coarsen.hpp).
+#include "step3_coarsen.hpp"
+
+#include "certmesh/geom/mips.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace certmesh::pipeline {
+
+namespace {
+
+// The new triangles' acceptance test, as exact values: MIPS^2 of a CCW triangle within mu
+// and the size bound; nullopt when the triangle is not allowed.
+class FreeTriangleTest {
+ public:
+  explicit FreeTriangleTest(const MeshParams& params) : mu2_(params.options.mu * params.options.mu) {
+    if (params.options.max_edge) max_edge2_ = *params.options.max_edge * *params.options.max_edge;
+  }
+
+  std::optional<Rational> mips_squared(const Point2& a, const Point2& b, const Point2& c) const {
+    if (max_edge2_ && (squared_length(b - a) > *max_edge2_ || squared_length(c - b) > *max_edge2_ ||
+                       squared_length(a - c) > *max_edge2_))
+      return std::nullopt;
+    std::optional<Rational> m2 = linear_mips_squared(a, b, c);
+    if (!m2 || *m2 > mu2_) return std::nullopt;
+    return m2;
+  }
+
+ private:
+  Rational mu2_;
+  std::optional<Rational> max_edge2_;
+};
+
+// The triangulation of polygon p (CCW, simple) without new vertices whose largest MIPS is
+// smallest, every triangle passing `test`; empty when there is none. Ties go to the
+// smallest middle vertex, so the choice is a function of p alone.
+std::vector<std::array<std::size_t, 3>> best_triangulation(const std::vector<Point2>& p, const FreeTriangleTest& test) {
+  const std::size_t n = p.size();
+  // cost[i][l]: the best largest MIPS^2 over triangulations of the sub-polygon p_i .. p_l
+  // (closed by the chord p_l p_i); split[i][l]: the apex j of the triangle on that chord.
+  std::vector<std::vector<std::optional<Rational>>> cost(n, std::vector<std::optional<Rational>>(n));
+  std::vector<std::vector<std::size_t>> split(n, std::vector<std::size_t>(n, 0));
+  for (std::size_t i = 0; i + 1 < n; ++i) cost[i][i + 1] = Rational(0);
+  for (std::size_t len = 2; len < n; ++len)
+    for (std::size_t i = 0; i + len < n; ++i) {
+      const std::size_t l = i + len;
+      for (std::size_t j = i + 1; j < l; ++j) {
+        if (!cost[i][j] || !cost[j][l]) continue;
+        std::optional<Rational> t = test.mips_squared(p[i], p[j], p[l]);
+        if (!t) continue;
+        Rational worst = std::max({*t, *cost[i][j], *cost[j][l]});
+        if (!cost[i][l] || worst < *cost[i][l]) {
+          cost[i][l] = std::move(worst);
+          split[i][l] = j;
+        }
+      }
+    }
+  std::vector<std::array<std::size_t, 3>> out;
+  if (!cost[0][n - 1]) return out;
+  std::vector<std::array<std::size_t, 2>> todo{{0, n - 1}};
+  while (!todo.empty()) {
+    const auto [i, l] = todo.back();
+    todo.pop_back();
+    if (l < i + 2) continue;
+    const std::size_t j = split[i][l];
+    out.push_back({i, j, l});
+    todo.push_back({i, j});
+    todo.push_back({j, l});
+  }
+  return out;
+}
+
+// Whether v may be removed: free, and its star all domain outside envelopes (envelope
+// interiors carry negated region tags meanwhile).
+bool removable(const cdt::Triangulation& cdt, cdt::VertexId v) {
+  if (!cdt.is_vertex_live(v) || cdt.is_box_vertex(v) || cdt.constrained_degree(v) != 0) return false;
+  for (cdt::TriangleId t : cdt.star(v))
+    if (cdt.region_tag(t) <= 0) return false;
+  return true;
+}
+
+// Removes v when its link has an acceptable triangulation; whether it did.
+bool try_remove(cdt::Triangulation& cdt, cdt::VertexId v, const FreeTriangleTest& test, const Rational& mu) {
+  const std::vector<cdt::VertexId> ring = cdt.link(v);
+  std::vector<Point2> p;
+  p.reserve(ring.size());
+  for (cdt::VertexId x : ring) p.push_back(cdt.point(x));
+  const std::vector<std::array<std::size_t, 3>> tri = best_triangulation(p, test);
+  if (tri.empty()) return false;
+  std::vector<std::array<cdt::VertexId, 3>> fresh;
+  for (const auto& t : tri) {
+    // the bound step 4 will write must be within mu too, not only the exact value
+    if (free_mips_upper(*linear_mips_squared(p[t[0]], p[t[1]], p[t[2]])) > mu) return false;
+    fresh.push_back({ring[t[0]], ring[t[1]], ring[t[2]]});
+  }
+  cdt.replace_star(v, fresh);
+  return true;
+}
+
+}  // namespace
+
+std::size_t coarsen_linear_mesh(LinearMesh& m, const MeshParams& params, const RunObserver& observer) {
+  const FreeTriangleTest test(params);
+  mark_envelope_interiors(m);
+  std::size_t removed = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::uint32_t i = 0; i < m.cdt.vertex_count(); ++i) {
+      observer.check_time();
+      const cdt::VertexId v{i};
+      if (removable(m.cdt, v) && try_remove(m.cdt, v, test, params.options.mu)) {
+        ++removed;
+        changed = true;
+      }
+    }
+  }
+  unmark_envelope_interiors(m);
+  return removed;
+}
+
+}  // namespace certmesh::pipeline
