@@ -28,6 +28,7 @@ suites = {
   'pslg_mesher' : [pipeline_dep, io_dep],
   'steps' : [pipeline_dep, verify_dep, io_dep],
   'mesher' : [pipeline_dep, verify_dep, io_dep],
+  'coarsen' : [pipeline_dep, verify_dep, io_dep],
   'golden' : [pipeline_dep, verify_dep, io_dep],
 }
 foreach name, dep : suites

@@ -304,6 +304,36 @@ TEST_CASE("remove_vertex keeps a valid (constrained) Delaunay triangulation") {
   CHECK(brute_force_delaunay(g));
 }
 
+TEST_CASE("replace_star: the caller's re-triangulation of a link, conforming but not Delaunay") {
+  Triangulation t(ip(0, 0), ip(100, 100));
+  // a hexagon around a centre vertex: the fan from its first link vertex replaces the star
+  std::vector<VertexId> ring;
+  for (const Point2& p : {ip(60, 50), ip(55, 59), ip(45, 59), ip(40, 50), ip(45, 41), ip(55, 41)})
+    ring.push_back(t.insert_point(p));
+  const VertexId c = t.insert_point(ip(50, 50));
+  const VertexId a = ring[0], b = ring[1];
+  REQUIRE(!t.insert_constraint(a, b, 7));
+  const std::vector<VertexId> link = t.link(c);
+  REQUIRE(link.size() == 6);
+  std::vector<std::array<VertexId, 3>> fan;
+  for (std::size_t i = 1; i + 1 < link.size(); ++i) fan.push_back({link[0], link[i], link[i + 1]});
+  CHECK_THROWS_AS(t.replace_star(c, {fan[0]}), std::invalid_argument);  // does not cover the link
+  CHECK_THROWS_AS(t.replace_star(a, fan), std::invalid_argument);       // on a constraint
+  CHECK_THROWS_AS(t.link(VertexId{1}), std::invalid_argument);          // a box vertex
+  const std::size_t before = t.triangle_count();
+  t.replace_star(c, fan);
+  CHECK(!t.is_vertex_live(c));
+  CHECK(t.triangle_count() == before - 2);
+  for (std::size_t i = 1; i + 1 < link.size(); ++i) CHECK(t.find_edge(link[0], link[i]).has_value());
+  // the constraint on the link survives with its owner
+  const auto e = t.find_edge(a, b);
+  REQUIRE(e.has_value());
+  CHECK(t.is_constrained(e->t, e->edge));
+  CHECK(t.owners(e->t, e->edge) == std::vector<ConstraintOwner>{7});
+  std::string why;
+  CHECK_MESSAGE(t.is_valid(&why), why);  // topology and orientation, no Delaunay check now
+}
+
 namespace {
 
 // Inserts the closed polygon as constraints owned by `owner`.
