@@ -187,6 +187,22 @@ void Triangulation::replace_star(VertexId v, const std::vector<std::array<Vertex
   delaunay_ = false;
 }
 
+void Triangulation::flip_free_edge(TriangleId t, int i) {
+  if (t.value >= tris_.size() || !tris_[t.value].live || i < 0 || i > 2)
+    throw std::invalid_argument("cdt::flip_free_edge: no edge " + std::to_string(i) + " of triangle " + std::to_string(t.value));
+  const Tri& tr = tris_[t.value];
+  if (((tr.constrained >> i) & 1u) || !tr.n[i].valid())
+    throw std::invalid_argument("cdt::flip_free_edge: edge " + std::to_string(i) + " of triangle " + std::to_string(t.value) +
+                                " is constrained or on the box");
+  const VertexId a = tr.v[i], b = tr.v[next(i)], c = tr.v[prev(i)];
+  const VertexId d = tris_[tr.n[i].value].v[edge_index(tr.n[i], b, c)];
+  if (orient(a, b, d) <= 0 || orient(a, d, c) <= 0)
+    throw std::invalid_argument("cdt::flip_free_edge: the quadrilateral around edge " + std::to_string(i) +
+                                " of triangle " + std::to_string(t.value) + " is not strictly convex");
+  flip(t, i);
+  delaunay_ = false;
+}
+
 void Triangulation::remove_vertex(VertexId v) {
   std::vector<VertexId> poly = link(v);  // CCW; checks that v is free
   const std::vector<TriangleId> around = star(v);

@@ -98,6 +98,37 @@ bool try_remove(cdt::Triangulation& cdt, cdt::VertexId v, const FreeTriangleTest
   return true;
 }
 
+// Flips the free edges between two free domain triangles where both new triangles pass
+// `test` and the larger MIPS of the pair drops strictly (so the sorted list of all MIPS
+// values drops lexicographically: the passes end); whether any edge was flipped.
+bool improve_by_flips(cdt::Triangulation& cdt, const FreeTriangleTest& test, const Rational& mu,
+                      const RunObserver& observer) {
+  bool any = false;
+  for (std::uint32_t k = 0; k < cdt.triangle_capacity(); ++k) {
+    const cdt::TriangleId t{k};
+    if (!cdt.is_triangle_live(t) || cdt.region_tag(t) <= 0) continue;
+    observer.check_time();
+    for (int i = 0; i < 3; ++i) {
+      const cdt::TriangleId u = cdt.neighbours(t)[i];
+      if (!u.valid() || cdt.is_constrained(t, i) || cdt.region_tag(u) <= 0) continue;
+      const auto tv = cdt.vertices(t), uv = cdt.vertices(u);
+      const Point2 &a = cdt.point(tv[i]), &b = cdt.point(tv[(i + 1) % 3]), &c = cdt.point(tv[(i + 2) % 3]);
+      cdt::VertexId dv = uv[0];
+      for (cdt::VertexId x : uv)
+        if (x != tv[(i + 1) % 3] && x != tv[(i + 2) % 3]) dv = x;
+      const Point2& d = cdt.point(dv);
+      const std::optional<Rational> n1 = test.mips_squared(a, b, d), n2 = test.mips_squared(a, d, c);
+      if (!n1 || !n2) continue;
+      const std::optional<Rational> o1 = linear_mips_squared(a, b, c), o2 = linear_mips_squared(d, c, b);
+      if (!o1 || !o2 || std::max(*n1, *n2) >= std::max(*o1, *o2)) continue;
+      if (free_mips_upper(*n1) > mu || free_mips_upper(*n2) > mu) continue;
+      cdt.flip_free_edge(t, i);
+      any = true;
+    }
+  }
+  return any;
+}
+
 }  // namespace
 
 std::size_t coarsen_linear_mesh(LinearMesh& m, const MeshParams& params, const RunObserver& observer) {
@@ -114,6 +145,8 @@ std::size_t coarsen_linear_mesh(LinearMesh& m, const MeshParams& params, const R
         changed = true;
       }
     }
+    // better shaped neighbours let more vertices go in the next pass
+    if (improve_by_flips(m.cdt, test, params.options.mu, observer)) changed = true;
   }
   unmark_envelope_interiors(m);
   return removed;

@@ -91,6 +91,11 @@ class Triangulation {
   // quality instead. The triangulation stays conforming and constrained but is no longer
   // constrained Delaunay: is_valid() stops checking that property from then on.
   void replace_star(VertexId v, const std::vector<std::array<VertexId, 3>>& fresh);
+  // Flips free interior edge i of t, whose two triangles must form a strictly convex
+  // quadrilateral (std::invalid_argument otherwise), whatever the Delaunay property says:
+  // the other quality-driven edit of coarsening; like replace_star it ends the Delaunay
+  // checks of is_valid(). t and its neighbour keep their ids.
+  void flip_free_edge(TriangleId t, int i);
 
   // ---- queries
   std::size_t vertex_count() const { return points_.size(); }  // ids ever issued
