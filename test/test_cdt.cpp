@@ -334,6 +334,56 @@ TEST_CASE("replace_star: the caller's re-triangulation of a link, conforming but
   CHECK_MESSAGE(t.is_valid(&why), why);  // topology and orientation, no Delaunay check now
 }
 
+TEST_CASE("flip_free_edge: flips a convex quadrilateral's diagonal, refuses the others") {
+  Triangulation t(ip(0, 0), ip(100, 100));
+  const VertexId a = t.insert_point(ip(40, 40)), b = t.insert_point(ip(60, 40)), c = t.insert_point(ip(60, 60));
+  const VertexId d = t.insert_point(ip(41, 58));
+  const auto e = t.find_edge(a, c).has_value() ? t.find_edge(a, c) : t.find_edge(b, d);
+  REQUIRE(e.has_value());
+  const auto v = t.vertices(e->t);
+  const VertexId p = v[(e->edge + 1) % 3], q = v[(e->edge + 2) % 3];
+  t.flip_free_edge(e->t, e->edge);
+  CHECK(!t.find_edge(p, q).has_value());  // the old diagonal is gone, the other one is there
+  CHECK((t.find_edge(a, c).has_value() != t.find_edge(b, d).has_value()));
+  std::string why;
+  CHECK_MESSAGE(t.is_valid(&why), why);
+  // a constrained edge and a reflex quadrilateral are refused, leaving the mesh as it was
+  REQUIRE(!t.insert_constraint(a, b, 3));
+  const auto ab = t.find_edge(a, b);
+  REQUIRE(ab.has_value());
+  CHECK_THROWS_AS(t.flip_free_edge(ab->t, ab->edge), std::invalid_argument);
+  CHECK(t.is_valid(&why));
+  // on random points: every free interior edge flips iff its quadrilateral is strictly convex
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<long> coord(1, 99);
+  Triangulation g(ip(0, 0), ip(100, 100));
+  for (int k = 0; k < 30; ++k) g.insert_point(ip(coord(rng), coord(rng)));
+  std::size_t flipped = 0, reflex = 0;
+  g.for_each_triangle([&](TriangleId s) {
+    for (int i = 0; i < 3; ++i) {
+      const TriangleId u = g.neighbours(s)[i];
+      if (!u.valid()) continue;
+      const auto sv = g.vertices(s);
+      VertexId o = g.vertices(u)[0];
+      for (VertexId x : g.vertices(u))
+        if (x != sv[(i + 1) % 3] && x != sv[(i + 2) % 3]) o = x;
+      const bool convex = orient2d(g.point(sv[i]), g.point(sv[(i + 1) % 3]), g.point(o)) > 0 &&
+                          orient2d(g.point(sv[i]), g.point(o), g.point(sv[(i + 2) % 3])) > 0;
+      Triangulation copy = g;
+      if (convex) {
+        copy.flip_free_edge(s, i);
+        CHECK(copy.is_valid(&why));
+        ++flipped;
+      } else {
+        CHECK_THROWS_AS(copy.flip_free_edge(s, i), std::invalid_argument);
+        ++reflex;
+      }
+    }
+  });
+  CHECK(flipped > 0);
+  CHECK(reflex > 0);
+}
+
 namespace {
 
 // Inserts the closed polygon as constraints owned by `owner`.
