@@ -33,7 +33,7 @@ const char* kUsage =
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
     "         [--all-faces] [--hole X,Y ...] [--fill-rule nonzero|evenodd] [--max-edge H] [--refine K]\n"
-    "         [--coarsen] [--check] [--quiet]\n"
+    "         [--no-coarsen] [--check] [--quiet]\n"
     "         [--max-bits B] [--time-limit SECONDS] [--threads N]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
     "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu except in corners sharper\n"
@@ -50,9 +50,10 @@ const char* kUsage =
     "input by winding numbers (closed oriented contours needed). --all-faces meshes every face\n"
     "inside the loops (inclusions become regions); --hole X,Y makes the face holding (X, Y) a\n"
     "hole (repeatable).\n"
-    "--coarsen: after Chew's refinement remove Steiner points outside the envelopes where the\n"
-    "re-triangulated hole keeps every bound (MIPS <= mu exactly, --max-edge); curve, envelope,\n"
-    "boundary and corner vertices never move. Fewer elements, same certificates (Sec. 7).\n"
+    "Coarsening (default; --no-coarsen turns it off, --coarsen is accepted): after Chew's\n"
+    "refinement, Steiner points outside the envelopes are removed where the re-triangulated\n"
+    "hole keeps every bound (MIPS <= mu exactly, --max-edge); curve, envelope, boundary and\n"
+    "corner vertices never move. Fewer elements, the same certificates (paper Sec. 7).\n"
     "--tan-phi-linear P/Q: Chew's angle outside the envelopes (Fig. 26's phi_l; those elements\n"
     "are linear triangles, of MIPS at most mu_phi(phi_l) < mu). Default: the smallest that mu\n"
     "allows (fewest elements; 19.9 degrees at mu 5, 9.9 at mu 10); the paper's phi_l = phi is\n"
@@ -128,9 +129,9 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << "  elements " << a.corner_elements + a.curve_elements + a.free_elements << ": corner " << a.corner_elements << " (sharp "
     << a.sharp_corner_elements << "), curve " << a.curve_elements << ", free " << a.free_elements << "; points "
     << r.mesh.points.size() << ", linear vertices " << a.cdt_vertices + a.steiner_points << " ("
-    << a.steiner_points << " Steiner" << (r.mesh.params.count("coarsen") ? ", " + std::to_string(a.coarsened_vertices) + " removed by --coarsen" : std::string()) << ")\n"
+    << a.steiner_points << " Steiner" << (r.mesh.params.count("coarsen") ? ", " + std::to_string(a.coarsened_vertices) + " removed by coarsening" : std::string()) << ")\n"
     << "  time ms: validate " << ms.validate << ", steps 1+2 " << ms.steps_1_2 << " (2a-d " << ms.step2ad
-    << ", 2b " << ms.step2b << ", 2e " << ms.step2e << "), 3 cdt " << ms.step3_cdt << " + refine " << ms.step3_refine
+    << ", 2b " << ms.step2b << ", 2e " << ms.step2e << "), 3 cdt " << ms.step3_cdt << " + refine " << ms.step3_refine << " + coarsen " << ms.step3_coarsen
     << ", 4 warp " << ms.step4_warp << ", total " << ms.total << '\n'
     << "  certified: min scaled Jacobian >= " << dec(a.min_sj) << ", max MIPS away from sharp corners <= "
     << dec(a.max_mips_away_from_corners) << ", in sharp corners <= " << dec(a.max_mips_sharp_corners) << '\n'
@@ -164,7 +165,7 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << ",\n \"timings\": {\"validate\": " << ms.validate << ", \"steps_1_2\": " << ms.steps_1_2 << ", \"1\": " << ms.step1
       << ", \"2a_d\": "
       << ms.step2ad << ", \"2b\": " << ms.step2b << ", \"2e\": " << ms.step2e << ", \"3_cdt\": " << ms.step3_cdt
-      << ", \"3_refine\": " << ms.step3_refine << ", \"4_warp\": " << ms.step4_warp << ", \"total\": " << ms.total
+      << ", \"3_refine\": " << ms.step3_refine << ", \"3_coarsen\": " << ms.step3_coarsen << ", \"4_warp\": " << ms.step4_warp << ", \"total\": " << ms.total
       << "},\n \"min_sj\": " << q(a.min_sj) << ", \"max_mips_away_from_corners\": "
       << q(a.max_mips_away_from_corners) << ", \"max_mips_sharp_corners\": " << q(a.max_mips_sharp_corners)
       << ", \"max_bits\": " << a.max_bits << "}\n";

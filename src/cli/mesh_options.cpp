@@ -14,7 +14,8 @@ const std::set<std::string>& mesh_value_options() {
 }
 
 const std::set<std::string>& mesh_flag_options() {
-  static const std::set<std::string> names{"--box", "--no-box", "--all-faces", "--repair-handles", "--coarsen"};
+  static const std::set<std::string> names{"--box", "--no-box", "--all-faces", "--repair-handles", "--coarsen",
+                                           "--no-coarsen"};
   return names;
 }
 
@@ -36,7 +37,8 @@ pipeline::MeshOptions parse_mesh_options(const Args& args) {
             : args.flag("--no-box") ? pipeline::BoxMode::Refuse
                                     : pipeline::BoxMode::Auto;
   opt.all_faces = args.flag("--all-faces");
-  opt.coarsen = args.flag("--coarsen");
+  if (args.flag("--coarsen") && args.flag("--no-coarsen")) throw UsageError("--coarsen and --no-coarsen exclude each other");
+  opt.coarsen = !args.flag("--no-coarsen");
   if (auto r = args.value("--fill-rule")) {
     if (*r == "nonzero") opt.fill_rule = FillRule::NonZero;
     else if (*r == "evenodd") opt.fill_rule = FillRule::EvenOdd;

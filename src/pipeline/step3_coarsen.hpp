@@ -1,5 +1,6 @@
 // src/pipeline/step3_coarsen.hpp — (internal) bound-preserving coarsening of step 3's
-// linear mesh (`mesh --coarsen`), between Chew's refinement and the warp of step 4.
+// linear mesh (on by default, `mesh --no-coarsen` turns it off), between Chew's refinement
+// and the warp of step 4.
 //
 // Sec. 7 of the paper ("parsimony", Fig. 21 right) observes that the meshes are denser than
 // the bounds require and suggests removing elements afterwards where the certificates still
@@ -26,7 +27,12 @@
 //  - Acceptance: each new triangle has D > 0, S^2 <= 3 mu^2 D^2 and the 32-bit rounded-up
 //    MIPS that step 4 writes (exact/sqrt_bounds.hpp) <= mu; with --max-edge every edge is
 //    at most max_edge. Nothing else changes, so all other certificates stay as they were.
-//  - Order: vertex ids ascending, passes repeated until one removes nothing; single
+//  - Flips: after each removal pass, a free edge between two free triangles is flipped when
+//    both new triangles pass the same test and the larger MIPS of the pair drops strictly
+//    (better shaped neighbours let more vertices go; the sorted MIPS values drop
+//    lexicographically, so this ends).
+//  - Order: vertex ids ascending, then triangle ids; passes repeated until one changes
+//    nothing; single
 //    threaded, so the result does not depend on --threads. The clock is checked per vertex
 //    (--time-limit stops the run as in every step); the mesh only shrinks, so
 //    --max-elements cannot be passed here.

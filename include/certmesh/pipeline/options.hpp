@@ -40,7 +40,9 @@ struct MeshOptions {
   std::optional<Rational> max_edge;
   // Bound-preserving coarsening of the linear mesh outside the envelopes before the warp
   // (src/pipeline/step3_coarsen.hpp; paper Sec. 7): fewer elements, the same certificates.
-  bool coarsen = false;
+  // On by default since it measured better (bench/README.md "Coarsening"); false gives the
+  // refined mesh of step 3 as it is (`mesh --no-coarsen`).
+  bool coarsen = true;
   int order = 0;                  // 0: the largest input degree
   int quality_depth = 10;         // adaptive subdivision levels of the certified tests
   int rounding_k = 20;            // constructed points rounded within 2^-k of local size

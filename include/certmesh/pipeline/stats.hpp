@@ -21,7 +21,7 @@ struct StepTimes {
   long long step2e = 0;       // disjointness and margin
   long long step3_cdt = 0;    // CDT of the envelope segments, faces
   long long step3_refine = 0;  // Chew's refinement
-  long long step3_coarsen = 0;  // --coarsen
+  long long step3_coarsen = 0;  // coarsening (src/pipeline/step3_coarsen.hpp)
   long long step4_warp = 0;   // warping and certificates
   long long total = 0;
 };
@@ -36,7 +36,7 @@ struct EnvelopeStats {
 // Steps 3 and 4: the linear mesh and the certified elements.
 struct ElementStats {
   std::size_t cdt_vertices = 0, steiner_points = 0;
-  std::size_t coarsened_vertices = 0;  // Steiner points removed again by --coarsen
+  std::size_t coarsened_vertices = 0;  // Steiner points removed again by coarsening
   std::size_t corner_elements = 0, curve_elements = 0, free_elements = 0;
   // elements flagged sharp_corner (exempt from mu: model/mesh.hpp); the two MIPS maxima are
   // over the other elements (all <= mu) and over the flagged ones
