@@ -30,6 +30,17 @@ cmp -s "$tmp/a.json" "$tmp/b.json" || fail "output differs between runs"
 "$bin" mesh "$data/domains/disc4.json" -o "$tmp/d.json" > "$tmp/summary.txt" 2>/dev/null || fail "disc4"
 grep -q "certified: min scaled Jacobian" "$tmp/summary.txt" || fail "no summary"
 
+# coarsening is the default; --no-coarsen keeps every Steiner point (more elements); both
+# verify, and the two switches together are a usage error (exit 2, no output)
+ex1="$data/bezier-guarding/example1.json"
+"$bin" mesh "$ex1" -o "$tmp/c1.json" --quiet || fail "example1"
+"$bin" mesh "$ex1" -o "$tmp/c0.json" --no-coarsen --quiet || fail "example1 --no-coarsen"
+n1=$(grep -o '"sharp_corner"' "$tmp/c1.json" | wc -l); n0=$(grep -o '"sharp_corner"' "$tmp/c0.json" | wc -l)
+[ "$n1" -lt "$n0" ] || fail "coarsening did not reduce example1: $n1 elements against $n0"
+for f in c1 c0; do "$bin" verify "$tmp/$f.json" --curves "$ex1" --mu 5 --rho 0.5 > /dev/null || fail "verify $f"; done
+"$bin" mesh "$ex1" -o "$tmp/cc.json" --coarsen --no-coarsen 2> "$tmp/err.txt"; rc=$?
+[ $rc -eq 2 ] && grep -q "exclude each other" "$tmp/err.txt" && [ ! -e "$tmp/cc.json" ] || fail "--coarsen --no-coarsen: exit $rc"
+
 # bad input: exit 2, message names the problem, no output file
 echo '[{"type": "BezierCurve", "degree": 2, "poles": [[0,0],[1,1]]}]' > "$tmp/bad.json"
 "$bin" mesh "$tmp/bad.json" -o "$tmp/out.json" 2> "$tmp/err.txt"; rc=$?
