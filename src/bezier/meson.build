@@ -17,6 +17,7 @@ bezier_sources = files(
   'curve_ray.cpp',
   'tangent_joint.cpp',
   'curve_box.cpp',
+  'corner_angles.cpp',
 )
 bezier_lib = static_library('certmesh_bezier', bezier_sources,
   include_directories : inc, dependencies : [geom_dep])

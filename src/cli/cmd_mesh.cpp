@@ -16,7 +16,9 @@
 #include "certmesh/io/lagrange_triangle.hpp"
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/io/vtk_vtu.hpp"
+#include "certmesh/geom/angle_degrees.hpp"
 #include "certmesh/pipeline/mesher.hpp"
+#include "certmesh/pipeline/min_angle.hpp"
 #include "certmesh/pipeline/uniform_refinement.hpp"
 #include "certmesh/domain/prepare.hpp"
 #include "certmesh/verify/verify_mesh.hpp"
@@ -30,7 +32,7 @@ namespace {
 
 const char* kUsage =
     "usage: certmesh mesh IN.json -o OUT.json|OUT.msh|OUT.vtu [-o ...] [--msh-version 2] [--vtk-bezier] [--mu 5] [--rho 0.5] [--order N]\n"
-    "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2]\n"
+    "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2] [--min-angle DEG]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
     "         [--all-faces] [--hole X,Y ...] [--fill-rule nonzero|evenodd] [--max-edge H] [--refine K]\n"
     "         [--check] [--quiet]\n"
@@ -54,6 +56,17 @@ const char* kUsage =
     "are linear triangles, of MIPS at most mu_phi(phi_l) < mu). Default: the smallest that mu\n"
     "allows (fewest elements; 19.9 degrees at mu 5, 9.9 at mu 10); the paper's phi_l = phi is\n"
     "--tan-phi-linear 109/200. Inside envelopes the angles stay >= phi.\n"
+    "--min-angle DEG: every element not flagged sharp_corner gets a smallest curved corner angle\n"
+    ">= DEG (the angle between the edge tangents at a corner, exact). The phi relation: the\n"
+    "linear triangles have angles >= phi (28.59 degrees, or atan(--tan-phi) if smaller) inside\n"
+    "the envelopes and >= phi_l outside; a warp g of MIPS <= mu_g turns a corner of angle tau\n"
+    "into one >= cot^-1((s cos^2(tau/2) - sin^2(tau/2)/s) / sin tau), s + 1/s = mu_g (paper\n"
+    "Appendix E), always <= tau. So DEG < phi is required (refused with exit 2 before any work\n"
+    "otherwise, also with a --tan-phi-linear below tan DEG); phi_l is raised to DEG and mu_g\n"
+    "lowered until tau = phi gives DEG (more envelope bisections the closer DEG is to phi).\n"
+    "An input corner narrower than DEG that is not sharp (compensated for mu) cannot meet it:\n"
+    "exit 2 naming the element, nothing written. The summary prints the smallest certified\n"
+    "angle (rounded down) in any case.\n"
     ".vtu files hold Lagrange cells (VTK type 69); --vtk-bezier writes Bezier cells (type 76)\n"
     "with the control points instead (--vtk-lagrange is accepted and changes nothing).\n"
     "--max-edge H: every element's corners at most H apart (certified exactly; without it\n"
@@ -103,6 +116,16 @@ void write_output(const std::string& path, const Mesh& mesh, const OutputFormats
   }
 }
 
+// The smallest certified curved angle (exact cot, pipeline/min_angle.hpp), rounded down.
+std::string smallest_angle_line(const Mesh& mesh) {
+  const pipeline::SmallestAngle a = pipeline::smallest_angle_away_from_sharp(mesh);
+  if (!a.cot) return "smallest certified angle away from sharp corners: no such elements";
+  std::string s = "smallest certified angle away from sharp corners >= " +
+                  (a.unknown ? std::string("0") : to_decimal(cot_angle_degrees_below(*a.cot, 10), 4)) + " degrees";
+  if (a.unknown) s += " (some element has no interior angle at a corner)";
+  return s;
+}
+
 std::string summary(const std::string& in, const pipeline::MeshResult& r) {
   const auto& s = r.stats;
   const auto& e = s.envelopes;
@@ -131,6 +154,7 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << ", 4 warp " << ms.step4_warp << ", total " << ms.total << '\n'
     << "  certified: min scaled Jacobian >= " << dec(a.min_sj) << ", max MIPS away from sharp corners <= "
     << dec(a.max_mips_away_from_corners) << ", in sharp corners <= " << dec(a.max_mips_sharp_corners) << '\n'
+    << "  " << smallest_angle_line(r.mesh) << '\n'
     << "  max coordinate bit length " << a.max_bits << '\n';
   if (r.mesh.params.count("refine"))
     o << "  --refine " << r.mesh.params.at("refine") << ": " << r.mesh.triangles.size() << " elements, " << r.mesh.points.size()
@@ -144,6 +168,7 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
   const auto& a = s.elements;
   const auto& ms = s.ms;
   auto q = [](const std::optional<Rational>& x) { return x ? io::json_quote(to_fraction_string(*x)) : std::string("null"); };
+  const pipeline::SmallestAngle min_angle = pipeline::smallest_angle_away_from_sharp(r.mesh);
   io::write_file_atomically(path, [&](std::ostream& o) {
     o << "{\"input\": " << io::json_quote(in) << ", \"order\": " << r.mesh.order
       << ", \"box_mode\": " << (s.box_mode ? "true" : "false") << ",\n"
@@ -164,7 +189,8 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << ", \"3_refine\": " << ms.step3_refine << ", \"4_warp\": " << ms.step4_warp << ", \"total\": " << ms.total
       << "},\n \"min_sj\": " << q(a.min_sj) << ", \"max_mips_away_from_corners\": "
       << q(a.max_mips_away_from_corners) << ", \"max_mips_sharp_corners\": " << q(a.max_mips_sharp_corners)
-      << ", \"max_bits\": " << a.max_bits << "}\n";
+      << ", \"max_bits\": " << a.max_bits << ",\n \"min_angle_cot_away_from_corners\": "
+      << q(min_angle.unknown ? std::nullopt : min_angle.cot) << "}\n";
   });
 }
 
@@ -260,6 +286,8 @@ int run(const std::vector<std::string>& argv) {
     if (refine > 0) {
       r.mesh = pipeline::refine_uniformly(r.mesh, refine, opt.max_elements, opt.quality_depth);
       r.mesh.params["refine"] = std::to_string(refine);
+      // The children's new corners have angles of their own: --min-angle is checked again.
+      if (opt.min_angle_degrees) pipeline::check_min_angle(r.mesh, *opt.min_angle_degrees);
     }
     if (args.flag("--check")) check_fresh_mesh(r.mesh, input.curves, opt);
     io::record_input_provenance(r.mesh, in);

@@ -6,7 +6,8 @@
 // Every element's certified bounds (verify/element_check.hpp) are counted: the scaled-Jacobian
 // lower bound in 20 bins over [0, 1] (elements not certified valid count as 0), the MIPS
 // upper bound in bins from 2 (width chosen so that at most 24 bins are used), elements
-// without a finite MIPS bound in a last bin "unbounded". Series: corner / curve / free
+// without a finite MIPS bound in a last bin "unbounded"; the smallest corner angle (exact,
+// bezier/corner_angles.hpp) in 5-degree bins by its certified lower bound. Series: corner / curve / free
 // when the file has tags (our JSON), else one series "all". The table goes to stdout; -o
 // writes the log-scale histogram picture (io/svg_picture.hpp).
 #include "args.hpp"
@@ -17,6 +18,7 @@
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/geom/angle_degrees.hpp"
 #include "certmesh/io/atomic_file.hpp"
 #include "certmesh/io/mesh_reader.hpp"
 #include "certmesh/io/svg_picture.hpp"
@@ -30,7 +32,8 @@ namespace {
 
 const char* kUsage =
     "usage: certmesh stats MESH [-o hist.svg] [--depth D]\n"
-    "Histograms of the certified scaled Jacobian (lower bounds) and max MIPS (upper bounds)\n"
+    "Histograms of the certified scaled Jacobian (lower bounds), max MIPS (upper bounds) and\n"
+    "smallest corner angle (exact, binned by certified degrees rounded down)\n"
     "per element, split by tag; a table on stdout, the log-scale picture with -o.\n"
     "Exit: 0 done, 2 bad input.\n";
 
@@ -116,9 +119,19 @@ int run(const std::vector<std::string>& argv) {
     io::HistogramPanel mips{"max MIPS (certified upper bound per element, 2 = equilateral)", mips_bins.labels(), series,
                             colors,
                             std::vector<std::vector<std::size_t>>(series.size(), std::vector<std::size_t>(mips_bins.bins + 1))};
+    // Smallest corner angle, exact cot (verify/element_check.hpp), in 5-degree bins by its
+    // certified lower bound; a last bin for elements without an interior angle at a corner.
+    const CertifiedDegreeBins angle_bins(5);
+    std::vector<std::string> angle_labels;
+    for (std::size_t b = 0; b < angle_bins.size(); ++b) angle_labels.push_back(std::to_string(b * 5));
+    angle_labels.push_back("none");
+    io::HistogramPanel angles{"smallest corner angle (certified lower bound per element, degrees)", angle_labels, series,
+                              colors,
+                              std::vector<std::vector<std::size_t>>(series.size(), std::vector<std::size_t>(angle_labels.size()))};
     for (std::size_t t = 0; t < reports.size(); ++t) {
       const verify::ElementCheck& r = reports[t];
       const std::size_t s = series_of(t);
+      ++angles.counts[s][r.angle_cot ? angle_bins.bin(*r.angle_cot) : angle_bins.size()];
       ++sj.counts[s][sj_bins.bin_of(r.valid == Certainty::Holds ? r.cert.sj_lower.value_or(Rational(0)) : Rational(0))];
       if (r.cert.mips_upper && r.valid == Certainty::Holds) ++mips.counts[s][mips_bins.bin_of(*r.cert.mips_upper)];
       else ++mips.counts[s][mips_bins.bins];
@@ -127,9 +140,10 @@ int run(const std::vector<std::string>& argv) {
               << " elements of order " << mesh.order << "\n";
     print_table(std::cout, sj);
     print_table(std::cout, mips);
+    print_table(std::cout, angles);
     if (auto out = args.value("-o"))
       io::write_file_atomically(*out, [&](std::ostream& o) {
-        io::write_histogram_picture(o, {sj, mips}, "certmesh stats " + path + ": " + std::to_string(mesh.triangles.size()) +
+        io::write_histogram_picture(o, {sj, mips, angles}, "certmesh stats " + path + ": " + std::to_string(mesh.triangles.size()) +
                                                        " elements of order " + std::to_string(mesh.order));
       });
     return kOk;

@@ -25,6 +25,7 @@
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/geom/angle_degrees.hpp"
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/io/json.hpp"
 #include "certmesh/io/mesh_reader.hpp"
@@ -73,7 +74,7 @@ void print_element_json(std::ostream& o, std::size_t t, const char* tag, const v
     << "], \"mips\": [" << (e.mips_lower ? q(frac(*e.mips_lower)) : "null") << ", " << qr(c.mips_upper) << "]";
   if (e.rho) o << ", \"rho\": " << q(to_string(*e.rho));
   if (e.mu) o << ", \"mu\": " << q(to_string(*e.mu));
-  o << "}";
+  o << ", \"angle_cot\": " << qr(e.angle_cot) << "}";
 }
 
 // The line elements of an MSH file as verify sees them, each naming the input curves of its
@@ -92,6 +93,33 @@ std::vector<verify::LineElement> line_elements(const io::MeshFile& file) {
 
 std::string max_mips_json(const verify::QualitySummary& s) {
   return s.mips_unbounded ? std::string("null") : qr(s.max_mips);
+}
+
+// The smallest corner angle away from exempt elements (worst: its cot; unknown: some such
+// element has no interior angle at a corner) and the histogram of every element's smallest
+// corner angle, 5-degree bins by certified lower bounds (geom/angle_degrees.hpp), the last
+// count for elements without an interior angle.
+struct AngleSummary {
+  std::optional<Rational> worst;
+  bool unknown = false;
+  CertifiedDegreeBins bins{5};
+  std::vector<std::size_t> counts;
+  std::string degrees() const {  // rounded down, certified
+    return worst && !unknown ? to_decimal(cot_angle_degrees_below(*worst, 10), 4) : std::string(worst ? "0" : "-");
+  }
+};
+
+AngleSummary angle_summary(const io::MeshFile& file, const verify::VerifyReport& r) {
+  AngleSummary a;
+  a.counts.assign(a.bins.size() + 1, 0);
+  for (std::size_t t = 0; t < r.elements.size(); ++t) {
+    const std::optional<Rational>& c = r.elements[t].angle_cot;
+    ++a.counts[c ? a.bins.bin(*c) : a.bins.size()];
+    if (verify::element_exempt_from_mu(file.mesh, t, file.tags_known)) continue;
+    if (!c) a.unknown = true;
+    else if (!a.worst || *c > *a.worst) a.worst = c;
+  }
+  return a;
 }
 
 void print_json(std::ostream& o, const std::string& path, const io::MeshFile& file, const verify::VerifyOptions& opt,
@@ -136,7 +164,12 @@ void print_json(std::ostream& o, const std::string& path, const io::MeshFile& fi
       << ", \"min_sj_lower\": " << qr(s.min_sj) << ", \"max_mips_upper\": " << max_mips_json(s) << "}";
     first = false;
   }
-  o << "},\n \"pass\": " << (r.pass() ? "true" : "false") << ",\n \"element_results\": [";
+  const AngleSummary a = angle_summary(file, r);
+  o << "},\n \"min_angle_cot_away_from_corners\": " << (a.unknown ? std::string("null") : qr(a.worst))
+    << ", \"min_angle_degrees_away_from_corners\": " << q(a.degrees()) << ", \"angle_histogram_5deg\": [";
+  for (std::size_t b = 0; b < a.bins.size(); ++b) o << (b ? ", " : "") << a.counts[b];
+  o << "], \"no_interior_angle\": " << a.counts.back();
+  o << ",\n \"pass\": " << (r.pass() ? "true" : "false") << ",\n \"element_results\": [";
   for (std::size_t t = 0; t < r.elements.size(); ++t) print_element_json(o, t, tag_name(file, mesh.triangles[t].tag), r.elements[t]);
   o << "]}\n";
 }
@@ -149,6 +182,16 @@ std::string mu_exemption_note(const io::MeshFile& file) {
   if (file.tags_known && !file.mesh.sharp_corner_known)
     return "no sharp_corner flags (older file): all " + std::to_string(flagged) + " corner elements exempt";
   return std::to_string(flagged) + " sharp-corner elements exempt";
+}
+
+void print_angles(std::ostream& o, const AngleSummary& a) {
+  o << "  smallest certified angle away from sharp corners >= " << a.degrees()
+    << " degrees\n  smallest corner angle per element (certified, degrees):";
+  const auto w = static_cast<std::size_t>(a.bins.width());
+  for (std::size_t b = 0; b < a.bins.size(); ++b)
+    if (a.counts[b]) o << ' ' << b * w << '-' << (b + 1) * w << ": " << a.counts[b];
+  if (a.counts.back()) o << " none: " << a.counts.back();
+  o << '\n';
 }
 
 void print_text(std::ostream& o, const std::string& path, const io::MeshFile& file, const verify::VerifyOptions& opt,
@@ -173,7 +216,7 @@ void print_text(std::ostream& o, const std::string& path, const io::MeshFile& fi
   if (opt.max_edge)
     o << "  corners at most " << dec(*opt.max_edge) << " apart: " << r.size_failed << " elements fail\n";
   if (r.claims_verified + r.claims_refuted + r.claims_undecided > 0)
-    o << "  file's own bounds (sj_lower, mips_upper): " << r.claims_verified << " verified, " << r.claims_refuted
+    o << "  file's own bounds (sj_lower, mips_upper, angle_lower): " << r.claims_verified << " verified, " << r.claims_refuted
       << " refuted, " << r.claims_undecided << " undecided\n";
   o << "  edges: " << r.edges.interior << " shared (" << r.edges.mismatched << " with different control points, "
     << r.edges.same_direction << " same direction), " << r.edges.boundary << " boundary, " << r.edges.non_manifold
@@ -203,6 +246,7 @@ void print_text(std::ostream& o, const std::string& path, const io::MeshFile& fi
       << "\n";
     for (const auto& p : l.problems) o << "    " << p << '\n';
   }
+  print_angles(o, angle_summary(file, r));
   const std::size_t shown = std::min<std::size_t>(r.findings.size(), 20);
   for (std::size_t k = 0; k < shown; ++k) o << "  element " << r.findings[k].element << ": " << r.findings[k].what << '\n';
   if (r.findings.size() > shown) o << "  ... " << r.findings.size() - shown << " more element findings (--json lists all)\n";

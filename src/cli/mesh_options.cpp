@@ -9,7 +9,7 @@ const std::set<std::string>& mesh_value_options() {
   static const std::set<std::string> names{"--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer",
                                            "--tan-phi-linear", "--lambda", "--max-elements", "--max-bisections",
                                            "--hole", "--max-edge", "--max-bits", "--refine", "--time-limit",
-                                           "--fill-rule"};
+                                           "--fill-rule", "--min-angle"};
   return names;
 }
 
@@ -27,6 +27,7 @@ pipeline::MeshOptions parse_mesh_options(const Args& args) {
   if (auto v = args.rational("--tan-phi-outer")) opt.tan_phi_outer = *v;
   if (auto v = args.rational("--tan-phi-linear")) opt.tan_phi_linear = *v;
   if (auto v = args.rational("--lambda")) opt.lambda = *v;
+  if (auto v = args.rational("--min-angle")) opt.min_angle_degrees = *v;
   if (auto v = args.integer("--order", 1, 12)) opt.order = static_cast<int>(*v);
   if (auto v = args.integer("--max-elements", 1, 1LL << 40)) opt.max_elements = static_cast<std::size_t>(*v);
   if (auto v = args.integer("--max-bisections", 1, 1LL << 40)) opt.max_bisections = static_cast<std::size_t>(*v);

@@ -5,6 +5,7 @@
 #include "certmesh/geom/mips.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace certmesh::envelope {
 
@@ -70,6 +71,29 @@ Rational composed_mips_upper(const Rational& warp_mips_upper, const Rational& li
   // and s + 1/s increases for s >= 1 (s_g, s_l >= 1).
   const Rational s = s_g * s_l;
   return round_up(s + 1 / s, kResultGrid);
+}
+
+std::optional<Rational> warp_mips_for_angle(const Rational& tan_tau, const Rational& tan_target_upper,
+                                            const Rational& cap) {
+  if (tan_tau <= 0 || tan_target_upper <= 0 || cap <= 2)
+    throw std::invalid_argument("warp_mips_for_angle: needs tan_tau > 0, tan_target_upper > 0, cap > 2");
+  constexpr int bits = 44;
+  const Rational r = sqrt_upper(1 + tan_tau * tan_tau, bits);
+  // cot tau' <= 1 / tan_target_upper, multiplied by 2 t tan_target_upper > 0.
+  const auto fits = [&](const Rational& m) {
+    const Rational s = (m + sqrt_upper(m * m - 4, bits)) / 2;
+    return (s * (r + 1) - (r - 1) / s) * tan_target_upper <= 2 * tan_tau;
+  };
+  if (fits(cap)) return cap;
+  // Bisection on the grid: lo = 2 stands for "nothing yet", hi does not fit.
+  Rational lo{2}, hi = round_up(cap, kResultGrid);
+  while (hi - lo > power_of_two(-kResultGrid)) {
+    const Rational mid = round_down((lo + hi) / 2, kResultGrid);
+    if (mid <= lo || mid >= hi) break;
+    (fits(mid) ? lo : hi) = mid;
+  }
+  if (lo <= 2) return std::nullopt;
+  return lo;
 }
 
 }  // namespace certmesh::envelope

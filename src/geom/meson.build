@@ -1,6 +1,7 @@
 # Module 'geom' (see README Architecture). Add this module's .cpp files here.
 geom_sources = files(
   'angle.cpp',
+  'angle_degrees.cpp',
   'bounding_box.cpp',
   'circumcenter.cpp',
   'integer_predicates.cpp',

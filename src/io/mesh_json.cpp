@@ -103,7 +103,8 @@ void write_mesh_json(std::ostream& out, const Mesh& mesh) {
     out << "], \"tag\": \"" << to_string(e.tag) << "\", \"region\": " << e.region
         << ", \"sj_lower\": " << optional_rational(e.sj_lower)
         << ", \"mips_upper\": " << optional_rational(e.mips_upper)
-        << ", \"sharp_corner\": " << (e.sharp_corner ? "true" : "false") << '}';
+        << ", \"sharp_corner\": " << (e.sharp_corner ? "true" : "false")
+        << ", \"angle_lower\": " << optional_rational(e.angle_lower) << '}';
   }
   out << (mesh.triangles.empty() ? "],\n" : "\n ],\n");
   out << " \"curve_edges\": [";
@@ -190,6 +191,7 @@ Mesh parse_mesh_json(std::string_view text, const std::string& source) {
                                              std::numeric_limits<int>::max()));
     e.sj_lower = optional_bound(v, "sj_lower", source, what);
     e.mips_upper = optional_bound(v, "mips_upper", source, what);
+    e.angle_lower = optional_bound(v, "angle_lower", source, what);  // absent in older files
     // All or none: a file of an older writer has the flag on no element (every corner
     // element then counts as exempt from mu, as those writers meant, Mesh::sharp_corner_known).
     const JsonValue* sharp = v.find("sharp_corner");

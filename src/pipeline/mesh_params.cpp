@@ -4,6 +4,7 @@
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/exact/tan_bounds.hpp"
 
 #include <algorithm>
 
@@ -31,6 +32,30 @@ Rational smallest_linear_tan(const Rational& mu) {
     (fits(mid) ? hi : lo) = mid;
   }
   return Rational(hi) * grid;
+}
+
+std::string degrees_text(const Rational& deg) { return to_decimal(deg, 6) + " degrees"; }
+
+// --min-angle (mesh_params.hpp): refuses what the bounds cannot guarantee, else tightens.
+void apply_min_angle(MeshParams& p, const Rational& deg) {
+  if (deg <= 0 || deg >= 90) refuse("--min-angle", "--min-angle must be in (0, 90) degrees, got " + to_decimal(deg, 8));
+  const Rational t_up = tan_degrees_above(deg, 12);
+  const std::string phi_in = "atan(" + to_fraction_string(p.tan_inside) + ")";
+  if (t_up >= p.tan_inside || t_up > kMaxTanLinear)
+    refuse("--min-angle", "--min-angle " + degrees_text(deg) + " is not below phi = " + phi_in +
+                              " (28.59 degrees unless --tan-phi is smaller): the linear triangles are only known to"
+                              " have angles >= phi (Chew's refinement terminates up to 28.6 degrees) and a warp"
+                              " can only lower an angle (Appendix E); give a smaller --min-angle");
+  if (p.options.tan_phi_linear && *p.options.tan_phi_linear < t_up)
+    refuse("--min-angle", "--min-angle " + degrees_text(deg) + " needs the linear elements outside the envelopes to"
+                              " have angles >= it, but --tan-phi-linear " + to_fraction_string(*p.options.tan_phi_linear) +
+                              " allows smaller ones; give a larger --tan-phi-linear, or none");
+  p.tan_linear = std::max(p.tan_linear, t_up);
+  const auto m = envelope::warp_mips_for_angle(p.tan_inside, t_up, p.mu_g);
+  if (!m)
+    refuse("--min-angle", "--min-angle " + degrees_text(deg) + " is too close to phi = " + phi_in +
+                              ": no warp limit above 2 keeps it (Appendix E); give a smaller --min-angle");
+  p.mu_g = *m;
 }
 
 }  // namespace
@@ -88,6 +113,7 @@ MeshParams derive_params(const MeshOptions& o) {
                                    to_decimal(envelope::mu_phi_upper(p.tan_linear), 8) + ", not below mu = " +
                                    to_decimal(o.mu, 8) + " (Appendix B); give a larger --tan-phi-linear, or none");
   p.mu_g = *mu_g;
+  if (o.min_angle_degrees) apply_min_angle(p, *o.min_angle_degrees);
   p.phi = angle_from_tan(p.tan_phi);
   p.phi_outer = angle_from_tan(p.tan_outer);
   p.four_phi = multiply_angle(p.phi, 4);

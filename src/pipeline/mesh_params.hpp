@@ -9,7 +9,14 @@
 //                    kMaxTanLinear); the warped linear triangles keep these angles
 //   mu_g             the warp MIPS limit of Sec. 5.4.1 (envelope/params.hpp mu_g_lower) for
 //                    tan_inside, so that mu_g * MIPS(linear) <= mu holds for every warped
-//                    element
+//                    element; with --min-angle DEG also at most Appendix E's limit that
+//                    keeps every warped corner of angle >= phi_inside at >= DEG
+//   tan_linear       with --min-angle also >= tan(DEG): free elements are linear triangles
+//
+// --min-angle DEG: the linear triangles inside envelopes have angles >= phi_inside (Chew,
+// tan_inside) and a warp of MIPS <= mu_g maps a corner of angle tau to one of at least
+// tau'(tau, s(mu_g)) <= tau (envelope/params.hpp warp_mips_for_angle), so DEG must be below
+// phi_inside (28.59 degrees by default), and tan_linear >= tan(DEG) must stay <= 109/200.
 #pragma once
 
 #include "certmesh/bezier/triangle.hpp"

@@ -1,5 +1,6 @@
 // The whole algorithm of Sec. 5.2 (pipeline/mesher.hpp).
 #include "certmesh/pipeline/mesher.hpp"
+#include "certmesh/pipeline/min_angle.hpp"
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
@@ -126,6 +127,10 @@ MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& o
                         {"lambda", to_fraction_string(options.lambda)}};
   if (options.max_edge) result.mesh.params["max_edge"] = to_fraction_string(*options.max_edge);
   result.mesh.params["tan_phi_linear"] = to_fraction_string(params.tan_linear);
+  if (options.min_angle_degrees) {
+    result.mesh.params["min_angle"] = to_fraction_string(*options.min_angle_degrees);
+    check_min_angle(result.mesh, *options.min_angle_degrees);
+  }
   return result;
 }
 

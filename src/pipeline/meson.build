@@ -14,6 +14,7 @@ pipeline_sources = files(
   'step4_warp.cpp',
   'mesher.cpp',
   'uniform_refinement.cpp',
+  'min_angle.cpp',
   'pslg_mesher.cpp',
 )
 pipeline_private_inc = include_directories('.')

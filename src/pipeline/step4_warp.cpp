@@ -1,6 +1,7 @@
 // Step 4 of Sec. 5.2 (src/pipeline/step4_warp.hpp).
 #include "step4_warp.hpp"
 
+#include "certmesh/bezier/corner_angles.hpp"
 #include "certmesh/bezier/barycentric.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/bezier/triangle_subdivision.hpp"
@@ -95,6 +96,7 @@ class TriangleWarper {
     if (!stats.min_sj || *me.sj_lower < *stats.min_sj) stats.min_sj = me.sj_lower;
     auto& worst = w.sharp ? stats.max_mips_sharp_corners : stats.max_mips_away_from_corners;
     if (me.mips_upper && (!worst || *me.mips_upper > *worst)) worst = me.mips_upper;
+    me.angle_lower = smallest_corner_angle_cot(w.bez);  // exact: the control legs at the corners
     for (const Point2& q : w.bez.net) me.nodes.push_back(point_index(mesh, q));
     for (CurveEdge& c : w.curve_edges) mesh.curve_edges.push_back(std::move(c));
     mesh.triangles.push_back(std::move(me));

@@ -1,6 +1,8 @@
 // Exact uniform refinement (pipeline/uniform_refinement.hpp).
 #include "certmesh/pipeline/uniform_refinement.hpp"
 
+#include "certmesh/bezier/corner_angles.hpp"
+
 #include "certmesh/bezier/triangle_subdivision.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/quality/element_certificate.hpp"
@@ -48,6 +50,7 @@ Mesh split_once(const Mesh& mesh, int depth) {
         e.nodes.push_back(it->second);
       }
       certify_child(e, c, depth);
+      e.angle_lower = smallest_corner_angle_cot(c);  // new corners inside: their own angles
       out.triangles.push_back(std::move(e));
     }
   }

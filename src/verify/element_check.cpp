@@ -1,6 +1,7 @@
 // One element, certified (verify/element_check.hpp).
 #include "certmesh/verify/element_check.hpp"
 
+#include "certmesh/bezier/corner_angles.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/exact/sqrt_bounds.hpp"
 
@@ -24,6 +25,7 @@ ElementCheck check_element(const Mesh& mesh, std::size_t t, const ElementRequest
     }
   }
   if (r.cert.mips_squared.valid_corners) r.mips_lower = sqrt_lower(r.cert.mips_squared.lower, 20);
+  r.angle_cot = smallest_corner_angle_cot(map);
   const MeshElement& e = mesh.triangles[t];
   if (request.rho) r.rho = scaled_jacobian_at_least(nets, *request.rho, limits).answer;
   const bool mu_applies = !element_exempt_from_mu(mesh, t, request.tags_known);
@@ -31,6 +33,8 @@ ElementCheck check_element(const Mesh& mesh, std::size_t t, const ElementRequest
   if (request.check_claims) {
     if (e.sj_lower) r.sj_claim = scaled_jacobian_at_least(nets, *e.sj_lower, limits).answer;
     if (e.mips_upper) r.mips_claim = mips_at_most(nets, *e.mips_upper, limits).answer;
+    // Exact, never undecided: the claim holds iff it is at least the true largest cot.
+    if (e.angle_lower) r.angle_claim = r.angle_cot && *e.angle_lower >= *r.angle_cot ? Certainty::Holds : Certainty::Fails;
   }
   return r;
 }

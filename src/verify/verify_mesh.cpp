@@ -20,6 +20,12 @@ std::string frac(const Rational& r) { return to_fraction_string(r); }
 std::string dec(const Rational& r) { return to_decimal(r, 6); }
 std::string bary_text(const Bary& b) { return "(" + frac(b[0]) + ", " + frac(b[1]) + ", " + frac(b[2]) + ")"; }
 
+// What the control net says against a refuted angle_lower (a cot: larger is a smaller angle).
+std::string angle_truth(const ElementCheck& e) {
+  return e.angle_cot ? " (the cot of the smallest corner angle is " + frac(*e.angle_cot) + ")"
+                     : " (some corner has no interior angle)";
+}
+
 // The counters and findings of one element's check.
 void record(VerifyReport& r, std::size_t t, const ElementCheck& e, const MeshElement& me, const VerifyOptions& o) {
   auto fail = [&](const std::string& s) { r.findings.push_back({t, s}); };
@@ -38,10 +44,13 @@ void record(VerifyReport& r, std::size_t t, const ElementCheck& e, const MeshEle
   if (e.mu == Certainty::Fails) ++r.mu_failed, fail("MIPS > " + dec(*o.mu));
   if (e.mu == Certainty::Undecided) ++r.mu_undecided, fail("MIPS <= " + dec(*o.mu) + " undecided");
   for (const auto& [claim, name, value] : {std::tuple{e.sj_claim, "sj_lower", me.sj_lower},
-                                           std::tuple{e.mips_claim, "mips_upper", me.mips_upper}}) {
+                                           std::tuple{e.mips_claim, "mips_upper", me.mips_upper},
+                                           std::tuple{e.angle_claim, "angle_lower", me.angle_lower}}) {
     if (!claim) continue;
     if (*claim == Certainty::Holds) ++r.claims_verified;
-    else if (*claim == Certainty::Fails) ++r.claims_refuted, fail(std::string("claimed ") + name + " " + frac(*value) + " is false");
+    else if (*claim == Certainty::Fails)
+      ++r.claims_refuted, fail(std::string("claimed ") + name + " " + frac(*value) + " is false" +
+                               (value == me.angle_lower ? angle_truth(e) : std::string()));
     else ++r.claims_undecided, fail(std::string("claimed ") + name + " " + frac(*value) + " undecided");
   }
 }

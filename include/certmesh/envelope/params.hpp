@@ -51,4 +51,16 @@ std::optional<Rational> mu_g_lower(const Rational& mu, const Rational& tan_phi);
 // the minimum 2 (resp. 4) are treated as 2 (4): MIPS is never below 2.
 Rational composed_mips_upper(const Rational& warp_mips_upper, const Rational& linear_mips_squared);
 
+// Appendix E: a corner of angle tau >= atan(tan_tau) warped by a map g of MIPS s + 1/s
+// (s = sigma1 / sigma2) keeps an angle of at least
+//     tau' = cot^-1((s cos^2(tau/2) - s^-1 sin^2(tau/2)) / sin tau)
+//          = cot^-1((s (r + 1) - (r - 1) / s) / (2 t)),   t = tan tau, r = sqrt(1 + t^2),
+// increasing in r and in s, so upper bounds of both give an upper bound of cot tau'.
+// The largest warp limit m in (2, cap], on a 2^-40 grid (cap itself when it fits), whose
+// s(m) is proven to keep cot tau' <= 1 / tan_target_upper, i.e. tau' >= the target angle
+// when tan_target_upper >= tan(target); nullopt when no m > 2 is proven to (the target is
+// not below tau). tan_tau, tan_target_upper > 0 and cap > 2 (std::invalid_argument).
+std::optional<Rational> warp_mips_for_angle(const Rational& tan_tau, const Rational& tan_target_upper,
+                                            const Rational& cap);
+
 }  // namespace certmesh::envelope

@@ -32,6 +32,10 @@ struct MeshElement {
   // In a corner sharper than phi where MIPS <= mu cannot be guaranteed (paper Sec. 5.4.1):
   // the only elements exempt from mu (FORMATS.md "sharp_corner").
   bool sharp_corner = false;
+  // cot of the element's smallest interior corner angle (bezier/corner_angles.hpp): the angle
+  // is >= arccot(angle_lower), in (0°, 180°); the mesher writes the exact value. nullopt:
+  // not claimed (files of older writers, or a corner without an interior angle).
+  std::optional<Rational> angle_lower;
 };
 
 struct CurveEdge {

@@ -34,6 +34,11 @@ struct MeshOptions {
   // paper's choice phi_l = phi is tan_phi_linear = tan_phi).
   std::optional<Rational> tan_phi_linear;
   Rational lambda{1, 5};
+  // Every element not flagged sharp_corner gets a smallest interior (curved) corner angle of
+  // at least this many degrees (exact decimal). Met by construction: Chew's bound outside the
+  // envelopes is raised to it and the warp limit mu_g lowered by Appendix E's relation
+  // (src/pipeline/mesh_params.hpp); the exact corner angles are checked afterwards.
+  std::optional<Rational> min_angle_degrees;
   // Size control: every output element's corner-to-corner distances are at most max_edge
   // (envelopes are bisected until their control nets fit, Chew's refinement bounds the
   // linear edges). None: the graded mesh of the paper.

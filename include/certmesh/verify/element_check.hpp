@@ -10,8 +10,12 @@
 //               not required of elements flagged sharp_corner (FORMATS.md; in a corner
 //               sharper than phi, paper Sec. 5.4.1) nor, in files of older writers without
 //               the flag (Mesh::sharp_corner_known false), of any element tagged corner;
-//   claims      the file's own sj_lower / mips_upper (our JSON), re-proven: a refuted claim
-//               means the writer certified something false.
+//   angle       the exact cot of the smallest interior corner angle, recomputed from the
+//               control net (bezier/corner_angles.hpp); none where a corner has no
+//               interior angle (cross product of the control legs <= 0);
+//   claims      the file's own sj_lower / mips_upper / angle_lower (our JSON), re-proven: a
+//               refuted claim means the writer certified something false (angle_lower: a
+//               cot below the true one claims an angle above the true smallest angle).
 // MIPS is relative to the equilateral triangle (2 = similar to it). Paper Sec. 3.3, 5.2.1.
 #pragma once
 
@@ -37,7 +41,8 @@ struct ElementCheck {
   std::optional<Rational> witness_det;  // exact det J at the witness (<= 0)
   ElementCertificate cert;
   std::optional<Rational> mips_lower;   // a value of max MIPS actually approached from below
-  std::optional<Certainty> rho, mu, sj_claim, mips_claim;
+  std::optional<Rational> angle_cot;    // cot of the smallest corner angle, exact
+  std::optional<Certainty> rho, mu, sj_claim, mips_claim, angle_claim;
 };
 
 ElementCheck check_element(const Mesh& mesh, std::size_t t, const ElementRequest& request);
