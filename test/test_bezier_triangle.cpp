@@ -2,6 +2,7 @@
 // Jacobian polynomials and barycentric extension, on seeded random exact data.
 #include <doctest/doctest.h>
 
+#include "certmesh/bezier/corner_angles.hpp"
 #include "certmesh/bezier/barycentric_extension.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/jacobian.hpp"
@@ -319,4 +320,39 @@ TEST_CASE("barycentric extension: linear reproduction, from_edges, corner averag
                                                Point2(1, 2) + Point2(Rational(1, 2), 1)));
   CHECK_THROWS_AS(from_edges(arc, right, BezierCurve({Point2(1, 3), Point2(0, 0)})), InputError);
   CHECK_THROWS_AS(barycentric_extension(3, std::vector<Point2>(8)), InputError);
+}
+
+TEST_CASE("corner angles: exact cotangents of the control legs") {
+  // Right isosceles: 90 degrees at v0, 45 at v1 and v2 (cot 0, 1, 1), at every order (the
+  // elevated net has the same tangent directions).
+  for (int n : {1, 2, 3, 5}) {
+    CAPTURE(n);
+    const BezierTriangle t = linear_triangle(Point2(0, 0), Point2(1, 0), Point2(0, 1), n);
+    const auto c = corner_angle_cots(t);
+    REQUIRE((c[0] && c[1] && c[2]));
+    CHECK(*c[0] == 0);
+    CHECK(*c[1] == 1);
+    CHECK(*c[2] == 1);
+    CHECK(*smallest_corner_angle_cot(t) == 1);
+  }
+  // A quadratic with edge 1 bulged out: p011 = (3/2, 2) instead of (1, 1). By hand: at v1
+  // the legs (3/2,2)-(2,0) = (-1/2, 2) and (1,0)-(2,0) = (-1, 0), cross 2, dot 1/2: cot 1/4
+  // (atan 4 = 75.96 degrees); at v2 (0,1)-(0,2) = (0,-1) and (3/2,2)-(0,2) = (3/2,0), cross
+  // 3/2, dot 0: 90 degrees; at v0 90 degrees. The angles sum to 255.96 degrees, not 180.
+  BezierTriangle q = linear_triangle(Point2(0, 0), Point2(2, 0), Point2(0, 2), 2);
+  q.at(0, 1, 1) = Point2(Rational(3, 2), 2);
+  const auto c = corner_angle_cots(q);
+  REQUIRE((c[0] && c[1] && c[2]));
+  CHECK(*c[0] == 0);
+  CHECK(*c[1] == Rational(1, 4));
+  CHECK(*c[2] == 0);
+  CHECK(*smallest_corner_angle_cot(q) == Rational(1, 4));
+  // Pull p011 past the line of v1's other leg: at v1 the legs (1, 0) - (2, 0) and p011 - v1
+  // become parallel (cross 0), then folded: no interior angle.
+  q.at(0, 1, 1) = Point2(3, 0);
+  CHECK_FALSE(corner_angle_cots(q)[1].has_value());
+  CHECK_FALSE(smallest_corner_angle_cot(q).has_value());
+  // A clockwise triangle has no interior angle at any corner.
+  const auto cw = corner_angle_cots(linear_triangle(Point2(0, 0), Point2(0, 1), Point2(1, 0), 2));
+  CHECK_FALSE((cw[0] || cw[1] || cw[2]));
 }

@@ -4,6 +4,8 @@
 // bisectors (Fig. 10) and the exact overlap/margin tests of step (2e).
 #include <doctest/doctest.h>
 
+#include "certmesh/exact/tan_bounds.hpp"
+#include "certmesh/geom/angle.hpp"
 #include "certmesh/bezier/barycentric_extension.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
@@ -685,3 +687,34 @@ TEST_CASE("closer_than_margin: near but apart, margin decides; on-curve vertex p
   CHECK(closer_than_margin(a, a_on, {P(1, 0), P(3, 0), P(2, -1)}, {true, true, false}, lambda));
   CHECK(triangle_area2(a) == 4);
 }
+
+TEST_CASE("Appendix E: the warp limit that keeps a corner angle") {
+  const Rational t = kDefaultTanPhi;  // phi = 28.59 degrees
+  const Rational mu_g = *mu_g_lower(Rational(5), t);
+  // cot tau' of Appendix E at s(m), with upper bounds of the square roots (tests' own).
+  const auto cot_upper = [&](const Rational& m) {
+    const Rational r = sqrt_upper(1 + t * t, 60), s = (m + sqrt_upper(m * m - 4, 60)) / 2;
+    return (s * (r + 1) - (r - 1) / s) / (2 * t);
+  };
+  const auto cot_lower = [&](const Rational& m) {
+    const Rational r = sqrt_lower(1 + t * t, 60), s = (m + sqrt_lower(m * m - 4, 60)) / 2;
+    return (s * (r + 1) - (r - 1) / s) / (2 * t);
+  };
+  // A target far below phi: the limit of mu 5 is kept as it is.
+  const Rational tan10 = tan_degrees_above(Rational(10));
+  CHECK(*warp_mips_for_angle(t, tan10, mu_g) == mu_g);
+  CHECK(cot_upper(mu_g) <= 1 / tan10);
+  // 25 degrees: a tighter limit, proven to keep 25 degrees and nearly the largest that does.
+  const Rational tan25 = tan_degrees_above(Rational(25));
+  const auto m = warp_mips_for_angle(t, tan25, mu_g);
+  REQUIRE(m.has_value());
+  CHECK(*m > 2);
+  CHECK(*m < mu_g);
+  CHECK(cot_upper(*m) <= 1 / tan25);
+  CHECK(cot_lower(*m + power_of_two(-30)) > 1 / tan25);
+  // s = 1 (m = 2) keeps the angle itself, so no target at or above phi can be kept.
+  CHECK_FALSE(warp_mips_for_angle(t, t, mu_g).has_value());
+  CHECK_FALSE(warp_mips_for_angle(t, t * 2, mu_g).has_value());
+  CHECK_THROWS_AS(warp_mips_for_angle(t, tan25, Rational(2)), std::invalid_argument);
+}
+

@@ -3,6 +3,7 @@
 // come from independent formulas or from constructions with known angles.
 #include <doctest/doctest.h>
 
+#include "certmesh/geom/angle_degrees.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/circumcenter.hpp"
@@ -455,4 +456,36 @@ TEST_CASE("orient2d_integer and incircle_integer agree with the Rational predica
   CHECK(fixed_tier_for_bits(126) == 4);
   CHECK(fixed_tier_for_bits(253) == 4);
   CHECK(fixed_tier_for_bits(254) == 0);
+}
+
+TEST_CASE("certified degrees of an angle given by its cotangent") {
+  // Exact answers where tan is rational: 45, 90, 135 degrees print exactly.
+  CHECK(cot_angle_degrees_below(Rational(1)) == 45);
+  CHECK(cot_angle_degrees_below(Rational(0)) == 90);
+  CHECK(cot_angle_degrees_below(Rational(-1)) == 135);
+  // atan(4) = 75.9637...: 75.9 at tenths, 75.96 at hundredths; 180 - atan(4) = 104.036...
+  CHECK(cot_angle_degrees_below(Rational(1, 4)) == Rational(759, 10));
+  CHECK(cot_angle_degrees_below(Rational(1, 4), 100) == Rational(7596, 100));
+  CHECK(cot_angle_degrees_below(Rational(-1, 4), 100) == Rational(10403, 100));
+  // cot 30 = sqrt 3 = 1.7320508...: just above it the angle is below 30, just below above.
+  CHECK(cot_angle_degrees_below(Rational(17320509, 10000000)) == Rational(299, 10));
+  CHECK(cot_angle_degrees_below(Rational(17320508, 10000000)) == 30);
+  CHECK(cot_angle_at_least(Rational(17320508, 10000000), Rational(30)));
+  CHECK_FALSE(cot_angle_at_least(Rational(17320509, 10000000), Rational(30)));
+  CHECK_THROWS_AS(cot_angle_at_least(Rational(0), Rational(180)), std::invalid_argument);
+  // Bins of 5 degrees: 45 exactly is in [45, 50), 44.99 in [40, 45), obtuse ones above 90.
+  const CertifiedDegreeBins bins(5);
+  CHECK(bins.size() == 36);
+  CHECK(bins.bin(Rational(1)) == 9);
+  CHECK(bins.bin(Rational(10004, 10000)) == 8);
+  CHECK(bins.bin(Rational(0)) == 18);
+  CHECK(bins.bin(Rational(-1, 4)) == 20);  // 104.04 degrees
+  CHECK(bins.bin(Rational(1000)) == 0);
+  CHECK(bins.bin(Rational(-1000)) == 35);
+  // Every bin is a proof: its lower edge is certified for a sample of cotangents.
+  for (int k = -40; k <= 40; ++k) {
+    const Rational cot(k, 7);
+    CHECK(cot_angle_at_least(cot, Rational(static_cast<long>(bins.bin(cot)) * 5)));
+    CHECK(cot_angle_at_least(cot, cot_angle_degrees_below(cot)));
+  }
 }

@@ -2,6 +2,8 @@
 // conformity to the input curves, exact area, determinism, input errors.
 #include <doctest/doctest.h>
 
+#include "certmesh/geom/angle_degrees.hpp"
+#include "certmesh/pipeline/min_angle.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/jacobian.hpp"
@@ -903,4 +905,48 @@ TEST_CASE("threads: a limit hit inside step 4's workers stops the run with the s
   }
   CHECK(contains(messages[0], "control points of step 4 (element "));
   CHECK(messages[0] == messages[1]);
+}
+
+TEST_CASE("--min-angle: met on the examples, refused before work where the bounds cannot") {
+  // Without it every element still carries its exact smallest angle, re-proven by verify.
+  const auto plain = run("notched_disc.json");
+  const pipeline::SmallestAngle before = pipeline::smallest_angle_away_from_sharp(plain.mesh);
+  REQUIRE(before.cot.has_value());
+  CHECK_FALSE(before.unknown);
+  for (const char* file : {"notched_disc.json", "corner30.json", "network6.json", "corner10.json"}) {
+    CAPTURE(file);
+    pipeline::MeshOptions opt;
+    opt.min_angle_degrees = Rational(25);
+    const auto r = run(file, opt);
+    check_mesh(load(file), r.mesh, opt);
+    CHECK(r.mesh.params.at("min_angle") == "25");
+    std::size_t checked = 0;
+    for (const MeshElement& e : r.mesh.triangles) {
+      if (e.sharp_corner) continue;
+      REQUIRE(e.angle_lower.has_value());
+      CHECK(cot_angle_at_least(*e.angle_lower, Rational(25)));
+      ++checked;
+    }
+    CHECK(checked > 0);
+    verify::VerifyOptions vo;
+    const verify::VerifyReport v = verify::verify_mesh(r.mesh, vo);
+    CHECK(v.pass());
+    for (std::size_t t = 0; t < r.mesh.triangles.size(); ++t) CHECK(v.elements[t].angle_cot == r.mesh.triangles[t].angle_lower);
+  }
+  // Refused by the options alone (the domain is never read).
+  const auto refused = [](const Rational& deg, std::optional<Rational> tan_linear = std::nullopt) {
+    pipeline::MeshOptions opt;
+    opt.min_angle_degrees = deg;
+    opt.tan_phi_linear = tan_linear;
+    opt.mu = Rational(50);  // so that mu allows tan_linear 1/10 (mu_phi 17.4)
+    return input_error_of([&] { pipeline::mesh_curves(CurveInput{}, opt); });
+  };
+  CHECK(contains(refused(Rational(286, 10)), "is not below phi"));
+  CHECK(contains(refused(Rational(0)), "must be in (0, 90)"));
+  CHECK(contains(refused(Rational(20), Rational(1, 10)), "--tan-phi-linear 1/10 allows smaller ones"));
+  // A 10-degree input corner compensated for mu 50 (not sharp) cannot give 15 degrees.
+  pipeline::MeshOptions loose;
+  loose.mu = Rational(50);
+  loose.min_angle_degrees = Rational(15);
+  CHECK(contains(input_error_of([&] { run("corner10.json", loose); }), "--min-angle 15 cannot be met"));
 }

@@ -2,12 +2,14 @@
 // and of hand-made meshes with one defect each; every check must be able to fail.
 #include <doctest/doctest.h>
 
+#include "certmesh/io/mesh_json.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/io/mesh_reader.hpp"
 #include "certmesh/verify/verify_mesh.hpp"
 #include "test_util.hpp"
 
+#include <sstream>
 #include <string>
 
 using namespace certmesh;
@@ -158,4 +160,42 @@ TEST_CASE("the MSH reading of a mesh certifies like its JSON") {
   CHECK(from_json.pass() == from_msh.pass());
   CHECK(from_json.area == from_msh.area);
   CHECK(from_json.all.min_sj == from_msh.all.min_sj);
+}
+
+TEST_CASE("verify_mesh: angle_lower claims are re-proven from the control nets") {
+  // Both triangles of the unit square are right isosceles: smallest angle 45, cot 1.
+  for (int n : {1, 3}) {
+    CAPTURE(n);
+    Mesh m = unit_square(n);
+    const auto run = [&]() { return verify::verify_mesh(m, verify::VerifyOptions{}); };
+    m.triangles[0].angle_lower = Rational(1);       // exact: holds
+    m.triangles[1].angle_lower = Rational(3, 2);    // a smaller angle (56 degrees): holds
+    verify::VerifyReport r = run();
+    CHECK(r.pass());
+    CHECK(r.claims_verified == 4);  // two sj_lower, two angle_lower
+    REQUIRE(r.elements[0].angle_cot.has_value());
+    CHECK(*r.elements[0].angle_cot == 1);
+    // A forged claim: cot 999/1000 is an angle of 45.03 degrees, above the true 45.
+    m.triangles[1].angle_lower = Rational(999, 1000);
+    r = run();
+    CHECK_FALSE(r.pass());
+    CHECK(r.claims_refuted == 1);
+    REQUIRE(r.findings.size() == 1);
+    CHECK(r.findings[0].element == 1);
+    CHECK(test::contains(r.findings[0].what, "claimed angle_lower 999/1000 is false"));
+    CHECK(test::contains(r.findings[0].what, "is 1)"));
+    // Older files have no angle_lower: nothing is claimed, the angles are still computed.
+    std::ostringstream json;
+    m.triangles[1].angle_lower = std::nullopt;
+    io::write_mesh_json(json, m);
+    std::string text = json.str();
+    for (std::size_t at; (at = text.find(", \"angle_lower\": ")) != std::string::npos;)
+      text.erase(at, text.find('}', at) - at);
+    CHECK_FALSE(test::contains(text, "angle_lower"));
+    const Mesh old = io::parse_mesh_json(text, "old.json");
+    CHECK_FALSE(old.triangles[0].angle_lower.has_value());
+    r = verify::verify_mesh(old, verify::VerifyOptions{});
+    CHECK(r.pass());
+    CHECK(*r.elements[1].angle_cot == 1);
+  }
 }

@@ -10,6 +10,8 @@ namespace {
 // The test of the header, given the bound it needs (U(D) below 90°, L(180 - D) above).
 bool reaches_with(const Rational& cot, const Rational& degrees, const Rational& tan_bound) {
   if (degrees == 0) return true;
+  if (degrees == 45) return cot <= 1;  // the only rational tangents at whole degrees: exact
+  if (degrees == 135) return cot <= -1;
   if (degrees < 90) return cot <= 0 || cot * tan_bound <= 1;
   if (degrees == 90) return cot <= 0;
   return cot < 0 && cot * tan_bound <= -1;

@@ -7,6 +7,7 @@
 //   0 < D < 90:    c <= 0, or c U(D) <= 1        (then c <= 1/U < cot D)
 //   D = 90:        c <= 0
 //   90 < D < 180:  c < 0 and c L(180 - D) <= -1  (then c <= -1/L < -cot(180 - D) = cot D)
+//   D = 45, 135:   c <= 1, c <= -1 exactly (so a right isosceles triangle prints 45, not 44.9)
 // Each test that succeeds is a proof; a value within the bounds' width (2^-bits relative)
 // of a threshold may be reported one step lower than exact (the safe side).
 //
