@@ -6,6 +6,8 @@
 // review `git diff test/golden`.
 #include <doctest/doctest.h>
 
+#include "certmesh/geom/angle_degrees.hpp"
+#include "certmesh/pipeline/min_angle.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/curve_json.hpp"
@@ -55,6 +57,7 @@ std::string summary(const CurveInput& in, const pipeline::MeshOptions& opt) {
   const auto& e = s.elements;
   std::ostringstream json;
   io::write_mesh_json(json, r.mesh);
+  const pipeline::SmallestAngle smallest = pipeline::smallest_angle_away_from_sharp(r.mesh);
   o << "order " << r.mesh.order << (s.box_mode ? ", padded box" : ", closed domain") << '\n'
     << "network curves " << s.network_curves << ", joints " << s.joints << ", virtual bisectors "
     << s.envelopes.virtual_curves << '\n'
@@ -65,6 +68,9 @@ std::string summary(const CurveInput& in, const pipeline::MeshOptions& opt) {
     << "points " << r.mesh.points.size() << ", curve edges " << r.mesh.curve_edges.size() << '\n'
     << "min sj " << bound(e.min_sj) << ", max mips away from sharp corners " << bound(e.max_mips_away_from_corners)
     << ", in sharp corners " << bound(e.max_mips_sharp_corners) << '\n'
+    << "smallest angle away from sharp corners: cot " << bound(smallest.cot) << " (>= "
+    << (smallest.cot && !smallest.unknown ? to_decimal(cot_angle_degrees_below(*smallest.cot, 10), 4) : std::string("0"))
+    << " degrees)\n"
     << "max coordinate bits " << e.max_bits << '\n'
     << "both sides fallback " << (s.both_sides_fallback ? "yes" : "no") << '\n'
     << "exact json sha256 " << io::sha256_hex(json.str()) << '\n';

@@ -5,6 +5,7 @@
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/exact/tan_bounds.hpp"
+#include "certmesh/geom/angle_degrees.hpp"
 
 #include <algorithm>
 
@@ -40,10 +41,11 @@ std::string degrees_text(const Rational& deg) { return to_decimal(deg, 6) + " de
 void apply_min_angle(MeshParams& p, const Rational& deg) {
   if (deg <= 0 || deg >= 90) refuse("--min-angle", "--min-angle must be in (0, 90) degrees, got " + to_decimal(deg, 8));
   const Rational t_up = tan_degrees_above(deg, 12);
-  const std::string phi_in = "atan(" + to_fraction_string(p.tan_inside) + ")";
+  const std::string phi_in = "atan(" + to_fraction_string(p.tan_inside) + ") = " +
+                             to_decimal(cot_angle_degrees_below(1 / p.tan_inside, 100), 5) + " degrees";
   if (t_up >= p.tan_inside || t_up > kMaxTanLinear)
     refuse("--min-angle", "--min-angle " + degrees_text(deg) + " is not below phi = " + phi_in +
-                              " (28.59 degrees unless --tan-phi is smaller): the linear triangles are only known to"
+                              " (--tan-phi, at most 28.59 degrees): the linear triangles are only known to"
                               " have angles >= phi (Chew's refinement terminates up to 28.6 degrees) and a warp"
                               " can only lower an angle (Appendix E); give a smaller --min-angle");
   if (p.options.tan_phi_linear && *p.options.tan_phi_linear < t_up)
