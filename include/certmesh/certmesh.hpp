@@ -7,6 +7,9 @@
 //           pipeline::mesh_pslg for Triangle-style quality meshing of a PSLG
 //   verify  verify::verify_mesh(Mesh, VerifyOptions) -> VerifyReport: the oracle for any
 //           higher-order triangle mesh (validity, scaled Jacobian, MIPS, conformity)
+//   angles  MeshElement::angle_lower (exact cot of the smallest corner angle),
+//           pipeline::smallest_angle_away_from_sharp, cot_angle_degrees_below (certified
+//           degrees, geom/angle_degrees.hpp), MeshOptions::min_angle_degrees (Appendix E)
 //   write   io::write_mesh_json_file, io::write_msh_file, io::write_vtu_file
 //   errors  InputError (with ErrorSite: file, line, curves, point, item) and LimitError
 //           (limit(): the option), exact/error.hpp
@@ -16,6 +19,7 @@
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/exact/number.hpp"
+#include "certmesh/geom/angle_degrees.hpp"
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/io/gmsh_msh.hpp"
 #include "certmesh/io/mesh_json.hpp"
@@ -26,5 +30,6 @@
 #include "certmesh/model/curve_input.hpp"
 #include "certmesh/model/mesh.hpp"
 #include "certmesh/pipeline/mesher.hpp"
+#include "certmesh/pipeline/min_angle.hpp"
 #include "certmesh/pipeline/pslg_mesher.hpp"
 #include "certmesh/verify/verify_mesh.hpp"
