@@ -32,8 +32,13 @@ void check_min_angle(const Mesh& mesh, const Rational& degrees) {
                                           : "without an interior angle at some corner";
     throw InputError("--min-angle " + to_decimal(degrees, 6) + " cannot be met: element " + std::to_string(t) + " (" +
                          to_string(e.tag) + ", region " + std::to_string(e.region) + ") has its smallest corner angle " +
-                         got + " (an input corner narrower than the request, compensated for mu but not sharp"
-                         " enough to be exempt); nothing written",
+                         got +
+                         (e.tag == ElementTag::Corner
+                              ? " (corner elements are checked, not guaranteed: an input corner narrower than the"
+                                " request that mu's compensation covers, or a corner envelope whose own warp limit"
+                                " and straight triangles do not keep the angle)"
+                              : std::string(" (a bug: curve and free elements meet it by construction)")) +
+                         "; nothing written",
                      item_site("--min-angle"));
   }
 }

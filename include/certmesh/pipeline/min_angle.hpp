@@ -23,8 +23,10 @@ struct SmallestAngle {
 SmallestAngle smallest_angle_away_from_sharp(const Mesh& mesh);
 
 // InputError (option "--min-angle") naming the first element not flagged sharp_corner whose
-// smallest corner angle is not proven >= degrees, with its certified degrees: the input then
-// has a corner (not sharper than phi, so compensated for mu) narrower than the request.
+// smallest corner angle is not proven >= degrees, with its certified degrees. Curve and free
+// elements meet it by construction (mesh_params.hpp); corner elements have per-corner warp
+// limits (envelope::corner_mips_limit) and straight triangles that can be narrower than phi,
+// so for them this check is the guarantee.
 void check_min_angle(const Mesh& mesh, const Rational& degrees);
 
 }  // namespace certmesh::pipeline
