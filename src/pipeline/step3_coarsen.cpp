@@ -1,6 +1,7 @@
 // Bound-preserving coarsening of step 3's linear mesh (src/pipeline/step3_coarsen.hpp).
 #include "step3_coarsen.hpp"
 
+#include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/mips.hpp"
 
 #include <optional>
@@ -10,12 +11,14 @@ namespace certmesh::pipeline {
 
 namespace {
 
-// The new triangles' acceptance test, as exact values: MIPS^2 of a CCW triangle within mu
-// and the size bound; nullopt when the triangle is not allowed.
+// The new triangles' acceptance test, as exact values: MIPS^2 of a CCW triangle within mu,
+// the size bound, and with --min-angle the angle bound that step 3 gave the free elements
+// (tan_linear, mesh_params.hpp); nullopt when the triangle is not allowed.
 class FreeTriangleTest {
  public:
   explicit FreeTriangleTest(const MeshParams& params) : mu2_(params.options.mu * params.options.mu) {
     if (params.options.max_edge) max_edge2_ = *params.options.max_edge * *params.options.max_edge;
+    if (params.options.min_angle_degrees) tan_min_angle_ = params.tan_linear;
   }
 
   std::optional<Rational> mips_squared(const Point2& a, const Point2& b, const Point2& c) const {
@@ -24,12 +27,14 @@ class FreeTriangleTest {
       return std::nullopt;
     std::optional<Rational> m2 = linear_mips_squared(a, b, c);
     if (!m2 || *m2 > mu2_) return std::nullopt;
+    if (tan_min_angle_ && !triangle_all_angles_at_least(a, b, c, *tan_min_angle_)) return std::nullopt;
     return m2;
   }
 
  private:
   Rational mu2_;
   std::optional<Rational> max_edge2_;
+  std::optional<Rational> tan_min_angle_;
 };
 
 // The triangulation of polygon p (CCW, simple) without new vertices whose largest MIPS is

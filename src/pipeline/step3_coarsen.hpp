@@ -26,7 +26,9 @@
 //    never moved or removed.
 //  - Acceptance: each new triangle has D > 0, S^2 <= 3 mu^2 D^2 and the 32-bit rounded-up
 //    MIPS that step 4 writes (exact/sqrt_bounds.hpp) <= mu; with --max-edge every edge is
-//    at most max_edge. Nothing else changes, so all other certificates stay as they were.
+//    at most max_edge; with --min-angle every angle is >= atan(tan_linear), the bound the
+//    refinement kept for free elements. Nothing else changes, so all other certificates
+//    stay as they were.
 //  - Flips: after each removal pass, a free edge between two free triangles is flipped when
 //    both new triangles pass the same test and the larger MIPS of the pair drops strictly
 //    (better shaped neighbours let more vertices go; the sorted MIPS values drop

@@ -1,6 +1,7 @@
 // Step 4 of Sec. 5.2 (src/pipeline/step4_warp.hpp).
 #include "step4_warp.hpp"
 
+#include "certmesh/bezier/corner_angles.hpp"
 #include "certmesh/bezier/barycentric.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/bezier/triangle_subdivision.hpp"
@@ -80,6 +81,7 @@ class TriangleWarper {
   // one of its control points is too wide.
   WarpedTriangle warp(const LinearTriangle& t, std::size_t index) const {
     WarpedTriangle w = warped(t, index);
+    w.me.angle_lower = smallest_corner_angle_cot(w.bez);  // exact: the control legs at the corners
     std::size_t bits = 0;
     for (const Point2& q : w.bez.net) bits = std::max({bits, bit_length(q.x), bit_length(q.y)});
     check_bits(bits, params_, "the control points of step 4 (element " + std::to_string(index) + ")");
