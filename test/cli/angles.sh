@@ -8,14 +8,7 @@ bin=$1
 data=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail() { echo "angles.sh: FAIL: $*" >&2; exit 1; }
-
-expect_rc() {  # expected-rc description command...
-  local want=$1 what=$2; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  [ "$rc" -eq "$want" ] || { cat "$tmp/out" "$tmp/err" >&2; fail "$what: exit $rc, expected $want"; }
-}
+. "$(dirname "$0")/lib/expect_rc.sh"
 # The certified degrees printed by verify (rounded down, one decimal).
 verified_degrees() { sed -n 's/.*smallest certified angle away from sharp corners >= \([0-9.]*\) degrees.*/\1/p' "$tmp/out"; }
 at_least() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a + 0 >= b + 0) }'; }

@@ -5,14 +5,7 @@ set -u
 bin=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail() { echo "certify.sh: FAIL: $*" >&2; exit 1; }
-
-expect_rc() {  # expected-rc description command...
-  local want=$1 what=$2; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  [ "$rc" -eq "$want" ] || { cat "$tmp/out" "$tmp/err" >&2; fail "$what: exit $rc, expected $want"; }
-}
+. "$(dirname "$0")/lib/expect_rc.sh"
 
 # Bundled cubic: valid, certified enclosures printed, default rho 1/2 and mu 5 hold.
 expect_rc 0 "bundled" "$bin" certify
