@@ -14,6 +14,7 @@ suites = {
   'geom' : geom_dep,
   'bezier_curve' : bezier_dep,
   'bezier_triangle' : bezier_dep,
+  'bezier_rational' : quality_dep,
   'quality' : quality_dep,
   'cdt' : cdt_dep,
   'refine' : cdt_dep,

@@ -47,10 +47,15 @@ RegularityResult decide_by_gcd(const std::vector<Point2>& h, int max_depth) {
 
 RegularityResult regularity(const BezierCurve& c, int max_depth) {
   require_poles(c, 2, "regularity");
+  return nonvanishing(bernstein_derivative(c.poles), max_depth);
+}
+
+RegularityResult nonvanishing(const std::vector<Point2>& h, int max_depth) {
+  if (h.empty()) throw InputError("nonvanishing: a Bernstein polynomial needs at least one coefficient");
   RegularityResult result;
   std::optional<RegularityResult> undecided;
   std::vector<Piece> stack;
-  stack.push_back({bernstein_derivative(c.poles), Rational(0), Rational(1), 0});
+  stack.push_back({h, Rational(0), Rational(1), 0});
   const Rational half(1, 2);
   while (!stack.empty()) {
     Piece piece = std::move(stack.back());
@@ -70,7 +75,7 @@ RegularityResult regularity(const BezierCurve& c, int max_depth) {
     stack.push_back({std::move(halves.second), mid, piece.t1, piece.depth + 1});
     stack.push_back({std::move(halves.first), piece.t0, mid, piece.depth + 1});
   }
-  if (undecided) return decide_by_gcd(bernstein_derivative(c.poles), max_depth);
+  if (undecided) return decide_by_gcd(h, max_depth);
   result.status = Certainty::Holds;
   return result;
 }
@@ -78,7 +83,10 @@ RegularityResult regularity(const BezierCurve& c, int max_depth) {
 void require_regular(const BezierCurve& c, const std::string& what, ErrorSite site, int max_depth) {
   const RegularityResult reg = regularity(c, max_depth);
   if (reg.status == Certainty::Holds) return;
-  const Point2 p = evaluate(c, reg.t0);
+  throw_not_regular(reg, evaluate(c, reg.t0), what, std::move(site));
+}
+
+void throw_not_regular(const RegularityResult& reg, const Point2& p, const std::string& what, ErrorSite site) {
   site.point = std::array<Rational, 2>{p.x, p.y};
   const std::string at = "(" + to_decimal(p.x, 8) + ", " + to_decimal(p.y, 8) + ")";
   if (reg.status == Certainty::Fails && reg.t0 == reg.t1)

@@ -17,6 +17,9 @@ bezier_sources = files(
   'curve_ray.cpp',
   'tangent_joint.cpp',
   'curve_box.cpp',
+  'rational_curve.cpp',
+  'rational_triangle.cpp',
+  'rational_jacobian.cpp',
 )
 bezier_lib = static_library('certmesh_bezier', bezier_sources,
   include_directories : inc, dependencies : [geom_dep])

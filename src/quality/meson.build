@@ -4,6 +4,7 @@ quality_sources = files(
   'certified_tests.cpp',
   'enclosures.cpp',
   'element_certificate.cpp',
+  'rational_certificate.cpp',
 )
 quality_lib = static_library('certmesh_quality', quality_sources,
   include_directories : inc, dependencies : [bezier_dep])

@@ -30,6 +30,7 @@
 #include "certmesh/exact/error.hpp"
 
 #include <string>
+#include <vector>
 
 namespace certmesh {
 
@@ -44,6 +45,16 @@ struct RegularityResult {
 // Needs >= 2 poles (InputError). A constant curve Fails at t = 0. max_depth bounds the
 // subdivision fast path and the width of a root bracket.
 RegularityResult regularity(const BezierCurve& c, int max_depth = 16);
+
+// The same decision for any vector-valued Bernstein polynomial h (>= 1 coefficient) over
+// [0, 1]: Holds when h(t) != 0 for every t in [0, 1]. regularity(c) is this for the
+// hodograph; rational curves use it on the numerator of c'(t) (rational_curve.hpp).
+RegularityResult nonvanishing(const std::vector<Point2>& h, int max_depth = 16);
+
+// The failure message of require_regular for a result that does not hold; `p` is the
+// curve point at r.t0. Shared with the rational curves' require_regular.
+[[noreturn]] void throw_not_regular(const RegularityResult& r, const Point2& p, const std::string& what,
+                                    ErrorSite site);
 
 // InputError unless regularity(c, max_depth) Holds: "WHAT is not regular: its derivative
 // vanishes at t = T, point (X, Y)" (or "could not be certified near t in [T0, T1]"), with

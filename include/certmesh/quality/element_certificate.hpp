@@ -27,4 +27,8 @@ ElementCertificate certify_element(const IntegerJacobianNets& nets, const Enclos
 ElementCertificate certify_element(const BezierTriangle& map, const EnclosureOptions& options = {},
                                    int sqrt_bits = 20);
 
+// The certificate from its three parts (shared with rational elements, rational_certificate.hpp).
+ElementCertificate assemble_certificate(Certainty valid, Enclosure scaled_jacobian, MipsSquaredEnclosure mips_squared,
+                                        int sqrt_bits);
+
 }  // namespace certmesh

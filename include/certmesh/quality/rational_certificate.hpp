@@ -1,0 +1,46 @@
+// certmesh/quality/rational_certificate.hpp — certified validity, scaled Jacobian and MIPS
+// of a rational Bézier triangle F = X / w (bezier/rational_triangle.hpp), by the same
+// machinery as polynomial maps (certified_tests.hpp, enclosures.hpp), applied to the
+// quotients of bezier/rational_jacobian.hpp:
+//
+//   valid            D > 0 on the domain (w > 0 there, so det J = D / w^3 > 0): validity on D;
+//   MIPS <= mu       (2/sqrt3) Qn / (w D) <= mu: the termwise quotient test of mips_at_most
+//                    with Qn in the q slot and w D (elevated) in the det slot;
+//   scaled Jacobian  min (D / w^3) / max (D / w^3), enclosed from two quotient enclosures
+//                    (max_quotient_enclosure): max (w^3 / D) in [L1, U1] and
+//                    max (D / w^3) in [L2, U2] give  SJ in [1 / (U1 U2), 1 / (L1 L2)]
+//                    (L1, L2 exact values at sub-net corners, U1, U2 certified bounds).
+//
+// With all weights 1 the answers equal the polynomial ones (D = det J, w D = det J, Qn = Q).
+// Measures and reference: certified_tests.hpp. This project's extension of paper Sec. 5.2.1.
+#pragma once
+
+#include "certmesh/bezier/rational_jacobian.hpp"
+#include "certmesh/quality/element_certificate.hpp"
+
+namespace certmesh {
+
+struct RationalQualityNets {
+  IntegerJacobianNets det;            // D alone
+  IntegerJacobianNets mips;           // q = Qn, det = w D
+  IntegerJacobianNets det_over_cube;  // q = D, det = w^3
+  IntegerJacobianNets cube_over_det;  // q = w^3, det = D
+};
+
+RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t);
+
+CertifiedAnswer validity(const RationalBezierTriangle& t, const SubdivisionLimits& limits = {});
+CertifiedAnswer mips_at_most(const RationalBezierTriangle& t, const Rational& mu, const SubdivisionLimits& limits = {});
+
+// [0, 0] when some exact value of D is <= 0 (not valid) or no bound was found.
+Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const EnclosureOptions& options = {});
+
+// Holds when the enclosure's lower end is >= rho, Fails when its upper end (an exact ratio of
+// two attained values) is < rho, Undecided otherwise (rho within the enclosure's tolerance).
+CertifiedAnswer scaled_jacobian_at_least(const RationalBezierTriangle& t, const Rational& rho,
+                                         const EnclosureOptions& options = {});
+
+ElementCertificate certify_element(const RationalBezierTriangle& t, const EnclosureOptions& options = {},
+                                   int sqrt_bits = 20);
+
+}  // namespace certmesh

@@ -1,0 +1,122 @@
+// bezier/rational_jacobian.hpp: D as the triple product n^2 det[H_0, H_1, H_2], N_u and
+// N_v by the quotient rule's numerators, all products by bezier/triangle_product.hpp.
+#include "certmesh/bezier/rational_jacobian.hpp"
+
+#include <boost/multiprecision/integer.hpp>
+
+namespace certmesh {
+
+namespace {
+
+using Scalar = BernsteinTriangle<Rational>;
+
+// The coordinate `c` (0: x, 1: y, 2: w) of a homogeneous net.
+Scalar component(const BernsteinTriangle<HomogeneousPoint>& h, int c) {
+  Scalar s{h.degree, {}};
+  s.net.reserve(h.net.size());
+  for (const HomogeneousPoint& p : h.net) s.net.push_back(c == 0 ? p.x : c == 1 ? p.y : p.w);
+  return s;
+}
+
+// H_l: the degree-(n-1) net h_(ijk + e_l), one de Casteljau step at corner l.
+BernsteinTriangle<HomogeneousPoint> shifted(const BernsteinTriangle<HomogeneousPoint>& h, int l) {
+  return de_casteljau_step(h, bary_corner(l));
+}
+
+Scalar sum(const Scalar& a, const Scalar& b, const Rational& sb = Rational(1)) {
+  Scalar s = a;
+  for (std::size_t g = 0; g < s.net.size(); ++g) s.net[g] += sb * b.net[g];
+  return s;
+}
+
+Scalar scaled(Scalar a, const Rational& f) {
+  for (Rational& v : a.net) v *= f;
+  return a;
+}
+
+Scalar product(const Scalar& a, const Scalar& b) { return bernstein_product(a, b); }
+
+// Derivative nets along u and v (jacobian.hpp's R) of the scalar pair (a, b), as a Point2
+// net so that derivative_u / derivative_v do the work.
+std::pair<Scalar, Scalar> derivative(const Scalar& a, const Scalar& b, bool along_v) {
+  BezierTriangle pair{a.degree, {}};
+  for (std::size_t g = 0; g < a.net.size(); ++g) pair.net.emplace_back(a.net[g], b.net[g]);
+  const BezierTriangle d = along_v ? derivative_v(pair) : derivative_u(pair);
+  std::pair<Scalar, Scalar> out{{d.degree, {}}, {d.degree, {}}};
+  for (const Point2& p : d.net) {
+    out.first.net.push_back(p.x);
+    out.second.net.push_back(p.y);
+  }
+  return out;
+}
+
+Integer common_denominator(const std::vector<const Scalar*>& nets) {
+  Integer common = 1;
+  for (const Scalar* s : nets)
+    for (const Rational& v : s->net) {
+      const Integer den = denominator_of(v);
+      if (den != 1) common = boost::multiprecision::lcm(common, den);
+    }
+  return common;
+}
+
+BernsteinTriangle<Integer> times(const Scalar& s, const Integer& common) {
+  BernsteinTriangle<Integer> out{s.degree, {}};
+  out.net.reserve(s.net.size());
+  for (const Rational& v : s.net) out.net.push_back(numerator_of(v) * (common / denominator_of(v)));
+  return out;
+}
+
+}  // namespace
+
+RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t) {
+  require_rational_triangle(t, "rational_jacobian_polynomials");
+  const int n = t.degree();
+  if (n < 1) throw InputError("rational_jacobian_polynomials: a degree-0 triangle has no Jacobian");
+  const BernsteinTriangle<HomogeneousPoint> h = homogeneous_net(t);
+  std::array<std::array<Scalar, 3>, 3> H;  // H[l][c]: component c of H_l
+  for (int l = 0; l < 3; ++l)
+    for (int c = 0; c < 3; ++c) H[static_cast<std::size_t>(l)][static_cast<std::size_t>(c)] = component(shifted(h, l), c);
+  const auto& H0 = H[0];
+  const auto& H1 = H[1];
+  const auto& H2 = H[2];
+  // D = n^2 H_0 . (H_1 x H_2).
+  const Scalar cx = sum(product(H1[1], H2[2]), product(H1[2], H2[1]), Rational(-1));
+  const Scalar cy = sum(product(H1[2], H2[0]), product(H1[0], H2[2]), Rational(-1));
+  const Scalar cw = sum(product(H1[0], H2[1]), product(H1[1], H2[0]), Rational(-1));
+  RationalJacobianPolynomials out;
+  out.det = scaled(sum(sum(product(H0[0], cx), product(H0[1], cy)), product(H0[2], cw)), Rational(n) * Rational(n));
+
+  const Scalar X = component(h, 0), Y = component(h, 1), W = component(h, 2);
+  out.weight_cube = product(product(W, W), W);
+  out.weight_det = product(W, out.det);
+  // N_u = X_u w - X w_u, N_v likewise (degree 2n - 1).
+  const auto [Xu, Yu] = derivative(X, Y, false);
+  const auto [Xv, Yv] = derivative(X, Y, true);
+  const Scalar Wu = derivative(W, W, false).first, Wv = derivative(W, W, true).first;
+  const Scalar nux = sum(product(Xu, W), product(X, Wu), Rational(-1));
+  const Scalar nuy = sum(product(Yu, W), product(Y, Wu), Rational(-1));
+  const Scalar nvx = sum(product(Xv, W), product(X, Wv), Rational(-1));
+  const Scalar nvy = sum(product(Yv, W), product(Y, Wv), Rational(-1));
+  // Qn = |N_u|^2 - N_u . N_v + |N_v|^2 = N_ux (N_ux - N_vx) + N_uy (N_uy - N_vy) + |N_v|^2.
+  out.q = sum(sum(product(nux, sum(nux, nvx, Rational(-1))), product(nuy, sum(nuy, nvy, Rational(-1)))),
+              sum(product(nvx, nvx), product(nvy, nvy)));
+  return out;
+}
+
+IntegerJacobianNets integer_quotient_nets(const Scalar& numerator, const Scalar& denominator) {
+  require_triangle_net(numerator, "integer_quotient_nets");
+  require_triangle_net(denominator, "integer_quotient_nets");
+  const int d = std::max(numerator.degree, denominator.degree);
+  const Scalar a = elevate_to(numerator, d), b = elevate_to(denominator, d);
+  const Integer common = common_denominator({&a, &b});
+  return {times(b, common), times(a, common), Rational(common)};
+}
+
+IntegerJacobianNets integer_polynomial_net(const Scalar& det) {
+  require_triangle_net(det, "integer_polynomial_net");
+  const Integer common = common_denominator({&det});
+  return {times(det, common), {}, Rational(common)};
+}
+
+}  // namespace certmesh

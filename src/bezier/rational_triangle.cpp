@@ -1,0 +1,63 @@
+// bezier/rational_triangle.hpp: homogeneous net in, projection out.
+#include "certmesh/bezier/rational_triangle.hpp"
+
+#include "certmesh/bezier/triangle_subdivision.hpp"
+
+namespace certmesh {
+
+void require_rational_triangle(const RationalBezierTriangle& t, const std::string& what) {
+  require_triangle_net(t.poles, what.c_str());
+  require_triangle_net(t.weights, what.c_str());
+  if (t.poles.degree != t.weights.degree)
+    throw InputError(what + ": poles of degree " + std::to_string(t.poles.degree) + " but weights of degree " +
+                     std::to_string(t.weights.degree));
+  for (std::size_t g = 0; g < t.weights.net.size(); ++g)
+    if (sign_of(t.weights.net[g]) <= 0)
+      throw InputError(what + ": weight " + std::to_string(g) + " is " + t.weights.net[g].str() +
+                       " (weights must be positive)");
+}
+
+BernsteinTriangle<HomogeneousPoint> homogeneous_net(const RationalBezierTriangle& t) {
+  require_rational_triangle(t, "homogeneous_net");
+  BernsteinTriangle<HomogeneousPoint> h{t.degree(), {}};
+  h.net.reserve(t.poles.net.size());
+  for (std::size_t g = 0; g < t.poles.net.size(); ++g) h.net.push_back(HomogeneousPoint::of(t.poles.net[g], t.weights.net[g]));
+  return h;
+}
+
+RationalBezierTriangle from_homogeneous(const BernsteinTriangle<HomogeneousPoint>& h) {
+  RationalBezierTriangle t{{h.degree, {}}, {h.degree, {}}};
+  for (const HomogeneousPoint& p : h.net) {
+    if (sign_of(p.w) <= 0)
+      throw InputError("from_homogeneous: a homogeneous control point has weight " + p.w.str() + " (must be positive)");
+    t.poles.net.push_back(p.projected());
+    t.weights.net.push_back(p.w);
+  }
+  require_rational_triangle(t, "from_homogeneous");
+  return t;
+}
+
+Point2 evaluate(const RationalBezierTriangle& t, const Bary& u) {
+  const HomogeneousPoint p = evaluate(homogeneous_net(t), u);
+  if (sign_of(p.w) == 0) throw InputError("evaluate (rational Bézier triangle): the weight polynomial vanishes");
+  return p.projected();
+}
+
+RationalBezierTriangle elevate_to(const RationalBezierTriangle& t, int degree) {
+  return from_homogeneous(elevate_to(homogeneous_net(t), degree));
+}
+
+RationalBezierTriangle subtriangle(const RationalBezierTriangle& t, const std::array<Bary, 3>& corners) {
+  return from_homogeneous(subtriangle(homogeneous_net(t), corners));
+}
+
+RationalBezierCurve edge_curve(const RationalBezierTriangle& t, int l) {
+  require_rational_triangle(t, "edge_curve");
+  return RationalBezierCurve(edge_net(t.poles, l), edge_net(t.weights, l));
+}
+
+RationalBezierTriangle with_unit_weights(const BezierTriangle& t) {
+  return {t, {t.degree, std::vector<Rational>(t.net.size(), Rational(1))}};
+}
+
+}  // namespace certmesh

@@ -1,0 +1,64 @@
+// quality/rational_certificate.hpp: the quotients of bezier/rational_jacobian.hpp handed to
+// the polynomial tests and enclosures unchanged.
+#include "certmesh/quality/rational_certificate.hpp"
+
+namespace certmesh {
+
+RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t) {
+  const RationalJacobianPolynomials p = rational_jacobian_polynomials(t);
+  return {integer_polynomial_net(p.det), integer_quotient_nets(p.q, p.weight_det),
+          integer_quotient_nets(p.det, p.weight_cube), integer_quotient_nets(p.weight_cube, p.det)};
+}
+
+CertifiedAnswer validity(const RationalBezierTriangle& t, const SubdivisionLimits& limits) {
+  return validity(integer_polynomial_net(rational_jacobian_polynomials(t).det), limits);
+}
+
+CertifiedAnswer mips_at_most(const RationalBezierTriangle& t, const Rational& mu, const SubdivisionLimits& limits) {
+  const RationalJacobianPolynomials p = rational_jacobian_polynomials(t);
+  return mips_at_most(integer_quotient_nets(p.q, p.weight_det), mu, limits);
+}
+
+Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const EnclosureOptions& options) {
+  const QuotientTolerance close = [&](const Rational& lower, const Rational& upper) {
+    return upper - lower <= options.absolute_tolerance || upper - lower <= options.relative_tolerance * abs(upper);
+  };
+  const QuotientEnclosure inverse_min = max_quotient_enclosure(nets.cube_over_det, close, options.limits);
+  Enclosure out;
+  out.lower = out.upper = 0;
+  out.depth = inverse_min.depth;
+  out.subnets = inverse_min.subnets;
+  if (!inverse_min.valid_corners || !inverse_min.upper) return out;
+  const QuotientEnclosure max = max_quotient_enclosure(nets.det_over_cube, close, options.limits);
+  out.depth = std::max(out.depth, max.depth);
+  out.subnets += max.subnets;
+  if (!max.upper || sign_of(*max.upper) <= 0 || sign_of(max.lower) <= 0) return out;
+  out.lower = Rational(1) / (*inverse_min.upper * *max.upper);
+  out.upper = Rational(1) / (inverse_min.lower * max.lower);
+  out.converged = inverse_min.converged && max.converged;
+  return out;
+}
+
+CertifiedAnswer scaled_jacobian_at_least(const RationalBezierTriangle& t, const Rational& rho,
+                                         const EnclosureOptions& options) {
+  CertifiedAnswer out;
+  if (sign_of(rho) <= 0) {
+    out.answer = Certainty::Holds;
+    return out;
+  }
+  const Enclosure e = scaled_jacobian_enclosure(rational_quality_nets(t), options);
+  out.depth = e.depth;
+  out.subnets = e.subnets;
+  if (e.lower >= rho && sign_of(e.lower) > 0) out.answer = Certainty::Holds;
+  else if (e.upper < rho && (sign_of(e.upper) > 0 || validity(t, options.limits).answer == Certainty::Fails))
+    out.answer = Certainty::Fails;
+  return out;
+}
+
+ElementCertificate certify_element(const RationalBezierTriangle& t, const EnclosureOptions& options, int sqrt_bits) {
+  const RationalQualityNets nets = rational_quality_nets(t);
+  return assemble_certificate(validity(nets.det, options.limits).answer, scaled_jacobian_enclosure(nets, options),
+                              max_mips_squared_enclosure(nets.mips, options), sqrt_bits);
+}
+
+}  // namespace certmesh

@@ -1,0 +1,415 @@
+// Rational Bézier curves and triangles (homogeneous form): known answers on exact circles
+// (every point at rational t on x^2 + y^2 = r^2), subdivision, elevation and Möbius
+// reweighting keeping the curve, the derivative numerator of degree 2n - 2, regularity, the
+// convex-hull property, and the rational det J / quality quotients.
+#include "certmesh/bezier/bernstein.hpp"
+#include "certmesh/bezier/control_hull.hpp"
+#include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/rational_curve.hpp"
+#include "certmesh/bezier/rational_jacobian.hpp"
+#include "certmesh/bezier/triangle_subdivision.hpp"
+#include "certmesh/quality/rational_certificate.hpp"
+#include "certmesh/exact/error.hpp"
+#include "certmesh/geom/predicates.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+using namespace certmesh;
+
+namespace {
+
+RationalBezierCurve quarter_circle() {
+  return RationalBezierCurve({{1, 0}, {1, 1}, {0, 1}}, {Rational(1), Rational(1), Rational(2)});
+}
+
+bool on_unit_circle(const Point2& p) { return p.x * p.x + p.y * p.y == 1; }
+
+std::vector<Rational> sample_parameters() {
+  std::vector<Rational> ts;
+  for (int q : {7, 16, 17})
+    for (int k = 0; k <= q; ++k) ts.emplace_back(k, q);
+  return ts;
+}
+
+Rational random_rational(std::mt19937& rng, int lo, int hi, int max_den = 8) {
+  std::uniform_int_distribution<int> num(lo, hi), den(1, max_den);
+  return Rational(num(rng), den(rng));
+}
+
+RationalBezierCurve random_rational_curve(std::mt19937& rng, int degree) {
+  RationalBezierCurve c;
+  for (int i = 0; i <= degree; ++i) {
+    c.poles.emplace_back(random_rational(rng, -20, 20), random_rational(rng, -20, 20));
+    c.weights.push_back(random_rational(rng, 1, 12));
+  }
+  return c;
+}
+
+Rational random_parameter(std::mt19937& rng) {
+  std::uniform_int_distribution<int> den(2, 17);
+  const int q = den(rng);
+  std::uniform_int_distribution<int> num(1, q - 1);
+  return Rational(num(rng), q);
+}
+
+// p lies in the closed convex polygon `hull` (counter-clockwise, as convex_hull returns it).
+bool in_hull(const Point2& p, const std::vector<Point2>& hull) {
+  if (hull.size() == 1) return p == hull[0];
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Point2& a = hull[i];
+    const Point2& b = hull[(i + 1) % hull.size()];
+    if (orient2d(a, b, p) < 0) return false;
+    if (hull.size() == 2 && orient2d(a, b, p) != 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("rational curve: the quarter circle (1,0),(1,1),(0,1) with weights (1,1,2) is exact") {
+  const RationalBezierCurve c = quarter_circle();
+  CHECK(evaluate(c, Rational(0)) == Point2(1, 0));
+  CHECK(evaluate(c, Rational(1)) == Point2(0, 1));
+  CHECK(evaluate(c, Rational(1, 2)) == Point2(Rational(3, 5), Rational(4, 5)));
+  for (const Rational& t : sample_parameters()) {
+    const Point2 p = evaluate(c, t);
+    CHECK(on_unit_circle(p));
+    CHECK(sign_of(p.x) >= 0);
+    CHECK(sign_of(p.y) >= 0);
+    // The tangent of a circle is perpendicular to the radius.
+    CHECK(dot(derivative_at(c, t), p) == 0);
+  }
+  // The conic invariant w1^2 / (w0 w2) = cos^2(45 deg) = 1/2.
+  CHECK(c.weights[1] * c.weights[1] / (c.weights[0] * c.weights[2]) == Rational(1, 2));
+}
+
+TEST_CASE("rational curve: subdivided halves stay on the circle and evaluate like the whole") {
+  const RationalBezierCurve c = quarter_circle();
+  for (const Rational& t : {Rational(1, 2), Rational(1, 3), Rational(5, 7)}) {
+    const auto [left, right] = split(c, t);
+    CHECK(left.poles.front() == c.poles.front());
+    CHECK(left.poles.back() == evaluate(c, t));
+    CHECK(right.poles.front() == evaluate(c, t));
+    CHECK(right.poles.back() == c.poles.back());
+    for (const Rational& s : sample_parameters()) {
+      CHECK(on_unit_circle(evaluate(left, s)));
+      CHECK(on_unit_circle(evaluate(right, s)));
+      CHECK(evaluate(left, s) == evaluate(c, s * t));
+      CHECK(evaluate(right, s) == evaluate(c, t + s * (Rational(1) - t)));
+    }
+    // Still a circular arc: the conic invariant of each half is cos^2 of half its angle,
+    // and both halves' invariants are consistent with the whole (not 0, not >= 1).
+    for (const auto* half : {&left, &right}) {
+      const Rational k = half->weights[1] * half->weights[1] / (half->weights[0] * half->weights[2]);
+      CHECK(k > Rational(1, 2));
+      CHECK(k < 1);
+    }
+  }
+  CHECK_THROWS_AS(split(c, Rational(0)), InputError);
+  CHECK_THROWS_AS(split(c, Rational(1)), InputError);
+}
+
+TEST_CASE("rational curve: Möbius reweighting keeps the point set, the end points and the invariant") {
+  const RationalBezierCurve c = quarter_circle();
+  for (const Rational& rho : {Rational(3), Rational(1, 5), Rational(7, 2)}) {
+    const RationalBezierCurve r = reweighted(c, rho);
+    CHECK(r.poles == c.poles);
+    CHECK(r.weights[1] * r.weights[1] / (r.weights[0] * r.weights[2]) == Rational(1, 2));
+    for (const Rational& s : sample_parameters()) {
+      const Rational t = rho * s / ((Rational(1) - s) + rho * s);
+      CHECK(evaluate(r, s) == evaluate(c, t));
+      CHECK(on_unit_circle(evaluate(r, s)));
+    }
+  }
+  // (1, 1/sqrt2, 1) is the symmetric form; rho = 1/sqrt2 is irrational, but rho = 1/2 gives
+  // weights (1, 1/2, 1/2): the same circle.
+  const RationalBezierCurve half = reweighted(c, Rational(1, 2));
+  CHECK(half.weights == std::vector<Rational>{Rational(1), Rational(1, 2), Rational(1, 2)});
+  CHECK_THROWS_AS(reweighted(c, Rational(0)), InputError);
+}
+
+TEST_CASE("rational curve: degree elevation keeps every point") {
+  std::mt19937 rng(1601);
+  for (int degree = 1; degree <= 5; ++degree)
+    for (int trial = 0; trial < 4; ++trial) {
+      const RationalBezierCurve c = random_rational_curve(rng, degree);
+      const RationalBezierCurve e = elevate(c, degree + 2);
+      CHECK(e.degree() == degree + 2);
+      for (int k = 0; k < 5; ++k) {
+        const Rational t = random_parameter(rng);
+        CHECK(evaluate(e, t) == evaluate(c, t));
+      }
+    }
+  const RationalBezierCurve e = elevate(quarter_circle(), 5);
+  for (const Rational& t : sample_parameters()) CHECK(on_unit_circle(evaluate(e, t)));
+  CHECK_THROWS_AS(elevate(quarter_circle(), 1), InputError);
+}
+
+TEST_CASE("rational curve: the derivative numerator has degree 2n-2 and is the quotient rule's") {
+  // Hand-derived for the quarter circle: N = (0,2), (-2,2), (-4,0).
+  CHECK(derivative_numerator(quarter_circle()) == std::vector<Point2>{{0, 2}, {-2, 2}, {-4, 0}});
+  CHECK(derivative_at(quarter_circle(), Rational(1)) == Point2(-1, 0));
+  // n = 1: N_0 = w0 w1 (p1 - p0).
+  const RationalBezierCurve line({{0, 0}, {4, 2}}, {Rational(1, 2), Rational(3)});
+  CHECK(derivative_numerator(line) == std::vector<Point2>{Point2(6, 3)});
+  std::mt19937 rng(1602);
+  for (int degree = 1; degree <= 6; ++degree)
+    for (int trial = 0; trial < 4; ++trial) {
+      const RationalBezierCurve c = random_rational_curve(rng, degree);
+      CHECK(derivative_numerator(c).size() == static_cast<std::size_t>(2 * degree - 1));
+      const std::vector<HomogeneousPoint> h = homogeneous_poles(c);
+      const std::vector<HomogeneousPoint> dh = bernstein_derivative(h);
+      for (int k = 0; k < 4; ++k) {
+        const Rational t = random_parameter(rng);
+        const HomogeneousPoint p = bernstein_evaluate(h, t);
+        const HomogeneousPoint d = bernstein_evaluate(dh, t);
+        const Point2 quotient_rule((d.x * p.w - p.x * d.w) / (p.w * p.w), (d.y * p.w - p.y * d.w) / (p.w * p.w));
+        CHECK(derivative_at(c, t) == quotient_rule);
+      }
+    }
+}
+
+TEST_CASE("rational curve: regularity") {
+  CHECK(regularity(quarter_circle()).status == Certainty::Holds);
+  CHECK_NOTHROW(require_regular(quarter_circle(), "quarter"));
+  // All poles equal: the numerator is zero.
+  const RationalBezierCurve point({{2, 3}, {2, 3}, {2, 3}}, {Rational(1), Rational(5), Rational(2)});
+  CHECK(regularity(point).status == Certainty::Fails);
+  // Out and back along a line, symmetric weights: c'(1/2) = 0 exactly.
+  const RationalBezierCurve back({{0, 0}, {1, 0}, {0, 0}}, {Rational(1), Rational(2), Rational(1)});
+  const RegularityResult r = regularity(back);
+  CHECK(r.status == Certainty::Fails);
+  CHECK(r.t0 == Rational(1, 2));
+  CHECK(r.t1 == Rational(1, 2));
+  CHECK_THROWS_WITH_AS(require_regular(back, "curve 4"), doctest::Contains("curve 4 is not regular"), InputError);
+  // Unsymmetric weights move the turning point off the dyadics: decided exactly anyway.
+  const RationalBezierCurve back3({{0, 0}, {1, 0}, {0, 0}}, {Rational(1), Rational(2), Rational(3)});
+  CHECK(regularity(back3).status == Certainty::Fails);
+  // The polynomial curves are the rational ones with weights 1.
+  const BezierCurve cubic({{0, 0}, {1, 2}, {3, 2}, {4, 0}});
+  CHECK(regularity(with_unit_weights(cubic)).status == regularity(cubic).status);
+}
+
+TEST_CASE("rational curve: convex-hull property on random curves") {
+  std::mt19937 rng(1603);
+  for (int degree = 1; degree <= 5; ++degree)
+    for (int trial = 0; trial < 5; ++trial) {
+      const RationalBezierCurve c = random_rational_curve(rng, degree);
+      const std::vector<Point2> hull = convex_hull(c.poles);
+      for (int k = 0; k < 6; ++k) CHECK(in_hull(evaluate(c, random_parameter(rng)), hull));
+      const auto [left, right] = split(c, random_parameter(rng));
+      // The halves' poles are projections of convex combinations of homogeneous poles with
+      // positive weights: convex combinations of the poles.
+      for (const Point2& p : left.poles) CHECK(in_hull(p, hull));
+      for (const Point2& p : right.poles) CHECK(in_hull(p, hull));
+    }
+}
+
+TEST_CASE("rational curve: bad weights are refused by name") {
+  CHECK_THROWS_WITH_AS(require_rational_curve(RationalBezierCurve({{0, 0}, {1, 1}}, {Rational(1), Rational(0)}), "curve 2"),
+                       doctest::Contains("curve 2: weight 1 is 0"), InputError);
+  CHECK_THROWS_WITH_AS(require_rational_curve(RationalBezierCurve({{0, 0}, {1, 1}}, {Rational(1)}), "curve 2"),
+                       doctest::Contains("2 poles but 1 weights"), InputError);
+  CHECK_THROWS_AS(evaluate(RationalBezierCurve({{0, 0}, {1, 1}}, {Rational(1), Rational(-1)}), Rational(1, 2)),
+                  InputError);
+}
+
+namespace {
+
+Rational pow(const Rational& x, int e) {
+  Rational r(1);
+  for (int i = 0; i < e; ++i) r *= x;
+  return r;
+}
+
+// The quarter disc: v0 = (1,0), v1 = (0,1), v2 = (0,0); edge 0 the quarter circle (weights
+// 1, 1, 2), edges 1 and 2 straight (middle weights 1).
+RationalBezierTriangle quarter_disc() {
+  RationalBezierTriangle t;
+  t.poles = {2, {{1, 0}, {1, 1}, {Rational(1, 2), 0}, {0, 1}, {0, Rational(1, 2)}, {0, 0}}};
+  t.weights = {2, {Rational(1), Rational(1), Rational(1), Rational(2), Rational(1), Rational(1)}};
+  return t;
+}
+
+std::vector<Bary> sample_barycentrics(int q) {
+  std::vector<Bary> out;
+  for (int i = 0; i <= q; ++i)
+    for (int j = 0; i + j <= q; ++j) out.push_back({Rational(i, q), Rational(j, q), Rational(q - i - j, q)});
+  return out;
+}
+
+// det J and Q of F = X / w at u, by the quotient rule on the homogeneous derivatives
+// (independent of rational_jacobian's Euler form): reference map of bezier/jacobian.hpp,
+// d/du = d/du0 - d/du2, d/dv = d/du1 - d/du2.
+struct PointJacobian {
+  Rational det, q;
+};
+PointJacobian jacobian_at(const RationalBezierTriangle& t, const Bary& u) {
+  const BernsteinTriangle<HomogeneousPoint> h = homogeneous_net(t);
+  const int n = t.degree();
+  // The partial derivatives along u_l at u: n times the degree-(n-1) net h_(ijk+e_l) at u.
+  std::array<HomogeneousPoint, 3> d;
+  BernsteinTriangle<HomogeneousPoint> top = h;
+  for (int s = 0; s + 1 < n; ++s) top = de_casteljau_step(top, u);  // degree 1: the last level
+  for (int l = 0; l < 3; ++l) d[static_cast<std::size_t>(l)] = Rational(n) * top.net[triangle_corner_index(1, l)];
+  const HomogeneousPoint p = evaluate(h, u);
+  const HomogeneousPoint pu = d[0] - d[2], pv = d[1] - d[2];
+  const Rational w2 = p.w * p.w;
+  const Point2 fu((pu.x * p.w - p.x * pu.w) / w2, (pu.y * p.w - p.y * pu.w) / w2);
+  const Point2 fv((pv.x * p.w - p.x * pv.w) / w2, (pv.y * p.w - p.y * pv.w) / w2);
+  return {cross(fu, fv), dot(fu, fu) - dot(fu, fv) + dot(fv, fv)};
+}
+
+}  // namespace
+
+TEST_CASE("rational triangle: evaluation, elevation, sub-triangles and edges") {
+  const RationalBezierTriangle t = quarter_disc();
+  const RationalBezierCurve arc = edge_curve(t, 0);
+  CHECK(arc == quarter_circle());
+  for (const Bary& u : sample_barycentrics(6)) {
+    const Point2 p = evaluate(t, u);
+    CHECK(p.x * p.x + p.y * p.y <= 1);
+    CHECK(sign_of(p.x) >= 0);
+    CHECK(sign_of(p.y) >= 0);
+    if (sign_of(u[2]) == 0) CHECK(p.x * p.x + p.y * p.y == 1);  // edge 0: on the circle
+    CHECK(evaluate(elevate_to(t, 4), u) == p);
+  }
+  const std::array<Bary, 3> corners{Bary{Rational(1, 2), Rational(1, 2), Rational(0)},
+                                    Bary{Rational(0), Rational(1), Rational(0)},
+                                    Bary{Rational(1, 4), Rational(1, 4), Rational(1, 2)}};
+  const RationalBezierTriangle sub = subtriangle(t, corners);
+  for (const Bary& s : sample_barycentrics(4)) {
+    Bary u{Rational(0), Rational(0), Rational(0)};
+    for (int l = 0; l < 3; ++l)
+      for (int c = 0; c < 3; ++c) u[static_cast<std::size_t>(c)] += s[static_cast<std::size_t>(l)] * corners[static_cast<std::size_t>(l)][static_cast<std::size_t>(c)];
+    CHECK(evaluate(sub, s) == evaluate(t, u));
+  }
+  // The sub-triangle's edge 0 is part of the quarter circle.
+  for (const Rational& r : sample_parameters()) {
+    const Point2 p = evaluate(edge_curve(sub, 0), r);
+    CHECK(p.x * p.x + p.y * p.y == 1);
+  }
+}
+
+TEST_CASE("rational det J: D = n^2 det[H0, H1, H2] has degree 3n-3; a Möbius-reweighted linear triangle") {
+  // Linear triangle p0, p1, p2 elevated to degree n with weights a^i b^j c^k: the map is the
+  // projective map (a u0 p0 + b u1 p1 + c u2 p2) / L, L = a u0 + b u1 + c u2, so
+  // det J = a b c 2A / L^3 and, with w = L^n, D = a b c 2A L^(3n-3): coefficients
+  // a b c 2A a^i b^j c^k in degree 3n - 3.
+  const Point2 p0(0, 0), p1(3, 1), p2(1, 2);
+  const Rational area2 = cross(p1 - p0, p2 - p0);
+  const Rational a(2), b(1, 3), c(5, 4);
+  for (int n = 1; n <= 4; ++n) {
+    RationalBezierTriangle t{linear_triangle(p0, p1, p2, n), {n, {}}};
+    for (int i = n; i >= 0; --i)
+      for (int j = n - i; j >= 0; --j) t.weights.net.push_back(pow(a, i) * pow(b, j) * pow(c, n - i - j));
+    const RationalJacobianPolynomials jp = rational_jacobian_polynomials(t);
+    REQUIRE(jp.det.degree == 3 * n - 3);
+    const int d = 3 * n - 3;
+    for (int i = d; i >= 0; --i)
+      for (int j = d - i; j >= 0; --j) CHECK(jp.det.at(i, j, d - i - j) == a * b * c * area2 * pow(a, i) * pow(b, j) * pow(c, d - i - j));
+    CHECK(jp.weight_cube.degree == 3 * n);
+    CHECK(jp.q.degree == 4 * n - 2);
+    CHECK(jp.weight_det.degree == 4 * n - 3);
+    for (const Bary& u : sample_barycentrics(3)) {
+      const Rational L = a * u[0] + b * u[1] + c * u[2];
+      CHECK(jacobian_at(t, u).det == a * b * c * area2 / (L * L * L));
+      CHECK(evaluate(t, u) == (a * u[0] * p0 + b * u[1] * p1 + c * u[2] * p2) / L);
+    }
+  }
+}
+
+TEST_CASE("rational det J: the quarter-disc triangle against its hand-derived polynomial") {
+  // det[[X,Y,w],[X_u,Y_u,w_u],[X_v,Y_v,w_v]] expanded by hand (u = u0, v = u1):
+  //   D = 1 + u + 3v + v^2 + u v^2 - v^3   (total degree 3 = 3n - 3, not 3n - 2 = 4),
+  // in the degree-3 Bernstein basis (storage order of triangle.hpp):
+  const std::vector<Rational> expected{Rational(2), Rational(8, 3), Rational(5, 3), Rational(4), Rational(7, 3),
+                                       Rational(4, 3), Rational(4), Rational(10, 3), Rational(2), Rational(1)};
+  const RationalBezierTriangle t = quarter_disc();
+  const RationalJacobianPolynomials jp = rational_jacobian_polynomials(t);
+  REQUIRE(jp.det.degree == 3);
+  CHECK(jp.det.net == expected);
+  for (const Bary& u : sample_barycentrics(5)) {
+    const Rational uu = u[0], vv = u[1];
+    CHECK(evaluate(jp.det, u) == 1 + uu + 3 * vv + vv * vv + uu * vv * vv - vv * vv * vv);
+    const Rational w = evaluate(t.weights, u);
+    const PointJacobian pj = jacobian_at(t, u);
+    CHECK(pj.det == evaluate(jp.det, u) / (w * w * w));
+    CHECK(evaluate(jp.weight_cube, u) == w * w * w);
+    CHECK(evaluate(jp.weight_det, u) == w * evaluate(jp.det, u));
+    CHECK(pj.q == evaluate(jp.q, u) / (w * w * w * w));
+  }
+}
+
+TEST_CASE("rational det J: random rational triangles agree with the quotient rule pointwise") {
+  std::mt19937 rng(1604);
+  for (int n = 1; n <= 4; ++n)
+    for (int trial = 0; trial < 3; ++trial) {
+      RationalBezierTriangle t{{n, {}}, {n, {}}};
+      for (std::size_t g = 0; g < triangle_net_size(n); ++g) {
+        t.poles.net.emplace_back(random_rational(rng, -9, 9), random_rational(rng, -9, 9));
+        t.weights.net.push_back(random_rational(rng, 1, 9));
+      }
+      const RationalJacobianPolynomials jp = rational_jacobian_polynomials(t);
+      for (const Bary& u : sample_barycentrics(3)) {
+        const Rational w = evaluate(t.weights, u);
+        const PointJacobian pj = jacobian_at(t, u);
+        CHECK(pj.det * w * w * w == evaluate(jp.det, u));
+        CHECK(pj.q * w * w * w * w == evaluate(jp.q, u));
+      }
+    }
+}
+
+TEST_CASE("rational quality: unit weights give the polynomial certificates") {
+  const BezierTriangle map{2, {{0, 0}, {1, Rational(-1, 5)}, {Rational(1, 4), Rational(1, 2)}, {2, 0},
+                               {Rational(3, 2), Rational(1, 2)}, {1, 2}}};
+  const ElementCertificate poly = certify_element(map);
+  const ElementCertificate rat = certify_element(with_unit_weights(map));
+  CHECK(rat.valid == poly.valid);
+  CHECK(rat.valid == Certainty::Holds);
+  REQUIRE(rat.mips_upper);
+  REQUIRE(poly.mips_upper);
+  CHECK(*rat.mips_upper == *poly.mips_upper);
+  REQUIRE(rat.sj_lower);
+  CHECK(*rat.sj_lower > 0);
+  CHECK(rat.scaled_jacobian.lower <= poly.scaled_jacobian.upper);
+  CHECK(poly.scaled_jacobian.lower <= rat.scaled_jacobian.upper);
+  CHECK(mips_at_most(with_unit_weights(map), *poly.mips_upper).answer == mips_at_most(map, *poly.mips_upper).answer);
+}
+
+TEST_CASE("rational quality: the quarter disc is certified, and the bounds hold pointwise") {
+  const RationalBezierTriangle t = quarter_disc();
+  CHECK(validity(t).answer == Certainty::Holds);
+  const ElementCertificate c = certify_element(t);
+  CHECK(c.valid == Certainty::Holds);
+  REQUIRE(c.sj_lower);
+  REQUIRE(c.mips_upper);
+  // Every exact point value respects the certificate: det ratios >= sj_lower, and
+  // MIPS^2 = (4/3) (Q / det)^2 <= mips_upper^2.
+  std::vector<Rational> dets;
+  for (const Bary& u : sample_barycentrics(8)) {
+    const PointJacobian pj = jacobian_at(t, u);
+    REQUIRE(sign_of(pj.det) > 0);
+    dets.push_back(pj.det);
+    CHECK(Rational(4, 3) * pj.q * pj.q <= *c.mips_upper * *c.mips_upper * pj.det * pj.det);
+  }
+  const Rational lo = *std::min_element(dets.begin(), dets.end());
+  const Rational hi = *std::max_element(dets.begin(), dets.end());
+  CHECK(lo >= *c.sj_lower * hi);
+  CHECK(lo / hi >= c.scaled_jacobian.lower);
+  CHECK(c.scaled_jacobian.upper >= c.scaled_jacobian.lower);
+  // Decisions on both sides of the enclosure.
+  CHECK(scaled_jacobian_at_least(t, *c.sj_lower).answer == Certainty::Holds);
+  CHECK(scaled_jacobian_at_least(t, lo / hi + Rational(1, 100)).answer == Certainty::Fails);
+  CHECK(mips_at_most(t, *c.mips_upper).answer == Certainty::Holds);
+  CHECK(mips_at_most(t, Rational(2)).answer == Certainty::Fails);
+  // A folded net (the middle pole of edge 0 pulled across the opposite corner) is not valid.
+  RationalBezierTriangle folded = t;
+  folded.poles.at(1, 1, 0) = Point2(-2, -2);
+  CHECK(validity(folded).answer == Certainty::Fails);
+  CHECK(scaled_jacobian_at_least(folded, Rational(1, 10)).answer == Certainty::Fails);
+}
