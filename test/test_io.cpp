@@ -1340,7 +1340,7 @@ TEST_CASE("json: a \\u0000 in a string shows escaped in messages, never cutting 
     io::parse_curve_json(R"([{"type": "Li\u0000ne", "start": [0, 0], "end": [1, 0]}])", "nul.json");
   });
   CHECK(contains(m1, R"("Li\u0000ne")"));
-  CHECK(contains(m1, "expected \"BezierCurve\" or \"Line\""));  // the message goes on past the NUL
+  CHECK(contains(m1, "expected \"BezierCurve\", \"RationalBezier\" or \"Line\""));  // goes on past the NUL
   CHECK(m1.find('\0') == std::string::npos);
   const std::string m2 = input_error_of([] { io::parse_json(R"({"a\u0000b": 1, "a\u0000b": 2})", "dup.json"); });
   CHECK(contains(m2, R"(duplicate member name "a\u0000b")"));
@@ -1445,4 +1445,57 @@ TEST_CASE("svg, mesh json and msh numbers get the default bit limit") {
   CHECK_NOTHROW(io::parse_msh(msh, "m.msh"));
   msh.insert(node2 + 4, "e-9999");
   CHECK(!limit_error_of([&] { io::parse_msh(msh, "m.msh"); }).empty());
+}
+
+TEST_CASE("curve json: RationalBezier with weights (or TriWild's \"weigths\"), exact, checked by name") {
+  const CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/quarter_disc.json");
+  REQUIRE(in.curves.size() == 3);
+  REQUIRE(in.curves[0].is_rational());
+  CHECK(in.curves[0].weights == std::vector<Rational>{Rational(1), Rational(1), Rational(2)});
+  CHECK(!in.curves[1].is_rational());
+  for (int k = 0; k <= 12; ++k) {
+    const Point2 p = evaluate(in.curves[0].rational(), Rational(k, 12));
+    CHECK(p.x * p.x + p.y * p.y == 1);
+  }
+  const CurveInput triwild = io::parse_curve_json(
+      R"([{"type": "RationalBezier", "poles": [[1, 0], [1, 1], [0, 1]], "weigths": [0.5, "1/2", 1]}])", "t.json");
+  CHECK(triwild.curves[0].weights == std::vector<Rational>{Rational(1, 2), Rational(1, 2), Rational(1)});
+  // Equal weights: exactly the polynomial curve.
+  const CurveInput plain = io::parse_curve_json(
+      R"([{"type": "RationalBezier", "poles": [[1, 0], [1, 1], [0, 1]], "weights": [3, 3, 3]}])", "p.json");
+  CHECK(!plain.curves[0].is_rational());
+  // The round trip through write_curve_json keeps the weights.
+  std::ostringstream out;
+  io::write_curve_json(out, in);
+  const CurveInput back = io::parse_curve_json(out.str(), "back.json");
+  CHECK(back.curves[0].weights == in.curves[0].weights);
+  CHECK(back.curves[0].curve == in.curves[0].curve);
+  // The meshing pipeline refuses rational curves by name, for now.
+  CHECK(contains(input_error_of([&] { require_polynomial_curves(in); }), "curve 0 (curve_id 0) is a rational"));
+  CHECK(contains(input_error_of([&] { require_polynomial_curves(in); }), "not supported yet"));
+
+  struct Bad {
+    const char* text;
+    std::vector<std::string> must_mention;
+  };
+  const std::vector<Bad> cases = {
+      {R"([{"type": "RationalBezier", "curve_id": 4, "poles": [[0, 0], [1, 1]], "weights": [1, 0]}])",
+       {"b.json:1:", "curve_id 4", "weight 1 is 0", "positive"}},
+      {R"([{"type": "RationalBezier", "curve_id": 4, "poles": [[0, 0], [1, 1]], "weights": [1, -2]}])",
+       {"curve_id 4", "weight 1 is -2"}},
+      {R"([{"type": "RationalBezier", "curve_id": 5, "poles": [[0, 0], [1, 1], [2, 0]], "weights": [1, 2]}])",
+       {"curve_id 5", "2 weights for 3 poles"}},
+      {R"([{"type": "RationalBezier", "curve_id": 6, "poles": [[0, 0], [1, 1]]}])", {"curve_id 6", "needs \"weights\""}},
+      {R"([{"type": "RationalBezier", "curve_id": 7, "poles": [[2, 2], [2, 2]], "weights": [1, 2]}])",
+       {"curve_id 7", "zero-length"}},
+      {R"([{"type": "RationalBezier", "curve_id": 8, "poles": [[0, 0], [1, 0], [0, 0]], "weights": [1, 2, 3]}])",
+       {"curve_id 8", "not regular"}},
+      {R"([{"type": "RationalBezier", "curve_id": 9, "poles": [[0, 0], [1, 1]], "weights": [1, 2], "weigths": [1, 2]}])",
+       {"curve_id 9", "both"}},
+  };
+  for (const Bad& c : cases) {
+    const std::string msg = input_error_of([&] { io::parse_curve_json(c.text, "b.json"); });
+    INFO(c.text, " -> ", msg);
+    for (const std::string& word : c.must_mention) CHECK(contains(msg, word));
+  }
 }

@@ -2,6 +2,8 @@
 // bad files, the intersection report, SVG icons shipped with Debian packages, and what is
 // drawn: contour groups (fill rule, filled or stroke only) from the style cascade, <use>,
 // hidden and never-rendered elements, with exact areas (the Green integral of x dy).
+#include "certmesh/bezier/rational_curve.hpp"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -191,10 +193,62 @@ TEST_CASE("svg transforms: rotate about a centre, skew by 45, exactness refusals
   CHECK(message_of(svg("<path transform='skewX(30)' d='M0 0 L1 1'/>")).find("skewX(30)") != std::string::npos);
 }
 
-TEST_CASE("svg arcs and circles: refused without the flag, approximated exactly-joined with it") {
-  CHECK(message_of(svg("<path id='a1' d='M0 0 A1 1 0 0 1 1 1'/>")).find("a1") != std::string::npos);
-  CHECK(message_of(svg("<circle id='c' r='2'/>")).find("--arcs-to-cubics") != std::string::npos);
-  CHECK(message_of(svg("<rect width='2' height='2' rx='0.5'/>")).find("rounded") != std::string::npos);
+namespace {
+// Every exact point of the rational curves of `body` at parameters k/16 and k/7 lies on the
+// ellipse ((x - cx)/rx)^2 + ((y - cy)/ry)^2 = 1; returns the number of curves.
+std::size_t check_on_ellipse(const std::string& body, const Point2& c, const Rational& rx, const Rational& ry) {
+  CAPTURE(body);
+  const auto r = parse_svg(stroked(body), "t.svg", SvgOptions{});
+  CHECK(!r.approximated);
+  for (const InputCurve& ic : r.curves.curves) {
+    REQUIRE(ic.is_rational());
+    const RationalBezierCurve rc = ic.rational();
+    CHECK(regularity(rc).status == Certainty::Holds);
+    const Rational k = rc.weights[1] * rc.weights[1] / (rc.weights[0] * rc.weights[2]);
+    CHECK(k >= Rational(1, 2));  // pieces of at most 90 degrees: cos^2(theta/2) >= 1/2
+    CHECK(k < 1);
+    for (int q : {7, 16})
+      for (int j = 0; j <= q; ++j) {
+        const Point2 p = evaluate(rc, Rational(j, q));
+        const Rational u = (p.x - c.x) / rx, v = (p.y - c.y) / ry;
+        CHECK(u * u + v * v == 1);
+      }
+  }
+  for (std::size_t k = 0; k + 1 < r.curves.curves.size(); ++k)
+    CHECK(r.curves.curves[k].curve.back() == r.curves.curves[k + 1].curve.front());  // chained exactly
+  return r.curves.curves.size();
+}
+}  // namespace
+
+TEST_CASE("svg arcs and circles without the flag: exact rational quadratics") {
+  CHECK(check_on_ellipse("<circle cx='1' cy='3' r='2'/>", P("1", "3"), Rational(2), Rational(2)) == 4);
+  CHECK(check_on_ellipse("<circle cx='0.5' cy='0' r='1.5' transform='translate(1 2) scale(3)'/>", P("2.5", "2"),
+                         Rational(9, 2), Rational(9, 2)) == 4);
+  CHECK(check_on_ellipse("<ellipse cx='1' cy='-2' rx='3' ry='0.25'/>", P("1", "-2"), Rational(3), Rational(1, 4)) == 4);
+  // A circle's quarter is (1,0), (1,1), (0,1) with weights (1, 1, 2), moved.
+  const auto unit = parse_svg(stroked("<circle r='1'/>"), "t.svg", SvgOptions{});
+  CHECK(unit.curves.curves[0].curve == BezierCurve({P("1", "0"), P("1", "1"), P("0", "1")}));
+  CHECK(unit.curves.curves[0].weights == std::vector<Rational>{Rational(1), Rational(1), Rational(2)});
+  // Path arcs with a rational centre: (0,0) -> (1,1) on the unit circle about (0,1); a large
+  // arc of radius 5 about (3,-4) from (0,0) to (6,0), split at the axis points.
+  CHECK(check_on_ellipse("<path d='M0 0 A1 1 0 0 1 1 1'/>", P("0", "1"), Rational(1), Rational(1)) == 1);
+  CHECK(check_on_ellipse("<path d='M0 0 A5 5 0 1 1 6 0'/>", P("3", "-4"), Rational(5), Rational(5)) >= 3);
+  CHECK(check_on_ellipse("<path d='M0 0 A5 5 0 0 1 6 0'/>", P("3", "4"), Rational(5), Rational(5)) >= 1);
+  CHECK(check_on_ellipse("<path d='M0 0 a2 1 90 0 0 1 2'/>", P("1", "0"), Rational(1), Rational(2)) == 1);
+  // Rounded corners: 4 lines, 4 exact quarters.
+  const auto rect = parse_svg(stroked("<rect width='2' height='2' rx='0.5'/>"), "t.svg", SvgOptions{});
+  REQUIRE(rect.curves.curves.size() == 8);
+  std::size_t rational = 0;
+  for (const InputCurve& ic : rect.curves.curves) rational += ic.is_rational() ? 1 : 0;
+  CHECK(rational == 4);
+  // An irrational centre is refused by name, suggesting the approximation.
+  const std::string m = message_of(svg("<path id='a1' d='M0 0 A1 1 0 0 1 1 0'/>"));
+  CHECK(m.find("a1") != std::string::npos);
+  CHECK(m.find("irrational") != std::string::npos);
+  CHECK(m.find("--arcs-to-cubics") != std::string::npos);
+}
+
+TEST_CASE("svg arcs and circles: approximated exactly-joined with the flag") {
 
   SvgOptions o;
   o.arcs_to_cubics = true;

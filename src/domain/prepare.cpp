@@ -89,6 +89,7 @@ void refuse_curves_outside(PreparedDomain& d, const CurveInput& input, const Dom
 PreparedDomain prepare_domain(const CurveInput& input, const DomainOptions& options,
                               const std::function<void(const std::string&)>& progress) {
   if (input.curves.empty()) throw InputError(input.source_name + ": no curves", file_site(input.source_name));
+  require_polynomial_curves(input);
   PreparedDomain d;
   const std::vector<bool> skip = strokes_outside_fill(input, options);
   for (std::size_t i = 0; i < skip.size(); ++i)

@@ -39,6 +39,30 @@ Point2 read_point(const JsonValue& v, const CurveContext& cx, const std::string&
                 json_rational(v.items[1], cx.source, what + " y", cx.max_bits)};
 }
 
+// "weights" (or TriWild's spelling "weigths", src/triwild/feature.cpp of the TriWild
+// repository): one positive number per pole.
+std::vector<Rational> read_weights(const JsonValue& entry, std::size_t poles, const CurveContext& cx,
+                                   const std::string& label) {
+  const JsonValue* list = entry.find("weights");
+  const JsonValue* misspelt = entry.find("weigths");
+  if (list != nullptr && misspelt != nullptr)
+    throw cx.error(*misspelt, label + ": both \"weights\" and \"weigths\" given (one list of weights, please)");
+  if (list == nullptr) list = misspelt;
+  if (list == nullptr) throw cx.error(entry, label + ": a RationalBezier needs \"weights\" (one per pole)");
+  if (!list->is_array()) throw cx.error(*list, label + ": \"weights\" must be an array of numbers");
+  if (list->items.size() != poles)
+    throw cx.error(*list, label + ": " + std::to_string(list->items.size()) + " weights for " + std::to_string(poles) +
+                              " poles (one weight per pole)");
+  std::vector<Rational> weights;
+  for (std::size_t k = 0; k < list->items.size(); ++k) {
+    const std::string what = label + " weight " + std::to_string(k);
+    weights.push_back(json_rational(list->items[k], cx.source, what, cx.max_bits));
+    if (sign_of(weights.back()) <= 0)
+      throw cx.error(list->items[k], what + " is " + to_decimal(weights.back(), 8) + " (weights must be positive)");
+  }
+  return weights;
+}
+
 InputCurve read_curve(const JsonValue& entry, const CurveContext& cx) {
   const std::string& source = cx.source;
   const std::size_t index = cx.index;
@@ -56,7 +80,9 @@ InputCurve read_curve(const JsonValue& entry, const CurveContext& cx) {
   const JsonValue& type = json_required(entry, "type", source, label);
   if (!type.is_string()) throw cx.error(type, label + ": \"type\" must be a string");
   std::vector<Point2> poles;
-  if (type.text == "BezierCurve") {
+  std::vector<Rational> weights;
+  const bool rational = type.text == "RationalBezier";
+  if (type.text == "BezierCurve" || rational) {
     const JsonValue& list = json_required(entry, "poles", source, label);
     if (!list.is_array()) throw cx.error(list, label + ": \"poles\" must be an array of points");
     for (std::size_t k = 0; k < list.items.size(); ++k)
@@ -71,17 +97,31 @@ InputCurve read_curve(const JsonValue& entry, const CurveContext& cx) {
                                     std::to_string(poles.size()) + " poles (degree " +
                                     std::to_string(poles.size() - 1) + ")");
     }
+    if (rational) weights = read_weights(entry, poles.size(), cx, label);
   } else if (type.text == "Line") {
     poles.push_back(read_point(json_required(entry, "start", source, label), cx, label + " start"));
     poles.push_back(read_point(json_required(entry, "end", source, label), cx, label + " end"));
   } else {
     throw cx.error(type, label + ": unknown type " + json_quote(type.text) +
-                             " (expected \"BezierCurve\" or \"Line\")");
+                             " (expected \"BezierCurve\", \"RationalBezier\" or \"Line\")");
   }
   bool all_equal = true;
   for (const Point2& p : poles) all_equal = all_equal && p == poles.front();
   if (all_equal) throw cx.error(entry, label + ": zero-length curve (all control points are equal)");
   curve.curve = BezierCurve(std::move(poles));
+  if (rational) {
+    // Not regular (c' = 0 somewhere) is refused here: the pipeline's own regularity check
+    // sees polynomial curves only.
+    const RationalBezierCurve rc(curve.curve.poles, weights);
+    try {
+      require_regular(rc, label);
+    } catch (const InputError& e) {
+      throw cx.error(entry, e.what());
+    }
+    bool all_same = true;
+    for (const Rational& w : weights) all_same = all_same && w == weights.front();
+    if (!all_same) curve.weights = std::move(weights);  // equal weights: exactly the polynomial curve
+  }
   return curve;
 }
 
@@ -117,11 +157,17 @@ void write_curve_json(std::ostream& out, const CurveInput& input) {
   out << "[\n";
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     const InputCurve& c = input.curves[i];
-    out << " {\"type\": \"BezierCurve\", \"curve_id\": " << c.id << ", \"degree\": " << c.curve.degree()
-        << ", \"poles\": [";
+    out << " {\"type\": \"" << (c.is_rational() ? "RationalBezier" : "BezierCurve") << "\", \"curve_id\": " << c.id
+        << ", \"degree\": " << c.curve.degree() << ", \"poles\": [";
     for (std::size_t k = 0; k < c.curve.poles.size(); ++k)
       out << (k ? ", " : "") << "[" << number(c.curve.poles[k].x) << ", " << number(c.curve.poles[k].y) << "]";
-    out << "]}" << (i + 1 < input.curves.size() ? "," : "") << "\n";
+    out << "]";
+    if (c.is_rational()) {
+      out << ", \"weights\": [";
+      for (std::size_t k = 0; k < c.weights.size(); ++k) out << (k ? ", " : "") << number(c.weights[k]);
+      out << "]";
+    }
+    out << "}" << (i + 1 < input.curves.size() ? "," : "") << "\n";
   }
   out << "]\n";
 }

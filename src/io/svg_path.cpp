@@ -9,6 +9,7 @@
 #include "certmesh/exact/sqrt_bounds.hpp"
 
 #include <array>
+#include <optional>
 
 namespace certmesh::io::svg_detail {
 namespace {
@@ -23,6 +24,14 @@ const Rational& kappa() {
 constexpr int kSqrtBits = 48;
 // Handle lengths are rounded to this dyadic grid (keeps the numbers short).
 constexpr long kHandleGridBits = 40;
+
+// sqrt(x) when it is rational (numerator and denominator perfect squares), else nullopt.
+std::optional<Rational> exact_sqrt(const Rational& x) {
+  if (x < 0) return std::nullopt;
+  const Integer p = isqrt_floor(numerator_of(x)), q = isqrt_floor(denominator_of(x));
+  if (p * p != numerator_of(x) || q * q != denominator_of(x)) return std::nullopt;
+  return Rational(p, q);
+}
 
 Rational approx_sqrt(const Rational& x) {
   const SqrtBounds b = sqrt_bounds(x, kSqrtBits);
@@ -63,26 +72,38 @@ Point2 rotate(const Point2& p, const std::array<int, 2>& cs) {
 
 }  // namespace
 
-void add_segment(PathSegments& out, BezierCurve c) {
+void add_segment(PathSegments& out, BezierCurve c, std::vector<Rational> weights) {
   for (const auto& p : c.poles)
     if (p != c.poles.front()) {
       out.segments.push_back(std::move(c));
+      out.weights.push_back(std::move(weights));
       return;
     }
   ++out.dropped_zero_length;
 }
 
+void add_exact_quarter_arc(PathSegments& out, const Point2& p, const Point2& corner, const Point2& q) {
+  add_segment(out, BezierCurve({p, corner, q}), {Rational(1), Rational(1), Rational(2)});
+}
+
 std::size_t close_open_subpaths(PathSegments& path) {
   if (path.open.empty()) return 0;
   std::vector<BezierCurve> out;
+  std::vector<std::vector<Rational>> weights;
   out.reserve(path.segments.size() + path.open.size());
   std::size_t next = 0;
   for (std::size_t k = 0; k <= path.segments.size(); ++k) {
-    for (; next < path.open.size() && path.open[next].end == k; ++next)
+    for (; next < path.open.size() && path.open[next].end == k; ++next) {
       out.push_back(BezierCurve({path.open[next].last, path.open[next].first}));
-    if (k < path.segments.size()) out.push_back(std::move(path.segments[k]));
+      weights.emplace_back();
+    }
+    if (k < path.segments.size()) {
+      out.push_back(std::move(path.segments[k]));
+      weights.push_back(std::move(path.weights[k]));
+    }
   }
   path.segments = std::move(out);
+  path.weights = std::move(weights);
   const std::size_t added = path.open.size();
   path.open.clear();
   return added;
@@ -94,7 +115,16 @@ BezierCurve quarter_arc(const Point2& p, const Point2& corner, const Point2& q) 
 
 void append_arc(PathSegments& out, const Point2& from, Rational rx, Rational ry,
                 const Rational& rotation_degrees, bool large_arc, bool sweep, const Point2& to,
-                const std::string& what, const ErrorSite& site) {
+                const std::string& what, const ErrorSite& site, bool exact) {
+  // The square roots of the centre construction: exact ones, or approximations (cubics only).
+  const auto root = [&](const Rational& x, const char* of) {
+    if (!exact) return approx_sqrt(x);
+    const std::optional<Rational> r = exact_sqrt(x);
+    if (!r)
+      throw InputError(what + ": elliptical arc whose " + of + " is irrational cannot be converted exactly;"
+                       " use --arcs-to-cubics to approximate it by cubics", site);
+    return *r;
+  };
   if (from == to) return;  // spec: the arc is omitted
   if (rx < 0) rx = -rx;
   if (ry < 0) ry = -ry;
@@ -108,7 +138,7 @@ void append_arc(PathSegments& out, const Point2& from, Rational rx, Rational ry,
     const Rational quarters = rotation_degrees / 90;
     if (denominator_of(quarters) != 1)
       throw InputError(what + ": elliptical arc with x-axis-rotation " + to_decimal(rotation_degrees, 12) +
-                       " (not a multiple of 90 degrees, and rx != ry) cannot be approximated exactly",
+                       " (not a multiple of 90 degrees, and rx != ry) cannot be represented exactly",
                        site);
     turn = quarter_turn(static_cast<long>(numerator_of(quarters) % 4));
   }
@@ -119,7 +149,8 @@ void append_arc(PathSegments& out, const Point2& from, Rational rx, Rational ry,
   const Point2 h = (a - b) / Rational(2);
   const Rational lambda = h.x * h.x / (rx * rx) + h.y * h.y / (ry * ry);
   if (lambda > 1) {  // radii too small: scaled up until the end points fit (centre = midpoint)
-    const Rational s = sqrt_upper(lambda, kSqrtBits);
+    const Rational s = exact ? root(lambda, "radius scale (radii too small for the end points)")
+                             : sqrt_upper(lambda, kSqrtBits);
     rx *= s;
     ry *= s;
   }
@@ -127,7 +158,7 @@ void append_arc(PathSegments& out, const Point2& from, Rational rx, Rational ry,
   Rational num = rx2 * ry2 - rx2 * h.y * h.y - ry2 * h.x * h.x;
   const Rational den = rx2 * h.y * h.y + ry2 * h.x * h.x;
   if (num < 0) num = 0;
-  Rational coef = approx_sqrt(num / den);
+  Rational coef = root(num / den, "centre");
   if (large_arc == sweep) coef = -coef;
   const Point2 centre = Point2{coef * rx * h.y / ry, -coef * ry * h.x / rx} + midpoint(a, b);
 
@@ -148,6 +179,12 @@ void append_arc(PathSegments& out, const Point2& from, Rational rx, Rational ry,
   for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
     const Point2& p = stops[k];
     const Point2& q = stops[k + 1];
+    if (exact) {  // header: middle pole (p + q) / (1 + p.q), weights (1, 1, 2 / (1 + p.q))
+      const Rational one_plus_cos = 1 + dot(p, q);
+      add_segment(out, BezierCurve({from_unit(p), from_unit((p + q) / one_plus_cos), from_unit(q)}),
+                  {Rational(1), Rational(1), Rational(2) / one_plus_cos});
+      continue;
+    }
     // tan(theta/2) = sin/(1 + cos), tan(theta/4) = T / (1 + sqrt(1 + T^2)).
     const Rational t_half = cross(p, q) / (1 + dot(p, q));
     const Rational t_quarter = t_half / (1 + approx_sqrt(1 + t_half * t_half));
@@ -158,7 +195,7 @@ void append_arc(PathSegments& out, const Point2& from, Rational rx, Rational ry,
     const Point2 end = k + 2 == stops.size() ? to : from_unit(q);
     add_segment(out, BezierCurve({start, from_unit(p1), from_unit(q1), end}));
   }
-  ++out.approximated_arcs;
+  if (!exact) ++out.approximated_arcs;
 }
 
 PathSegments parse_path_data(std::string_view d, const std::string& what, bool arcs_to_cubics,
@@ -260,11 +297,7 @@ PathSegments parse_path_data(std::string_view d, const std::string& what, bool a
         const bool large = s.flag();
         const bool sweep = s.flag();
         const Point2 p = point(rel);
-        if (!arcs_to_cubics)
-          throw InputError(what + ": elliptical arc command '" + std::string(1, command) +
-                           "' is not polynomial; use --arcs-to-cubics to approximate it by cubics",
-                           site);
-        append_arc(out, current, std::move(rx), std::move(ry), rot, large, sweep, p, what, site);
+        append_arc(out, current, std::move(rx), std::move(ry), rot, large, sweep, p, what, site, !arcs_to_cubics);
         current = p;
         previous = 'A';
         break;

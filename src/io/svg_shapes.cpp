@@ -22,10 +22,15 @@ class ShapeReader {
     return length_attribute(*v, ref.what, ref.site);
   }
 
-  void require_arcs(const std::string& thing) const {
-    if (!arcs_)
-      throw InputError(what_ + ": " + thing + " is not polynomial; use --arcs-to-cubics to approximate it by cubics",
-                       site_);
+  // A quarter of an axis-aligned ellipse: exact (rational quadratic), or the cubic
+  // approximation with --arcs-to-cubics.
+  void quarter(PathSegments& out, const Point2& p, const Point2& corner, const Point2& q) const {
+    if (!arcs_) {
+      add_exact_quarter_arc(out, p, corner, q);
+      return;
+    }
+    add_segment(out, quarter_arc(p, corner, q));
+    ++out.approximated_arcs;
   }
 
   [[noreturn]] void fail(const std::string& message) const { throw InputError(what_ + ": " + message, site_); }
@@ -71,14 +76,12 @@ class ShapeReader {
     const Rational ry = circle ? rx : attr("ry", true);
     if (rx < 0 || ry < 0) fail("negative radius");
     if (rx == 0 || ry == 0) return {};  // spec: not rendered
-    require_arcs(std::string("a <") + (circle ? "circle" : "ellipse") + ">");
     PathSegments out;
     const Point2 px{c.x + rx, c.y}, py{c.x, c.y + ry}, mx{c.x - rx, c.y}, my{c.x, c.y - ry};
-    out.segments.push_back(quarter_arc(px, {c.x + rx, c.y + ry}, py));
-    out.segments.push_back(quarter_arc(py, {c.x - rx, c.y + ry}, mx));
-    out.segments.push_back(quarter_arc(mx, {c.x - rx, c.y - ry}, my));
-    out.segments.push_back(quarter_arc(my, {c.x + rx, c.y - ry}, px));
-    out.approximated_arcs = 4;
+    quarter(out, px, {c.x + rx, c.y + ry}, py);
+    quarter(out, py, {c.x - rx, c.y + ry}, mx);
+    quarter(out, mx, {c.x - rx, c.y - ry}, my);
+    quarter(out, my, {c.x + rx, c.y - ry}, px);
     return out;
   }
 
@@ -105,17 +108,15 @@ class ShapeReader {
       segment(p3, p0);
       return out;
     }
-    require_arcs("a <rect> with rounded corners (rx/ry)");
     const Rational x1 = x + w, y1 = y + h;
     segment({x + rx, y}, {x1 - rx, y});
-    out.segments.push_back(quarter_arc({x1 - rx, y}, {x1, y}, {x1, y + ry}));
+    quarter(out, {x1 - rx, y}, {x1, y}, {x1, y + ry});
     segment({x1, y + ry}, {x1, y1 - ry});
-    out.segments.push_back(quarter_arc({x1, y1 - ry}, {x1, y1}, {x1 - rx, y1}));
+    quarter(out, {x1, y1 - ry}, {x1, y1}, {x1 - rx, y1});
     segment({x1 - rx, y1}, {x + rx, y1});
-    out.segments.push_back(quarter_arc({x + rx, y1}, {x, y1}, {x, y1 - ry}));
+    quarter(out, {x + rx, y1}, {x, y1}, {x, y1 - ry});
     segment({x, y1 - ry}, {x, y + ry});
-    out.segments.push_back(quarter_arc({x, y + ry}, {x, y}, {x + rx, y}));
-    out.approximated_arcs = 4;
+    quarter(out, {x, y + ry}, {x, y}, {x + rx, y});
     return out;
   }
 

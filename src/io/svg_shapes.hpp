@@ -2,8 +2,8 @@
 // space (before transforms): <path d>, <polygon>/<polyline points>, <line>, <rect> (rounded
 // corners), <circle>, <ellipse>, as in SVG 2 Sec. 9 "equivalent path".
 //
-// Arcs (rounded corners, circles, ellipses, path A) are refused unless arcs_to_cubics
-// (svg_input.hpp describes the approximation). Zero radii or sizes render nothing (an empty
+// Arcs (rounded corners, circles, ellipses, path A) are converted exactly to rational
+// quadratics (svg_path.hpp), or approximated by cubics with arcs_to_cubics (svg_input.hpp). Zero radii or sizes render nothing (an empty
 // result). A <polyline>'s open end is listed in PathSegments::open (filling closes it).
 #pragma once
 

@@ -331,11 +331,13 @@ class Walker {
     if (!ctx.via.empty()) ++counts_.instanced;
     const std::size_t g = result_.curves.groups.size();
     result_.curves.groups.push_back(std::move(group));
-    for (auto& c : seg.segments) {
-      for (auto& p : c.poles) p = ctx.ctm.apply(p);
+    for (std::size_t k = 0; k < seg.segments.size(); ++k) {
+      BezierCurve& c = seg.segments[k];
+      for (auto& p : c.poles) p = ctx.ctm.apply(p);  // affine: a rational curve keeps its weights
       InputCurve ic;
       ic.id = static_cast<long long>(result_.curves.curves.size());
       ic.curve = std::move(c);
+      ic.weights = std::move(seg.weights[k]);
       ic.source_line = tag.line;
       ic.group = g;
       result_.curves.curves.push_back(std::move(ic));

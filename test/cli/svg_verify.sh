@@ -90,11 +90,17 @@ expect 2 "truncated.json" "$BIN" stats "$V/truncated.json"
 
 # --- SVG drawings through `certmesh mesh` (when the mesh command reads SVG)
 if "$BIN" mesh --help 2>&1 | grep -q -- "--arcs-to-cubics"; then
-  expect 2 "arcs-to-cubics" "$BIN" mesh "$S/circle.svg" -o "$TMP/c.json" --quiet
+  # a circle is read exactly (rational quadratics), which the mesher refuses by name for now,
+  # leaving no output behind
+  expect 2 "rational curves is not supported yet" "$BIN" mesh "$S/circle.svg" -o "$TMP/c.json" --quiet
+  [ ! -e "$TMP/c.json" ] && pass || fail "mesh of a rational input left $TMP/c.json"
+  expect 2 "curve 0 (curve_id 0) is a rational" "$BIN" mesh "$DATA/rational/quarter_disc.json" -o "$TMP/q.json" --quiet
+  [ ! -e "$TMP/q.json" ] && pass || fail "mesh of a rational input left $TMP/q.json"
   expect 2 "rotate(33)" "$BIN" mesh "$S/bad_rotate.svg" -o "$TMP/r.json" --quiet
   # straight sides crossing: split exactly at (1, 1), two triangles; curved ones are refused
   expect 0 "" "$BIN" mesh "$S/bowtie.svg" -o "$TMP/b.json" --quiet
   expect 0 "curves not fully covered" "$BIN" verify "$TMP/b.json" --curves "$S/bowtie.svg"
+  expect 2 "not supported yet" "$BIN" verify "$TMP/b.json" --curves "$DATA/rational/quarter_disc.json"
   expect 2 "curved_bowtie" "$BIN" mesh "$S/curved_bowtie.svg" -o "$TMP/cb.json" --quiet
   # a drawing meshed, then checked by verify against the drawing itself (exact conformity)
   expect 0 "" "$BIN" mesh "$S/leaf.svg" -o "$TMP/leaf.json" --order 3 --quiet

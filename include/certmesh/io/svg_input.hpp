@@ -29,9 +29,16 @@
 // unknown elements, clip-path/mask/filter/markers (shapes are used unclipped), CSS
 // selectors and at-rules not read, var(), other CSS properties; foreign elements
 // (inkscape:*, sodipodi:*), metadata, title, desc, script silently.
-// Not polynomial, refused unless SvgOptions::arcs_to_cubics: path arcs A/a, <circle>,
-// <ellipse>, <rect> with rx/ry. With the flag they become cubic Béziers with rational
-// control points, and SvgReadResult::approximated is set:
+// Not polynomial: path arcs A/a, <circle>, <ellipse>, <rect> with rx/ry. By default they are
+// converted EXACTLY into rational quadratic Bézier curves (InputCurve::weights; the meshing
+// pipeline refuses those for now, model/curve_input.hpp): circles, ellipses and rounded
+// corners as quarter arcs (p, corner, q) with weights (1, 1, 2); path arcs split at the
+// ellipse's axis points, each piece p -> q with the end tangents' intersection as middle pole
+// and weights (1, 1, 2 / (1 + cos theta)) in the unit-circle frame (src/io/svg_path.hpp),
+// refused by name when the centre (spec F.6.5) or the radius scale is irrational. Transforms
+// are affine, so they map the poles and keep the weights: the result is exact after any
+// transform. With SvgOptions::arcs_to_cubics they become cubic Béziers with rational
+// control points instead, and SvgReadResult::approximated is set:
 //   circles, ellipses, rounded corners: quarter arcs, handles kappa = 0.55228475 exactly
 //     (4/3 (sqrt2 - 1) = 0.5522847498..., radial error about 2.7e-4 of the radius);
 //   path arcs: the SVG endpoint-to-centre conversion (spec F.6.5) with the square root
@@ -64,7 +71,7 @@
 namespace certmesh::io {
 
 struct SvgOptions {
-  bool arcs_to_cubics = false;  // approximate arcs/circles/ellipses/rounded rects by cubics
+  bool arcs_to_cubics = false;  // approximate arcs/circles/ellipses/rounded rects by cubics (else exact rational)
 };
 
 struct SvgReadResult {

@@ -4,6 +4,12 @@
 // messages refer to; `id` is the user's curve_id, or the index when none was given).
 // Validation of the domain (regularity, intersections, joints) is domain/'s job.
 //
+// Rational curves (curve JSON "RationalBezier", exact SVG circles, ellipses and arcs) carry
+// one positive weight per pole in `weights`; the curve is then
+// sum w_i p_i B_i / sum w_i B_i (bezier/rational_curve.hpp). A curve whose weights are all
+// equal is exactly the polynomial one and is stored with `weights` empty. The meshing
+// pipeline handles polynomial curves only so far: require_polynomial_curves refuses the others.
+//
 // Contour groups say how a drawing fills (SVG paths, font glyphs): each curve belongs to
 // one group; a filled group's closed contours bound the domain by its fill rule (the
 // winding number of a point with respect to the group's oriented curves: nonzero, or odd
@@ -13,6 +19,7 @@
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
+#include "certmesh/bezier/rational_curve.hpp"
 
 #include <cstddef>
 #include <string>
@@ -35,6 +42,10 @@ struct InputCurve {
   BezierCurve curve;
   int source_line = 0;     // 1-based line in the input file where the curve starts (0: unknown)
   std::size_t group = 0;   // index into CurveInput::groups (when there are groups)
+  std::vector<Rational> weights{};  // empty: polynomial; else one per pole, all > 0, not all equal
+
+  bool is_rational() const { return !weights.empty(); }
+  RationalBezierCurve rational() const;  // the curve with its weights (1 when polynomial)
 };
 
 struct CurveInput {
@@ -42,5 +53,9 @@ struct CurveInput {
   std::vector<InputCurve> curves;
   std::vector<ContourGroup> groups;  // empty: no fill information (the nesting rule)
 };
+
+// InputError (exit 2) naming the file and the first rational curve ("curve 3 (curve_id 7)")
+// when `input` has one: meshing rational curves is not supported yet.
+void require_polynomial_curves(const CurveInput& input);
 
 }  // namespace certmesh

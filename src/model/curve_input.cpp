@@ -1,0 +1,26 @@
+// model/curve_input.hpp: the rational curves' accessors and the pipeline's refusal of them.
+#include "certmesh/model/curve_input.hpp"
+
+#include "certmesh/exact/error.hpp"
+
+namespace certmesh {
+
+RationalBezierCurve InputCurve::rational() const {
+  if (!is_rational()) return with_unit_weights(curve);
+  return RationalBezierCurve(curve.poles, weights);
+}
+
+void require_polynomial_curves(const CurveInput& input) {
+  for (std::size_t i = 0; i < input.curves.size(); ++i) {
+    if (!input.curves[i].is_rational()) continue;
+    ErrorSite site = file_site(input.source_name, static_cast<std::size_t>(input.curves[i].source_line));
+    site.curves = {i};
+    throw InputError(input.source_name + ": curve " + std::to_string(i) + " (curve_id " +
+                         std::to_string(input.curves[i].id) +
+                         ") is a rational Bézier curve: meshing rational curves is not supported yet (the curve is "
+                         "read exactly; `mesh`, `verify --curves` and `render --curves` refuse it)",
+                     std::move(site));
+  }
+}
+
+}  // namespace certmesh
