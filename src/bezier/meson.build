@@ -18,6 +18,9 @@ bezier_sources = files(
   'tangent_joint.cpp',
   'curve_box.cpp',
   'corner_angles.cpp',
+  'rational_curve.cpp',
+  'rational_triangle.cpp',
+  'rational_jacobian.cpp',
 )
 bezier_lib = static_library('certmesh_bezier', bezier_sources,
   include_directories : inc, dependencies : [geom_dep])
