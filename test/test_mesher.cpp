@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "certmesh/geom/angle_degrees.hpp"
+#include "certmesh/pipeline/guarantees.hpp"
 #include "certmesh/pipeline/min_angle.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
@@ -181,6 +182,25 @@ TEST_CASE("regression: complex joint mixing sharp and non-sharp sectors keeps MI
   CHECK(r.stats.elements.sharp_corner_elements > 0);  // the 13.6° corner: mu_phi(13.6°) = 7.2 > 5
   // at mu 10 the 13.6° corner is compensated too: mu_phi(13.6°) < 10 (Sec. 5.4.1)
   CHECK(mesh_outside_sharp_corners(in, 10).stats.elements.sharp_corner_elements == 0);
+}
+
+// The finished mesh's mu promise (pipeline/guarantees.hpp): a mesh of the regression input
+// passes; an element outside sharp corners whose bound is above mu or missing is refused by
+// name, one flagged sharp_corner is not.
+TEST_CASE("require_mu_away_from_sharp_corners refuses exactly the non-exempt elements above mu") {
+  const CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/regressions/complex_joint_mips.json");
+  Mesh mesh = mesh_outside_sharp_corners(in, 5).mesh;
+  CHECK_NOTHROW(pipeline::require_mu_away_from_sharp_corners(mesh, Rational(5)));
+  std::size_t k = 0;
+  while (mesh.triangles[k].sharp_corner) ++k;
+  mesh.triangles[k].mips_upper = Rational(51, 10);
+  const std::string message = test::input_error_of([&] { pipeline::require_mu_away_from_sharp_corners(mesh, Rational(5)); });
+  CHECK(message.find("element " + std::to_string(k) + " (") != std::string::npos);
+  CHECK_NOTHROW(pipeline::require_mu_away_from_sharp_corners(mesh, Rational(6)));
+  mesh.triangles[k].mips_upper.reset();
+  CHECK_THROWS_AS(pipeline::require_mu_away_from_sharp_corners(mesh, Rational(6)), InputError);
+  mesh.triangles[k].sharp_corner = true;
+  CHECK_NOTHROW(pipeline::require_mu_away_from_sharp_corners(mesh, Rational(5)));
 }
 
 // Random complex joints: m = 3..6 cubic spokes from the origin, slightly bent, with random

@@ -30,6 +30,7 @@
 #include "certmesh/model/curve_input.hpp"
 #include "certmesh/model/mesh.hpp"
 #include "certmesh/pipeline/mesher.hpp"
+#include "certmesh/pipeline/guarantees.hpp"
 #include "certmesh/pipeline/min_angle.hpp"
 #include "certmesh/pipeline/pslg_mesher.hpp"
 #include "certmesh/verify/verify_mesh.hpp"

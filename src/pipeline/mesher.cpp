@@ -1,5 +1,6 @@
 // The whole algorithm of Sec. 5.2 (pipeline/mesher.hpp).
 #include "certmesh/pipeline/mesher.hpp"
+#include "certmesh/pipeline/guarantees.hpp"
 #include "certmesh/pipeline/min_angle.hpp"
 
 #include "certmesh/exact/decimal.hpp"
@@ -134,6 +135,7 @@ MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& o
   if (options.max_edge) result.mesh.params["max_edge"] = to_fraction_string(*options.max_edge);
   if (options.coarsen) result.mesh.params["coarsen"] = "1";
   result.mesh.params["tan_phi_linear"] = to_fraction_string(params.tan_linear);
+  require_mu_away_from_sharp_corners(result.mesh, options.mu);
   if (options.min_angle_degrees) {
     result.mesh.params["min_angle"] = to_fraction_string(*options.min_angle_degrees);
     check_min_angle(result.mesh, *options.min_angle_degrees);

@@ -16,6 +16,7 @@ pipeline_sources = files(
   'mesher.cpp',
   'uniform_refinement.cpp',
   'min_angle.cpp',
+  'guarantees.cpp',
   'pslg_mesher.cpp',
 )
 pipeline_private_inc = include_directories('.')

@@ -1,0 +1,24 @@
+// The mesher's promise on mu (pipeline/guarantees.hpp).
+#include "certmesh/pipeline/guarantees.hpp"
+
+#include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/error.hpp"
+
+#include <string>
+
+namespace certmesh::pipeline {
+
+void require_mu_away_from_sharp_corners(const Mesh& mesh, const Rational& mu) {
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const MeshElement& e = mesh.triangles[t];
+    if (e.sharp_corner || (e.mips_upper && *e.mips_upper <= mu)) continue;
+    throw InputError("MIPS <= mu = " + to_decimal(mu, 6) + " could not be certified for element " + std::to_string(t) +
+                         " (" + to_string(e.tag) + ", region " + std::to_string(e.region) + ", certified only <= " +
+                         (e.mips_upper ? to_decimal(*e.mips_upper, 6) : std::string("nothing")) +
+                         "), which is not in a corner sharper than phi; nothing written (a limitation of this"
+                         " version's corner envelopes: a larger --mu meshes it; please report the input)",
+                     item_site("--mu"));
+  }
+}
+
+}  // namespace certmesh::pipeline
