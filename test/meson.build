@@ -30,6 +30,7 @@ suites = {
   'steps' : [pipeline_dep, verify_dep, io_dep],
   'mesher' : [pipeline_dep, verify_dep, io_dep],
   'coarsen' : [pipeline_dep, verify_dep, io_dep],
+  'split' : [pipeline_dep, verify_dep, io_dep],
   'golden' : [pipeline_dep, verify_dep, io_dep],
 }
 foreach name, dep : suites

@@ -35,7 +35,7 @@ const char* kUsage =
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2] [--min-angle DEG]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
     "         [--all-faces] [--hole X,Y ...] [--fill-rule nonzero|evenodd] [--max-edge H] [--refine K]\n"
-    "         [--no-coarsen] [--check] [--quiet]\n"
+    "         [--no-coarsen] [--split midpoint|curvature] [--check] [--quiet]\n"
     "         [--max-bits B] [--time-limit SECONDS] [--threads N]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
     "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu except in corners sharper\n"
@@ -57,6 +57,10 @@ const char* kUsage =
     "refinement, Steiner points outside the envelopes are removed where the re-triangulated\n"
     "hole keeps every bound (MIPS <= mu exactly, --max-edge); curve, envelope, boundary and\n"
     "corner vertices never move. Fewer elements, the same certificates (paper Sec. 7).\n"
+    "--split curvature: step 2 bisects a curve piece at the dyadic parameter of 1/4, 3/8, 1/2,\n"
+    "5/8, 3/4 (of the piece) whose halves' control polygons turn most equally (ties: nearest 1/2;\n"
+    "straight pieces: 1/2) instead of at its midpoint (--split midpoint, the default, as the paper).\n"
+    "Opt-in; the same certificates either way (bench/README.md \"Split parameters\").\n"
     "--tan-phi-linear P/Q: Chew's angle outside the envelopes (Fig. 26's phi_l; those elements\n"
     "are linear triangles, of MIPS at most mu_phi(phi_l) < mu). Default: the smallest that mu\n"
     "allows (fewest elements; 19.9 degrees at mu 5, 9.9 at mu 10); the paper's phi_l = phi is\n"
@@ -147,7 +151,8 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << (s.kept_faces ? "; even faces kept as domain (they hold curves) " + std::to_string(s.kept_faces) : "")
     << '\n'
     << "  envelopes: " << s.curve_envelopes << " curve, " << s.corner_envelopes << " corner; bisections "
-    << e.bisections << ", corner radius halvings " << e.radius_halvings << ", iterations " << e.iterations << '\n'
+    << e.bisections << (r.mesh.params.count("split") ? " (" + std::to_string(e.off_center_splits) + " off the midpoint)" : std::string())
+    << ", corner radius halvings " << e.radius_halvings << ", iterations " << e.iterations << '\n'
     << "  bisection causes: no apex " << e.fail_apex << ", scaled Jacobian " << e.fail_sj << ", MIPS "
     << e.fail_mips << ", outer angle " << e.fail_outer_angle << ", overlap/margin " << e.fail_overlap << ", size " << e.fail_size << '\n'
     << "  elements " << a.corner_elements + a.curve_elements + a.free_elements << ": corner " << a.corner_elements << " (sharp "
@@ -184,7 +189,8 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << ", \"both_sides_fallback\": " << (s.both_sides_fallback ? "true" : "false")
       << ", \"zero_angles\": " << s.zero_angles << ", \"curves_outside\": " << s.curves_outside << ",\n"
       << " \"curve_envelopes\": " << s.curve_envelopes << ", \"corner_envelopes\": " << s.corner_envelopes
-      << ", \"bisections\": " << e.bisections << ", \"radius_halvings\": " << e.radius_halvings << ",\n"
+      << ", \"bisections\": " << e.bisections << ", \"off_center_splits\": " << e.off_center_splits
+      << ", \"radius_halvings\": " << e.radius_halvings << ",\n"
       << " \"elements\": " << r.mesh.triangles.size() << ", \"corner_elements\": " << a.corner_elements
       << ", \"sharp_corner_elements\": " << a.sharp_corner_elements << ", \"curve_elements\": "
       << a.curve_elements << ", \"free_elements\": " << a.free_elements << ", \"points\": " << r.mesh.points.size()

@@ -9,7 +9,7 @@ const std::set<std::string>& mesh_value_options() {
   static const std::set<std::string> names{"--mu", "--rho", "--order", "--tan-phi", "--tan-phi-outer",
                                            "--tan-phi-linear", "--lambda", "--max-elements", "--max-bisections",
                                            "--hole", "--max-edge", "--max-bits", "--refine", "--time-limit",
-                                           "--fill-rule", "--min-angle"};
+                                           "--fill-rule", "--min-angle", "--split"};
   return names;
 }
 
@@ -44,6 +44,11 @@ pipeline::MeshOptions parse_mesh_options(const Args& args) {
     if (*r == "nonzero") opt.fill_rule = FillRule::NonZero;
     else if (*r == "evenodd") opt.fill_rule = FillRule::EvenOdd;
     else throw UsageError("--fill-rule is nonzero or evenodd, got '" + *r + "'");
+  }
+  if (auto r = args.value("--split")) {
+    if (*r == "midpoint") opt.split = pipeline::SplitRule::Midpoint;
+    else if (*r == "curvature") opt.split = pipeline::SplitRule::Curvature;
+    else throw UsageError("--split is midpoint or curvature, got '" + *r + "'");
   }
   for (const std::string& h : args.all("--hole")) {
     const std::size_t comma = h.find(',');

@@ -3,7 +3,7 @@
 //
 //   value options  --mu --rho --order --tan-phi --tan-phi-outer --tan-phi-linear --lambda
 //                  --max-elements --max-bisections --max-bits --max-edge --hole X,Y
-//                  (repeatable), --fill-rule nonzero|evenodd; --refine and --time-limit (read by
+//                  (repeatable), --fill-rule nonzero|evenodd, --split midpoint|curvature; --refine and --time-limit (read by
 //                  each command, handed on)
 //   flags          --box --no-box --all-faces
 //

@@ -6,6 +6,7 @@
 #include "step1_corners.hpp"
 #include "step2_criteria.hpp"
 #include "step2e_disjoint.hpp"
+#include "split_parameter.hpp"
 
 #include <algorithm>
 
@@ -20,8 +21,11 @@ void bisect(EnvelopeSet& set, const CurveNetwork& net, std::size_t pi, const Mes
                      "--max-bisections");
   Piece& p = set.pieces[pi];
   p.alive = false;
-  const Rational s0 = p.s0, s1 = p.s1, mid = (p.s0 + p.s1) / 2;
-  auto [a, b] = split(p.bez, Rational(1, 2));
+  // t of the piece's own [0, 1]: the halves are exact restrictions to [s0, mid], [mid, s1]
+  const Rational t = split_parameter(p.bez, params.options.split);
+  if (t != Rational(1, 2)) ++set.stats.off_center_splits;
+  const Rational s0 = p.s0, s1 = p.s1, mid = s0 + t * (s1 - s0);
+  auto [a, b] = split(p.bez, t);
   Piece left, right;
   left.curve = right.curve = p.curve;
   left.s0 = s0;

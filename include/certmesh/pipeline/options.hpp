@@ -23,6 +23,11 @@ namespace certmesh::pipeline {
 
 using domain::BoxMode;
 
+// Where step 2 bisects a curve piece (src/pipeline/split_parameter.hpp): at its parameter
+// midpoint as the paper does, or at a dyadic parameter in [1/4, 3/4] that halves the
+// control polygon's turning (`mesh --split curvature`; opt-in, bench/README.md "Split").
+enum class SplitRule { Midpoint, Curvature };
+
 struct MeshOptions {
   Rational rho{1, 2};
   Rational mu{5};
@@ -48,6 +53,7 @@ struct MeshOptions {
   // On by default since it measured better (bench/README.md "Coarsening"); false gives the
   // refined mesh of step 3 as it is (`mesh --no-coarsen`).
   bool coarsen = true;
+  SplitRule split = SplitRule::Midpoint;
   int order = 0;                  // 0: the largest input degree
   int quality_depth = 10;         // adaptive subdivision levels of the certified tests
   int rounding_k = 20;            // constructed points rounded within 2^-k of local size

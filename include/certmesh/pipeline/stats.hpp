@@ -31,6 +31,7 @@ struct EnvelopeStats {
   std::size_t bisections = 0, radius_halvings = 0, iterations = 0, virtual_curves = 0;
   std::size_t fail_apex = 0, fail_sj = 0, fail_mips = 0, fail_outer_angle = 0, fail_overlap = 0;
   std::size_t fail_size = 0;  // an envelope's control net wider than --max-edge
+  std::size_t off_center_splits = 0;  // bisections not at t = 1/2 (`--split curvature`)
 };
 
 // Steps 3 and 4: the linear mesh and the certified elements.
