@@ -50,7 +50,7 @@ const char* kUsage =
     "(summary-shard-K-of-N.*); --merge joins shards' summaries into OUT/summary.*.\n"
     "mesh options (as for `certmesh mesh`): --mu --rho --order --tan-phi --tan-phi-outer\n"
     "--tan-phi-linear --lambda --max-elements --max-bisections --max-bits --time-limit\n"
-    "--max-edge --refine --fill-rule --hole X,Y --box --no-box --all-faces --repair-handles\n"
+    "--max-edge --refine --fill-rule --split --hole X,Y --box --no-box --all-faces --repair-handles\n"
     "--check --arcs-to-cubics (--time-limit and the other limits apply to each input).\n"
     "--threads T: threads of each `mesh` process (default: the hardware's count divided by N,\n"
     "at least 1); meshes do not depend on it, and resuming ignores it.\n"
