@@ -25,7 +25,7 @@ using domain::BoxMode;
 
 // Where step 2 bisects a curve piece (src/pipeline/split_parameter.hpp): at its parameter
 // midpoint as the paper does, or at a dyadic parameter in [1/4, 3/4] that halves the
-// control polygon's turning (`mesh --split curvature`; opt-in, bench/README.md "Split").
+// control polygon's turning (`mesh --split curvature`; opt-in, bench/README.md "Split parameters").
 enum class SplitRule { Midpoint, Curvature };
 
 struct MeshOptions {
