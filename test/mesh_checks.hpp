@@ -58,8 +58,9 @@ inline CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipelin
       CHECK(*e.mips_upper <= opt.mu);
     }
   }
+  REQUIRE(rep.area.has_value());  // polynomial elements: the exact area is known
   return {m.triangles.size(), rep.curves->exact, rep.edges.interior, rep.curves->covered_sides, regions.size(),
-          rep.area};
+          *rep.area};
 }
 
 // Exact area enclosed by a loop of input curves (Green: the x dy integral).

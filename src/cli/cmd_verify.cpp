@@ -157,7 +157,7 @@ void print_json(std::ostream& o, const std::string& path, const io::MeshFile& fi
     for (std::size_t k = 0; k < l.problems.size(); ++k) o << (k ? ", " : "") << q(l.problems[k]);
     o << "]}";
   }
-  o << ",\n \"area\": " << q(frac(r.area)) << ",\n \"per_tag\": {";
+  o << ",\n \"area\": " << (r.area ? q(frac(*r.area)) : std::string("null")) << ",\n \"per_tag\": {";
   bool first = true;
   for (const auto& [tag, s] : r.per_tag) {
     o << (first ? "" : ", ") << q(tag) << ": {\"elements\": " << s.elements << ", \"invalid\": " << s.not_valid

@@ -89,12 +89,21 @@ std::optional<Rational> optional_bound(const JsonValue& element, std::string_vie
 }  // namespace
 
 void write_mesh_json(std::ostream& out, const Mesh& mesh) {
-  out << "{\"format\": \"certmesh-mesh\", \"version\": 1, \"order\": " << mesh.order << ",\n";
+  // Version 1 unless some weight differs from 1: polynomial meshes keep today's bytes.
+  const bool rational = mesh.is_rational();
+  out << "{\"format\": \"certmesh-mesh\", \"version\": " << (rational ? 2 : 1) << ", \"order\": " << mesh.order
+      << ",\n";
   out << " \"points\": [";
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     out << (i ? ",\n  " : "\n  ") << '[' << quoted_rational(mesh.points[i].x) << ", "
         << quoted_rational(mesh.points[i].y) << ']';
   out << (mesh.points.empty() ? "],\n" : "\n ],\n");
+  if (rational) {
+    out << " \"weights\": [";
+    for (std::size_t i = 0; i < mesh.point_weights.size(); ++i)
+      out << (i ? ", " : "") << quoted_rational(mesh.point_weights[i]);
+    out << "],\n";
+  }
   out << " \"triangles\": [";
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const MeshElement& e = mesh.triangles[t];
@@ -138,10 +147,11 @@ Mesh parse_mesh_json(std::string_view text, const std::string& source) {
     throw InputError(json_location(source, format) +
                      "\"format\" must be \"certmesh-mesh\" (not a certmesh mesh file?)");
   const JsonValue& version = json_required(doc, "version", source, "mesh");
-  if (!version.is_number() || version.text != "1")
+  if (!version.is_number() || (version.text != "1" && version.text != "2"))
     throw InputError(json_location(source, version) + "unsupported mesh format version " +
                      (version.is_number() ? version.text : std::string(kind_name(version.kind))) +
-                     " (this reader knows version 1)");
+                     " (this reader knows versions 1 and 2)");
+  const bool weighted = version.text == "2";
   Mesh mesh;
   mesh.order = static_cast<int>(
       json_integer(json_required(doc, "order", source, "mesh"), source, "order", 1, kMaxMeshOrder));
@@ -155,6 +165,28 @@ Mesh parse_mesh_json(std::string_view text, const std::string& source) {
       throw InputError(json_location(source, p) + what + ": expected [x, y]");
     mesh.points.push_back(Point2{json_rational(p.items[0], source, what + " x"),
                                  json_rational(p.items[1], source, what + " y")});
+  }
+  // Version 2: "weights", one per point, each > 0 (rational elements); version 1 has none.
+  const JsonValue* weights = doc.find("weights");
+  if (weights != nullptr && !weighted)
+    throw InputError(json_location(source, *weights) +
+                     "\"weights\" in a version 1 mesh file (rational elements need \"version\": 2)");
+  if (weighted) {
+    if (weights == nullptr)
+      throw InputError(json_location(source, doc) + "version 2 mesh file without \"weights\"");
+    if (!weights->is_array() || weights->items.size() != mesh.points.size())
+      throw InputError(json_location(source, *weights) + "\"weights\": expected one per point (" +
+                       std::to_string(mesh.points.size()) + "), found " +
+                       (weights->is_array() ? std::to_string(weights->items.size()) : std::string(kind_name(weights->kind))));
+    mesh.point_weights.reserve(weights->items.size());
+    for (std::size_t i = 0; i < weights->items.size(); ++i) {
+      const std::string what = "weight of point " + std::to_string(i);
+      Rational w = json_rational(weights->items[i], source, what);
+      if (w <= 0)
+        throw InputError(json_location(source, weights->items[i]) + what + " is " + to_fraction_string(w) +
+                         " (rational weights must be > 0)");
+      mesh.point_weights.push_back(std::move(w));
+    }
   }
 
   const std::size_t net_size = triangle_net_size(mesh.order);

@@ -42,6 +42,21 @@ BezierTriangle Mesh::element(std::size_t t) const {
   return tri;
 }
 
+bool Mesh::is_rational() const {
+  for (const Rational& w : point_weights)
+    if (w != 1) return true;
+  return false;
+}
+
+RationalBezierTriangle Mesh::rational_element(std::size_t t) const {
+  RationalBezierTriangle r;
+  r.poles = element(t);
+  r.weights.degree = order;
+  r.weights.net.reserve(r.poles.net.size());
+  for (std::size_t n : triangles[t].nodes) r.weights.net.push_back(point_weights.empty() ? Rational(1) : point_weights.at(n));
+  return r;
+}
+
 std::string Mesh::is_valid() const {
   if (order < 1) return "order " + std::to_string(order) + " is below 1";
   const std::size_t nodes = triangle_net_size(order);
@@ -51,6 +66,10 @@ std::string Mesh::is_valid() const {
     for (std::size_t n : e.nodes)
       if (n >= points.size()) return "element " + std::to_string(t) + " refers to point " + std::to_string(n);
   }
+  if (!point_weights.empty() && point_weights.size() != points.size())
+    return std::to_string(point_weights.size()) + " weights for " + std::to_string(points.size()) + " points";
+  for (std::size_t i = 0; i < point_weights.size(); ++i)
+    if (point_weights[i] <= 0) return "point " + std::to_string(i) + " has a weight <= 0";
   if (std::set<Point2>(points.begin(), points.end()).size() != points.size()) return "a point is stored twice";
   for (const CurveEdge& c : curve_edges) {
     if (c.triangle >= triangles.size() || c.edge < 0 || c.edge > 2) return "a curve_edge names no element edge";

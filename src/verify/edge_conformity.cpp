@@ -23,9 +23,12 @@ EdgeConformity check_shared_edges(const Mesh& mesh) {
   };
   std::map<std::pair<Point2, Point2>, std::vector<Use>> edges;
   std::vector<BezierTriangle> nets;
+  std::vector<BernsteinTriangle<Rational>> weights;  // rational meshes only
+  const bool rational = mesh.is_rational();
   nets.reserve(mesh.triangles.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     nets.push_back(mesh.element(t));
+    if (rational) weights.push_back(mesh.rational_element(t).weights);
     const int n = nets.back().degree;
     for (int l = 0; l < 3; ++l) {
       Point2 a = nets.back().net[triangle_corner_index(n, l)], b = nets.back().net[triangle_corner_index(n, (l + 1) % 3)];
@@ -62,6 +65,17 @@ EdgeConformity check_shared_edges(const Mesh& mesh) {
     if (ea != eb) {
       ++r.mismatched;
       note(who + " share end points but not their edge control points (a gap or overlap)");
+      continue;
+    }
+    if (!rational) continue;
+    // Equal poles and equal weights, in the same order: the simple sufficient rule (an edge
+    // reweighted by a Möbius map would trace the same points, but we do not accept that).
+    const auto wa = edge_net(weights[uses[0].t], uses[0].l);
+    auto wb = edge_net(weights[uses[1].t], uses[1].l);
+    std::reverse(wb.begin(), wb.end());
+    if (wa != wb) {
+      ++r.mismatched;
+      note(who + " share their edge control points but not their weights (a gap or overlap)");
     }
   }
   return r;

@@ -99,16 +99,18 @@ VerifyReport verify_mesh(const Mesh& mesh, const VerifyOptions& options) {
   struct Checked {
     ElementCheck e;
     std::optional<std::string> too_wide;
-    Rational area;
+    std::optional<Rational> area;
   };
+  const bool rational = mesh.is_rational();
   std::vector<Checked> checked(mesh.triangles.size());
   parallel_for(options.threads, mesh.triangles.size(), [&](std::size_t t) {
     Checked& c = checked[t];
     c.e = check_element(mesh, t, request);
     if (options.max_edge) c.too_wide = too_wide(mesh, t, *options.max_edge);
-    c.area = signed_area(mesh.element(t));
+    if (!rational) c.area = signed_area(mesh.element(t));
   });
   VerifyReport r;
+  if (!rational) r.area = Rational(0);
   r.elements.reserve(mesh.triangles.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     ElementCheck& e = checked[t].e;
@@ -117,7 +119,7 @@ VerifyReport verify_mesh(const Mesh& mesh, const VerifyOptions& options) {
     r.per_tag[options.tags_known ? to_string(me.tag) : "all"].add(e);
     record(r, t, e, me, options);
     if (checked[t].too_wide) ++r.size_failed, r.findings.push_back({t, *checked[t].too_wide});
-    r.area += checked[t].area;
+    if (r.area) *r.area += *checked[t].area;
     r.elements.push_back(std::move(e));
   }
   r.edges = check_shared_edges(mesh);

@@ -1,4 +1,5 @@
-// certmesh/io/mesh_json.hpp — the certmesh exact mesh JSON, version 1 (FORMATS.md).
+// certmesh/io/mesh_json.hpp — the certmesh exact mesh JSON, versions 1 and 2 (FORMATS.md,
+// README "Exact mesh JSON").
 //
 //   {"format": "certmesh-mesh", "version": 1, "order": n,
 //    "points": [["p", "p/q"], ...],                        one point per line
@@ -7,6 +8,12 @@
 //                   "sharp_corner": false}, ...],                   one per line
 //    "curve_edges": [{"curve": c, "t0": "0", "t1": "1/2", "triangle": t, "edge": l}, ...],
 //    "params": {...}, "provenance": {...}}
+//
+// Version 2 is version 1 plus "weights": ["w", ...] after "points", one weight > 0 per
+// point (Mesh::point_weights: rational elements). The writer emits version 2 only when some
+// weight differs from 1, so a polynomial mesh is byte-identical to version 1. The reader
+// takes both; "weights" in a version 1 file, a version 2 file without them, a count that is
+// not the point count, or a weight <= 0 are errors.
 //
 // Writing is deterministic (same Mesh, same bytes): numbers are to_fraction_string
 // (lowest terms), maps are sorted, one item per line so that reader errors name a line.

@@ -6,8 +6,16 @@
 // curve_edges lists element edges lying on input curves: local edge l runs from
 // v_l to v_{(l+1) mod 3}; its control points equal input curve `curve` restricted
 // to [t0, t1] (t0 > t1 when the edge runs against the curve).
+//
+// Rational elements (README "Rational curves"): point_weights holds one weight > 0 per
+// point, so an element is the rational Bézier triangle of its nodes' points and weights
+// (bezier/rational_triangle.hpp). Weights are per point, not per element node: nodes are
+// shared, and two elements sharing an edge reproduce the same rational edge curve only if
+// they agree on its weights too, which per-point storage makes true by construction.
+// Empty: every weight 1 (a polynomial mesh, the only kind the mesher writes today).
 #pragma once
 
+#include "certmesh/bezier/rational_triangle.hpp"
 #include "certmesh/bezier/triangle.hpp"
 
 #include <cstddef>
@@ -48,6 +56,7 @@ struct CurveEdge {
 struct Mesh {
   int order = 1;
   std::vector<Point2> points;
+  std::vector<Rational> point_weights;  // one per point, each > 0; empty: all 1
   std::vector<MeshElement> triangles;
   std::vector<CurveEdge> curve_edges;
   // Free-form, deterministic (sorted) key/values: "mu", "rho", "tan_phi", "lambda".
@@ -59,10 +68,14 @@ struct Mesh {
   // Provenance (FORMATS.md): certmesh version, input name and sha256, options.
   std::map<std::string, std::string> provenance;
 
-  BezierTriangle element(std::size_t t) const;  // the control net of triangle t
+  BezierTriangle element(std::size_t t) const;  // the control net of triangle t (poles only)
+  // Some weight differs from 1: the elements are rational (rational_element).
+  bool is_rational() const;
+  // Triangle t with its nodes' weights (all 1 when point_weights is empty).
+  RationalBezierTriangle rational_element(std::size_t t) const;
 
   // Topology first (order >= 1, node counts of the order, node indices in range, each
-  // point stored once, curve_edges naming existing element edges with t0 != t1, both in
+  // point stored once, point_weights empty or one > 0 per point, curve_edges naming existing element edges with t0 != t1, both in
   // [0, 1]), then geometry (every element's corners counter-clockwise). Empty when valid,
   // else what is wrong. Certification and conformity are verify/'s job.
   std::string is_valid() const;

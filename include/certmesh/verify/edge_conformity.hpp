@@ -4,7 +4,10 @@
 // other writers, which may store a point twice, are judged by geometry). An edge used once
 // is a boundary edge; used twice it is interior, and then the two elements must run it in
 // opposite directions (both CCW, on either side) with identical control points, else
-// there is a gap or an overlap; used more than twice it is non-manifold.
+// there is a gap or an overlap; used more than twice it is non-manifold. In a rational
+// mesh (Mesh::point_weights) the edge weights must be identical too: equal poles and equal
+// weights, the simple sufficient form of "the same homogeneous curve up to scale and
+// Möbius reparametrisation" (a reweighted edge is reported as mismatched).
 #pragma once
 
 #include "certmesh/model/mesh.hpp"

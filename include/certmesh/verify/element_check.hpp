@@ -17,6 +17,9 @@
 //               refuted claim means the writer certified something false (angle_lower: a
 //               cot below the true one claims an angle above the true smallest angle).
 // MIPS is relative to the equilateral triangle (2 = similar to it). Paper Sec. 3.3, 5.2.1.
+// Rational elements (a mesh with point_weights): the same answers by
+// quality/rational_certificate.hpp (validity on the numerator D of det J = D / w^3, degree
+// 3n-3; the witness det is D / w^3 there); corner angles as polynomial ones (weights > 0).
 #pragma once
 
 #include "certmesh/model/mesh.hpp"

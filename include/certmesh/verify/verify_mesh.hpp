@@ -8,6 +8,10 @@
 //                 elements of Lagrange files line_conformity), and the exact
 //                 area: the sum of the integrals of det J (bezier/jacobian.hpp signed_area)
 //
+// Rational elements (Mesh::point_weights): validity, bounds and claims by
+// quality/rational_certificate.hpp; shared edges must agree in poles and weights
+// (edge_conformity); curve conformity (--curves) is not available for them yet.
+//
 // With max_edge: the exact corner-to-corner distances of every element are compared.
 // pass(): every element certified valid, every requested bound and claim proven, edges
 // conforming and, with curves, curve edges (or, for Lagrange files, line elements:
@@ -80,7 +84,9 @@ struct VerifyReport {
   EdgeConformity edges;
   std::optional<CurveConformity> curves;    // with VerifyOptions::curves (no lines)
   std::optional<LineConformity> lines;      // with VerifyOptions::curves and lines
-  Rational area;                            // exact, sum of the elements' signed areas
+  // Exact, the sum of the elements' signed areas; none for rational elements (the integral
+  // of D / w^3 is not a polynomial one).
+  std::optional<Rational> area;
 
   bool pass() const;
 };
