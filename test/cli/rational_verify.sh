@@ -1,0 +1,33 @@
+#!/bin/bash
+# CLI checks of `certmesh verify` on rational elements (exact mesh JSON version 2, per-point
+# weights): a quarter disc of two rational quadratic triangles whose curved edges lie on
+# x^2 + y^2 = 1 (poles (1,0),(1,1/2),(3/5,4/5) weights 1,1,5/4 and (3/5,4/5),(1/3,1),(0,1)
+# weights 5/4,3/2,2: w1^2 / (w0 w2) = cos^2 of half the arc angle). Args: certmesh-binary
+# data-dir project-root. Exit non-zero on failure.
+set -u
+BIN=$1
+R=$2/rational
+. "$(dirname "$0")/lib/expect.sh"
+
+# the file's own claims (sj_lower 1/3, mips_upper 13/5, angle_lower 4/3) re-proved
+expect 0 "6 verified, 0 refuted, 0 undecided" "$BIN" verify "$R/quarter_disc_mesh.json"
+expect 0 "PASS" "$BIN" verify "$R/quarter_disc_mesh.json" --rho 1/3 --mu 13/5
+# element 1's scaled Jacobian is exactly 10/27 (its D / w^3 enclosure is tight)
+expect 1 "scaled Jacobian < 0.4" "$BIN" verify "$R/quarter_disc_mesh.json" --rho 2/5
+expect 1 "claimed sj_lower 1/2 is false" "$BIN" verify "$R/quarter_disc_false_claim.json"
+# the arc's middle pole pulled across the chord with weight 50: det J < 0 between the corners
+expect 1 "element 0: not valid: det J = -66912/68417929 <= 0 at barycentric (0, 1/2, 1/2)" \
+  "$BIN" verify "$R/quarter_disc_folded.json"
+# the shared straight edge's middle pole stored twice with different weights
+expect 1 "share their edge control points but not their weights" "$BIN" verify "$R/quarter_disc_weight_gap.json"
+# bad weights: input errors (exit 2) naming file, line and point
+expect 2 "quarter_disc_negative_weight.json:13:53: weight of point 7 is -9/8" \
+  "$BIN" verify "$R/quarter_disc_negative_weight.json"
+expect 2 "quarter_disc_weight_count.json:13:13: \"weights\": expected one per point (9), found 8" \
+  "$BIN" verify "$R/quarter_disc_weight_count.json"
+expect 2 "\"weights\" in a version 1 mesh file" "$BIN" verify "$R/quarter_disc_weights_v1.json"
+# the JSON report has no polynomial area for rational elements
+expect 0 '"area": null' "$BIN" verify "$R/quarter_disc_mesh.json" --json
+
+echo "rational_verify: $passes passed, $failures failed"
+[ "$failures" = 0 ]
