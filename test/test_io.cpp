@@ -410,6 +410,30 @@ TEST_CASE("mesh json round trip is exact and writing is deterministic") {
   }
 }
 
+TEST_CASE("mesh json weights: version 2 only when some weight is not 1, exact round trip") {
+  std::mt19937 rng(4242);
+  for (int round = 0; round < 30; ++round) {
+    Mesh m = random_mesh(rng);
+    if (m.triangles.empty()) continue;
+    const std::string plain = mesh_json_text(m);
+    // all weights 1: the same bytes as without weights (version 1, no "weights" key)
+    m.point_weights.assign(m.points.size(), Rational(1));
+    CHECK(mesh_json_text(m) == plain);
+    CHECK(!m.is_rational());
+    if (m.points.empty()) continue;
+    m.point_weights[rng() % m.points.size()] = Rational(static_cast<long>(rng() % 9 + 4), 3);
+    const std::string text = mesh_json_text(m);
+    const io::JsonValue doc = io::parse_json(text, "doc");
+    CHECK(doc.find("version")->text == "2");
+    const Mesh back = io::parse_mesh_json(text, "round");
+    check_same_mesh(m, back);
+    CHECK(back.point_weights == m.point_weights);
+    CHECK(back.is_rational());
+    CHECK(mesh_json_text(back) == text);
+    CHECK(back.is_valid() == m.is_valid());
+  }
+}
+
 TEST_CASE("mesh json file writing and provenance of the input") {
   const fs::path dir = scratch_dir("mesh_json");
   const fs::path input = dir / "in.json";
@@ -448,7 +472,7 @@ TEST_CASE("mesh json reader validates and names the line") {
            " \"curve_edges\": [\n{\"curve\": 0, \"t0\": \"0\", \"t1\": \"1\", \"triangle\": 0, \"edge\": 3}]}",
        {"m:6:", "edge"}},
       {head + " \"points\": [[\"0\", \"1/0\"]], \"triangles\": []}", {"m:2:", "point 0 y"}},
-      {"{\"format\": \"certmesh-mesh\", \"version\": 2, \"order\": 1}", {"m:1:", "version 2"}},
+      {"{\"format\": \"certmesh-mesh\", \"version\": 3, \"order\": 1}", {"m:1:", "version 3"}},
       {"{\"format\": \"other\", \"version\": 1}", {"m:1:", "certmesh-mesh"}},
       {"{\"format\": \"certmesh-mesh\", \"version\": 1, \"order\": 0}", {"m:1:", "order"}},
       {head + points + "\"triangles\": 3}", {"m:4:", "expected an array"}},
