@@ -28,6 +28,12 @@ expect 2 "quarter_disc_weight_count.json:13:13: \"weights\": expected one per po
 expect 2 "\"weights\" in a version 1 mesh file" "$BIN" verify "$R/quarter_disc_weights_v1.json"
 # the JSON report has no polynomial area for rational elements
 expect 0 '"area": null' "$BIN" verify "$R/quarter_disc_mesh.json" --json
+# render draws poles as polynomial curves: rational elements refused, no picture written
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+expect 2 "rational elements (\"weights\", mesh format version 2) cannot be drawn yet" \
+  "$BIN" render "$R/quarter_disc_mesh.json" -o "$TMP/q.svg"
+[ ! -e "$TMP/q.svg" ] && pass || fail "render wrote a picture of a rational mesh"
 
 echo "rational_verify: $passes passed, $failures failed"
 [ "$failures" = 0 ]
