@@ -1,6 +1,8 @@
 // bezier/rational_curve.hpp: everything in homogeneous coordinates, projected at the end.
 #include "certmesh/bezier/rational_curve.hpp"
 
+#include <algorithm>
+
 #include "certmesh/bezier/bernstein.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 
@@ -69,6 +71,30 @@ RationalBezierCurve reweighted(const RationalBezierCurve& c, const Rational& rho
     power *= rho;
   }
   return r;
+}
+
+RationalBezierCurve restrict_to(const RationalBezierCurve& c, const Rational& t0, const Rational& t1) {
+  require_rational_curve(c, "restrict_to");
+  if (t0 == t1 || t0 < 0 || t0 > 1 || t1 < 0 || t1 > 1)
+    throw InputError("restrict_to: parameters " + t0.str() + ", " + t1.str() + " are not distinct values in [0, 1]");
+  const Rational lo = t0 < t1 ? t0 : t1, hi = t0 < t1 ? t1 : t0;
+  RationalBezierCurve r = hi < 1 ? split(c, hi).first : c;  // now over [0, hi] as [0, 1]
+  if (lo > 0) r = split(r, lo / hi).second;
+  if (t0 > t1) {
+    std::reverse(r.poles.begin(), r.poles.end());
+    std::reverse(r.weights.begin(), r.weights.end());
+  }
+  return r;
+}
+
+bool same_rational_curve(const RationalBezierCurve& a, const RationalBezierCurve& b) {
+  if (a.poles != b.poles || a.weights.size() != b.weights.size() || a.weights.size() < 2) return false;
+  const Rational s = b.weights[0] / a.weights[0];
+  const Rational rho = b.weights[1] / (s * a.weights[1]);
+  Rational power = s;
+  for (std::size_t i = 0; i < a.weights.size(); ++i, power *= rho)
+    if (b.weights[i] != power * a.weights[i]) return false;
+  return true;
 }
 
 std::vector<Point2> derivative_numerator(const RationalBezierCurve& c) {

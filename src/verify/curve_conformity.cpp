@@ -2,6 +2,7 @@
 #include "certmesh/verify/curve_conformity.hpp"
 
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/rational_curve.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/exact/decimal.hpp"
 
@@ -94,6 +95,17 @@ void check_coincident_entries(const Mesh& mesh, const CurveInput& input,
   }
 }
 
+// Whether the element edge of ce is exactly its input curve on [t0, t1]. Rational mesh or
+// curve: as rational curves, up to scale and Möbius reparametrisation (same_rational_curve),
+// since per-point weights fix one representation per edge that need not be the input's.
+bool edge_reproduces(const Mesh& mesh, const CurveEdge& ce, const InputCurve& curve) {
+  if (!mesh.is_rational() && !curve.is_rational())
+    return edge_net(mesh.element(ce.triangle), ce.edge) ==
+           elevate(restrict_to(curve.curve, ce.t0, ce.t1), mesh.order).poles;
+  const RationalBezierCurve piece = elevate(restrict_to(curve.rational(), ce.t0, ce.t1), mesh.order);
+  return same_rational_curve(piece, edge_curve(mesh.rational_element(ce.triangle), ce.edge));
+}
+
 }  // namespace
 
 CurveConformity check_curve_edges(const Mesh& mesh, const CurveInput& input, const std::vector<bool>& not_required) {
@@ -115,8 +127,7 @@ CurveConformity check_curve_edges(const Mesh& mesh, const CurveInput& input, con
       note(who + " is listed twice for curve " + std::to_string(ce.curve));
       continue;
     }
-    const BezierCurve piece = elevate(restrict_to(input.curves[ce.curve].curve, ce.t0, ce.t1), mesh.order);
-    if (edge_net(mesh.element(ce.triangle), ce.edge) != piece.poles) {
+    if (!edge_reproduces(mesh, ce, input.curves[ce.curve])) {
       ++r.mismatched;
       note(who + " differs from curve " + std::to_string(ce.curve) + " on [" + to_fraction_string(ce.t0) + ", " +
            to_fraction_string(ce.t1) + "]");

@@ -84,6 +84,18 @@ RegularityResult regularity(const RationalBezierCurve& c, int max_depth = 16);
 // InputError unless c is regular, in the words of curve_regularity.hpp's require_regular.
 void require_regular(const RationalBezierCurve& c, const std::string& what, ErrorSite site = {}, int max_depth = 20);
 
+// The piece from c(t0) to c(t1) over [0, 1] (homogeneous de Casteljau); t0, t1 in [0, 1],
+// t0 != t1 (t0 > t1: the reversed piece, poles and weights in reverse order).
+RationalBezierCurve restrict_to(const RationalBezierCurve& c, const Rational& t0, const Rational& t1);
+
+// Whether a and b are one rational curve up to the freedom of its representation: equal
+// poles and weights b_i = s rho^i a_i for some s, rho > 0 (a common scale of the homogeneous
+// points and a Möbius reparametrisation, both of which keep every point and the end points).
+// Exact and root-free: s = b_0 / a_0 and rho = b_1 a_0 / (b_0 a_1) are forced, then checked
+// for every i; this is the comparison of the standard forms w_0 = w_n = 1 without taking the
+// n-th root that normalising w_n would need. Same degree required (elevate first).
+bool same_rational_curve(const RationalBezierCurve& a, const RationalBezierCurve& b);
+
 // A polynomial curve as the rational curve with all weights 1.
 RationalBezierCurve with_unit_weights(const BezierCurve& c);
 
