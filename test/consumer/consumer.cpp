@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     check.mu = options.mu;
     check.curves = &input;
     const certmesh::verify::VerifyReport report = certmesh::verify::verify_mesh(result.mesh, check);
-    std::cout << "elements " << result.mesh.triangles.size() << ", area " << certmesh::to_decimal(report.area, 10)
+    std::cout << "elements " << result.mesh.triangles.size() << ", area " << (report.area ? certmesh::to_decimal(*report.area, 10) : std::string("none"))
               << ", " << (report.pass() ? "PASS" : "FAIL") << '\n';
     return report.pass() ? 0 : 1;
   } catch (const certmesh::InputError& e) {
