@@ -184,6 +184,30 @@ TEST_CASE("regression: complex joint mixing sharp and non-sharp sectors keeps MI
   CHECK(mesh_outside_sharp_corners(in, 10).stats.elements.sharp_corner_elements == 0);
 }
 
+// --merge-envelopes (src/pipeline/step2_merge.hpp): on a network where later bisections
+// make earlier ones unnecessary, pieces are merged back, the mesh has fewer curve envelopes
+// and passes the oracle (every certificate, conformity, area); threads do not change it.
+TEST_CASE("merging envelope pieces back: fewer curve pieces, every certificate kept") {
+  const CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/regressions/network_merge_back.json");
+  pipeline::MeshOptions plain, merged, merged4;
+  merged.merge_envelopes = merged4.merge_envelopes = true;
+  merged4.threads = 4;
+  const pipeline::MeshResult a = pipeline::mesh_curves(in, plain), b = pipeline::mesh_curves(in, merged);
+  CHECK(a.stats.envelopes.merged_pieces == 0);
+  REQUIRE(b.stats.envelopes.merged_pieces > 0);
+  CHECK(b.stats.envelopes.bisections == a.stats.envelopes.bisections);  // the same step 2 before merging
+  // each merge replaces two pieces by one: one curve envelope fewer per covered side
+  CHECK(b.stats.curve_envelopes < a.stats.curve_envelopes);
+  CHECK(b.stats.curve_envelopes >= a.stats.curve_envelopes - 2 * b.stats.envelopes.merged_pieces);
+  CHECK(b.mesh.params.at("merge_envelopes") == "1");
+  check_mesh(in, b.mesh, merged);
+  const pipeline::MeshResult c = pipeline::mesh_curves(in, merged4);
+  std::ostringstream jb, jc;
+  io::write_mesh_json(jb, b.mesh);
+  io::write_mesh_json(jc, c.mesh);
+  CHECK(jb.str() == jc.str());
+}
+
 // The finished mesh's mu promise (pipeline/guarantees.hpp): a mesh of the regression input
 // passes; an element outside sharp corners whose bound is above mu or missing is refused by
 // name, one flagged sharp_corner is not.

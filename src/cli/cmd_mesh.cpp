@@ -35,7 +35,7 @@ const char* kUsage =
     "         [--tan-phi P/Q] [--tan-phi-outer P/Q] [--tan-phi-linear P/Q] [--lambda 0.2] [--min-angle DEG]\n"
     "         [--max-elements N] [--max-bisections N] [--stats FILE.json] [--box|--no-box]\n"
     "         [--all-faces] [--hole X,Y ...] [--fill-rule nonzero|evenodd] [--max-edge H] [--refine K]\n"
-    "         [--no-coarsen] [--split midpoint|curvature] [--check] [--quiet]\n"
+    "         [--no-coarsen] [--merge-envelopes] [--split midpoint|curvature] [--check] [--quiet]\n"
     "         [--max-bits B] [--time-limit SECONDS] [--threads N]\n"
     "Meshes the domain bounded by the curves of IN.json (FORMATS.md) with order-n Bézier\n"
     "triangles, each certified: scaled Jacobian >= rho, MIPS <= mu except in corners sharper\n"
@@ -61,6 +61,10 @@ const char* kUsage =
     "5/8, 3/4 (of the piece) whose halves' control polygons turn most equally (ties: nearest 1/2;\n"
     "straight pieces: 1/2) instead of at its midpoint (--split midpoint, the default, as the paper).\n"
     "Opt-in; the same certificates either way (bench/README.md \"Split parameters\").\n"
+    "--merge-envelopes: after step 2, a curve piece bisected only because of a neighbour (outer\n"
+    "angle 2b, overlap/margin 2e) replaces its halves again where 2b and 2e still hold with it;\n"
+    "its envelopes were certified before. Opt-in: rarely applies, measured no better\n"
+    "(bench/README.md \"Merging envelope pieces\").\n"
     "--tan-phi-linear P/Q: Chew's angle outside the envelopes (Fig. 26's phi_l; those elements\n"
     "are linear triangles, of MIPS at most mu_phi(phi_l) < mu). Default: the smallest that mu\n"
     "allows (fewest elements; 19.9 degrees at mu 5, 9.9 at mu 10); the paper's phi_l = phi is\n"
@@ -152,7 +156,8 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << '\n'
     << "  envelopes: " << s.curve_envelopes << " curve, " << s.corner_envelopes << " corner; bisections "
     << e.bisections << (r.mesh.params.count("split") ? " (" + std::to_string(e.off_center_splits) + " off the midpoint)" : std::string())
-    << ", corner radius halvings " << e.radius_halvings << ", iterations " << e.iterations << '\n'
+    << ", corner radius halvings " << e.radius_halvings << ", iterations " << e.iterations << ", merged back "
+    << e.merged_pieces << '\n'
     << "  bisection causes: no apex " << e.fail_apex << ", scaled Jacobian " << e.fail_sj << ", MIPS "
     << e.fail_mips << ", outer angle " << e.fail_outer_angle << ", overlap/margin " << e.fail_overlap << ", size " << e.fail_size << '\n'
     << "  elements " << a.corner_elements + a.curve_elements + a.free_elements << ": corner " << a.corner_elements << " (sharp "
@@ -160,7 +165,7 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << r.mesh.points.size() << ", linear vertices " << a.cdt_vertices + a.steiner_points << " ("
     << a.steiner_points << " Steiner" << (r.mesh.params.count("coarsen") ? ", " + std::to_string(a.coarsened_vertices) + " removed by coarsening" : std::string()) << ")\n"
     << "  time ms: validate " << ms.validate << ", steps 1+2 " << ms.steps_1_2 << " (2a-d " << ms.step2ad
-    << ", 2b " << ms.step2b << ", 2e " << ms.step2e << "), 3 cdt " << ms.step3_cdt << " + refine " << ms.step3_refine << " + coarsen " << ms.step3_coarsen
+    << ", 2b " << ms.step2b << ", 2e " << ms.step2e << ", merge " << ms.step2_merge << "), 3 cdt " << ms.step3_cdt << " + refine " << ms.step3_refine << " + coarsen " << ms.step3_coarsen
     << ", 4 warp " << ms.step4_warp << ", total " << ms.total << '\n'
     << "  certified: min scaled Jacobian >= " << dec(a.min_sj) << ", max MIPS away from sharp corners <= "
     << dec(a.max_mips_away_from_corners) << ", in sharp corners <= " << dec(a.max_mips_sharp_corners) << '\n'
@@ -190,13 +195,13 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << ", \"zero_angles\": " << s.zero_angles << ", \"curves_outside\": " << s.curves_outside << ",\n"
       << " \"curve_envelopes\": " << s.curve_envelopes << ", \"corner_envelopes\": " << s.corner_envelopes
       << ", \"bisections\": " << e.bisections << ", \"off_center_splits\": " << e.off_center_splits
-      << ", \"radius_halvings\": " << e.radius_halvings << ",\n"
+      << ", \"radius_halvings\": " << e.radius_halvings << ", \"merged_pieces\": " << e.merged_pieces << ",\n"
       << " \"elements\": " << r.mesh.triangles.size() << ", \"corner_elements\": " << a.corner_elements
       << ", \"sharp_corner_elements\": " << a.sharp_corner_elements << ", \"curve_elements\": "
       << a.curve_elements << ", \"free_elements\": " << a.free_elements << ", \"points\": " << r.mesh.points.size()
       << ",\n \"timings\": {\"validate\": " << ms.validate << ", \"steps_1_2\": " << ms.steps_1_2 << ", \"1\": " << ms.step1
       << ", \"2a_d\": "
-      << ms.step2ad << ", \"2b\": " << ms.step2b << ", \"2e\": " << ms.step2e << ", \"3_cdt\": " << ms.step3_cdt
+      << ms.step2ad << ", \"2b\": " << ms.step2b << ", \"2e\": " << ms.step2e << ", \"2_merge\": " << ms.step2_merge << ", \"3_cdt\": " << ms.step3_cdt
       << ", \"3_refine\": " << ms.step3_refine << ", \"3_coarsen\": " << ms.step3_coarsen << ", \"4_warp\": " << ms.step4_warp << ", \"total\": " << ms.total
       << "},\n \"min_sj\": " << q(a.min_sj) << ", \"max_mips_away_from_corners\": "
       << q(a.max_mips_away_from_corners) << ", \"max_mips_sharp_corners\": " << q(a.max_mips_sharp_corners)

@@ -15,7 +15,7 @@ const std::set<std::string>& mesh_value_options() {
 
 const std::set<std::string>& mesh_flag_options() {
   static const std::set<std::string> names{"--box", "--no-box", "--all-faces", "--repair-handles", "--coarsen",
-                                           "--no-coarsen"};
+                                           "--no-coarsen", "--merge-envelopes"};
   return names;
 }
 
@@ -40,6 +40,7 @@ pipeline::MeshOptions parse_mesh_options(const Args& args) {
   opt.all_faces = args.flag("--all-faces");
   if (args.flag("--coarsen") && args.flag("--no-coarsen")) throw UsageError("--coarsen and --no-coarsen exclude each other");
   opt.coarsen = !args.flag("--no-coarsen");
+  opt.merge_envelopes = args.flag("--merge-envelopes");
   if (auto r = args.value("--fill-rule")) {
     if (*r == "nonzero") opt.fill_rule = FillRule::NonZero;
     else if (*r == "evenodd") opt.fill_rule = FillRule::EvenOdd;

@@ -49,6 +49,11 @@ struct Piece {
   // per side: the curve envelope, once built and certified
   std::array<std::optional<envelope::EnvelopeTriangle>, 2> env;
   bool alive = true;
+  // Once bisected: the two halves (indices into EnvelopeSet::pieces), and whether a
+  // neighbour (2b or 2e) asked for it, the envelopes above having passed 2a-2d: then the
+  // piece may replace its halves again (step2_merge.hpp).
+  std::optional<std::array<std::size_t, 2>> halves;
+  bool split_for_neighbours = false;
 };
 
 // A domain edge of an envelope triangle that the warp maps onto a network curve: the

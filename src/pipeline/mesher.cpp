@@ -134,6 +134,7 @@ MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& o
                         {"lambda", to_fraction_string(options.lambda)}};
   if (options.max_edge) result.mesh.params["max_edge"] = to_fraction_string(*options.max_edge);
   if (options.coarsen) result.mesh.params["coarsen"] = "1";
+  if (options.merge_envelopes) result.mesh.params["merge_envelopes"] = "1";
   if (options.split == SplitRule::Curvature) result.mesh.params["split"] = "curvature";
   result.mesh.params["tan_phi_linear"] = to_fraction_string(params.tan_linear);
   require_mu_away_from_sharp_corners(result.mesh, options.mu);

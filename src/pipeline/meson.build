@@ -9,6 +9,7 @@ pipeline_sources = files(
   'step2_criteria.cpp',
   'step2e_gap.cpp',
   'step2e_disjoint.cpp',
+  'step2_merge.cpp',
   'split_parameter.cpp',
   'step2_loop.cpp',
   'step3_linear_mesh.cpp',

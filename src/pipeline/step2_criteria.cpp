@@ -84,8 +84,8 @@ void build_curve_envelopes(EnvelopeSet& set, const MeshParams& params, Refinemen
   }
 }
 
-void check_outer_angles(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, const MeshParams& params,
-                        RefinementMarks& marks) {
+std::vector<std::pair<std::size_t, std::size_t>> outer_angle_violations(const std::vector<EnvelopeTriangleView>& tris,
+                                                                        const MeshParams& params) {
   struct Wedge {
     Point2 from, to;
     std::size_t tri;
@@ -99,6 +99,7 @@ void check_outer_angles(EnvelopeSet& set, const std::vector<EnvelopeTriangleView
       at[v].push_back({tris[t].v[(i + 1) % 3] - v, tris[t].v[(i + 2) % 3] - v, t,
                        tris[t].exterior_beyond[static_cast<std::size_t>((i + 2) % 3)]});
     }
+  std::vector<std::pair<std::size_t, std::size_t>> found;
   for (auto& [v, wedges] : at) {
     if (wedges.size() < 2) continue;
     std::sort(wedges.begin(), wedges.end(), [](const Wedge& a, const Wedge& b) { return direction_less(a.from, b.from); });
@@ -112,9 +113,17 @@ void check_outer_angles(EnvelopeSet& set, const std::vector<EnvelopeTriangleView
       } else if (compare_ccw_angle(a.to, b.from, params.phi_outer) >= 0) {
         continue;
       }
-      ++set.stats.fail_outer_angle;
-      marks.mark(set, to_refine(set, tris[a.tri], tris[b.tri]));
+      found.emplace_back(a.tri, b.tri);
     }
+  }
+  return found;
+}
+
+void check_outer_angles(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, const MeshParams& params,
+                        RefinementMarks& marks) {
+  for (const auto& [a, b] : outer_angle_violations(tris, params)) {
+    ++set.stats.fail_outer_angle;
+    marks.mark(set, to_refine(set, tris[a], tris[b]));
   }
 }
 

@@ -18,12 +18,17 @@
 #include "mesh_params.hpp"
 #include "certmesh/pipeline/observer.hpp"
 
+#include <utility>
 #include <vector>
 
 namespace certmesh::pipeline {
 
 void build_curve_envelopes(EnvelopeSet& set, const MeshParams& params, RefinementMarks& marks,
                            const RunObserver& observer);
+
+// The pairs (indices into tris) of the gaps 2b refuses, in a fixed order (no marks).
+std::vector<std::pair<std::size_t, std::size_t>> outer_angle_violations(const std::vector<EnvelopeTriangleView>& tris,
+                                                                        const MeshParams& params);
 
 void check_outer_angles(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, const MeshParams& params,
                         RefinementMarks& marks);

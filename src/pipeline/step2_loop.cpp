@@ -6,6 +6,7 @@
 #include "step1_corners.hpp"
 #include "step2_criteria.hpp"
 #include "step2e_disjoint.hpp"
+#include "step2_merge.hpp"
 #include "split_parameter.hpp"
 
 #include <algorithm>
@@ -14,13 +15,16 @@ namespace certmesh::pipeline {
 
 namespace {
 
-void bisect(EnvelopeSet& set, const CurveNetwork& net, std::size_t pi, const MeshParams& params) {
+void bisect(EnvelopeSet& set, const CurveNetwork& net, std::size_t pi, const MeshParams& params,
+            bool for_neighbours) {
   if (++set.stats.bisections > params.options.max_bisections)
     throw LimitError("more than " + std::to_string(params.options.max_bisections) +
                          " curve bisections (--max-bisections); last at " + net.describe(set.pieces[pi].curve),
                      "--max-bisections");
   Piece& p = set.pieces[pi];
   p.alive = false;
+  p.split_for_neighbours = for_neighbours;
+  p.halves = std::array<std::size_t, 2>{set.pieces.size(), set.pieces.size() + 1};
   // t of the piece's own [0, 1]: the halves are exact restrictions to [s0, mid], [mid, s1]
   const Rational t = split_parameter(p.bez, params.options.split);
   if (t != Rational(1, 2)) ++set.stats.off_center_splits;
@@ -48,9 +52,10 @@ void check_piece_count(const EnvelopeSet& set, const MeshParams& params) {
                      "--max-elements");
 }
 
+// for_neighbours: the marks come from 2b or 2e (every alive piece has its envelopes).
 void refine_marked(EnvelopeSet& set, const CurveNetwork& net, const RefinementMarks& marks, const MeshParams& params,
-                   const RunObserver& obs) {
-  for (std::size_t pi : marks.pieces) bisect(set, net, pi, params);
+                   const RunObserver& obs, bool for_neighbours) {
+  for (std::size_t pi : marks.pieces) bisect(set, net, pi, params, for_neighbours);
   for (std::size_t ji : marks.joints) shrink_corner(set, net, ji, params, obs);
   check_piece_count(set, params);
 }
@@ -65,8 +70,7 @@ std::string progress_line(const EnvelopeSet& set, std::size_t triangles, const R
 
 // The bisection loop of step 2, on a set fresh from step 1.
 void bisection_loop(EnvelopeSet& set, const CurveNetwork& net, const MeshParams& params, RunObserver& obs,
-                    const std::string& source) {
-  DisjointEnvelopes disjoint(net, set, params.options.lambda, source);
+                    DisjointEnvelopes& disjoint) {
   for (;;) {
     obs.check_time();
     ++set.stats.iterations;
@@ -91,8 +95,10 @@ void bisection_loop(EnvelopeSet& set, const CurveNetwork& net, const MeshParams&
         return;
       }
       obs.progress(progress_line(set, tris.size(), marks));
+      refine_marked(set, net, marks, params, obs, true);
+      continue;
     }
-    refine_marked(set, net, marks, params, obs);
+    refine_marked(set, net, marks, params, obs, false);
   }
 }
 
@@ -120,7 +126,14 @@ EnvelopeSet construct_envelopes(CurveNetwork& net, const DomainSides& sides, con
       build_corner_envelopes(set, net, params, observer);
     }
     observer.enter("step 2 (envelopes)");
-    bisection_loop(set, net, params, observer, source);
+    DisjointEnvelopes disjoint(net, set, params.options.lambda, source);
+    bisection_loop(set, net, params, observer, disjoint);
+    if (params.options.merge_envelopes) {
+      auto timer = observer.time(&StepTimes::step2_merge);
+      set.stats.merged_pieces = merge_pieces(set, disjoint, params, observer);
+      // a pass that finds nothing to refine: 2a-2e hold for the merged set as for any other
+      bisection_loop(set, net, params, observer, disjoint);
+    }
   } catch (const LimitError&) {
     observer.set_failure(failure_of(set));
     throw;

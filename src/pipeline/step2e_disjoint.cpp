@@ -62,10 +62,10 @@ bool DisjointEnvelopes::across_cusp(const EnvelopeSet& set, const EnvelopeTriang
   return false;
 }
 
-void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, RefinementMarks& marks,
-                              const RunObserver& observer, unsigned threads) {
+std::vector<std::pair<std::size_t, std::size_t>> DisjointEnvelopes::candidate_pairs(
+    const std::vector<EnvelopeTriangleView>& tris, std::vector<Rational>& area) const {
   std::vector<BoundingBox> boxes, tight;
-  std::vector<Rational> area, longest2;
+  std::vector<Rational> longest2;
   for (const EnvelopeTriangleView& t : tris) {
     const BoundingBox b = bounding_box(std::vector<Point2>(t.v.begin(), t.v.end()));
     tight.push_back(b);
@@ -91,6 +91,13 @@ void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriang
     }
     pairs.emplace_back(i, j);
   }
+  return pairs;
+}
+
+void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, RefinementMarks& marks,
+                              const RunObserver& observer, unsigned threads) {
+  std::vector<Rational> area;
+  const std::vector<std::pair<std::size_t, std::size_t>> pairs = candidate_pairs(tris, area);
   // The exact tests of the pairs whose marks could still change (on any thread), then the
   // marks in pair order: a pair not useful at the start of the pass is not useful at its
   // turn either (marks only grow), so the marks are those of testing the pairs in order.
@@ -122,6 +129,31 @@ void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriang
     if (c <= 0) marks.mark(set, b);
   }
   for (const EnvelopeTriangleView& t : tris) record_checked(t);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> DisjointEnvelopes::violations(
+    const EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, const RunObserver& observer,
+    unsigned threads) const {
+  std::vector<Rational> area;
+  const std::vector<std::pair<std::size_t, std::size_t>> pairs = candidate_pairs(tris, area);
+  std::vector<Violation> found(pairs.size(), Violation::None);
+  parallel_for(threads, pairs.size(), [&](std::size_t k) {
+    observer.check_time();
+    found[k] = test_pair(set, tris[pairs[k].first], tris[pairs[k].second]);
+  });
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (found[k] != Violation::None) out.push_back(pairs[k]);
+  return out;
+}
+
+void DisjointEnvelopes::remember(const std::vector<EnvelopeTriangleView>& tris) {
+  for (const EnvelopeTriangleView& t : tris) record_checked(t);
+}
+
+void DisjointEnvelopes::forget_piece(std::size_t piece) {
+  for (std::size_t k : {2 * piece, 2 * piece + 1})
+    if (k < checked_piece_side_.size()) checked_piece_side_[k] = false;
 }
 
 // Skip the exact tests when every triangle a violation could refine is refined anyway

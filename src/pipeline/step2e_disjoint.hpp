@@ -39,6 +39,16 @@ class DisjointEnvelopes {
   void check(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, RefinementMarks& marks,
              const RunObserver& observer, unsigned threads);
 
+  // The violating pairs (indices into tris) among those with a triangle not yet checked,
+  // without marks, statistics or the gap refusal, and nothing remembered: the test of a
+  // tentative change (step2_merge.hpp).
+  std::vector<std::pair<std::size_t, std::size_t>> violations(const EnvelopeSet& set,
+                                                              const std::vector<EnvelopeTriangleView>& tris,
+                                                              const RunObserver& observer, unsigned threads) const;
+  // Remembers every triangle of tris as checked; forgets the envelopes of one piece.
+  void remember(const std::vector<EnvelopeTriangleView>& tris);
+  void forget_piece(std::size_t piece);
+
  private:
   Rational lambda_;
   GapGuard gaps_;
@@ -54,6 +64,10 @@ class DisjointEnvelopes {
                      const std::vector<Rational>& area, std::size_t i, std::size_t j, const RefinementMarks& marks);
   // The exact tests of one pair (only reads: safe on any thread).
   Violation test_pair(const EnvelopeSet& set, const EnvelopeTriangleView& a, const EnvelopeTriangleView& b) const;
+  // Pairs with an unchecked triangle whose grown boxes meet and whose tight boxes are not
+  // margin-far apart (comparisons only); fills area (twice the area of each triangle).
+  std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vector<EnvelopeTriangleView>& tris,
+                                                                   std::vector<Rational>& area) const;
   bool was_checked(const EnvelopeTriangleView& t) const;
   void record_checked(const EnvelopeTriangleView& t);
 };

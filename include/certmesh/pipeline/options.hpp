@@ -53,6 +53,11 @@ struct MeshOptions {
   // On by default since it measured better (bench/README.md "Coarsening"); false gives the
   // refined mesh of step 3 as it is (`mesh --no-coarsen`).
   bool coarsen = true;
+  // After step 2, a piece bisected for a neighbour (2b, 2e) replaces its two halves again
+  // where the set still passes 2b and 2e with it (src/pipeline/step2_merge.hpp; paper Sec. 7):
+  // fewer curve pieces, the same certificates. Opt-in (`mesh --merge-envelopes`): it
+  // rarely applies and measured no better (bench/README.md "Merging envelope pieces").
+  bool merge_envelopes = false;
   SplitRule split = SplitRule::Midpoint;
   int order = 0;                  // 0: the largest input degree
   int quality_depth = 10;         // adaptive subdivision levels of the certified tests

@@ -19,6 +19,7 @@ struct StepTimes {
   long long step2ad = 0;      // curve envelopes: apex (2a), warp quality (2c, 2d)
   long long step2b = 0;       // outer angles
   long long step2e = 0;       // disjointness and margin
+  long long step2_merge = 0;  // halves merged back (src/pipeline/step2_merge.hpp)
   long long step3_cdt = 0;    // CDT of the envelope segments, faces
   long long step3_refine = 0;  // Chew's refinement
   long long step3_coarsen = 0;  // coarsening (src/pipeline/step3_coarsen.hpp)
@@ -32,6 +33,7 @@ struct EnvelopeStats {
   std::size_t fail_apex = 0, fail_sj = 0, fail_mips = 0, fail_outer_angle = 0, fail_overlap = 0;
   std::size_t fail_size = 0;  // an envelope's control net wider than --max-edge
   std::size_t off_center_splits = 0;  // bisections not at t = 1/2 (`--split curvature`)
+  std::size_t merged_pieces = 0;      // bisections undone after step 2 (src/pipeline/step2_merge.hpp)
 };
 
 // Steps 3 and 4: the linear mesh and the certified elements.
