@@ -4,6 +4,7 @@
 #include "test_util.hpp"
 
 #include <algorithm>
+#include <map>
 #include <filesystem>
 #include <random>
 #include <set>
@@ -1521,5 +1522,209 @@ TEST_CASE("curve json: RationalBezier with weights (or TriWild's \"weigths\"), e
     const std::string msg = input_error_of([&] { io::parse_curve_json(c.text, "b.json"); });
     INFO(c.text, " -> ", msg);
     for (const std::string& word : c.must_mention) CHECK(contains(msg, word));
+  }
+}
+
+// ---- rational meshes (per-point weights) as MSH and VTU -------------------------------------
+
+namespace {
+
+// README "Rational elements": a quarter disc of two rational quadratic triangles whose edges
+// on input curve 0 lie exactly on the unit circle.
+Mesh quarter_disc_mesh() {
+  return io::read_mesh_json(std::string(CERTMESH_TEST_DATA) + "/rational/quarter_disc_mesh.json");
+}
+
+// The same rational map at order n (each element elevated on its homogeneous net), every
+// (pole, weight) pair stored once, so that shared edges keep sharing their points.
+Mesh elevated_mesh(const Mesh& m, int n) {
+  Mesh out = m;
+  out.order = n;
+  out.points.clear();
+  out.point_weights.clear();
+  std::map<std::pair<Point2, Rational>, std::size_t> index;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const RationalBezierTriangle e = elevate_to(m.rational_element(t), n);
+    out.triangles[t].nodes.clear();
+    for (std::size_t g = 0; g < e.poles.net.size(); ++g) {
+      auto [it, fresh] = index.try_emplace({e.poles.net[g], e.weights.net[g]}, out.points.size());
+      if (fresh) {
+        out.points.push_back(e.poles.net[g]);
+        out.point_weights.push_back(e.weights.net[g]);
+      }
+      out.triangles[t].nodes.push_back(it->second);
+    }
+  }
+  return out;
+}
+
+// Node (i, j, k) lies on local edge l (v_l -> v_(l+1)) when the opposite corner's index is 0.
+bool on_local_edge(const std::array<int, 3>& ijk, int l) { return ijk[static_cast<std::size_t>((l + 2) % 3)] == 0; }
+
+std::string nearest_text(const Rational& x) { return shortest_decimal(*nearest_binary64(x)); }
+
+using CoordinateText = std::pair<std::string, std::string>;
+
+// The (x, y) texts of every node of an MSH 2.2 or 4.1 file as our writer lays it out
+// (4.1: entity blocks of tags, then coordinates; z checked to be 0).
+std::vector<CoordinateText> msh_node_texts(const std::string& text) {
+  const std::size_t at = text.find("$Nodes\n");
+  REQUIRE(at != std::string::npos);
+  std::istringstream in(text.substr(at + 7));
+  std::vector<CoordinateText> out;
+  std::string x, y, z, tag;
+  if (text.rfind("$MeshFormat\n4.1", 0) == 0) {
+    std::size_t blocks = 0, count = 0, lo = 0, hi = 0;
+    in >> blocks >> count >> lo >> hi;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      int dim = 0, entity = 0, parametric = 0;
+      std::size_t k = 0;
+      in >> dim >> entity >> parametric >> k;
+      for (std::size_t i = 0; i < k; ++i) in >> tag;
+      for (std::size_t i = 0; i < k; ++i) {
+        in >> x >> y >> z;
+        CHECK(z == "0");
+        out.push_back({x, y});
+      }
+    }
+    CHECK(out.size() == count);
+  } else {
+    std::size_t count = 0;
+    in >> count;
+    for (std::size_t i = 0; i < count; ++i) {
+      in >> tag >> x >> y >> z;
+      CHECK(z == "0");
+      out.push_back({x, y});
+    }
+  }
+  REQUIRE(in);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("rational meshes as Lagrange MSH/VTU: nodes are the exact map's, on the circle, rounded to nearest") {
+  const Mesh base = quarter_disc_mesh();
+  REQUIRE(base.is_rational());
+  // |x^2 + y^2 - 1| of the binary64 roundings of a point of the unit circle: each coordinate
+  // moves by at most half an ulp (<= 2^-54 for |x| < 1), so the sum moves by < 2^-52.
+  const Rational tiny(Integer(1), Integer(1) << 52);
+  for (int n = 2; n <= io::kMaxLagrangeOrder; ++n) {
+    INFO("order ", n);
+    const Mesh m = n == base.order ? base : elevated_mesh(base, n);
+    REQUIRE(m.is_valid().empty());
+    const auto order = io::lagrange_node_order(n);
+
+    // Exact: every Lagrange node is F = X / w at (i/n, j/n, k/n) (bezier/rational_triangle's
+    // evaluation), and the nodes of the edges on curve 0 satisfy x^2 + y^2 = 1 exactly.
+    std::set<Point2> arc;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const RationalBezierTriangle r = m.rational_element(t);
+      const std::vector<Point2> nodes = io::lagrange_nodes(r);
+      REQUIRE(nodes.size() == order.size());
+      for (std::size_t p = 0; p < order.size(); ++p)
+        CHECK(nodes[p] == evaluate(r, Bary{Rational(order[p][0], n), Rational(order[p][1], n), Rational(order[p][2], n)}));
+      for (const CurveEdge& ce : m.curve_edges) {
+        if (ce.triangle != t || ce.curve != 0) continue;
+        for (std::size_t p = 0; p < order.size(); ++p)
+          if (on_local_edge(order[p], ce.edge)) {
+            CHECK(nodes[p].x * nodes[p].x + nodes[p].y * nodes[p].y == 1);
+            arc.insert(nodes[p]);
+          }
+        // The poles alone (weights ignored) put the arc's inner nodes off the circle: the
+        // weights are what makes the nodes exact.
+        const std::vector<Point2> polynomial = io::lagrange_nodes(m.element(t));
+        bool off = false;
+        for (std::size_t p = 3; p < order.size(); ++p)
+          if (on_local_edge(order[p], ce.edge))
+            off = off || polynomial[p].x * polynomial[p].x + polynomial[p].y * polynomial[p].y != 1;
+        CHECK(off);
+      }
+    }
+    CHECK(arc.size() == static_cast<std::size_t>(2 * n + 1));  // two arc edges of n + 1 nodes, one shared
+    const io::LagrangeMesh lagrange = io::lagrange_mesh(m);
+    std::set<CoordinateText> exact_texts;
+    for (const Point2& p : lagrange.nodes) exact_texts.insert({nearest_text(p.x), nearest_text(p.y)});
+
+    // Files: each node once, written as the nearest binary64 of its exact value; the arc's
+    // nodes read back within the rounding of the circle.
+    for (int version : {2, 4}) {
+      INFO("msh version ", version);
+      const std::vector<CoordinateText> written = msh_node_texts(msh_text(m, version));
+      CHECK(written.size() == lagrange.nodes.size());
+      const std::set<CoordinateText> written_set(written.begin(), written.end());
+      CHECK(written_set == exact_texts);
+      for (const Point2& p : arc) {
+        const CoordinateText text{nearest_text(p.x), nearest_text(p.y)};
+        CHECK(written_set.count(text) == 1);
+        const Rational x = parse_rational(text.first), y = parse_rational(text.second);
+        CHECK(abs_of(x * x + y * y - 1) < tiny);
+      }
+    }
+    const XmlDoc doc = parse_xml(vtu_text(m, io::VtkCellKind::Lagrange));
+    REQUIRE(doc.well_formed);
+    CHECK(doc.piece.at("NumberOfPoints") == std::to_string(lagrange.nodes.size()));
+    CHECK(doc.arrays.count("RationalWeights") == 0);
+    const auto& xyz = doc.arrays.at("Points");
+    const auto& connectivity = doc.arrays.at("connectivity");
+    REQUIRE(connectivity.size() == m.triangles.size() * order.size());
+    for (std::size_t c = 0; c < m.triangles.size(); ++c) {
+      const std::vector<Point2> nodes = io::lagrange_nodes(m.rational_element(c));
+      for (std::size_t p = 0; p < order.size(); ++p) {
+        const std::size_t id = std::stoul(connectivity[c * order.size() + p]);
+        REQUIRE(3 * id + 2 < xyz.size());
+        CHECK(xyz[3 * id] == nearest_text(nodes[p].x));
+        CHECK(xyz[3 * id + 1] == nearest_text(nodes[p].y));
+      }
+    }
+  }
+}
+
+TEST_CASE("rational meshes as VTU Bezier cells: poles and RationalWeights, nearest binary64 of the exact values") {
+  const Mesh base = quarter_disc_mesh();
+  for (int n = 2; n <= io::kMaxLagrangeOrder; ++n) {
+    INFO("order ", n);
+    const Mesh m = n == base.order ? base : elevated_mesh(base, n);
+    const XmlDoc doc = parse_xml(vtu_text(m, io::VtkCellKind::Bezier));
+    REQUIRE(doc.well_formed);
+    const auto& weights = doc.arrays.at("RationalWeights");
+    const auto& xyz = doc.arrays.at("Points");
+    REQUIRE(weights.size() == m.points.size());
+    REQUIRE(xyz.size() == 3 * m.points.size());
+    std::size_t not_one = 0;
+    for (std::size_t i = 0; i < m.points.size(); ++i) {
+      CHECK(weights[i] == nearest_text(m.point_weights[i]));
+      CHECK(xyz[3 * i] == nearest_text(m.points[i].x));
+      CHECK(xyz[3 * i + 1] == nearest_text(m.points[i].y));
+      not_one += weights[i] != "1";
+    }
+    CHECK(not_one > 0);
+    // Cell c's p-th point is its control point of multi-index order[p], with that point's weight.
+    const auto order = io::lagrange_node_order(n);
+    const auto& connectivity = doc.arrays.at("connectivity");
+    for (std::size_t c = 0; c < m.triangles.size(); ++c) {
+      const RationalBezierTriangle r = m.rational_element(c);
+      for (std::size_t p = 0; p < order.size(); ++p) {
+        const std::size_t id = std::stoul(connectivity[c * order.size() + p]);
+        const std::size_t g = triangle_net_index(n, order[p][0], order[p][1]);
+        CHECK(weights.at(id) == nearest_text(r.weights.net[g]));
+        CHECK(xyz.at(3 * id) == nearest_text(r.poles.net[g].x));
+      }
+    }
+  }
+  CHECK(parse_xml(vtu_text(base, io::VtkCellKind::Bezier)).arrays.at("RationalWeights")[7] == "1.125");  // 9/8
+
+  // Polynomial meshes: weights stored as all 1 or not stored at all give the same bytes.
+  std::mt19937 rng(1676);
+  for (int n = 1; n <= 3; ++n) {
+    Mesh m = grid_mesh(rng, 2, n, 5);
+    Mesh ones = m;
+    ones.point_weights.assign(m.points.size(), Rational(1));
+    REQUIRE(!ones.is_rational());
+    for (io::VtkCellKind kind : {io::VtkCellKind::Bezier, io::VtkCellKind::Lagrange})
+      CHECK(vtu_text(ones, kind) == vtu_text(m, kind));
+    CHECK(msh_text(ones, 4) == msh_text(m, 4));
+    const XmlDoc doc = parse_xml(vtu_text(m, io::VtkCellKind::Bezier));
+    for (const auto& w : doc.arrays.at("RationalWeights")) CHECK(w == "1");
   }
 }

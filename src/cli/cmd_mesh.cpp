@@ -5,17 +5,15 @@
 #include "guarded.hpp"
 #include "input_domain.hpp"  // .svg input
 #include "mesh_options.hpp"
+#include "mesh_outputs.hpp"
 #include "output_paths.hpp"
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/atomic_file.hpp"
 #include "certmesh/io/curve_json.hpp"
-#include "certmesh/io/gmsh_msh.hpp"
 #include "certmesh/io/json.hpp"
-#include "certmesh/io/lagrange_triangle.hpp"
 #include "certmesh/io/mesh_json.hpp"
-#include "certmesh/io/vtk_vtu.hpp"
 #include "certmesh/geom/angle_degrees.hpp"
 #include "certmesh/pipeline/mesher.hpp"
 #include "certmesh/pipeline/min_angle.hpp"
@@ -94,36 +92,6 @@ const char* kUsage =
     "the hardware's count); the output files are the same for every N.\n";
 
 std::string dec(const std::optional<Rational>& r) { return r ? to_decimal(*r, 6) : std::string("none"); }
-
-std::string ends_with_ext(const std::string& path) {
-  auto dot = path.rfind('.');
-  return dot == std::string::npos ? std::string() : path.substr(dot);
-}
-
-struct OutputFormats {
-  int msh_version = 4;
-  bool vtk_bezier = false;
-};
-
-bool known_output(const std::string& path) {
-  const std::string ext = ends_with_ext(path);
-  return path == "-" || ext == ".json" || ext == ".msh" || ext == ".vtu";
-}
-
-void write_output(const std::string& path, const Mesh& mesh, const OutputFormats& f) {
-  const std::string ext = ends_with_ext(path);
-  if (path == "-" || ext == ".json") {
-    io::write_mesh_json_file(path, mesh);
-  } else if (ext == ".msh") {
-    io::MshWriteOptions mo;
-    mo.version = f.msh_version;
-    io::write_msh_file(path, mesh, mo);
-  } else if (ext == ".vtu") {
-    io::write_vtu_file(path, mesh, f.vtk_bezier ? io::VtkCellKind::Bezier : io::VtkCellKind::Lagrange);
-  } else {
-    throw UsageError("output " + path + ": unknown extension (use .json, .msh or .vtu)");
-  }
-}
 
 // The smallest certified curved angle (exact cot, pipeline/min_angle.hpp), rounded down.
 std::string smallest_angle_line(const Mesh& mesh) {
@@ -213,16 +181,6 @@ int effective_order(const CurveInput& input, int order) {
   return degree;
 }
 
-// Gmsh and VTK triangle cells exist up to order kMaxLagrangeOrder: refuse before meshing.
-void check_formats_fit(const std::vector<std::string>& outs, int order) {
-  for (const std::string& o : outs) {
-    const std::string ext = ends_with_ext(o);
-    if ((ext == ".msh" || ext == ".vtu") && order > io::kMaxLagrangeOrder)
-      throw UsageError("output " + o + ": " + (ext == ".msh" ? "Gmsh MSH" : "VTU") + " triangles go up to order " +
-                       std::to_string(io::kMaxLagrangeOrder) + ", the mesh would have order " + std::to_string(order));
-  }
-}
-
 // The oracle on the mesher's own output: a disagreement is a bug of the mesher.
 void check_fresh_mesh(const Mesh& mesh, const CurveInput& input, const pipeline::MeshOptions& opt) {
   verify::VerifyOptions vo;
@@ -247,8 +205,10 @@ void check_fresh_mesh(const Mesh& mesh, const CurveInput& input, const pipeline:
 int run(const std::vector<std::string>& argv) {
   return run_guarded("mesh", kUsage, [&]() -> int {
     std::set<std::string> values = mesh_value_options(), flags = mesh_flag_options();  // shared with batch
-    values.insert({"-o", "--stats", "--msh-version", "--threads"});
-    flags.insert({"--quiet", "--help", "--arcs-to-cubics", "--vtk-lagrange", "--vtk-bezier", "--check"});
+    values.insert({"--stats", "--threads"});
+    flags.insert({"--quiet", "--help", "--arcs-to-cubics", "--check"});
+    values.merge(output_value_options());  // -o, --msh-version (mesh_outputs.hpp, shared with convert)
+    flags.merge(output_flag_options());
     const Args args(argv, values, flags);
     if (args.flag("--help")) {
       std::cout << kUsage;
@@ -256,20 +216,7 @@ int run(const std::vector<std::string>& argv) {
     }
     if (args.positional().size() != 1) throw UsageError("expected one input file");
     const std::string in = args.positional()[0];
-    const std::vector<std::string> outs = args.all("-o");
-    if (outs.empty()) throw UsageError("no output: give -o OUT.json (or -o - for stdout)");
-    for (const auto& o : outs) {
-      const std::string ext = ends_with_ext(o);
-      if (!known_output(o)) throw UsageError("output " + o + ": unknown extension (use .json, .msh or .vtu)");
-    }
-    OutputFormats formats;
-    if (auto v = args.integer("--msh-version", 2, 4)) {
-      if (*v == 3) throw UsageError("--msh-version is 2 or 4 (MSH 2.2 or 4.1)");
-      formats.msh_version = static_cast<int>(*v);
-    }
-    if (args.flag("--vtk-bezier") && args.flag("--vtk-lagrange"))
-      throw UsageError("--vtk-bezier and --vtk-lagrange exclude each other");
-    formats.vtk_bezier = args.flag("--vtk-bezier");  // --vtk-lagrange: the default, kept for old scripts
+    const auto [outs, formats] = parse_outputs(args);
     pipeline::MeshOptions opt = parse_mesh_options(args);  // mesh_options.hpp, shared with batch
     opt.threads = parse_threads(args, default_thread_count());
     const int refine = static_cast<int>(args.integer("--refine", 0, 12).value_or(0));
@@ -306,11 +253,7 @@ int run(const std::vector<std::string>& argv) {
     for (const auto& o : outs) write_output(o, r.mesh, formats);
     if (auto s = args.value("--stats")) write_stats(*s, in, r);
     all_outputs.commit();
-    if (!quiet) {
-      bool to_stdout = true;
-      for (const auto& o : outs) to_stdout = to_stdout && o != "-";
-      (to_stdout ? std::cout : std::cerr) << summary(in, r);
-    }
+    if (!quiet) summary_stream(outs) << summary(in, r);
     return kOk;
   });
 }

@@ -18,6 +18,8 @@ cli_sources = files(
   'input_domain.cpp',
   'failure_dump.cpp',
   'output_paths.cpp',
+  'mesh_outputs.cpp',
+  'cmd_convert.cpp',
 )
 certmesh_exe = executable('certmesh', cli_sources,
   cpp_args : ['-DCERTMESH_VERSION="' + meson.project_version() + '"'],

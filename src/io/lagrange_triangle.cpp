@@ -138,18 +138,33 @@ std::vector<Point2> apply(const Matrix& m, const std::vector<Point2>& v) {
   return out;
 }
 
-// Common denominator of one coordinate of a net and the numerators over it.
-void over_common_denominator(const std::vector<Point2>& net, bool y, Integer& den, std::vector<Integer>& num) {
-  den = 1;
-  for (const Point2& p : net) {
-    const Integer d = denominator_of(y ? p.y : p.x);
+// Values at the Lagrange nodes (Gmsh/VTK order) of the scalar Bernstein polynomial of degree n
+// whose coefficient q is coefficient(q), q < count: integer dot products with the scaled
+// collocation weights over the coefficients' common denominator (one normalisation per node).
+template <class Coefficient>
+std::vector<Rational> collocate(int n, std::size_t count, Coefficient coefficient) {
+  const auto& w = cached<std::vector<std::vector<Integer>>, scaled_collocation>(n);
+  Integer den = 1;
+  for (std::size_t q = 0; q < count; ++q) {
+    const Integer d = denominator_of(coefficient(q));
     if (d != 1) den = lcm(den, d);
   }
-  num.clear();
-  for (const Point2& p : net) {
-    const Rational& c = y ? p.y : p.x;
+  std::vector<Integer> num;
+  num.reserve(count);
+  for (std::size_t q = 0; q < count; ++q) {
+    const Rational& c = coefficient(q);
     num.push_back(numerator_of(c) * (den / denominator_of(c)));
   }
+  const Integer divisor = den * power(n, n);
+  std::vector<Rational> values;
+  values.reserve(w.size());
+  for (std::size_t p = 0; p < w.size(); ++p) {
+    Integer sum = 0;
+    for (std::size_t q = 0; q < count; ++q)
+      if (!num[q].is_zero()) sum += w[p][q] * num[q];
+    values.emplace_back(sum, divisor);
+  }
+  return values;
 }
 
 }  // namespace
@@ -172,21 +187,26 @@ std::vector<int> lagrange_line_order(int n) {
 std::vector<Point2> lagrange_nodes(const BezierTriangle& t) {
   require_order(t.degree, "lagrange_nodes");
   require_triangle_net(t, "lagrange_nodes");
-  const auto& w = cached<std::vector<std::vector<Integer>>, scaled_collocation>(t.degree);
-  const Integer scale = power(t.degree, t.degree);
-  std::vector<Point2> nodes(w.size());
-  Integer den;
-  std::vector<Integer> num;
-  for (const bool y : {false, true}) {
-    over_common_denominator(t.net, y, den, num);
-    const Integer divisor = den * scale;
-    for (std::size_t p = 0; p < w.size(); ++p) {
-      Integer sum = 0;
-      for (std::size_t q = 0; q < num.size(); ++q)
-        if (!num[q].is_zero()) sum += w[p][q] * num[q];
-      (y ? nodes[p].y : nodes[p].x) = Rational(sum, divisor);
-    }
-  }
+  const std::size_t count = t.net.size();
+  std::vector<Rational> x = collocate(t.degree, count, [&](std::size_t q) -> const Rational& { return t.net[q].x; });
+  std::vector<Rational> y = collocate(t.degree, count, [&](std::size_t q) -> const Rational& { return t.net[q].y; });
+  std::vector<Point2> nodes;
+  nodes.reserve(x.size());
+  for (std::size_t p = 0; p < x.size(); ++p) nodes.push_back({std::move(x[p]), std::move(y[p])});
+  return nodes;
+}
+
+std::vector<Point2> lagrange_nodes(const RationalBezierTriangle& t) {
+  require_order(t.degree(), "lagrange_nodes");
+  // X and w are polynomials over the homogeneous net: collocate each, then project exactly.
+  const BernsteinTriangle<HomogeneousPoint> h = homogeneous_net(t);
+  const std::size_t count = h.net.size();
+  const std::vector<Rational> x = collocate(h.degree, count, [&](std::size_t q) -> const Rational& { return h.net[q].x; });
+  const std::vector<Rational> y = collocate(h.degree, count, [&](std::size_t q) -> const Rational& { return h.net[q].y; });
+  const std::vector<Rational> w = collocate(h.degree, count, [&](std::size_t q) -> const Rational& { return h.net[q].w; });
+  std::vector<Point2> nodes;
+  nodes.reserve(w.size());
+  for (std::size_t p = 0; p < w.size(); ++p) nodes.push_back(HomogeneousPoint(x[p], y[p], w[p]).projected());
   return nodes;
 }
 
@@ -210,9 +230,10 @@ BezierCurve bernstein_from_lagrange_line(int n, const std::vector<Point2>& nodes
 LagrangeMesh lagrange_mesh(const Mesh& mesh) {
   LagrangeMesh out;
   std::map<Point2, std::size_t> first_seen;
+  const bool rational = mesh.is_rational();
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     std::vector<std::size_t> ids;
-    for (Point2& p : lagrange_nodes(mesh.element(t))) {
+    for (Point2& p : rational ? lagrange_nodes(mesh.rational_element(t)) : lagrange_nodes(mesh.element(t))) {
       auto [it, fresh] = first_seen.emplace(p, out.nodes.size());
       if (fresh) out.nodes.push_back(std::move(p));
       ids.push_back(it->second);

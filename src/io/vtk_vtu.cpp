@@ -82,7 +82,14 @@ void write_vtu(std::ostream& out, const Mesh& mesh, VtkCellKind kind) {
   if (kind == VtkCellKind::Bezier) {
     out << "      <PointData RationalWeights=\"RationalWeights\">\n";
     open_array(out, "Float64", "RationalWeights", 1);
-    values(out, points, [&](const Point2&) { out << '1'; });
+    // One weight per point (Mesh::point_weights), as VTK's rational Bézier cells take them:
+    // the points are the poles, the weights separate (vtkBezierTriangle, "RationalWeights").
+    std::vector<std::size_t> ids(points.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+    values(out, ids, [&](std::size_t i) {
+      if (mesh.point_weights.empty()) out << '1';
+      else out << binary64_decimal(mesh.point_weights.at(i));
+    });
     close_array(out);
     out << "      </PointData>\n";
     out << "      <CellData HigherOrderDegrees=\"HigherOrderDegrees\">\n";

@@ -37,6 +37,7 @@
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
+#include "certmesh/bezier/rational_triangle.hpp"
 #include "certmesh/bezier/triangle.hpp"
 #include "certmesh/model/mesh.hpp"
 
@@ -56,6 +57,11 @@ std::vector<int> lagrange_line_order(int n);
 
 // The equispaced nodes of a Bézier triangle, in Gmsh/VTK order.
 std::vector<Point2> lagrange_nodes(const BezierTriangle& t);
+// The same for a rational one: the exact values F = X / w at the same points (X and w
+// collocated over the homogeneous net, then projected). Rational elements have no exact
+// Lagrange form: a Lagrange triangle through these nodes interpolates the exact geometry
+// (its nodes lie on it, e.g. on the circle of a circular edge), it does not reproduce it.
+std::vector<Point2> lagrange_nodes(const RationalBezierTriangle& t);
 
 // The Bézier triangle of order n through the given nodes (Gmsh/VTK order); exact.
 // InputError when the node count does not match the order or the order is unsupported.
@@ -68,7 +74,8 @@ BezierCurve bernstein_from_lagrange_line(int n, const std::vector<Point2>& nodes
 
 // The Lagrange view of a whole mesh: distinct node positions (exact; first use order) and,
 // per element, its node ids in Gmsh/VTK order. Shared edges share nodes because equal
-// edge control points give equal edge nodes.
+// edge control points (and weights) give equal edge nodes. A rational mesh
+// (Mesh::is_rational) gives every element the rational nodes above.
 struct LagrangeMesh {
   std::vector<Point2> nodes;
   std::vector<std::vector<std::size_t>> elements;

@@ -5,8 +5,17 @@
 //    (io/lagrange_triangle.hpp), each distinct position once; meshio and ParaView read these
 //    cells as they are.
 //  - Bezier (`certmesh mesh --vtk-bezier`): VTK_BEZIER_TRIANGLE (76). The points are our
-//    Bernstein control points, with point data "RationalWeights" all 1 and cell data
-//    "HigherOrderDegrees" (n, n, n), which VTK needs to know the degree.
+//    Bernstein control points (the poles), with point data "RationalWeights" (the
+//    binary64 nearest to each point's Mesh::point_weights entry; all 1 for a polynomial
+//    mesh) and cell data "HigherOrderDegrees" (n, n, n), which VTK needs to know the
+//    degree. VTK finds both as attributes of the point/cell data (vtkDataSetAttributes
+//    RATIONALWEIGHTS / HIGHERORDERDEGREES, named in the PointData/CellData tags);
+//    vtkBezierTriangle::SetRationalWeightsFromPointData takes the weights from there and
+//    evaluates sum w p B / sum w B with them, i.e. the rational triangle
+//    of bezier/rational_triangle.hpp, up to the rounding of poles and weights.
+//  - Lagrange cells of a rational mesh: nodes are the exact rational map's values at the
+//    equispaced points, rounded (io/lagrange_triangle.hpp): they interpolate the exact
+//    geometry, as the MSH nodes do.
 // Coordinates (and the Float64 cell data) are the binary64 nearest to the exact value,
 // printed as its shortest round-trip decimal (exact/binary64.hpp).
 // Both use VTK's higher-order triangle point order, which for triangles is the Gmsh order
