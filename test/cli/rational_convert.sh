@@ -49,6 +49,8 @@ expect 0 "" "$BIN" convert "$TMP/d.json" --quiet -o "$TMP/c.msh" -o "$TMP/c.vtu"
 expect 0 "" "$BIN" convert "$TMP/d.json" --quiet --vtk-bezier -o "$TMP/c_bezier.vtu"
 for f in msh vtu; do cmp -s "$TMP/d.$f" "$TMP/c.$f" && pass || fail "convert .$f differs from mesh .$f"; done
 cmp -s "$TMP/d_bezier.vtu" "$TMP/c_bezier.vtu" && pass || fail "convert --vtk-bezier differs from mesh --vtk-bezier"
+expect 0 "" "$BIN" convert "$TMP/d.json" --quiet -o "$TMP/c.json"
+cmp -s "$TMP/d.json" "$TMP/c.json" && pass || fail "convert to JSON changed mesh's JSON (provenance included)"
 
 # bad input: exit 2 naming it, nothing written (both outputs of one command, or none)
 expect 2 "missing.json" "$BIN" convert "$R/missing.json" -o "$TMP/bad1.msh" -o "$TMP/bad1.vtu"
@@ -60,6 +62,19 @@ expect 2 "output $TMP/bad4.vtk: unknown extension" "$BIN" convert "$Q" -o "$TMP/
 expect 2 "$TMP/no/such/folder/bad5.vtu" "$BIN" convert "$Q" -o "$TMP/bad5.msh" -o "$TMP/no/such/folder/bad5.vtu"
 expect 2 "expected one input mesh file" "$BIN" convert -o "$TMP/bad6.msh"
 expect 2 "--msh-version is 2 or 4" "$BIN" convert "$Q" -o "$TMP/bad7.msh" --msh-version 3
+if [ -x /usr/bin/python3 ]; then  # one linear triangle as an order-7 net: fine as JSON, too high for MSH/VTU
+  /usr/bin/python3 -c '
+import json, sys
+n = 7
+net = [(j, n - i - j) for i in range(n, -1, -1) for j in range(n - i, -1, -1)]
+json.dump({"format": "certmesh-mesh", "version": 1, "order": n,
+           "points": [[f"{a}/{n}", f"{b}/{n}"] for a, b in net],
+           "triangles": [{"nodes": list(range(len(net))), "tag": "free", "region": 0}],
+           "curve_edges": [], "params": {}}, open(sys.argv[1], "w"))' "$TMP/order7.json"
+  expect 2 "output $TMP/bad8.vtu: VTU triangles go up to order 6" \
+    "$BIN" convert "$TMP/order7.json" -o "$TMP/bad8.json" -o "$TMP/bad8.vtu"
+  expect 0 "order 7, 1 elements, 36 points" "$BIN" convert "$TMP/order7.json" -o "$TMP/order7_again.json"
+fi
 left=$(ls "$TMP" | grep '^bad' || true)
 [ -z "$left" ] && pass || fail "bad input left output files: $left"
 # convert is listed in the usage

@@ -5,7 +5,10 @@
 // becomes a Lagrange triangle, Gmsh type 2, 9, 21, 23, 25, 42 for n = 1..6, whose nodes are
 // the values of the Bézier map at the equispaced points (io/lagrange_triangle.hpp has the
 // order and its sources). Control points are never written as nodes: Gmsh would
-// interpolate them and draw another geometry. One element order per file.
+// interpolate them and draw another geometry. One element order per file. Rational
+// elements (Mesh::is_rational): the nodes are the exact rational map F = X / w at those
+// points, so the Lagrange triangles interpolate the exact geometry (README "Rational meshes
+// in Gmsh MSH and VTU").
 //  - Nodes: each distinct exact position once. Coordinates: the binary64 nearest to the
 //    exact value (ties to even), printed as its shortest round-trip decimal
 //    (exact/binary64.hpp), so every reader gets exactly that binary64.
