@@ -992,5 +992,20 @@ TEST_CASE("--min-angle: met on the examples, refused before work where the bound
   pipeline::MeshOptions loose;
   loose.mu = Rational(50);
   loose.min_angle_degrees = Rational(15);
-  CHECK(contains(input_error_of([&] { run("corner10.json", loose); }), "--min-angle 15 cannot be met"));
+  // ... and step 1 says so, naming the corner, before the envelopes of step 2 are built
+  const std::string why = input_error_of([&] { run("corner10.json", loose); });
+  CHECK(contains(why, "--min-angle 15 cannot be met: the corner at the joint"));
+  CHECK(contains(why, "not exempt"));
+  // The complex joint's 13.6-degree sector: exempt at mu 5 (sharp, mu_phi(13.6) > 5), so 15
+  // degrees hold elsewhere, with each non-exempt corner warp held to the angle's mu_g;
+  // compensated at mu 10, so 15 degrees are refused at that corner.
+  const CurveInput joint = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/regressions/complex_joint_mips.json");
+  pipeline::MeshOptions at15;
+  at15.min_angle_degrees = Rational(15);
+  const pipeline::MeshResult j15 = pipeline::mesh_curves(joint, at15);
+  check_mesh(joint, j15.mesh, at15);
+  for (const MeshElement& e : j15.mesh.triangles)
+    if (!e.sharp_corner) CHECK(cot_angle_at_least(*e.angle_lower, Rational(15)));
+  at15.mu = Rational(10);
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(joint, at15); }), "(13.63 degrees)"));
 }

@@ -34,9 +34,9 @@ void check_min_angle(const Mesh& mesh, const Rational& degrees) {
                          to_string(e.tag) + ", region " + std::to_string(e.region) + ") has its smallest corner angle " +
                          got +
                          (e.tag == ElementTag::Corner
-                              ? " (corner elements are checked, not guaranteed: an input corner narrower than the"
-                                " request that mu's compensation covers, or a corner envelope whose own warp limit"
-                                " and straight triangles do not keep the angle)"
+                              ? " (inside a corner envelope: corners narrower than the request are refused in step"
+                                " 1 and corner warps are held to the angle's mu_g, but next to a sharp input corner"
+                                " the refinement keeps triangles narrower than phi there, cdt/refine.hpp)"
                               : std::string(" (a bug: curve and free elements meet it by construction)")) +
                          "; nothing written",
                      item_site("--min-angle"));

@@ -1,6 +1,7 @@
 // Step 1 of Sec. 5.2 (src/pipeline/step1_corners.hpp).
 #include "step1_corners.hpp"
 
+#include "certmesh/bezier/corner_angles.hpp"
 #include "certmesh/bezier/curve_intersection.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
@@ -9,6 +10,7 @@
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/geom/angle_degrees.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -84,6 +86,24 @@ void record_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, co
   }
 }
 
+// --min-angle DEG for a corner element not exempt from mu (its warp is the element): the
+// smallest curved corner angle (between first control legs, bezier/corner_angles.hpp) must
+// be >= DEG. The angle at the joint is the input corner angle at every radius, so one below
+// DEG is refused; the angles at q_i, q_j tend to those of the straight triangle, at least
+// 90 - 2 phi > DEG for sectors up to 4 phi (wider ones have virtual bisectors), so halving the
+// radius reaches DEG at the others.
+bool keeps_min_angle(const envelope::EnvelopeTriangle& tri, const Rational& degrees, const Joint& j) {
+  const std::optional<Rational> at_joint = corner_angle_cots(tri.warp)[0];
+  if (!at_joint || !cot_angle_at_least(*at_joint, degrees))
+    throw InputError("--min-angle " + to_decimal(degrees, 6) + " cannot be met: the corner at the joint " +
+                         approx(j.point) + " is narrower" +
+                         (at_joint ? " (" + to_decimal(cot_angle_degrees_below(*at_joint, 100), 5) + " degrees)" : "") +
+                         " and --mu's compensation covers it, so it is not exempt; ask for a smaller angle",
+                     item_site("--min-angle"));
+  const std::optional<Rational> smallest = smallest_corner_angle_cot(tri.warp);
+  return smallest && cot_angle_at_least(*smallest, degrees);
+}
+
 // Radius halvings a corner sharper than phi spends on Sec. 5.4.1's compensation before it
 // is left exempt from mu (the limit tends to 2 as mu_phi(corner angle) approaches mu, and
 // the halvings needed grow without bound); a corner that is not sharp is never exempt.
@@ -123,8 +143,13 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
       const bool compensate = !sharp || (sharp_compensation_failures < kSharpCompensationHalvings &&
                                          envelope::corner_mips_limit_at_zero_radius(tri, p.options.mu, p.tan_inside));
       limits[s] = compensate ? envelope::corner_mips_limit(tri, p.options.mu, p.tan_inside) : std::nullopt;
+      // --min-angle: the triangles inside a corner envelope keep DEG only under the warp
+      // limit that keeps it for every envelope (mu_g, lowered by Appendix E's relation)
+      if (limits[s] && p.options.min_angle_degrees && p.mu_g < *limits[s]) limits[s] = p.mu_g;
       envelope::WarpCheck chk{false, envelope::WarpCheck::Mips};
       if (!compensate || limits[s]) chk = envelope::check_corner_warp(tri, p.quality, limits[s]);
+      if (chk.ok && limits[s] && p.options.min_angle_degrees && !keeps_min_angle(tri, *p.options.min_angle_degrees, j))
+        chk = {false, envelope::WarpCheck::Mips};
       if (chk.ok) continue;
       ok = false;
       if (chk.reason == envelope::WarpCheck::ScaledJacobian) {

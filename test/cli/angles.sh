@@ -65,10 +65,10 @@ for args in "--min-angle 28.6" "--min-angle 40" "--min-angle 0" "--min-angle -3"
   grep -q -- '--min-angle' "$tmp/err" || fail "$args: reason does not name --min-angle"
   grep -q 'step 1' "$tmp/err" && fail "$args: refused only after work started"
 done
-# A 10-degree corner that mu 50 compensates (not sharp) cannot reach 15 degrees: exit 2,
-# the element named, nothing written.
+# A 10-degree corner that mu 50 compensates (not sharp) cannot reach 15 degrees: exit 2 in
+# step 1, the corner named, nothing written.
 expect_rc 2 "corner10 mu 50 min-angle 15" "$bin" mesh "$data/domains/corner10.json" -o "$tmp/c.json" --mu 50 --min-angle 15
-grep -q 'min-angle 15 cannot be met: element [0-9]* (corner' "$tmp/err" || fail "corner10: reason missing"
+grep -q 'min-angle 15 cannot be met: the corner at the joint (.*) is narrower (10 degrees)' "$tmp/err" || fail "corner10: reason missing"
 [ -e "$tmp/c.json" ] && fail "corner10: output written"
 # --help explains the phi relation.
 expect_rc 0 "help" "$bin" mesh --help
