@@ -209,6 +209,35 @@ TEST_CASE("rational curve: convex-hull property on random curves") {
     }
 }
 
+// same_rational_curve: one point curve up to a Möbius reparametrisation, any degrees.
+TEST_CASE("rational curve: the same curve up to Möbius maps, elevation and scale, nothing else") {
+  const RationalBezierCurve q = quarter_circle();
+  CHECK(same_rational_curve(q, q));
+  CHECK(same_rational_curve(q, elevate(q, 4)));
+  CHECK(same_rational_curve(elevate(reweighted(q, Rational(3)), 3), q));
+  RationalBezierCurve scaled = q;
+  for (Rational& w : scaled.weights) w *= 7;
+  CHECK(same_rational_curve(q, scaled));
+  // another conic through the same poles (w1^2 / (w0 w2) = 1/3), the reversed arc, a piece
+  CHECK_FALSE(same_rational_curve(q, RationalBezierCurve(q.poles, {Rational(1), Rational(1), Rational(3)})));
+  CHECK_FALSE(same_rational_curve(q, restrict_to(q, Rational(1), Rational(0))));
+  CHECK_FALSE(same_rational_curve(q, restrict_to(q, Rational(0), Rational(1, 2))));
+  // A straight side from (0,1) (weight 2) to (0,0) (weight 1): the projective line of those
+  // end weights (its middle homogeneous point the average: (0, 2/3), weight 3/2) is the
+  // segment's linear parametrisation reparametrised (rho = 1/2); the same points with the
+  // middle pole at (0, 1/2) trace the segment too, but not by a Möbius map.
+  const RationalBezierCurve line = with_unit_weights(BezierCurve({{0, 1}, {0, 0}}));
+  const RationalBezierCurve projective({{0, 1}, {0, Rational(2, 3)}, {0, 0}}, {Rational(2), Rational(3, 2), Rational(1)});
+  const RationalBezierCurve other({{0, 1}, {0, Rational(1, 2)}, {0, 0}}, {Rational(2), Rational(3, 2), Rational(1)});
+  CHECK(same_rational_curve(line, projective));
+  CHECK(same_rational_curve(projective, elevate(line, 3)));
+  CHECK_FALSE(same_rational_curve(line, other));
+  // a polynomial cubic and its elevation (all weights 1)
+  const RationalBezierCurve cubic = with_unit_weights(BezierCurve({{0, 0}, {1, 2}, {3, -1}, {4, 0}}));
+  CHECK(same_rational_curve(cubic, elevate(cubic, 5)));
+  CHECK_FALSE(same_rational_curve(cubic, with_unit_weights(BezierCurve({{0, 0}, {1, 2}, {3, -2}, {4, 0}}))));
+}
+
 TEST_CASE("rational curve: bad weights are refused by name") {
   CHECK_THROWS_WITH_AS(require_rational_curve(RationalBezierCurve({{0, 0}, {1, 1}}, {Rational(1), Rational(0)}), "curve 2"),
                        doctest::Contains("curve 2: weight 1 is 0"), InputError);

@@ -88,12 +88,28 @@ RationalBezierCurve restrict_to(const RationalBezierCurve& c, const Rational& t0
 }
 
 bool same_rational_curve(const RationalBezierCurve& a, const RationalBezierCurve& b) {
-  if (a.poles != b.poles || a.weights.size() != b.weights.size() || a.weights.size() < 2) return false;
-  const Rational s = b.weights[0] / a.weights[0];
-  const Rational rho = b.weights[1] / (s * a.weights[1]);
-  Rational power = s;
-  for (std::size_t i = 0; i < a.weights.size(); ++i, power *= rho)
-    if (b.weights[i] != power * a.weights[i]) return false;
+  require_rational_curve(a, "same_rational_curve");
+  require_rational_curve(b, "same_rational_curve");
+  if (a.poles.front() != b.poles.front() || a.poles.back() != b.poles.back()) return false;
+  // rho from the start: b'(0) = rho a'(0), with c'(0) = n (w1 / w0) (p1 - p0)
+  const Point2 da = (Rational(a.degree()) * a.weights[1] / a.weights[0]) * (a.poles[1] - a.poles[0]);
+  const Point2 db = (Rational(b.degree()) * b.weights[1] / b.weights[0]) * (b.poles[1] - b.poles[0]);
+  if (cross(da, db) != 0 || (da.x == 0 && da.y == 0) || (db.x == 0 && db.y == 0)) return false;
+  const Rational rho = da.x != 0 ? db.x / da.x : db.y / da.y;
+  if (rho.sign() <= 0) return false;
+  // a reparametrised: homogeneous control points rho^i h_i (header)
+  std::vector<HomogeneousPoint> ha = homogeneous_poles(a);
+  Rational power = 1;
+  for (HomogeneousPoint& h : ha) h = power * h, power *= rho;
+  const std::vector<HomogeneousPoint> hb = homogeneous_poles(b);
+  // the minors X_b w_a - X_a w_b, Y_b w_a - Y_a w_b have degree <= deg a + deg b: zero at
+  // that many + 1 parameters means zero everywhere
+  const int samples = a.degree() + b.degree();
+  for (int k = 0; k <= samples; ++k) {
+    const Rational t(k, samples);
+    const HomogeneousPoint pa = bernstein_evaluate(ha, t), pb = bernstein_evaluate(hb, t);
+    if (pb.x * pa.w != pa.x * pb.w || pb.y * pa.w != pa.y * pb.w) return false;
+  }
   return true;
 }
 

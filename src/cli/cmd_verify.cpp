@@ -274,7 +274,9 @@ int run(const std::vector<std::string>& argv) {
     opt.tags_known = file.tags_known;
     std::optional<CurveInput> curves;
     if (auto c = args.value("--curves")) {
-      curves = read_input_domain(*c, args.flag("--arcs-to-cubics"), kDefaultMaxBits, args.flag("--repair-handles")).curves;
+      curves = read_input_domain(*c, args.flag("--arcs-to-cubics"), kDefaultMaxBits, args.flag("--repair-handles"), true).curves;
+      // MSH line elements are compared with the polynomial curves' points (verify/line_conformity.hpp)
+      if (file.format == io::MeshFormat::GmshMsh) require_polynomial_curves(*curves);
       opt.curves = &*curves;
       opt.curves_not_required = domain::curves_not_required(*curves, {});  // as `mesh` leaves them out
     }

@@ -27,9 +27,10 @@ InputDomain read_as_given(const std::string& path, bool arcs_to_cubics, std::siz
 
 }  // namespace
 
-InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics, std::size_t max_bits, bool repair_handles) {
+InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics, std::size_t max_bits, bool repair_handles,
+                              bool rational_allowed) {
   InputDomain d = read_as_given(path, arcs_to_cubics, max_bits);
-  require_polynomial_curves(d.curves);  // before anything looks at the poles alone
+  if (!rational_allowed || repair_handles) require_polynomial_curves(d.curves);  // before anything looks at the poles alone
   if (!repair_handles) return d;
   d.repairs = domain::repair_degenerate_handles(d.curves);
   if (d.svg) d.svg->curves = d.curves;  // the intersection report sees the repaired curves

@@ -27,8 +27,10 @@ struct InputDomain {
 // max_bits: the bit limit of every number read (exact/decimal.hpp); SVG numbers use the default.
 // repair_handles: degenerate handles are repaired (and the repairs recorded, and noted on
 // stderr), the same for `mesh` and `verify --curves`.
+// rational_allowed: rational curves are kept (verify: conformity is decided for them);
+// otherwise, and with repair_handles (which looks at the poles alone), they are refused.
 InputDomain read_input_domain(const std::string& path, bool arcs_to_cubics, std::size_t max_bits = kDefaultMaxBits,
-                              bool repair_handles = false);
+                              bool repair_handles = false, bool rational_allowed = false);
 
 pipeline::MeshResult mesh_input_domain(const InputDomain& input, const pipeline::MeshOptions& options,
                                        pipeline::RunObserver& observer);

@@ -18,7 +18,7 @@ void require_polynomial_curves(const CurveInput& input) {
     throw InputError(input.source_name + ": curve " + std::to_string(i) + " (curve_id " +
                          std::to_string(input.curves[i].id) +
                          ") is a rational Bézier curve: meshing rational curves is not supported yet (the curve is "
-                         "read exactly; `mesh`, `verify --curves` and `render --curves` refuse it); SVG circles, ellipses and "
+                         "read exactly; `mesh`, `render --curves`, `verify --repair-handles` and `verify` of an MSH file refuse it); SVG circles, ellipses and "
                          "arcs can be approximated by cubic Béziers with --arcs-to-cubics",
                      std::move(site));
   }

@@ -96,14 +96,16 @@ void check_coincident_entries(const Mesh& mesh, const CurveInput& input,
 }
 
 // Whether the element edge of ce is exactly its input curve on [t0, t1]. Rational mesh or
-// curve: as rational curves, up to scale and Möbius reparametrisation (same_rational_curve),
-// since per-point weights fix one representation per edge that need not be the input's.
+// curve: as rational curves, up to Möbius reparametrisation, elevation and scale
+// (same_rational_curve), since per-point weights fix one representation per edge that need
+// not be the input's (a straight side between points of different weights is a
+// reparametrised line).
 bool edge_reproduces(const Mesh& mesh, const CurveEdge& ce, const InputCurve& curve) {
   if (!mesh.is_rational() && !curve.is_rational())
     return edge_net(mesh.element(ce.triangle), ce.edge) ==
            elevate(restrict_to(curve.curve, ce.t0, ce.t1), mesh.order).poles;
-  const RationalBezierCurve piece = elevate(restrict_to(curve.rational(), ce.t0, ce.t1), mesh.order);
-  return same_rational_curve(piece, edge_curve(mesh.rational_element(ce.triangle), ce.edge));
+  return same_rational_curve(restrict_to(curve.rational(), ce.t0, ce.t1),
+                             edge_curve(mesh.rational_element(ce.triangle), ce.edge));
 }
 
 }  // namespace

@@ -26,6 +26,18 @@ expect 2 "quarter_disc_negative_weight.json:13:53: weight of point 7 is -9/8" \
 expect 2 "quarter_disc_weight_count.json:13:13: \"weights\": expected one per point (9), found 8" \
   "$BIN" verify "$R/quarter_disc_weight_count.json"
 expect 2 "\"weights\" in a version 1 mesh file" "$BIN" verify "$R/quarter_disc_weights_v1.json"
+# conformity to rational input curves: every curve_edge is its input curve piece up to a
+# Möbius reparametrisation (bezier/rational_curve.hpp same_rational_curve). The straight side
+# of quarter_disc_mesh.json from (0,1) (weight 2) to (0,0) has its middle pole at (0,1/2):
+# the same segment, but not a reparametrised line, so not conforming; with the projective
+# line's middle pole (0,2/3) (quarter_disc_projective_sides.json) every edge conforms.
+expect 1 "3 curve edges exactly on their input curve, 1 not" \
+  "$BIN" verify "$R/quarter_disc_mesh.json" --curves "$R/quarter_disc.json"
+expect 0 "4 curve edges exactly on their input curve, 0 not; 0 curves not fully covered" \
+  "$BIN" verify "$R/quarter_disc_projective_sides.json" --curves "$R/quarter_disc.json" --rho 1/6 --mu 3
+# --repair-handles looks at the poles alone: rational input curves refused with it
+expect 2 "is a rational Bézier curve" \
+  "$BIN" verify "$R/quarter_disc_projective_sides.json" --curves "$R/quarter_disc.json" --repair-handles
 # the JSON report has no polynomial area for rational elements
 expect 0 '"area": null' "$BIN" verify "$R/quarter_disc_mesh.json" --json
 # render draws poles as polynomial curves: rational elements refused, no picture written
@@ -34,6 +46,9 @@ trap 'rm -rf "$TMP"' EXIT
 expect 2 "rational elements (\"weights\", mesh format version 2) cannot be drawn yet" \
   "$BIN" render "$R/quarter_disc_mesh.json" -o "$TMP/q.svg"
 [ ! -e "$TMP/q.svg" ] && pass || fail "render wrote a picture of a rational mesh"
+# MSH line elements are compared with polynomial curves' points: rational curves refused there
+expect 0 "" "$BIN" convert "$R/quarter_disc_projective_sides.json" -o "$TMP/q.msh"
+expect 2 "is a rational Bézier curve" "$BIN" verify "$TMP/q.msh" --curves "$R/quarter_disc.json"
 
 echo "rational_verify: $passes passed, $failures failed"
 [ "$failures" = 0 ]

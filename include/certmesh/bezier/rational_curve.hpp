@@ -88,12 +88,15 @@ void require_regular(const RationalBezierCurve& c, const std::string& what, Erro
 // t0 != t1 (t0 > t1: the reversed piece, poles and weights in reverse order).
 RationalBezierCurve restrict_to(const RationalBezierCurve& c, const Rational& t0, const Rational& t1);
 
-// Whether a and b are one rational curve up to the freedom of its representation: equal
-// poles and weights b_i = s rho^i a_i for some s, rho > 0 (a common scale of the homogeneous
-// points and a Möbius reparametrisation, both of which keep every point and the end points).
-// Exact and root-free: s = b_0 / a_0 and rho = b_1 a_0 / (b_0 a_1) are forced, then checked
-// for every i; this is the comparison of the standard forms w_0 = w_n = 1 without taking the
-// n-th root that normalising w_n would need. Same degree required (elevate first).
+// Whether a and b are one curve up to the freedom of its rational representation: b(t) =
+// a(phi(t)) for the Möbius map phi(t) = rho t / ((1 - t) + rho t) of some rho > 0, any
+// degrees (an elevated or a reparametrised net, a common scale of the homogeneous points).
+// Exact and root-free: the end points must agree, rho is forced by b'(0) = rho a'(0) (first
+// control legs, nonzero for both), and a's net with homogeneous points rho^i h_i must be
+// parallel to b's at every t: the two 2x2 minors with w are polynomials of degree <= deg a +
+// deg b, checked zero at that many + 1 parameters. This compares standard forms without the
+// n-th root that normalising w_n = w_0 would need; it also holds for a straight segment
+// with different end weights against its linear parametrisation (rho = the weight ratio).
 bool same_rational_curve(const RationalBezierCurve& a, const RationalBezierCurve& b);
 
 // A polynomial curve as the rational curve with all weights 1.
