@@ -186,7 +186,23 @@ int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const 
   const KernelPoint* const pts[3] = {&a, &b, &c};
   Plan<3> pl;
   if (!plan(pts, pl)) return sign_of(cross(b.p - a.p, c.p - a.p) - bound);
-  // twice the area = d / (O 2^E)^2 with d the aligned determinant.
+  // twice the area = d / (O 2^E)^2 with d the aligned determinant: compare d * den with
+  // num * O^2 * 2^(2E) (bound = num / den > 0 in two limbs each, the refinement's case) in
+  // 2C + 2 limbs, when the shifted right side fits there (|d den| < 2^(128C+127) always).
+  FixedInt<2> num2{}, den2{};
+  if (bound.sign() > 0 && numerator_to_fixed(bound, num2) && denominator_to_fixed(bound, den2)) {
+    const int c = dispatch(pl.tier, [&](auto tier) {
+      constexpr int C = decltype(tier)::value;
+      constexpr int W = 2 * C + 2;
+      const FixedInt<4> r = mul(num2, mul(FixedInt<1>{{pl.O}}, FixedInt<1>{{pl.O}}));
+      if (bit_length(r) + 2 * pl.E > 64 * W - 2) return 2;  // GMP below
+      FixedInt<C> x[3], y[3];
+      load(pl, pts, x, y);
+      const FixedInt<W> lhs = mul(twice_area_fixed(x[0], y[0], x[1], y[1], x[2], y[2]), den2);
+      return compare(lhs, shifted_left(resized<W>(r), 2 * pl.E));
+    });
+    if (c != 2) return c;
+  }
   const Integer d = dispatch(pl.tier, [&](auto tier) {
     constexpr int C = decltype(tier)::value;
     FixedInt<C> x[3], y[3];

@@ -38,8 +38,9 @@ struct Scaled {
 };
 
 Scaled scaled_of(unsigned __int128 v) {
-  int bits = 0;
-  for (unsigned __int128 w = v; w != 0; w >>= 1) ++bits;
+  // Bit length from the leading-zero count of the high or low half (v > 0).
+  const std::uint64_t hi = static_cast<std::uint64_t>(v >> 64);
+  const int bits = hi != 0 ? 128 - __builtin_clzll(hi) : bit_length_u64(static_cast<std::uint64_t>(v));
   if (bits > 63) return {static_cast<std::uint64_t>(v >> (bits - 63)), bits - 63};
   return {static_cast<std::uint64_t>(v << (63 - bits)), bits - 63};
 }
@@ -235,12 +236,7 @@ std::optional<Point2> kernel_rounded_circumcenter(const KernelPoint& a, const Ke
   const auto rounded = [&](const Integer& num0) {
     Integer num = flip ? Integer(-num0) : num0;
     if (up > 0) num <<= static_cast<unsigned>(up);
-    Integer q, r;
-    mpz_fdiv_qr(q.backend().data(), r.backend().data(), num.backend().data(), den.backend().data());
-    r <<= 1;  // 0 <= 2r < 2 den
-    const int c = r.compare(den);
-    if (c > 0 || (c == 0 && mpz_odd_p(q.backend().data()))) ++q;
-    return dyadic_rational(q, m);
+    return dyadic_rational(round_half_even_quotient(num, den), m);
   };
   return Point2(rounded(parts.nx), rounded(parts.ny));
 }

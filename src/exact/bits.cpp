@@ -45,6 +45,15 @@ Integer round_half_even(const Rational& x) {
   return mpz_even_p(lo.backend().data()) ? lo : Integer(lo + 1);
 }
 
+Integer round_half_even_quotient(const Integer& num, const Integer& den) {
+  Integer q, r;
+  mpz_fdiv_qr(q.backend().data(), r.backend().data(), num.backend().data(), den.backend().data());
+  r <<= 1;  // 0 <= 2r < 2 den
+  const int c = r.compare(den);
+  if (c > 0 || (c == 0 && mpz_odd_p(q.backend().data()))) ++q;
+  return q;
+}
+
 Rational round_to_dyadic(const Rational& x, long m) {
   return Rational(round_half_even(x * power_of_two(m))) * power_of_two(-m);
 }

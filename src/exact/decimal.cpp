@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace certmesh {
 
@@ -39,6 +40,27 @@ Integer power_of_ten(unsigned long e) {
   Integer p;
   mpz_ui_pow_ui(p.backend().data(), 10, e);
   return p;
+}
+
+// 10^e for the exponents of printing (binary64's range and 17 digits fall well inside):
+// computed once (a function-local static, thread-safe), so that each printed number costs
+// a few multiplications and one division instead of powers and Rational arithmetic.
+constexpr unsigned long kCachedPowersOfTen = 400;
+
+const Integer* cached_power_of_ten(unsigned long e) {
+  static const std::vector<Integer> table = [] {
+    std::vector<Integer> t(kCachedPowersOfTen);
+    t[0] = 1;
+    for (unsigned long k = 1; k < kCachedPowersOfTen; ++k) t[k] = t[k - 1] * 10;
+    return t;
+  }();
+  return e < kCachedPowersOfTen ? &table[e] : nullptr;
+}
+
+// x * 10^e (e >= 0).
+Integer times_power_of_ten(const Integer& x, unsigned long e) {
+  if (const Integer* t = cached_power_of_ten(e)) return x * *t;
+  return x * power_of_ten(e);
 }
 
 Integer digits_to_integer(std::string_view digits) {
@@ -153,8 +175,16 @@ Rational parse_decimal(std::string_view text, std::size_t max_bits) {
 
 // 10^e <= x for x > 0, exactly.
 bool power_of_ten_at_most(long e, const Integer& p, const Integer& q) {
-  if (e >= 0) return p >= q * power_of_ten(static_cast<unsigned long>(e));
-  return p * power_of_ten(static_cast<unsigned long>(-e)) >= q;
+  if (e >= 0) return p >= times_power_of_ten(q, static_cast<unsigned long>(e));
+  return times_power_of_ten(p, static_cast<unsigned long>(-e)) >= q;
+}
+
+// The integer nearest to (p / q) * 10^s for p, q > 0, ties to even (round_half_even of the
+// Rational, on integers: one division with remainder).
+Integer rounded_scaled_by_ten(const Integer& p, const Integer& q, long s) {
+  const Integer num = s >= 0 ? times_power_of_ten(p, static_cast<unsigned long>(s)) : p;
+  const Integer den = s >= 0 ? q : times_power_of_ten(q, static_cast<unsigned long>(-s));
+  return round_half_even_quotient(num, den);
 }
 
 long floor_div(long a, long b) {
@@ -224,8 +254,8 @@ std::string to_decimal(const Rational& r, int significant_digits) {
   while (power_of_ten_at_most(exponent + 1, p, q)) ++exponent;
   while (!power_of_ten_at_most(exponent, p, q)) --exponent;
   // N significant digits: the integer nearest to |r| * 10^(N-1-E).
-  Integer mantissa = round_half_even(scale_by_ten(Rational(p, q), n_digits - 1 - exponent));
-  if (mantissa == power_of_ten(static_cast<unsigned long>(n_digits))) {  // rounded up to 10^N
+  Integer mantissa = rounded_scaled_by_ten(p, q, n_digits - 1 - exponent);
+  if (mantissa == times_power_of_ten(Integer(1), static_cast<unsigned long>(n_digits))) {  // rounded up to 10^N
     mantissa = power_of_ten(static_cast<unsigned long>(n_digits - 1));
     ++exponent;
   }

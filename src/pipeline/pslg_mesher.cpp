@@ -306,17 +306,29 @@ Rational certified_min_angle_degrees(const PslgMesh& mesh) {
   p.reserve(mesh.output.vertices.size());
   for (const PslgVertex& v : mesh.output.vertices) p.push_back(cdt::make_kernel_point(v.p * mesh.scale));
   // d (tenths of a degree) is proven when every triangle has all angles >= a rational bound
-  // above tan(d); monotone in d, so a binary search finds the largest.
-  auto proven = [&](int tenths) {
-    const Rational t = tan_degrees_bounds(Rational(tenths, 10), 40).upper;
-    for (const auto& tri : mesh.triangles)
-      if (!cdt::kernel_all_angles_at_least(p[tri[0]], p[tri[1]], p[tri[2]], t)) return false;
-    return true;
+  // above tan(d); monotone in d, so a binary search finds the largest. A triangle that passes
+  // at hi + 1 passes at every level the search still tries, so each step tests only the
+  // triangles that failed at the lowest failing level so far (all of them at first): the
+  // same answer for a fraction of the tests.
+  std::vector<std::size_t> candidates(mesh.triangles.size()), failing;
+  for (std::size_t k = 0; k < candidates.size(); ++k) candidates[k] = k;
+  auto passes = [&](std::size_t k, const Rational& t) {
+    const auto& tri = mesh.triangles[k];
+    return cdt::kernel_all_angles_at_least(p[tri[0]], p[tri[1]], p[tri[2]], t);
   };
   int lo = 0, hi = 599;  // invariant: lo proven (0 trivially), hi+1 not
   while (lo < hi) {
     const int mid = (lo + hi + 1) / 2;
-    if (proven(mid)) lo = mid; else hi = mid - 1;
+    const Rational t = tan_degrees_bounds(Rational(mid, 10), 40).upper;
+    failing.clear();
+    for (std::size_t k : candidates)
+      if (!passes(k, t)) failing.push_back(k);
+    if (failing.empty()) {
+      lo = mid;
+    } else {
+      hi = mid - 1;
+      std::swap(candidates, failing);
+    }
   }
   return Rational(lo, 10);
 }

@@ -32,6 +32,8 @@ Integer floor_to_integer(const Rational& x);
 Integer ceil_to_integer(const Rational& x);
 // Nearest integer, ties to even.
 Integer round_half_even(const Rational& x);
+// The same for num / den with den > 0, on integers (one division with remainder).
+Integer round_half_even_quotient(const Integer& num, const Integer& den);
 
 // Nearest point of 2^-m Z, ties to even multiples.
 Rational round_to_dyadic(const Rational& x, long m);
