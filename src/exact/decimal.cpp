@@ -2,6 +2,7 @@
 
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/exact/fixed_int.hpp"
 
 #include <gmp.h>
 
@@ -242,24 +243,77 @@ Rational parse_rational(std::string_view text, std::size_t max_bits) {
   return parse_decimal(text, max_bits);
 }
 
-std::string to_decimal(const Rational& r, int significant_digits) {
-  if (significant_digits < 1) throw std::invalid_argument("to_decimal: need at least one digit");
-  if (r.is_zero()) return "0";
-  const long n_digits = significant_digits;
-  const Integer p = abs(numerator_of(r)), q = denominator_of(r);
-  // Decimal exponent E with 10^E <= |r| < 10^(E+1): start from the bit lengths
-  // (log2|r| > e0 - 1, and 30103/100000 < log10 2), then correct exactly.
+namespace {
+
+// The decimal exponent X (10^X <= p/q < 10^(X+1)) and the N digits of the rounded mantissa
+// (below), for p, q > 0.
+void decimal_digits(const Integer& p, const Integer& q, long n_digits, long& exponent, std::string& digits) {
+  // Start from the bit lengths (log2(p/q) > e0 - 1, and 30103/100000 < log10 2), then
+  // correct exactly.
   const long e0 = static_cast<long>(bit_length(p)) - static_cast<long>(bit_length(q));
-  long exponent = floor_div((e0 - 1) * 30103, 100000);
+  exponent = floor_div((e0 - 1) * 30103, 100000);
   while (power_of_ten_at_most(exponent + 1, p, q)) ++exponent;
   while (!power_of_ten_at_most(exponent, p, q)) --exponent;
-  // N significant digits: the integer nearest to |r| * 10^(N-1-E).
+  // N significant digits: the integer nearest to (p/q) * 10^(N-1-X).
   Integer mantissa = rounded_scaled_by_ten(p, q, n_digits - 1 - exponent);
   if (mantissa == times_power_of_ten(Integer(1), static_cast<unsigned long>(n_digits))) {  // rounded up to 10^N
     mantissa = power_of_ten(static_cast<unsigned long>(n_digits - 1));
     ++exponent;
   }
-  const std::string digits = mantissa.str();  // exactly N characters
+  digits = mantissa.str();  // exactly N characters
+}
+
+// The same computation in unsigned 128-bit integers for p, q < 2^64 (every coordinate of a
+// refined PSLG: short dyadics over a power of ten): false when a product would not fit,
+// then the Integer version runs. The comparisons 10^e <= p/q are decided even where the
+// product overflows (it then exceeds the other side, which is below 2^64).
+bool decimal_digits_u128(std::uint64_t p, std::uint64_t q, long n_digits, long& exponent, std::string& digits) {
+  using u128 = unsigned __int128;
+  constexpr long kMaxPower = 38;  // 10^38 < 2^128
+  const auto pow10 = [](long k) {
+    u128 v = 1;
+    for (long i = 0; i < k; ++i) v *= 10;
+    return v;
+  };
+  const auto at_most = [&](long e) {  // 10^e <= p / q
+    u128 t;
+    if (e >= 0) return e <= kMaxPower && !__builtin_mul_overflow(u128{q}, pow10(e), &t) && u128{p} >= t;
+    return -e > kMaxPower || __builtin_mul_overflow(u128{p}, pow10(-e), &t) || t >= u128{q};
+  };
+  if (n_digits > kMaxPower) return false;
+  const long e0 = static_cast<long>(bit_length_u64(p)) - static_cast<long>(bit_length_u64(q));
+  exponent = floor_div((e0 - 1) * 30103, 100000);
+  while (at_most(exponent + 1)) ++exponent;
+  while (!at_most(exponent)) --exponent;
+  const long s = n_digits - 1 - exponent;
+  if (s > kMaxPower || -s > kMaxPower) return false;
+  u128 num = p, den = q;
+  if (__builtin_mul_overflow(s >= 0 ? num : den, pow10(s >= 0 ? s : -s), s >= 0 ? &num : &den)) return false;
+  u128 mantissa = num / den;
+  const u128 r = num % den;  // round half to even: compare r with den - r
+  if (r > den - r || (r == den - r && (mantissa & 1) != 0)) ++mantissa;
+  if (mantissa == pow10(n_digits)) {
+    mantissa = pow10(n_digits - 1);
+    ++exponent;
+  }
+  digits.assign(static_cast<std::size_t>(n_digits), '0');
+  for (std::size_t i = digits.size(); i-- > 0; mantissa /= 10) digits[i] = static_cast<char>('0' + static_cast<int>(mantissa % 10));
+  return true;
+}
+
+}  // namespace
+
+std::string to_decimal(const Rational& r, int significant_digits) {
+  if (significant_digits < 1) throw std::invalid_argument("to_decimal: need at least one digit");
+  if (r.is_zero()) return "0";
+  const long n_digits = significant_digits;
+  long exponent = 0;
+  std::string digits;
+  const __mpz_struct* num = mpq_numref(r.backend().data());
+  const __mpz_struct* den = mpq_denref(r.backend().data());
+  if (!(mpz_size(num) == 1 && mpz_size(den) == 1 &&
+        decimal_digits_u128(mpz_getlimbn(num, 0), mpz_getlimbn(den, 0), n_digits, exponent, digits)))
+    decimal_digits(abs(numerator_of(r)), denominator_of(r), n_digits, exponent, digits);
   std::string out = r.sign() < 0 ? "-" : "";
   if (exponent < -4 || exponent >= n_digits) {
     std::string m = digits.substr(0, 1);
