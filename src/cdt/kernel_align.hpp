@@ -80,7 +80,13 @@ bool aligned_integers(const KernelPoint* const (&pts)[K], std::array<Integer, K>
 }
 
 template <int C>
-FixedInt<C> aligned(const FixedInt<kKernelLimbs>& m, std::uint64_t f, int s) {
+[[gnu::always_inline]] inline FixedInt<C> aligned(const FixedInt<kKernelLimbs>& m, std::uint64_t f, int s) {
+  if constexpr (C == 1) {
+    // One limb: the aligned value is below 2^61, so the wrapping product and shift of the
+    // low limb are exact (two's complement modulo 2^64). A zero mantissa does not bound s.
+    const std::uint64_t v = m.w[0] * f;
+    return FixedInt<1>{{s >= 64 ? 0 : v << s}};
+  }
   FixedInt<C> x;
   if (f == 1) {
     x = resized<C>(m);

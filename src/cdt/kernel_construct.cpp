@@ -199,9 +199,11 @@ std::optional<Point2> kernel_rounded_circumcenter(const KernelPoint& a, const Ke
   const KernelPoint* const pts[3] = {&a, &b, &c};
   Plan<3> pl;
   if (!plan(pts, pl)) return std::nullopt;
+  // center = (nx, ny) / d (d != 0, any sign), held at the widest tier's sizes.
   struct Parts {
-    Integer nx, ny, den;  // center = (nx, ny) / den (den != 0, any sign)
-    long fl;              // floor(log2 R^2)
+    FixedInt<3 * kKernelLimbs> nx, ny;
+    FixedInt<2 * kKernelLimbs> d;
+    long fl;  // floor(log2 R^2)
     bool ok;
   };
   const Parts parts = dispatch(pl.tier, [&](auto tier) -> Parts {
@@ -221,24 +223,50 @@ std::optional<Point2> kernel_rounded_circumcenter(const KernelPoint& a, const Ke
     const FixedInt<4 * C + 2> dr = mul(mul(d, d), square_of(pl.O));
     const long fl = floor_log2_ratio<6 * C + 2>(nr, dr) - 2L * pl.E;
     const FixedInt<3 * C> nx = mul(resized<C>(x[0]), d) + cx, ny = mul(resized<C>(y[0]), d) + cy;
-    return Parts{to_integer(nx), to_integer(ny), to_integer(d), fl, true};
+    return Parts{resized<3 * kKernelLimbs>(nx), resized<3 * kKernelLimbs>(ny), resized<2 * kKernelLimbs>(d), fl, true};
   });
   if (!parts.ok) return std::nullopt;
   // geom/circumcenter.cpp: m = ceil((2k - 1 - floor(log2 R^2)) / 2).
   const long n = 2L * k - 1 - parts.fl;
   const long m = n >= 0 ? (n + 1) / 2 : -((-n) / 2);
-  // Coordinate = nx / (den * O * 2^E); rounded: round_half_even(nx * 2^m / (den O 2^E)).
-  Integer den = parts.den * Integer(pl.O);
+  // Coordinate = nx / (d * O * 2^E); rounded: round_half_even(nx * 2^m / (d O 2^E)).
+  const long up = m - pl.E;  // multiply the numerator by 2^up (or the denominator by 2^-up)
+  const long bits_num = std::max(bit_length(parts.nx), bit_length(parts.ny)) + std::max(up, 0L);
+  const long bits_den = bit_length(parts.d) + bit_length_u64(pl.O) + std::max(-up, 0L);
+  if (bits_num <= 125 && bits_den <= 125) {
+    // Everything below 2^125: native 128-bit division, floor quotient, ties to even.
+    using u128 = unsigned __int128;
+    const auto low = [](const auto& f) {
+      return static_cast<i128>((static_cast<u128>(f.w[1]) << 64) | f.w[0]);
+    };
+    i128 den = low(parts.d) * static_cast<i128>(pl.O);
+    const bool flip = den < 0;
+    if (flip) den = -den;
+    if (up < 0) den <<= -up;
+    const auto rounded = [&](i128 num) {
+      if (flip) num = -num;
+      if (up > 0) num <<= up;
+      i128 q = num / den, r = num % den;
+      if (r < 0) {
+        q -= 1;
+        r += den;
+      }
+      if (r > den - r || (r == den - r && (q & 1) != 0)) ++q;
+      const u128 uq = static_cast<u128>(q);
+      return dyadic_rational(to_integer(FixedInt<2>{{static_cast<std::uint64_t>(uq), static_cast<std::uint64_t>(uq >> 64)}}), m);
+    };
+    return Point2(rounded(low(parts.nx)), rounded(low(parts.ny)));
+  }
+  Integer den = to_integer(parts.d) * Integer(pl.O);
   const bool flip = den < 0;
   if (flip) den = -den;
-  const long up = m - pl.E;  // multiply the numerator by 2^up (or the denominator by 2^-up)
   if (up < 0) den <<= static_cast<unsigned>(-up);
   const auto rounded = [&](const Integer& num0) {
     Integer num = flip ? Integer(-num0) : num0;
     if (up > 0) num <<= static_cast<unsigned>(up);
     return dyadic_rational(round_half_even_quotient(num, den), m);
   };
-  return Point2(rounded(parts.nx), rounded(parts.ny));
+  return Point2(rounded(to_integer(parts.nx)), rounded(to_integer(parts.ny)));
 }
 
 }  // namespace certmesh::cdt
