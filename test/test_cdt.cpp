@@ -551,6 +551,37 @@ void check_kernel_predicates(const Point2& a, const Point2& b, const Point2& c, 
 
 }  // namespace
 
+TEST_CASE("kernel points: (mx, my) / (o 2^e) is the point, o 2^e the lcm of its denominators") {
+  // One-limb coordinates take make_kernel_point's 64/128-bit route, wider ones the general
+  // one; both must give this unique form.
+  std::mt19937_64 rng(13);
+  const auto random_coordinate = [&](int k) {
+    const Integer big = Integer(static_cast<long long>(rng() >> 2)) << 70;
+    Integer num(static_cast<long long>(rng() >> (k % 4 == 0 ? 1 : 20)));
+    if (k % 5 == 0) num += big;
+    if (k % 3 == 0) num = -num;
+    if (k % 7 == 0) num = 0;
+    Integer den(static_cast<long long>(((rng() % 2000) + 1) * ((rng() % 3) == 0 ? 3 : 1)));
+    den <<= static_cast<unsigned>(rng() % 60);
+    return Rational(num, den);
+  };
+  int small_points = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Point2 p(random_coordinate(k), random_coordinate(k / 2 + 1));
+    const KernelPoint kp = make_kernel_point(p);
+    if (!kp.small) continue;
+    ++small_points;
+    CHECK(kp.o % 2 == 1);
+    Integer den(static_cast<unsigned long long>(kp.o));
+    den <<= static_cast<unsigned>(kp.e);
+    CHECK(den == lcm_of(denominator_of(p.x), denominator_of(p.y)));
+    CHECK(Rational(to_integer(kp.mx), den) == p.x);
+    CHECK(Rational(to_integer(kp.my), den) == p.y);
+    CHECK(kp.bits == static_cast<int>(std::max(bit_length(to_integer(kp.mx)), bit_length(to_integer(kp.my)))));
+  }
+  CHECK(small_points > 300);
+}
+
 TEST_CASE("kernel predicates agree with geom's Rational predicates on every path") {
   std::mt19937 rng(66);
   std::uniform_int_distribution<long long> small(-40, 40), big(-(1LL << 61), 1LL << 61);

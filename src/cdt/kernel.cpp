@@ -18,9 +18,65 @@ using detail::load;
 using detail::Plan;
 using detail::plan;
 
+namespace {
+
+// make_kernel_point for coordinates whose numerators and denominators have one limb each
+// (every refined PSLG point and rounded center): the same fields from 64- and 128-bit
+// arithmetic. False when a mantissa would need more than 126 bits (the general code then
+// decides, with the same result).
+bool one_limb_kernel_form(const Point2& p, KernelPoint& k) {
+  const __mpz_struct* const num[2] = {mpq_numref(p.x.backend().data()), mpq_numref(p.y.backend().data())};
+  const __mpz_struct* const den[2] = {mpq_denref(p.x.backend().data()), mpq_denref(p.y.backend().data())};
+  for (int i = 0; i < 2; ++i)
+    if (mpz_size(num[i]) > 1 || mpz_size(den[i]) != 1) return false;
+  std::uint64_t odd[2];
+  int twos[2];
+  for (int i = 0; i < 2; ++i) {
+    const std::uint64_t d = mpz_getlimbn(den[i], 0);
+    twos[i] = __builtin_ctzll(d);
+    odd[i] = d >> twos[i];
+    if (bit_length_u64(odd[i]) > 62) return false;
+  }
+  const std::uint64_t o = lcm_below_2_62(odd[0], odd[1]);
+  if (o == 0) return false;
+  const int e = std::max(twos[0], twos[1]);
+  using u128 = unsigned __int128;
+  u128 mag[2];
+  int bits[2];
+  for (int i = 0; i < 2; ++i) {
+    const u128 scaled = static_cast<u128>(mpz_size(num[i]) == 0 ? 0 : mpz_getlimbn(num[i], 0)) * (o / odd[i]);
+    const std::uint64_t hi = static_cast<std::uint64_t>(scaled >> 64);
+    const int b = hi != 0 ? 128 - __builtin_clzll(hi) : bit_length_u64(static_cast<std::uint64_t>(scaled));
+    const int shift = e - twos[i];
+    if (b == 0) {
+      mag[i] = 0;
+      bits[i] = 0;
+      continue;
+    }
+    if (b + shift > 126) return false;
+    mag[i] = scaled << shift;
+    bits[i] = b + shift;
+  }
+  FixedInt<kKernelLimbs>* const out[2] = {&k.mx, &k.my};
+  for (int i = 0; i < 2; ++i) {
+    FixedInt<kKernelLimbs> m{};
+    m.w[0] = static_cast<std::uint64_t>(mag[i]);
+    m.w[1] = static_cast<std::uint64_t>(mag[i] >> 64);
+    *out[i] = mpz_sgn(num[i]) < 0 ? -m : m;
+  }
+  k.small = true;
+  k.o = o;
+  k.e = e;
+  k.bits = std::max(bits[0], bits[1]);
+  return true;
+}
+
+}  // namespace
+
 KernelPoint make_kernel_point(const Point2& p) {
   KernelPoint k;
   k.p = p;
+  if (one_limb_kernel_form(p, k)) return k;
   std::uint64_t ox = 1, oy = 1;
   int ex = 0, ey = 0;
   if (!denominator_split(p.x, ox, ex) || !denominator_split(p.y, oy, ey)) return k;
