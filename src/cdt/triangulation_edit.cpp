@@ -251,10 +251,15 @@ std::optional<Triangulation::EdgeRef> Triangulation::first_constraint_crossed(
     TriangleId from, const KernelPoint& kp) const {
   const Point2& p = kp.p;
   const Tri& t0 = tris_[from.value];
-  // An interior point (barycentric 1/4, 1/4, 1/2) with the same denominators as the corners.
-  const KernelPoint ks =
-      kernel_interior_point(points_[t0.v[0].value], points_[t0.v[1].value], points_[t0.v[2].value]);
-  const auto side = [&](VertexId x) { return kernel_orient(ks, kp, points_[x.value]); };
+  // An interior point (barycentric 1/4, 1/4, 1/2) with the same denominators as the corners,
+  // made only when the walk leaves `from` (often p lies in it).
+  std::optional<KernelPoint> start;
+  const auto interior = [&]() -> const KernelPoint& {
+    if (!start)
+      start = kernel_interior_point(points_[t0.v[0].value], points_[t0.v[1].value], points_[t0.v[2].value]);
+    return *start;
+  };
+  const auto side = [&](VertexId x) { return kernel_orient(interior(), kp, points_[x.value]); };
 
   // p inside the closed triangle t: blocked only by a constrained edge through p.
   const auto contains = [&](TriangleId t, std::optional<EdgeRef>& result) {
@@ -313,7 +318,7 @@ std::optional<Triangulation::EdgeRef> Triangulation::first_constraint_crossed(
     for (int k = 0; k < 3; ++k) s[k] = side(tr.v[k]);
     bool vertex_event = false;
     for (int k = 0; k < 3; ++k)
-      if (s[k] == 0 && kernel_forward(ks, points_[tr.v[k].value], kp) > 0) {
+      if (s[k] == 0 && kernel_forward(interior(), points_[tr.v[k].value], kp) > 0) {
         at = tr.v[k];
         vertex_event = true;
         break;

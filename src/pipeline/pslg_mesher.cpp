@@ -300,11 +300,21 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
 
 Rational certified_min_angle_degrees(const PslgMesh& mesh) {
   if (mesh.triangles.empty()) return Rational(0);
-  // The exact per-triangle test (cdt/kernel.hpp, the same as geom/angle.hpp's) on the scaled
-  // points: the similarity keeps every angle, and the kernel's integer tiers apply to them.
+  // The exact per-triangle test (cdt/kernel.hpp, the same as geom/angle.hpp's) on the output
+  // points when all of them have the kernel's integer form (short decimals: denominators
+  // 2^a 5^b), else on the scaled points (integers and dyadics, whatever the input's
+  // denominators): the similarity keeps every angle, and the kernel's integer tiers apply.
+  // One frame for all points, never a mix.
   std::vector<cdt::KernelPoint> p;
   p.reserve(mesh.output.vertices.size());
-  for (const PslgVertex& v : mesh.output.vertices) p.push_back(cdt::make_kernel_point(v.p * mesh.scale));
+  for (const PslgVertex& v : mesh.output.vertices) {
+    p.push_back(cdt::make_kernel_point(v.p));
+    if (!p.back().small) break;
+  }
+  if (p.size() < mesh.output.vertices.size() || (!p.empty() && !p.back().small)) {
+    p.clear();
+    for (const PslgVertex& v : mesh.output.vertices) p.push_back(cdt::make_kernel_point(v.p * mesh.scale));
+  }
   // d (tenths of a degree) is proven when every triangle has all angles >= a rational bound
   // above tan(d); monotone in d, so a binary search finds the largest. A triangle that passes
   // at hi + 1 passes at every level the search still tries, so each step tests only the
