@@ -5,6 +5,8 @@
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/io/atomic_file.hpp"
 
+#include <charconv>
+
 namespace certmesh::io {
 namespace {
 
@@ -21,16 +23,30 @@ std::string item_number(std::size_t k, int base) {
   return std::to_string(static_cast<long long>(k) + base);
 }
 
+// The per-line fields of the long files (vertices, triangles) appended in place: the same
+// text as append_record with std::to_string, without a vector of strings per line.
+void append_integer_field(std::string& out, long long v, bool first) {
+  char buf[24];
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  if (!first) out += ' ';
+  out.append(buf, end);
+}
+
+void append_text_field(std::string& out, const std::string& text) {
+  out += ' ';
+  out += text;
+}
+
 void append_vertex_lines(std::string& out, const Pslg& g, NumberStyle style) {
   for (std::size_t k = 0; k < g.vertices.size(); ++k) {
     const PslgVertex& v = g.vertices[k];
-    std::vector<std::string> fields{item_number(k, g.first_index), format_number(v.p.x, style),
-                                    format_number(v.p.y, style)};
-    for (std::size_t a = 0; a < g.attribute_count; ++a) {
-      fields.push_back(a < v.attributes.size() ? format_number(v.attributes[a], style) : "0");
-    }
-    if (g.has_vertex_markers) fields.push_back(std::to_string(v.marker));
-    append_record(out, fields);
+    append_integer_field(out, static_cast<long long>(k) + g.first_index, true);
+    append_text_field(out, format_number(v.p.x, style));
+    append_text_field(out, format_number(v.p.y, style));
+    for (std::size_t a = 0; a < g.attribute_count; ++a)
+      append_text_field(out, a < v.attributes.size() ? format_number(v.attributes[a], style) : "0");
+    if (g.has_vertex_markers) append_integer_field(out, v.marker, false);
+    out += '\n';
   }
 }
 
@@ -89,10 +105,10 @@ std::string format_ele(const std::vector<TriangleNodes>& triangles,
   std::string out;
   append_record(out, {std::to_string(triangles.size()), "3", with_attributes ? "1" : "0"});
   for (std::size_t k = 0; k < triangles.size(); ++k) {
-    std::vector<std::string> fields{item_number(k, first_index)};
-    for (std::size_t v : triangles[k]) fields.push_back(item_number(v, first_index));
-    if (with_attributes) fields.push_back(format_number(attributes[k], style));
-    append_record(out, fields);
+    append_integer_field(out, static_cast<long long>(k) + first_index, true);
+    for (std::size_t v : triangles[k]) append_integer_field(out, static_cast<long long>(v) + first_index, false);
+    if (with_attributes) append_text_field(out, format_number(attributes[k], style));
+    out += '\n';
   }
   return out;
 }
