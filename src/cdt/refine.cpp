@@ -271,7 +271,7 @@ class Refiner {
     if (!blocked) {
       count_insertion();
       const std::size_t before = t_.vertex_count();
-      const VertexId v = t_.insert_point(*center, e.v[0]);
+      const VertexId v = t_.insert_point(std::move(*center), e.v[0]);
       if (t_.vertex_count() == before)
         throw std::logic_error("refine: a visible circumcenter coincides with a vertex");
       if (free_.size() <= v.value) free_.resize(v.value + 1, 0);

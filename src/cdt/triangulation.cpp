@@ -182,8 +182,8 @@ TriangleId Triangulation::locate(const Point2& p, std::optional<TriangleId> hint
 
 // ---------------------------------------------------------------------------- insertion
 
-VertexId Triangulation::add_vertex(const KernelPoint& kp) {
-  points_.push_back(kp);
+VertexId Triangulation::add_vertex(KernelPoint&& kp) {
+  points_.push_back(std::move(kp));
   vertex_tri_.push_back(kNoTriangle);
   constrained_degree_.push_back(0);
   ++live_vertices_;
@@ -194,7 +194,7 @@ VertexId Triangulation::insert_point(const Point2& p, std::optional<VertexId> hi
   return insert_point(make_kernel_point(p), hint);
 }
 
-VertexId Triangulation::insert_point(const KernelPoint& kp, std::optional<VertexId> hint) {
+VertexId Triangulation::insert_point(KernelPoint kp, std::optional<VertexId> hint) {
   const Point2& p = kp.p;
   // Strictly inside the box: orientation against the box sides (box corners are kernel points).
   if (kernel_orient(points_[0], points_[1], kp) <= 0 || kernel_orient(points_[1], points_[2], kp) <= 0 ||
@@ -226,7 +226,7 @@ VertexId Triangulation::insert_point(const KernelPoint& kp, std::optional<Vertex
         return tr.v[i];
       }
   if (zero_edges > 1) throw std::logic_error("cdt: point on two edges but not a vertex");
-  const VertexId v = zero_edges == 1 ? split_edge(t, edge, kp) : split_triangle(t, kp);
+  const VertexId v = zero_edges == 1 ? split_edge(t, edge, std::move(kp)) : split_triangle(t, std::move(kp));
   last_ = vertex_tri_[v.value];
   return v;
 }
@@ -276,8 +276,8 @@ std::vector<VertexId> Triangulation::insert_points(const std::vector<Point2>& pt
   return ids;
 }
 
-VertexId Triangulation::split_triangle(TriangleId t, const KernelPoint& kp) {
-  const VertexId p = add_vertex(kp);
+VertexId Triangulation::split_triangle(TriangleId t, KernelPoint&& kp) {
+  const VertexId p = add_vertex(std::move(kp));
   const Tri old = tris_[t.value];
   const auto [a, b, c] = old.v;
   const TriangleId t1 = t, t2 = new_triangle(), t3 = new_triangle();
@@ -292,7 +292,7 @@ VertexId Triangulation::split_triangle(TriangleId t, const KernelPoint& kp) {
   return p;
 }
 
-VertexId Triangulation::split_edge(TriangleId t, int i, const KernelPoint& kp) {
+VertexId Triangulation::split_edge(TriangleId t, int i, KernelPoint&& kp) {
   const Tri ot = tris_[t.value];
   const VertexId a = ot.v[i], b = ot.v[next(i)], c = ot.v[prev(i)];  // edge (b, c)
   const TriangleId u = ot.n[i];
@@ -301,7 +301,7 @@ VertexId Triangulation::split_edge(TriangleId t, int i, const KernelPoint& kp) {
   const int j = edge_index(u, b, c);
   const VertexId d = ou.v[j];  // u = (d, c, b)
   const bool cons = (ot.constrained >> i) & 1u;
-  const VertexId p = add_vertex(kp);
+  const VertexId p = add_vertex(std::move(kp));
   const auto tb = [&](int k) -> std::uint8_t { return (ot.constrained >> k) & 1u; };
   const auto ub = [&](int k) -> std::uint8_t { return (ou.constrained >> k) & 1u; };
   // t side: (p, c, a) reuses t, (p, a, b) new; u side: (p, b, d) reuses u, (p, d, c) new.

@@ -12,8 +12,10 @@ std::size_t bit_length(const Integer& z) {
 }
 
 std::size_t bit_length(const Rational& r) {
-  const std::size_t n = bit_length(numerator_of(r));
-  const std::size_t d = bit_length(denominator_of(r));
+  // Read in place (numerator_of / denominator_of would copy both integers).
+  const __mpz_struct* num = mpq_numref(r.backend().data());
+  const std::size_t n = mpz_sgn(num) == 0 ? 0 : mpz_sizeinbase(num, 2);
+  const std::size_t d = mpz_sizeinbase(mpq_denref(r.backend().data()), 2);
   return n > d ? n : d;
 }
 

@@ -12,6 +12,9 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <numeric>
+
+#include <gmp.h>
 
 namespace certmesh::pipeline {
 namespace {
@@ -52,6 +55,29 @@ Rational common_denominator(const Pslg& g) {
     }
   }
   return Rational(l);
+}
+
+// x / s for an integer s > 0 (the output coordinates: internal points over the scale). When
+// x's numerator and denominator and s fit one limb, one 64-bit gcd gives the lowest terms
+// (g = gcd(num, s): num / g and den * (s / g) are coprime), instead of mpq division's gcds.
+Rational divided_by_scale(const Rational& x, const Rational& s) {
+  const __mpz_struct* num = mpq_numref(x.backend().data());
+  const __mpz_struct* den = mpq_denref(x.backend().data());
+  const __mpz_struct* sn = mpq_numref(s.backend().data());
+  if (mpz_size(num) <= 1 && mpz_size(den) == 1 && mpz_size(sn) == 1 && mpz_sgn(sn) > 0 &&
+      mpz_cmp_ui(mpq_denref(s.backend().data()), 1) == 0) {
+    const std::uint64_t a = mpz_size(num) == 0 ? 0 : mpz_getlimbn(num, 0), sv = mpz_getlimbn(sn, 0);
+    const std::uint64_t g = a == 0 ? sv : std::gcd(a, sv);
+    unsigned __int128 d = static_cast<unsigned __int128>(mpz_getlimbn(den, 0)) * (sv / g);
+    if (d >> 64 == 0) {
+      Rational r;
+      mpz_set_ui(mpq_numref(r.backend().data()), a / g);
+      if (mpz_sgn(num) < 0) mpz_neg(mpq_numref(r.backend().data()), mpq_numref(r.backend().data()));
+      mpz_set_ui(mpq_denref(r.backend().data()), static_cast<std::uint64_t>(d));
+      return r;
+    }
+  }
+  return x / s;
 }
 
 bool strictly_inside(const Point2& p, const Point2& lo, const Point2& hi) {
@@ -187,7 +213,8 @@ std::vector<std::size_t> number_output_vertices(PslgMesh& mesh, const ScaledCdt&
     if (!used[v] || out_index[v] != kUnset) continue;
     out_index[v] = out.vertices.size();
     PslgVertex pv;
-    pv.p = t.point(VertexId{v}) / mesh.scale;
+    const Point2& q = t.point(VertexId{v});
+    pv.p = Point2(divided_by_scale(q.x, mesh.scale), divided_by_scale(q.y, mesh.scale));
     if (interpolate) pv.attributes = interpolate->at(t.point(VertexId{v}));
     out.vertices.push_back(std::move(pv));
   }

@@ -57,8 +57,9 @@ class Triangulation {
   // starts in one of its triangles); otherwise the walk starts at the last touched triangle.
   // A point on a constrained edge splits it; both halves keep its owners.
   VertexId insert_point(const Point2& p, std::optional<VertexId> hint = std::nullopt);
-  // The same for a point already in kernel form (make_kernel_point(p)).
-  VertexId insert_point(const KernelPoint& p, std::optional<VertexId> hint = std::nullopt);
+  // The same for a point already in kernel form (make_kernel_point(p)); taken by value so
+  // that a temporary is moved into the vertex table, not copied.
+  VertexId insert_point(KernelPoint p, std::optional<VertexId> hint = std::nullopt);
 
   // Inserts many points in a spatially coherent order (Hilbert curve on a 2^16 grid of the
   // box), each located from the previous one: near-linear instead of O(n^1.5) walks for
@@ -187,9 +188,9 @@ class Triangulation {
   static std::uint64_t edge_key(VertexId a, VertexId b);
 
   TriangleId locate_kernel(const KernelPoint& p, TriangleId start) const;
-  VertexId add_vertex(const KernelPoint& kp);
-  VertexId split_triangle(TriangleId t, const KernelPoint& kp);
-  VertexId split_edge(TriangleId t, int i, const KernelPoint& kp);
+  VertexId add_vertex(KernelPoint&& kp);
+  VertexId split_triangle(TriangleId t, KernelPoint&& kp);
+  VertexId split_edge(TriangleId t, int i, KernelPoint&& kp);
   // Flips edge i of t (must be free and interior); returns the two new triangles, both with
   // the old vertex v_i of t at index 0.
   std::array<TriangleId, 2> flip(TriangleId t, int i);
