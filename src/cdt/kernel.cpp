@@ -73,9 +73,12 @@ bool one_limb_kernel_form(const Point2& p, KernelPoint& k) {
 
 }  // namespace
 
-KernelPoint make_kernel_point(const Point2& p) {
+KernelPoint make_kernel_point(const Point2& p) { return make_kernel_point(Point2(p)); }
+
+KernelPoint make_kernel_point(Point2&& q) {
   KernelPoint k;
-  k.p = p;
+  k.p = std::move(q);
+  const Point2& p = k.p;
   if (one_limb_kernel_form(p, k)) return k;
   std::uint64_t ox = 1, oy = 1;
   int ex = 0, ey = 0;

@@ -258,7 +258,7 @@ class Refiner {
     for (int k = o_.rounding_k; k <= o_.rounding_k + 24 && !center; k += 8) {
       std::optional<Point2> q = kernel_rounded_circumcenter(ka, kb, kc, k);
       if (!q) q = rounded_circumcenter(ka.p, kb.p, kc.p, k).p;
-      KernelPoint kq = make_kernel_point(*q);
+      KernelPoint kq = make_kernel_point(std::move(*q));
       if (kernel_incircle(ka, kb, kc, kq) > 0) center = std::move(kq);
       else ++stats_.finer_rounding_retries;
     }

@@ -196,9 +196,9 @@ VertexId Triangulation::insert_point(const Point2& p, std::optional<VertexId> hi
 
 VertexId Triangulation::insert_point(KernelPoint kp, std::optional<VertexId> hint) {
   const Point2& p = kp.p;
-  // Strictly inside the box: orientation against the box sides (box corners are kernel points).
-  if (kernel_orient(points_[0], points_[1], kp) <= 0 || kernel_orient(points_[1], points_[2], kp) <= 0 ||
-      kernel_orient(points_[2], points_[3], kp) <= 0 || kernel_orient(points_[3], points_[0], kp) <= 0) {
+  // Strictly inside the box (the sides are axis-parallel: orientation against a side is the
+  // comparison of one coordinate).
+  if (!(lo_.x < p.x && p.x < hi_.x && lo_.y < p.y && p.y < hi_.y)) {
     std::ostringstream os;
     os << "cdt::insert_point: point " << p << " is not strictly inside the box " << lo_
        << " .. " << hi_;

@@ -7,6 +7,7 @@
 #include <gmp.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -270,11 +271,13 @@ void decimal_digits(const Integer& p, const Integer& q, long n_digits, long& exp
 bool decimal_digits_u128(std::uint64_t p, std::uint64_t q, long n_digits, long& exponent, std::string& digits) {
   using u128 = unsigned __int128;
   constexpr long kMaxPower = 38;  // 10^38 < 2^128
-  const auto pow10 = [](long k) {
-    u128 v = 1;
-    for (long i = 0; i < k; ++i) v *= 10;
-    return v;
-  };
+  static constexpr auto kPowers = [] {
+    std::array<u128, kMaxPower + 1> t{};
+    t[0] = 1;
+    for (std::size_t i = 1; i < t.size(); ++i) t[i] = t[i - 1] * 10;
+    return t;
+  }();
+  const auto pow10 = [](long k) { return kPowers[static_cast<std::size_t>(k)]; };
   const auto at_most = [&](long e) {  // 10^e <= p / q
     u128 t;
     if (e >= 0) return e <= kMaxPower && !__builtin_mul_overflow(u128{q}, pow10(e), &t) && u128{p} >= t;

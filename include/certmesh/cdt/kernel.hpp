@@ -46,6 +46,7 @@ struct KernelPoint {
 };
 
 KernelPoint make_kernel_point(const Point2& p);
+KernelPoint make_kernel_point(Point2&& p);  // the same, moving p's numbers in
 
 int kernel_orient(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c);
 int kernel_incircle(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
