@@ -39,17 +39,25 @@ bool plan(const KernelPoint* const (&pts)[K], Plan<K>& pl) {
     E = std::max(E, p->e);
     same = same && p->o == O;
   }
-  if (!same)
+  int b = 0;
+  if (same) {
+    // The usual case (integers and dyadics: o = 1 everywhere): no factors, only shifts.
+    for (std::size_t i = 0; i < K; ++i) {
+      pl.f[i] = 1;
+      pl.s[i] = E - pts[i]->e;
+      b = std::max(b, pts[i]->bits == 0 ? 0 : pts[i]->bits + pl.s[i]);
+    }
+  } else {
     for (const KernelPoint* p : pts)
       if ((O = lcm_below_2_62(O, p->o)) == 0) return false;
-  int b = 0;
-  for (std::size_t i = 0; i < K; ++i) {
-    pl.f[i] = same ? 1 : O / pts[i]->o;
-    pl.s[i] = E - pts[i]->e;
-    const int bi = pts[i]->bits == 0 ? 0
-                                     : pts[i]->bits + pl.s[i] +
-                                           (pl.f[i] == 1 ? 0 : bit_length_u64(pl.f[i]));
-    b = std::max(b, bi);
+    for (std::size_t i = 0; i < K; ++i) {
+      pl.f[i] = O / pts[i]->o;
+      pl.s[i] = E - pts[i]->e;
+      const int bi = pts[i]->bits == 0 ? 0
+                                       : pts[i]->bits + pl.s[i] +
+                                             (pl.f[i] == 1 ? 0 : bit_length_u64(pl.f[i]));
+      b = std::max(b, bi);
+    }
   }
   pl.tier = fixed_tier_for_bits(b);
   pl.E = E;

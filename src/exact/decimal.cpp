@@ -317,28 +317,29 @@ std::string to_decimal(const Rational& r, int significant_digits) {
   if (!(mpz_size(num) == 1 && mpz_size(den) == 1 &&
         decimal_digits_u128(mpz_getlimbn(num, 0), mpz_getlimbn(den, 0), n_digits, exponent, digits)))
     decimal_digits(abs(numerator_of(r)), denominator_of(r), n_digits, exponent, digits);
-  std::string out = r.sign() < 0 ? "-" : "";
+  // Built in place (the sign, then the digits; stripping stops at the '.', which always has
+  // a digit before it).
+  std::string out;
+  out.reserve(static_cast<std::size_t>(n_digits) + 8);
+  if (r.sign() < 0) out += '-';
   if (exponent < -4 || exponent >= n_digits) {
-    std::string m = digits.substr(0, 1);
-    m += '.';
-    m += digits.substr(1);
-    strip_trailing_fraction_zeros(m);
-    out += m;
+    out += digits[0];
+    out += '.';
+    out.append(digits, 1);
+    strip_trailing_fraction_zeros(out);
     out += exponent < 0 ? "e-" : "e+";
     out += std::to_string(exponent < 0 ? -exponent : exponent);
   } else if (exponent >= 0) {
     const std::size_t int_len = static_cast<std::size_t>(exponent) + 1;
-    std::string m = digits.substr(0, int_len);
-    m += '.';
-    m += digits.substr(int_len);
-    strip_trailing_fraction_zeros(m);
-    out += m;
+    out.append(digits, 0, int_len);
+    out += '.';
+    out.append(digits, int_len);
+    strip_trailing_fraction_zeros(out);
   } else {
-    std::string m = "0.";
-    m.append(static_cast<std::size_t>(-exponent - 1), '0');
-    m += digits;
-    strip_trailing_fraction_zeros(m);
-    out += m;
+    out += "0.";
+    out.append(static_cast<std::size_t>(-exponent - 1), '0');
+    out += digits;
+    strip_trailing_fraction_zeros(out);
   }
   return out;
 }
