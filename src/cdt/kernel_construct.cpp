@@ -135,6 +135,30 @@ std::int64_t fine_key_fixed(const FixedInt<C> (&x)[3], const FixedInt<C> (&y)[3]
   return (static_cast<std::int64_t>(exponent) << kFraction) + fraction;
 }
 
+// q * 2^-m as a canonical Rational for a native integer q (|q| < 2^126), m >= 0 (the grid
+// exponents of rounded centers here): the factors 2 common to q and 2^m are removed by a
+// trailing-zero count, the limbs written directly (what dyadic_rational does through GMP).
+Rational dyadic_from_i128(__int128 q, long m) {
+  using u128 = unsigned __int128;
+  Rational r;
+  if (q == 0) return r;
+  u128 mag = q < 0 ? static_cast<u128>(-q) : static_cast<u128>(q);
+  const std::uint64_t lo = static_cast<std::uint64_t>(mag);
+  const long tz = lo != 0 ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(static_cast<std::uint64_t>(mag >> 64));
+  const long sh = std::min(tz, m);
+  mag >>= sh;
+  mpz_ptr num = mpq_numref(r.backend().data());
+  const std::uint64_t limbs[2] = {static_cast<std::uint64_t>(mag), static_cast<std::uint64_t>(mag >> 64)};
+  mpz_import(num, limbs[1] != 0 ? 2 : 1, -1, sizeof(std::uint64_t), 0, 0, limbs);
+  if (q < 0) mpz_neg(num, num);
+  if (m > sh) {
+    mpz_ptr den = mpq_denref(r.backend().data());
+    mpz_set_ui(den, 0);
+    mpz_setbit(den, static_cast<mp_bitcnt_t>(m - sh));
+  }
+  return r;
+}
+
 FixedInt<2> square_of(std::uint64_t o) {
   const unsigned __int128 s = static_cast<unsigned __int128>(o) * o;  // < 2^124
   return FixedInt<2>{{static_cast<std::uint64_t>(s), static_cast<std::uint64_t>(s >> 64)}};
@@ -252,6 +276,7 @@ std::optional<Point2> kernel_rounded_circumcenter(const KernelPoint& a, const Ke
         r += den;
       }
       if (r > den - r || (r == den - r && (q & 1) != 0)) ++q;
+      if (m >= 0) return dyadic_from_i128(q, m);
       const u128 uq = static_cast<u128>(q);
       return dyadic_rational(to_integer(FixedInt<2>{{static_cast<std::uint64_t>(uq), static_cast<std::uint64_t>(uq >> 64)}}), m);
     };
