@@ -104,7 +104,8 @@ class Refiner {
       // Each changed triangle once, in the order of its first write.
       ++stamp_;
       if (seen_.size() < t_.triangle_capacity()) seen_.resize(t_.triangle_capacity(), 0);
-      for (TriangleId x : t_.take_journal()) {
+      t_.take_journal(journal_);
+      for (TriangleId x : journal_) {
         if (seen_[x.value] == stamp_) continue;
         seen_[x.value] = stamp_;
         if (t_.is_triangle_live(x)) consider(x);
@@ -380,6 +381,7 @@ class Refiner {
   std::priority_queue<Entry> queue_;
   std::uint64_t serial_ = 0;
   std::vector<std::uint64_t> seen_;  // journal de-duplication stamps by triangle slot
+  std::vector<TriangleId> journal_;  // the changed triangles of one step
   std::uint64_t stamp_ = 0;
   std::size_t inserted_ = 0;
   RefineStats stats_;

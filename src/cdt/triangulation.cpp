@@ -362,7 +362,9 @@ bool Triangulation::edge_is_locally_delaunay(TriangleId t, int i) const {
   return incircle(tr.v[0], tr.v[1], tr.v[2], tris_[u.value].v[j]) <= 0;
 }
 
-void Triangulation::legalize_around(VertexId p, std::vector<TriangleId> stack) {
+void Triangulation::legalize_around(VertexId p, std::initializer_list<TriangleId> first) {
+  std::vector<TriangleId>& stack = legalize_stack_;
+  stack.assign(first.begin(), first.end());
   while (!stack.empty()) {
     const TriangleId t = stack.back();
     stack.pop_back();

@@ -40,6 +40,7 @@
 #include "certmesh/geom/point.hpp"
 
 #include <array>
+#include <initializer_list>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -156,6 +157,12 @@ class Triangulation {
   // (refinement drains it to find the new triangles). Slots may repeat or be dead by then.
   void set_journal(bool on) { journal_on_ = on; journal_.clear(); }
   std::vector<TriangleId> take_journal() { return std::exchange(journal_, {}); }
+  // The same into `out` (its old contents dropped), keeping both buffers' capacity: no
+  // allocation per refinement step.
+  void take_journal(std::vector<TriangleId>& out) {
+    out.swap(journal_);
+    journal_.clear();
+  }
 
  private:
   struct Tri {
@@ -194,7 +201,7 @@ class Triangulation {
   // Flips edge i of t (must be free and interior); returns the two new triangles, both with
   // the old vertex v_i of t at index 0.
   std::array<TriangleId, 2> flip(TriangleId t, int i);
-  void legalize_around(VertexId p, std::vector<TriangleId> stack);
+  void legalize_around(VertexId p, std::initializer_list<TriangleId> first);
   bool edge_is_locally_delaunay(TriangleId t, int i) const;
   void legalize_edges(std::vector<std::array<VertexId, 2>> edges);
   // invalid_argument unless v is a live free vertex (`what` names the caller).
@@ -217,6 +224,7 @@ class Triangulation {
   bool journal_on_ = false;
   bool delaunay_ = true;  // false after replace_star
   std::vector<TriangleId> journal_;
+  std::vector<TriangleId> legalize_stack_;  // legalize_around's, kept for its capacity
 };
 
 }  // namespace certmesh::cdt
