@@ -71,7 +71,8 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options);
 // The largest d in tenths of a degree such that every triangle of `mesh` passes the exact
 // test "all angles >= d" with a rational tan bound above tan(d) (so the printed d is <= the
 // true smallest angle). Returns d (a multiple of 1/10, 0 when nothing better is proven).
-// Exact passes over the triangles, one per step of a binary search over d.
+// Exact tests, one pass per step of a binary search over d; after the first failing step
+// only the triangles that failed there are tested again (the others pass at every lower d).
 Rational certified_min_angle_degrees(const PslgMesh& mesh);
 
 }  // namespace certmesh::pipeline
