@@ -39,17 +39,25 @@ bool plan(const KernelPoint* const (&pts)[K], Plan<K>& pl) {
     E = std::max(E, p->e);
     same = same && p->o == O;
   }
-  if (!same)
+  int b = 0;
+  if (same) {
+    // The usual case (integers and dyadics: o = 1 everywhere): no factors, only shifts.
+    for (std::size_t i = 0; i < K; ++i) {
+      pl.f[i] = 1;
+      pl.s[i] = E - pts[i]->e;
+      b = std::max(b, pts[i]->bits == 0 ? 0 : pts[i]->bits + pl.s[i]);
+    }
+  } else {
     for (const KernelPoint* p : pts)
       if ((O = lcm_below_2_62(O, p->o)) == 0) return false;
-  int b = 0;
-  for (std::size_t i = 0; i < K; ++i) {
-    pl.f[i] = same ? 1 : O / pts[i]->o;
-    pl.s[i] = E - pts[i]->e;
-    const int bi = pts[i]->bits == 0 ? 0
-                                     : pts[i]->bits + pl.s[i] +
-                                           (pl.f[i] == 1 ? 0 : bit_length_u64(pl.f[i]));
-    b = std::max(b, bi);
+    for (std::size_t i = 0; i < K; ++i) {
+      pl.f[i] = O / pts[i]->o;
+      pl.s[i] = E - pts[i]->e;
+      const int bi = pts[i]->bits == 0 ? 0
+                                       : pts[i]->bits + pl.s[i] +
+                                             (pl.f[i] == 1 ? 0 : bit_length_u64(pl.f[i]));
+      b = std::max(b, bi);
+    }
   }
   pl.tier = fixed_tier_for_bits(b);
   pl.E = E;
@@ -80,7 +88,13 @@ bool aligned_integers(const KernelPoint* const (&pts)[K], std::array<Integer, K>
 }
 
 template <int C>
-FixedInt<C> aligned(const FixedInt<kKernelLimbs>& m, std::uint64_t f, int s) {
+[[gnu::always_inline]] inline FixedInt<C> aligned(const FixedInt<kKernelLimbs>& m, std::uint64_t f, int s) {
+  if constexpr (C == 1) {
+    // One limb: the aligned value is below 2^61, so the wrapping product and shift of the
+    // low limb are exact (two's complement modulo 2^64). A zero mantissa does not bound s.
+    const std::uint64_t v = m.w[0] * f;
+    return FixedInt<1>{{s >= 64 ? 0 : v << s}};
+  }
   FixedInt<C> x;
   if (f == 1) {
     x = resized<C>(m);

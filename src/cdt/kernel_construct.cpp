@@ -38,8 +38,9 @@ struct Scaled {
 };
 
 Scaled scaled_of(unsigned __int128 v) {
-  int bits = 0;
-  for (unsigned __int128 w = v; w != 0; w >>= 1) ++bits;
+  // Bit length from the leading-zero count of the high or low half (v > 0).
+  const std::uint64_t hi = static_cast<std::uint64_t>(v >> 64);
+  const int bits = hi != 0 ? 128 - __builtin_clzll(hi) : bit_length_u64(static_cast<std::uint64_t>(v));
   if (bits > 63) return {static_cast<std::uint64_t>(v >> (bits - 63)), bits - 63};
   return {static_cast<std::uint64_t>(v << (63 - bits)), bits - 63};
 }
@@ -134,6 +135,30 @@ std::int64_t fine_key_fixed(const FixedInt<C> (&x)[3], const FixedInt<C> (&y)[3]
   return (static_cast<std::int64_t>(exponent) << kFraction) + fraction;
 }
 
+// q * 2^-m as a canonical Rational for a native integer q (|q| < 2^126), m >= 0 (the grid
+// exponents of rounded centers here): the factors 2 common to q and 2^m are removed by a
+// trailing-zero count, the limbs written directly (what dyadic_rational does through GMP).
+Rational dyadic_from_i128(__int128 q, long m) {
+  using u128 = unsigned __int128;
+  Rational r;
+  if (q == 0) return r;
+  u128 mag = q < 0 ? static_cast<u128>(-q) : static_cast<u128>(q);
+  const std::uint64_t lo = static_cast<std::uint64_t>(mag);
+  const long tz = lo != 0 ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(static_cast<std::uint64_t>(mag >> 64));
+  const long sh = std::min(tz, m);
+  mag >>= sh;
+  mpz_ptr num = mpq_numref(r.backend().data());
+  const std::uint64_t limbs[2] = {static_cast<std::uint64_t>(mag), static_cast<std::uint64_t>(mag >> 64)};
+  mpz_import(num, limbs[1] != 0 ? 2 : 1, -1, sizeof(std::uint64_t), 0, 0, limbs);
+  if (q < 0) mpz_neg(num, num);
+  if (m > sh) {
+    mpz_ptr den = mpq_denref(r.backend().data());
+    mpz_set_ui(den, 0);
+    mpz_setbit(den, static_cast<mp_bitcnt_t>(m - sh));
+  }
+  return r;
+}
+
 FixedInt<2> square_of(std::uint64_t o) {
   const unsigned __int128 s = static_cast<unsigned __int128>(o) * o;  // < 2^124
   return FixedInt<2>{{static_cast<std::uint64_t>(s), static_cast<std::uint64_t>(s >> 64)}};
@@ -198,9 +223,11 @@ std::optional<Point2> kernel_rounded_circumcenter(const KernelPoint& a, const Ke
   const KernelPoint* const pts[3] = {&a, &b, &c};
   Plan<3> pl;
   if (!plan(pts, pl)) return std::nullopt;
+  // center = (nx, ny) / d (d != 0, any sign), held at the widest tier's sizes.
   struct Parts {
-    Integer nx, ny, den;  // center = (nx, ny) / den (den != 0, any sign)
-    long fl;              // floor(log2 R^2)
+    FixedInt<3 * kKernelLimbs> nx, ny;
+    FixedInt<2 * kKernelLimbs> d;
+    long fl;  // floor(log2 R^2)
     bool ok;
   };
   const Parts parts = dispatch(pl.tier, [&](auto tier) -> Parts {
@@ -220,29 +247,51 @@ std::optional<Point2> kernel_rounded_circumcenter(const KernelPoint& a, const Ke
     const FixedInt<4 * C + 2> dr = mul(mul(d, d), square_of(pl.O));
     const long fl = floor_log2_ratio<6 * C + 2>(nr, dr) - 2L * pl.E;
     const FixedInt<3 * C> nx = mul(resized<C>(x[0]), d) + cx, ny = mul(resized<C>(y[0]), d) + cy;
-    return Parts{to_integer(nx), to_integer(ny), to_integer(d), fl, true};
+    return Parts{resized<3 * kKernelLimbs>(nx), resized<3 * kKernelLimbs>(ny), resized<2 * kKernelLimbs>(d), fl, true};
   });
   if (!parts.ok) return std::nullopt;
   // geom/circumcenter.cpp: m = ceil((2k - 1 - floor(log2 R^2)) / 2).
   const long n = 2L * k - 1 - parts.fl;
   const long m = n >= 0 ? (n + 1) / 2 : -((-n) / 2);
-  // Coordinate = nx / (den * O * 2^E); rounded: round_half_even(nx * 2^m / (den O 2^E)).
-  Integer den = parts.den * Integer(pl.O);
+  // Coordinate = nx / (d * O * 2^E); rounded: round_half_even(nx * 2^m / (d O 2^E)).
+  const long up = m - pl.E;  // multiply the numerator by 2^up (or the denominator by 2^-up)
+  const long bits_num = std::max(bit_length(parts.nx), bit_length(parts.ny)) + std::max(up, 0L);
+  const long bits_den = bit_length(parts.d) + bit_length_u64(pl.O) + std::max(-up, 0L);
+  if (bits_num <= 125 && bits_den <= 125) {
+    // Everything below 2^125: native 128-bit division, floor quotient, ties to even.
+    using u128 = unsigned __int128;
+    const auto low = [](const auto& f) {
+      return static_cast<i128>((static_cast<u128>(f.w[1]) << 64) | f.w[0]);
+    };
+    i128 den = low(parts.d) * static_cast<i128>(pl.O);
+    const bool flip = den < 0;
+    if (flip) den = -den;
+    if (up < 0) den <<= -up;
+    const auto rounded = [&](i128 num) {
+      if (flip) num = -num;
+      if (up > 0) num <<= up;
+      i128 q = num / den, r = num % den;
+      if (r < 0) {
+        q -= 1;
+        r += den;
+      }
+      if (r > den - r || (r == den - r && (q & 1) != 0)) ++q;
+      if (m >= 0) return dyadic_from_i128(q, m);
+      const u128 uq = static_cast<u128>(q);
+      return dyadic_rational(to_integer(FixedInt<2>{{static_cast<std::uint64_t>(uq), static_cast<std::uint64_t>(uq >> 64)}}), m);
+    };
+    return Point2(rounded(low(parts.nx)), rounded(low(parts.ny)));
+  }
+  Integer den = to_integer(parts.d) * Integer(pl.O);
   const bool flip = den < 0;
   if (flip) den = -den;
-  const long up = m - pl.E;  // multiply the numerator by 2^up (or the denominator by 2^-up)
   if (up < 0) den <<= static_cast<unsigned>(-up);
   const auto rounded = [&](const Integer& num0) {
     Integer num = flip ? Integer(-num0) : num0;
     if (up > 0) num <<= static_cast<unsigned>(up);
-    Integer q, r;
-    mpz_fdiv_qr(q.backend().data(), r.backend().data(), num.backend().data(), den.backend().data());
-    r <<= 1;  // 0 <= 2r < 2 den
-    const int c = r.compare(den);
-    if (c > 0 || (c == 0 && mpz_odd_p(q.backend().data()))) ++q;
-    return dyadic_rational(q, m);
+    return dyadic_rational(round_half_even_quotient(num, den), m);
   };
-  return Point2(rounded(parts.nx), rounded(parts.ny));
+  return Point2(rounded(to_integer(parts.nx)), rounded(to_integer(parts.ny)));
 }
 
 }  // namespace certmesh::cdt

@@ -104,7 +104,8 @@ class Refiner {
       // Each changed triangle once, in the order of its first write.
       ++stamp_;
       if (seen_.size() < t_.triangle_capacity()) seen_.resize(t_.triangle_capacity(), 0);
-      for (TriangleId x : t_.take_journal()) {
+      t_.take_journal(journal_);
+      for (TriangleId x : journal_) {
         if (seen_[x.value] == stamp_) continue;
         seen_[x.value] = stamp_;
         if (t_.is_triangle_live(x)) consider(x);
@@ -258,7 +259,7 @@ class Refiner {
     for (int k = o_.rounding_k; k <= o_.rounding_k + 24 && !center; k += 8) {
       std::optional<Point2> q = kernel_rounded_circumcenter(ka, kb, kc, k);
       if (!q) q = rounded_circumcenter(ka.p, kb.p, kc.p, k).p;
-      KernelPoint kq = make_kernel_point(*q);
+      KernelPoint kq = make_kernel_point(std::move(*q));
       if (kernel_incircle(ka, kb, kc, kq) > 0) center = std::move(kq);
       else ++stats_.finer_rounding_retries;
     }
@@ -271,7 +272,7 @@ class Refiner {
     if (!blocked) {
       count_insertion();
       const std::size_t before = t_.vertex_count();
-      const VertexId v = t_.insert_point(*center, e.v[0]);
+      const VertexId v = t_.insert_point(std::move(*center), e.v[0]);
       if (t_.vertex_count() == before)
         throw std::logic_error("refine: a visible circumcenter coincides with a vertex");
       if (free_.size() <= v.value) free_.resize(v.value + 1, 0);
@@ -380,6 +381,7 @@ class Refiner {
   std::priority_queue<Entry> queue_;
   std::uint64_t serial_ = 0;
   std::vector<std::uint64_t> seen_;  // journal de-duplication stamps by triangle slot
+  std::vector<TriangleId> journal_;  // the changed triangles of one step
   std::uint64_t stamp_ = 0;
   std::size_t inserted_ = 0;
   RefineStats stats_;

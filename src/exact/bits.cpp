@@ -12,8 +12,10 @@ std::size_t bit_length(const Integer& z) {
 }
 
 std::size_t bit_length(const Rational& r) {
-  const std::size_t n = bit_length(numerator_of(r));
-  const std::size_t d = bit_length(denominator_of(r));
+  // Read in place (numerator_of / denominator_of would copy both integers).
+  const __mpz_struct* num = mpq_numref(r.backend().data());
+  const std::size_t n = mpz_sgn(num) == 0 ? 0 : mpz_sizeinbase(num, 2);
+  const std::size_t d = mpz_sizeinbase(mpq_denref(r.backend().data()), 2);
   return n > d ? n : d;
 }
 
@@ -43,6 +45,15 @@ Integer round_half_even(const Rational& x) {
   if (frac < half) return lo;
   if (frac > half) return lo + 1;
   return mpz_even_p(lo.backend().data()) ? lo : Integer(lo + 1);
+}
+
+Integer round_half_even_quotient(const Integer& num, const Integer& den) {
+  Integer q, r;
+  mpz_fdiv_qr(q.backend().data(), r.backend().data(), num.backend().data(), den.backend().data());
+  r <<= 1;  // 0 <= 2r < 2 den
+  const int c = r.compare(den);
+  if (c > 0 || (c == 0 && mpz_odd_p(q.backend().data()))) ++q;
+  return q;
 }
 
 Rational round_to_dyadic(const Rational& x, long m) {

@@ -2,13 +2,16 @@
 
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/exact/fixed_int.hpp"
 
 #include <gmp.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace certmesh {
 
@@ -39,6 +42,27 @@ Integer power_of_ten(unsigned long e) {
   Integer p;
   mpz_ui_pow_ui(p.backend().data(), 10, e);
   return p;
+}
+
+// 10^e for the exponents of printing (binary64's range and 17 digits fall well inside):
+// computed once (a function-local static, thread-safe), so that each printed number costs
+// a few multiplications and one division instead of powers and Rational arithmetic.
+constexpr unsigned long kCachedPowersOfTen = 400;
+
+const Integer* cached_power_of_ten(unsigned long e) {
+  static const std::vector<Integer> table = [] {
+    std::vector<Integer> t(kCachedPowersOfTen);
+    t[0] = 1;
+    for (unsigned long k = 1; k < kCachedPowersOfTen; ++k) t[k] = t[k - 1] * 10;
+    return t;
+  }();
+  return e < kCachedPowersOfTen ? &table[e] : nullptr;
+}
+
+// x * 10^e (e >= 0).
+Integer times_power_of_ten(const Integer& x, unsigned long e) {
+  if (const Integer* t = cached_power_of_ten(e)) return x * *t;
+  return x * power_of_ten(e);
 }
 
 Integer digits_to_integer(std::string_view digits) {
@@ -153,8 +177,16 @@ Rational parse_decimal(std::string_view text, std::size_t max_bits) {
 
 // 10^e <= x for x > 0, exactly.
 bool power_of_ten_at_most(long e, const Integer& p, const Integer& q) {
-  if (e >= 0) return p >= q * power_of_ten(static_cast<unsigned long>(e));
-  return p * power_of_ten(static_cast<unsigned long>(-e)) >= q;
+  if (e >= 0) return p >= times_power_of_ten(q, static_cast<unsigned long>(e));
+  return times_power_of_ten(p, static_cast<unsigned long>(-e)) >= q;
+}
+
+// The integer nearest to (p / q) * 10^s for p, q > 0, ties to even (round_half_even of the
+// Rational, on integers: one division with remainder).
+Integer rounded_scaled_by_ten(const Integer& p, const Integer& q, long s) {
+  const Integer num = s >= 0 ? times_power_of_ten(p, static_cast<unsigned long>(s)) : p;
+  const Integer den = s >= 0 ? q : times_power_of_ten(q, static_cast<unsigned long>(-s));
+  return round_half_even_quotient(num, den);
 }
 
 long floor_div(long a, long b) {
@@ -212,46 +244,102 @@ Rational parse_rational(std::string_view text, std::size_t max_bits) {
   return parse_decimal(text, max_bits);
 }
 
+namespace {
+
+// The decimal exponent X (10^X <= p/q < 10^(X+1)) and the N digits of the rounded mantissa
+// (below), for p, q > 0.
+void decimal_digits(const Integer& p, const Integer& q, long n_digits, long& exponent, std::string& digits) {
+  // Start from the bit lengths (log2(p/q) > e0 - 1, and 30103/100000 < log10 2), then
+  // correct exactly.
+  const long e0 = static_cast<long>(bit_length(p)) - static_cast<long>(bit_length(q));
+  exponent = floor_div((e0 - 1) * 30103, 100000);
+  while (power_of_ten_at_most(exponent + 1, p, q)) ++exponent;
+  while (!power_of_ten_at_most(exponent, p, q)) --exponent;
+  // N significant digits: the integer nearest to (p/q) * 10^(N-1-X).
+  Integer mantissa = rounded_scaled_by_ten(p, q, n_digits - 1 - exponent);
+  if (mantissa == times_power_of_ten(Integer(1), static_cast<unsigned long>(n_digits))) {  // rounded up to 10^N
+    mantissa = power_of_ten(static_cast<unsigned long>(n_digits - 1));
+    ++exponent;
+  }
+  digits = mantissa.str();  // exactly N characters
+}
+
+// The same computation in unsigned 128-bit integers for p, q < 2^64 (every coordinate of a
+// refined PSLG: short dyadics over a power of ten): false when a product would not fit,
+// then the Integer version runs. The comparisons 10^e <= p/q are decided even where the
+// product overflows (it then exceeds the other side, which is below 2^64).
+bool decimal_digits_u128(std::uint64_t p, std::uint64_t q, long n_digits, long& exponent, std::string& digits) {
+  using u128 = unsigned __int128;
+  constexpr long kMaxPower = 38;  // 10^38 < 2^128
+  static constexpr auto kPowers = [] {
+    std::array<u128, kMaxPower + 1> t{};
+    t[0] = 1;
+    for (std::size_t i = 1; i < t.size(); ++i) t[i] = t[i - 1] * 10;
+    return t;
+  }();
+  const auto pow10 = [](long k) { return kPowers[static_cast<std::size_t>(k)]; };
+  const auto at_most = [&](long e) {  // 10^e <= p / q
+    u128 t;
+    if (e >= 0) return e <= kMaxPower && !__builtin_mul_overflow(u128{q}, pow10(e), &t) && u128{p} >= t;
+    return -e > kMaxPower || __builtin_mul_overflow(u128{p}, pow10(-e), &t) || t >= u128{q};
+  };
+  if (n_digits > kMaxPower) return false;
+  const long e0 = static_cast<long>(bit_length_u64(p)) - static_cast<long>(bit_length_u64(q));
+  exponent = floor_div((e0 - 1) * 30103, 100000);
+  while (at_most(exponent + 1)) ++exponent;
+  while (!at_most(exponent)) --exponent;
+  const long s = n_digits - 1 - exponent;
+  if (s > kMaxPower || -s > kMaxPower) return false;
+  u128 num = p, den = q;
+  if (__builtin_mul_overflow(s >= 0 ? num : den, pow10(s >= 0 ? s : -s), s >= 0 ? &num : &den)) return false;
+  u128 mantissa = num / den;
+  const u128 r = num % den;  // round half to even: compare r with den - r
+  if (r > den - r || (r == den - r && (mantissa & 1) != 0)) ++mantissa;
+  if (mantissa == pow10(n_digits)) {
+    mantissa = pow10(n_digits - 1);
+    ++exponent;
+  }
+  digits.assign(static_cast<std::size_t>(n_digits), '0');
+  for (std::size_t i = digits.size(); i-- > 0; mantissa /= 10) digits[i] = static_cast<char>('0' + static_cast<int>(mantissa % 10));
+  return true;
+}
+
+}  // namespace
+
 std::string to_decimal(const Rational& r, int significant_digits) {
   if (significant_digits < 1) throw std::invalid_argument("to_decimal: need at least one digit");
   if (r.is_zero()) return "0";
   const long n_digits = significant_digits;
-  const Integer p = abs(numerator_of(r)), q = denominator_of(r);
-  // Decimal exponent E with 10^E <= |r| < 10^(E+1): start from the bit lengths
-  // (log2|r| > e0 - 1, and 30103/100000 < log10 2), then correct exactly.
-  const long e0 = static_cast<long>(bit_length(p)) - static_cast<long>(bit_length(q));
-  long exponent = floor_div((e0 - 1) * 30103, 100000);
-  while (power_of_ten_at_most(exponent + 1, p, q)) ++exponent;
-  while (!power_of_ten_at_most(exponent, p, q)) --exponent;
-  // N significant digits: the integer nearest to |r| * 10^(N-1-E).
-  Integer mantissa = round_half_even(scale_by_ten(Rational(p, q), n_digits - 1 - exponent));
-  if (mantissa == power_of_ten(static_cast<unsigned long>(n_digits))) {  // rounded up to 10^N
-    mantissa = power_of_ten(static_cast<unsigned long>(n_digits - 1));
-    ++exponent;
-  }
-  const std::string digits = mantissa.str();  // exactly N characters
-  std::string out = r.sign() < 0 ? "-" : "";
+  long exponent = 0;
+  std::string digits;
+  const __mpz_struct* num = mpq_numref(r.backend().data());
+  const __mpz_struct* den = mpq_denref(r.backend().data());
+  if (!(mpz_size(num) == 1 && mpz_size(den) == 1 &&
+        decimal_digits_u128(mpz_getlimbn(num, 0), mpz_getlimbn(den, 0), n_digits, exponent, digits)))
+    decimal_digits(abs(numerator_of(r)), denominator_of(r), n_digits, exponent, digits);
+  // Built in place (the sign, then the digits; stripping stops at the '.', which always has
+  // a digit before it).
+  std::string out;
+  out.reserve(static_cast<std::size_t>(n_digits) + 8);
+  if (r.sign() < 0) out += '-';
   if (exponent < -4 || exponent >= n_digits) {
-    std::string m = digits.substr(0, 1);
-    m += '.';
-    m += digits.substr(1);
-    strip_trailing_fraction_zeros(m);
-    out += m;
+    out += digits[0];
+    out += '.';
+    out.append(digits, 1);
+    strip_trailing_fraction_zeros(out);
     out += exponent < 0 ? "e-" : "e+";
     out += std::to_string(exponent < 0 ? -exponent : exponent);
   } else if (exponent >= 0) {
     const std::size_t int_len = static_cast<std::size_t>(exponent) + 1;
-    std::string m = digits.substr(0, int_len);
-    m += '.';
-    m += digits.substr(int_len);
-    strip_trailing_fraction_zeros(m);
-    out += m;
+    out.append(digits, 0, int_len);
+    out += '.';
+    out.append(digits, int_len);
+    strip_trailing_fraction_zeros(out);
   } else {
-    std::string m = "0.";
-    m.append(static_cast<std::size_t>(-exponent - 1), '0');
-    m += digits;
-    strip_trailing_fraction_zeros(m);
-    out += m;
+    out += "0.";
+    out.append(static_cast<std::size_t>(-exponent - 1), '0');
+    out += digits;
+    strip_trailing_fraction_zeros(out);
   }
   return out;
 }

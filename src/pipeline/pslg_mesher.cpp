@@ -12,6 +12,9 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <numeric>
+
+#include <gmp.h>
 
 namespace certmesh::pipeline {
 namespace {
@@ -52,6 +55,29 @@ Rational common_denominator(const Pslg& g) {
     }
   }
   return Rational(l);
+}
+
+// x / s for an integer s > 0 (the output coordinates: internal points over the scale). When
+// x's numerator and denominator and s fit one limb, one 64-bit gcd gives the lowest terms
+// (g = gcd(num, s): num / g and den * (s / g) are coprime), instead of mpq division's gcds.
+Rational divided_by_scale(const Rational& x, const Rational& s) {
+  const __mpz_struct* num = mpq_numref(x.backend().data());
+  const __mpz_struct* den = mpq_denref(x.backend().data());
+  const __mpz_struct* sn = mpq_numref(s.backend().data());
+  if (mpz_size(num) <= 1 && mpz_size(den) == 1 && mpz_size(sn) == 1 && mpz_sgn(sn) > 0 &&
+      mpz_cmp_ui(mpq_denref(s.backend().data()), 1) == 0) {
+    const std::uint64_t a = mpz_size(num) == 0 ? 0 : mpz_getlimbn(num, 0), sv = mpz_getlimbn(sn, 0);
+    const std::uint64_t g = a == 0 ? sv : std::gcd(a, sv);
+    unsigned __int128 d = static_cast<unsigned __int128>(mpz_getlimbn(den, 0)) * (sv / g);
+    if (d >> 64 == 0) {
+      Rational r;
+      mpz_set_ui(mpq_numref(r.backend().data()), a / g);
+      if (mpz_sgn(num) < 0) mpz_neg(mpq_numref(r.backend().data()), mpq_numref(r.backend().data()));
+      mpz_set_ui(mpq_denref(r.backend().data()), static_cast<std::uint64_t>(d));
+      return r;
+    }
+  }
+  return x / s;
 }
 
 bool strictly_inside(const Point2& p, const Point2& lo, const Point2& hi) {
@@ -187,7 +213,8 @@ std::vector<std::size_t> number_output_vertices(PslgMesh& mesh, const ScaledCdt&
     if (!used[v] || out_index[v] != kUnset) continue;
     out_index[v] = out.vertices.size();
     PslgVertex pv;
-    pv.p = t.point(VertexId{v}) / mesh.scale;
+    const Point2& q = t.point(VertexId{v});
+    pv.p = Point2(divided_by_scale(q.x, mesh.scale), divided_by_scale(q.y, mesh.scale));
     if (interpolate) pv.attributes = interpolate->at(t.point(VertexId{v}));
     out.vertices.push_back(std::move(pv));
   }
@@ -300,23 +327,45 @@ PslgMesh mesh_pslg(const Pslg& input, const PslgMeshOptions& options) {
 
 Rational certified_min_angle_degrees(const PslgMesh& mesh) {
   if (mesh.triangles.empty()) return Rational(0);
-  // The exact per-triangle test (cdt/kernel.hpp, the same as geom/angle.hpp's) on the scaled
-  // points: the similarity keeps every angle, and the kernel's integer tiers apply to them.
+  // The exact per-triangle test (cdt/kernel.hpp, the same as geom/angle.hpp's) on the output
+  // points when all of them have the kernel's integer form (short decimals: denominators
+  // 2^a 5^b), else on the scaled points (integers and dyadics, whatever the input's
+  // denominators): the similarity keeps every angle, and the kernel's integer tiers apply.
+  // One frame for all points, never a mix.
   std::vector<cdt::KernelPoint> p;
   p.reserve(mesh.output.vertices.size());
-  for (const PslgVertex& v : mesh.output.vertices) p.push_back(cdt::make_kernel_point(v.p * mesh.scale));
+  for (const PslgVertex& v : mesh.output.vertices) {
+    p.push_back(cdt::make_kernel_point(v.p));
+    if (!p.back().small) break;
+  }
+  if (p.size() < mesh.output.vertices.size() || (!p.empty() && !p.back().small)) {
+    p.clear();
+    for (const PslgVertex& v : mesh.output.vertices) p.push_back(cdt::make_kernel_point(v.p * mesh.scale));
+  }
   // d (tenths of a degree) is proven when every triangle has all angles >= a rational bound
-  // above tan(d); monotone in d, so a binary search finds the largest.
-  auto proven = [&](int tenths) {
-    const Rational t = tan_degrees_bounds(Rational(tenths, 10), 40).upper;
-    for (const auto& tri : mesh.triangles)
-      if (!cdt::kernel_all_angles_at_least(p[tri[0]], p[tri[1]], p[tri[2]], t)) return false;
-    return true;
+  // above tan(d); monotone in d, so a binary search finds the largest. A triangle that passes
+  // at hi + 1 passes at every level the search still tries, so each step tests only the
+  // triangles that failed at the lowest failing level so far (all of them at first): the
+  // same answer for a fraction of the tests.
+  std::vector<std::size_t> candidates(mesh.triangles.size()), failing;
+  for (std::size_t k = 0; k < candidates.size(); ++k) candidates[k] = k;
+  auto passes = [&](std::size_t k, const Rational& t) {
+    const auto& tri = mesh.triangles[k];
+    return cdt::kernel_all_angles_at_least(p[tri[0]], p[tri[1]], p[tri[2]], t);
   };
   int lo = 0, hi = 599;  // invariant: lo proven (0 trivially), hi+1 not
   while (lo < hi) {
     const int mid = (lo + hi + 1) / 2;
-    if (proven(mid)) lo = mid; else hi = mid - 1;
+    const Rational t = tan_degrees_bounds(Rational(mid, 10), 40).upper;
+    failing.clear();
+    for (std::size_t k : candidates)
+      if (!passes(k, t)) failing.push_back(k);
+    if (failing.empty()) {
+      lo = mid;
+    } else {
+      hi = mid - 1;
+      std::swap(candidates, failing);
+    }
   }
   return Rational(lo, 10);
 }

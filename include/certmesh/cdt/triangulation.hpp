@@ -40,6 +40,7 @@
 #include "certmesh/geom/point.hpp"
 
 #include <array>
+#include <initializer_list>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -57,8 +58,9 @@ class Triangulation {
   // starts in one of its triangles); otherwise the walk starts at the last touched triangle.
   // A point on a constrained edge splits it; both halves keep its owners.
   VertexId insert_point(const Point2& p, std::optional<VertexId> hint = std::nullopt);
-  // The same for a point already in kernel form (make_kernel_point(p)).
-  VertexId insert_point(const KernelPoint& p, std::optional<VertexId> hint = std::nullopt);
+  // The same for a point already in kernel form (make_kernel_point(p)); taken by value so
+  // that a temporary is moved into the vertex table, not copied.
+  VertexId insert_point(KernelPoint p, std::optional<VertexId> hint = std::nullopt);
 
   // Inserts many points in a spatially coherent order (Hilbert curve on a 2^16 grid of the
   // box), each located from the previous one: near-linear instead of O(n^1.5) walks for
@@ -155,6 +157,12 @@ class Triangulation {
   // (refinement drains it to find the new triangles). Slots may repeat or be dead by then.
   void set_journal(bool on) { journal_on_ = on; journal_.clear(); }
   std::vector<TriangleId> take_journal() { return std::exchange(journal_, {}); }
+  // The same into `out` (its old contents dropped), keeping both buffers' capacity: no
+  // allocation per refinement step.
+  void take_journal(std::vector<TriangleId>& out) {
+    out.swap(journal_);
+    journal_.clear();
+  }
 
  private:
   struct Tri {
@@ -187,13 +195,13 @@ class Triangulation {
   static std::uint64_t edge_key(VertexId a, VertexId b);
 
   TriangleId locate_kernel(const KernelPoint& p, TriangleId start) const;
-  VertexId add_vertex(const KernelPoint& kp);
-  VertexId split_triangle(TriangleId t, const KernelPoint& kp);
-  VertexId split_edge(TriangleId t, int i, const KernelPoint& kp);
+  VertexId add_vertex(KernelPoint&& kp);
+  VertexId split_triangle(TriangleId t, KernelPoint&& kp);
+  VertexId split_edge(TriangleId t, int i, KernelPoint&& kp);
   // Flips edge i of t (must be free and interior); returns the two new triangles, both with
   // the old vertex v_i of t at index 0.
   std::array<TriangleId, 2> flip(TriangleId t, int i);
-  void legalize_around(VertexId p, std::vector<TriangleId> stack);
+  void legalize_around(VertexId p, std::initializer_list<TriangleId> first);
   bool edge_is_locally_delaunay(TriangleId t, int i) const;
   void legalize_edges(std::vector<std::array<VertexId, 2>> edges);
   // invalid_argument unless v is a live free vertex (`what` names the caller).
@@ -216,6 +224,7 @@ class Triangulation {
   bool journal_on_ = false;
   bool delaunay_ = true;  // false after replace_star
   std::vector<TriangleId> journal_;
+  std::vector<TriangleId> legalize_stack_;  // legalize_around's, kept for its capacity
 };
 
 }  // namespace certmesh::cdt
