@@ -86,7 +86,9 @@ if "$BIN" mesh --help 2>&1 | grep -q -- "--arcs-to-cubics"; then
   # straight sides crossing: split exactly at (1, 1), two triangles; curved ones are refused
   expect 0 "" "$BIN" mesh "$S/bowtie.svg" -o "$TMP/b.json" --quiet
   expect 0 "curves not fully covered" "$BIN" verify "$TMP/b.json" --curves "$S/bowtie.svg"
-  expect 2 "not supported yet" "$BIN" verify "$TMP/b.json" --curves "$DATA/rational/quarter_disc.json"
+  # verify reads rational input curves (conformity up to Möbius maps): the bowtie's curve
+  # edges are not on the quarter disc's curves
+  expect 1 "curves not fully covered" "$BIN" verify "$TMP/b.json" --curves "$DATA/rational/quarter_disc.json"
   expect 2 "curved_bowtie" "$BIN" mesh "$S/curved_bowtie.svg" -o "$TMP/cb.json" --quiet
   # a drawing meshed, then checked by verify against the drawing itself (exact conformity)
   expect 0 "" "$BIN" mesh "$S/leaf.svg" -o "$TMP/leaf.json" --order 3 --quiet
