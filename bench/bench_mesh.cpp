@@ -6,14 +6,19 @@
 // (HOLES = N: also the N x N holes domains for 4, 8, ... up to N, mu = 5; NESTED = K: k
 // concentric squares for k = 25, 50, ... up to K; THREADS: MeshOptions::threads, default 1;
 // DIGITS = 1: every random domain also with its control points rounded to 3 decimals and
-// to 17 significant digits, what floating-point exporters write).
+// to 17 significant digits, what floating-point exporters write). With CERTMESH_BENCH_INPUTS=DIR
+// in the environment, each input is also written as DIR/SOURCE_NAME.json (curve JSON), so that
+// `certmesh mesh` outputs can be compared byte for byte across builds.
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/pipeline/mesher.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <random>
 #include <string>
@@ -115,6 +120,12 @@ CurveInput rounded(const CurveInput& in, Rational (*round)(const Rational&), con
 Rational seventeen_digits(const Rational& x) { return x == 0 ? x : parse_rational(to_decimal(x, 17)); }
 
 void report(const std::string& name, const pipeline::MeshOptions& opt, const CurveInput& in) {
+  if (const char* dir = std::getenv("CERTMESH_BENCH_INPUTS")) {
+    std::string file = in.source_name;
+    std::replace(file.begin(), file.end(), '/', '_');
+    std::ofstream out(std::string(dir) + "/" + file + ".json");
+    io::write_curve_json(out, in);
+  }
   try {
     const auto r = pipeline::mesh_curves(in, opt);
     const auto& s = r.stats;

@@ -720,6 +720,10 @@ TEST_CASE("closer_than_margin agrees with the Rational oracle in every integer t
       const Rational lambda(1 + trial % 5, 7);
       const bool got = closer_than_margin(a, a_on, b, b_on, lambda);
       CHECK(got == closer_oracle(a, a_on, b, b_on, lambda));
+      // the combined test: overlap as exact clipping says, too close as the oracle says
+      const Relation r = relation(a, a_on, b, b_on, lambda);
+      CHECK((r == Relation::Overlap) == (intersection_area2(a, b).sign() > 0));
+      CHECK((r != Relation::Apart) == got);
       close += got;
       ++total;
     }

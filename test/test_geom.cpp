@@ -6,6 +6,7 @@
 #include "certmesh/geom/angle_degrees.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/geom/angle.hpp"
+#include "certmesh/geom/bounding_box.hpp"
 #include "certmesh/geom/circumcenter.hpp"
 #include "certmesh/geom/integer_predicates.hpp"
 #include "certmesh/geom/mips.hpp"
@@ -488,4 +489,30 @@ TEST_CASE("certified degrees of an angle given by its cotangent") {
     CHECK(cot_angle_at_least(cot, Rational(static_cast<long>(bins.bin(cot)) * 5)));
     CHECK(cot_angle_at_least(cot, cot_angle_degrees_below(cot)));
   }
+}
+
+TEST_CASE("bounding boxes: squared_distance exact, overlapping_pairs equals the brute force") {
+  const BoundingBox a{Point2(0, 0), Point2(2, 1)};
+  CHECK(squared_distance(a, BoundingBox{Point2(5, 5), Point2(6, 6)}) == Rational(9 + 16));    // corner to corner
+  CHECK(squared_distance(a, BoundingBox{Point2(1, 3), Point2(4, 4)}) == Rational(4));         // above
+  CHECK(squared_distance(a, BoundingBox{Point2(2, 1), Point2(3, 3)}) == Rational(0));         // touching
+  CHECK(squared_distance(BoundingBox{Point2(Rational(-7, 3), 0), Point2(Rational(-1, 3), 1)}, a) == Rational(1, 9));
+  // random boxes of very different sizes and odd denominators, some marked old: the grid's
+  // integer cells must neither lose a meeting pair nor report a pair among old ones
+  std::mt19937 gen(7);
+  auto coord = [&](int range) { return Rational(static_cast<int>(gen() % static_cast<unsigned>(range)), 3 + static_cast<int>(gen() % 5)); };
+  std::vector<BoundingBox> boxes;
+  std::vector<bool> old;
+  for (int k = 0; k < 200; ++k) {
+    const Point2 lo(coord(400), coord(400));
+    const int size = k % 10 == 0 ? 300 : k % 3 == 0 ? 1 : 20;
+    boxes.push_back({lo, Point2(lo.x + coord(size), lo.y + coord(size))});
+    old.push_back(gen() % 2 == 0);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> brute;
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (std::size_t j = i + 1; j < boxes.size(); ++j)
+      if (!(old[i] && old[j]) && !boxes_disjoint(boxes[i], boxes[j])) brute.push_back({i, j});
+  CHECK(brute.size() > 50);
+  CHECK(overlapping_pairs(boxes, old) == brute);
 }

@@ -146,22 +146,26 @@ bool vertex_edge_nearer(const Tri<T>& a, const std::array<bool, 3>& a_on, const 
   return false;
 }
 
-// dist(a, b) < sqrt(lambda_num^2 / lambda_den^2 * min(L_a, L_b)) as in overlap.hpp.
+// The relation of a and b (overlap.hpp) with lambda = lambda_num / lambda_den >= 0; margin as
+// dist(a, b) < sqrt(lambda_num^2 / lambda_den^2 * min(L_a, L_b)).
 template <class T>
-bool closer_of(const Tri<T>& a, const std::array<bool, 3>& a_on, const Tri<T>& b,
-               const std::array<bool, 3>& b_on, const T& lambda_num, const T& lambda_den) {
+Relation relation_of(const Tri<T>& a, const std::array<bool, 3>& a_on, const Tri<T>& b,
+                     const std::array<bool, 3>& b_on, const T& lambda_num, const T& lambda_den) {
+  if (overlap_of(a, b)) return Relation::Overlap;
+  if (sign_of(lambda_num) == 0) return Relation::Apart;
   const T la = longest_squared_edge(a), lb = longest_squared_edge(b);
   const T num = lambda_num * lambda_num * (compare(la, lb) <= 0 ? la : lb);
   const T den = lambda_den * lambda_den;
-  if (sign_of(num) <= 0) return false;  // nothing is nearer than distance 0
-  if (overlap_of(a, b)) return true;
+  if (sign_of(num) <= 0) return Relation::Apart;  // nothing is nearer than distance 0
   // Distance 0 away from vertex pairs: crossing or collinear overlapping edges.
   for (std::size_t k = 0; k < 3; ++k)
     for (std::size_t m = 0; m < 3; ++m)
-      if (meet_beyond_a_touch(a[k], a[(k + 1) % 3], b[m], b[(m + 1) % 3])) return true;
+      if (meet_beyond_a_touch(a[k], a[(k + 1) % 3], b[m], b[(m + 1) % 3])) return Relation::TooClose;
   // Otherwise the closed triangles' distance is attained between a vertex of one and an
   // edge of the other.
-  return vertex_edge_nearer(a, a_on, b, b_on, num, den) || vertex_edge_nearer(b, b_on, a, a_on, num, den);
+  return vertex_edge_nearer(a, a_on, b, b_on, num, den) || vertex_edge_nearer(b, b_on, a, a_on, num, den)
+             ? Relation::TooClose
+             : Relation::Apart;
 }
 
 // The twelve coordinates of a and b over one common denominator O * 2^E (O odd < 2^62), as
@@ -219,7 +223,7 @@ int bit_length_of(const Integer& z) { return z.is_zero() ? 0 : static_cast<int>(
 
 // Runs test(Tri<T> a, Tri<T> b, T lambda_num, T lambda_den) in the cheapest exact tier.
 template <class Test>
-bool on_integers(const Triangle2& a, const Triangle2& b, const Rational& lambda, Test test) {
+Relation on_integers(const Triangle2& a, const Triangle2& b, const Rational& lambda, Test test) {
   const Integer ln = numerator(lambda), ld = denominator(lambda);
   const int l = std::max(bit_length_of(ln), bit_length_of(ld));
   if (const std::optional<AlignedPair> p = aligned_fixed(a, b); p && l <= 62) {
@@ -242,25 +246,27 @@ bool on_integers(const Triangle2& a, const Triangle2& b, const Rational& lambda,
 
 Rational triangle_area2(const Triangle2& t) { return cross(t[1] - t[0], t[2] - t[0]); }
 
-bool interiors_overlap(const Triangle2& a, const Triangle2& b) {
-  return on_integers(a, b, Rational(1), [](const auto& ta, const auto& tb, const auto&, const auto&) {
-    return overlap_of(ta, tb);
-  });
-}
-
-bool closer_than_margin(const Triangle2& a, const std::array<bool, 3>& a_on_curve,
-                        const Triangle2& b, const std::array<bool, 3>& b_on_curve,
-                        const Rational& lambda) {
+Relation relation(const Triangle2& a, const std::array<bool, 3>& a_on_curve, const Triangle2& b,
+                  const std::array<bool, 3>& b_on_curve, const Rational& lambda) {
   // The margin is relative to the SMALLER of the two elements (each measured by its own
   // longest edge): near a sharp corner a large corner-piece envelope sits at a distance
   // proportional to the corner radius from the small envelopes beyond the other curve's q,
   // and a margin relative to the larger one would shrink the corner forever (the ratio is
   // scale invariant). Relative to the smaller one, bisection still removes every violation.
-  if (lambda.sign() == 0) return false;
-  const Rational abs_lambda = abs(lambda);
-  return on_integers(a, b, abs_lambda, [&](const auto& ta, const auto& tb, const auto& ln, const auto& ld) {
-    return closer_of(ta, a_on_curve, tb, b_on_curve, ln, ld);
+  // One alignment of the six vertices serves the overlap and the margin test.
+  return on_integers(a, b, abs(lambda), [&](const auto& ta, const auto& tb, const auto& ln, const auto& ld) {
+    return relation_of(ta, a_on_curve, tb, b_on_curve, ln, ld);
   });
+}
+
+bool interiors_overlap(const Triangle2& a, const Triangle2& b) {
+  return relation(a, {}, b, {}, Rational(0)) == Relation::Overlap;
+}
+
+bool closer_than_margin(const Triangle2& a, const std::array<bool, 3>& a_on_curve,
+                        const Triangle2& b, const std::array<bool, 3>& b_on_curve,
+                        const Rational& lambda) {
+  return lambda.sign() != 0 && relation(a, a_on_curve, b, b_on_curve, lambda) != Relation::Apart;
 }
 
 }  // namespace certmesh::envelope

@@ -30,6 +30,14 @@ BoundingBox grown(const BoundingBox& b, const Rational& d) {
   return {Point2(b.lo.x - d, b.lo.y - d), Point2(b.hi.x + d, b.hi.y + d)};
 }
 
+Rational squared_distance(const BoundingBox& a, const BoundingBox& b) {
+  auto gap = [](const Rational& lo1, const Rational& hi1, const Rational& lo2, const Rational& hi2) {
+    return lo2 > hi1 ? Rational(lo2 - hi1) : lo1 > hi2 ? Rational(lo1 - hi2) : Rational(0);
+  };
+  const Rational dx = gap(a.lo.x, a.hi.x, b.lo.x, b.hi.x), dy = gap(a.lo.y, a.hi.y, b.lo.y, b.hi.y);
+  return dx * dx + dy * dy;
+}
+
 namespace {
 
 using Cell = std::pair<long long, long long>;
@@ -43,6 +51,16 @@ struct GridFrame {
   int finest = 0;
 };
 
+// floor(x / 2^e) on the numerator and denominator alone: dividing the Rational would
+// canonicalize (a gcd) only for the floor to discard it.
+Integer floor_over_power_of_two(const Rational& x, long e) {
+  Integer n(numerator_of(x)), d(denominator_of(x)), q;
+  if (e >= 0) mpz_mul_2exp(d.backend().data(), d.backend().data(), static_cast<mp_bitcnt_t>(e));
+  else mpz_mul_2exp(n.backend().data(), n.backend().data(), static_cast<mp_bitcnt_t>(-e));
+  mpz_fdiv_q(q.backend().data(), n.backend().data(), d.backend().data());
+  return q;
+}
+
 GridFrame grid_frame(const std::vector<BoundingBox>& boxes) {
   const std::size_t n = boxes.size();
   GridFrame f;
@@ -54,10 +72,10 @@ GridFrame grid_frame(const std::vector<BoundingBox>& boxes) {
   }
   std::vector<std::array<Integer, 4>> units(n);
   Integer widest = 0;
-  const Rational unit = power_of_two(f.finest);
   for (std::size_t i = 0; i < n; ++i) {
-    units[i] = {floor_to_integer(boxes[i].lo.x / unit), floor_to_integer(boxes[i].lo.y / unit),
-                floor_to_integer(boxes[i].hi.x / unit), floor_to_integer(boxes[i].hi.y / unit)};
+    const BoundingBox& b = boxes[i];
+    units[i] = {floor_over_power_of_two(b.lo.x, f.finest), floor_over_power_of_two(b.lo.y, f.finest),
+                floor_over_power_of_two(b.hi.x, f.finest), floor_over_power_of_two(b.hi.y, f.finest)};
     for (const Integer& u : units[i]) widest = std::max(widest, abs(u));
   }
   const int excess = std::max(0, static_cast<int>(bit_length(widest)) - 60);
@@ -74,6 +92,15 @@ void for_cells(const GridFrame& f, std::size_t i, int lev, F&& visit) {
   const auto& b = f.base[i];
   for (long long x = b[0] >> shift; x <= b[2] >> shift; ++x)
     for (long long y = b[1] >> shift; y <= b[3] >> shift; ++y) visit(Cell{x, y});
+}
+
+// Disjoint already by the finest-unit cells: base is a floor of the coordinate over one
+// positive unit, so base hi < base lo of the other means hi < lo; the exact test of
+// boxes_disjoint (Rational comparisons, costly for the large denominators of apexes) is
+// left for the pairs this cannot separate.
+bool cells_apart(const GridFrame& f, std::size_t i, std::size_t j) {
+  const auto &a = f.base[i], &b = f.base[j];
+  return a[2] < b[0] || b[2] < a[0] || a[3] < b[1] || b[3] < a[1];
 }
 
 }  // namespace
@@ -97,7 +124,7 @@ std::vector<std::pair<std::size_t, std::size_t>> overlapping_pairs(const std::ve
         const auto cell = it->second.find(c);
         if (cell == it->second.end()) return;
         for (std::size_t j : cell->second)
-          if (j != i && !(old[i] && old[j]) && !boxes_disjoint(boxes[i], boxes[j]))
+          if (j != i && !(old[i] && old[j]) && !cells_apart(f, i, j) && !boxes_disjoint(boxes[i], boxes[j]))
             out.push_back({std::min(i, j), std::max(i, j)});
       });
   };

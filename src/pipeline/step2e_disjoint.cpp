@@ -62,17 +62,30 @@ bool DisjointEnvelopes::across_cusp(const EnvelopeSet& set, const EnvelopeTriang
   return false;
 }
 
-std::vector<std::pair<std::size_t, std::size_t>> DisjointEnvelopes::candidate_pairs(
-    const std::vector<EnvelopeTriangleView>& tris, std::vector<Rational>& area) const {
-  std::vector<BoundingBox> boxes, tight;
-  std::vector<Rational> longest2;
-  for (const EnvelopeTriangleView& t : tris) {
+const DisjointEnvelopes::TriangleData& DisjointEnvelopes::data_of(const EnvelopeTriangleView& t) const {
+  std::vector<std::optional<TriangleData>>& store = t.is_corner ? corner_data_ : piece_data_;
+  const std::size_t k = t.is_corner ? t.index : 2 * t.index + static_cast<std::size_t>(t.side);
+  if (store.size() <= k) store.resize(k + 1);
+  std::optional<TriangleData>& d = store[k];
+  if (!d || d->v != t.v) {
     const BoundingBox b = bounding_box(std::vector<Point2>(t.v.begin(), t.v.end()));
-    tight.push_back(b);
-    longest2.push_back(longest_edge_squared(t.v));
     // every edge is at most width + height long, so this covers lambda * longest edge
-    boxes.push_back(grown(b, lambda_ * ((b.hi.x - b.lo.x) + (b.hi.y - b.lo.y))));
-    area.push_back(abs(envelope::triangle_area2(t.v)));
+    const BoundingBox g = grown(b, lambda_ * ((b.hi.x - b.lo.x) + (b.hi.y - b.lo.y)));
+    d = TriangleData{t.v, b, g, longest_edge_squared(t.v), abs(envelope::triangle_area2(t.v))};
+  }
+  return *d;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> DisjointEnvelopes::candidate_pairs(
+    const std::vector<EnvelopeTriangleView>& tris, std::vector<const TriangleData*>& data) const {
+  // first fill the stores (they may grow), then take addresses
+  for (const EnvelopeTriangleView& t : tris) data_of(t);
+  data.clear();
+  std::vector<BoundingBox> boxes;
+  boxes.reserve(tris.size());
+  for (const EnvelopeTriangleView& t : tris) {
+    data.push_back(&data_of(t));
+    boxes.push_back(data.back()->grown);
   }
   std::vector<bool> checked(tris.size());
   for (std::size_t i = 0; i < tris.size(); ++i) checked[i] = was_checked(tris[i]);
@@ -82,13 +95,9 @@ std::vector<std::pair<std::size_t, std::size_t>> DisjointEnvelopes::candidate_pa
     // boxes at least the margin apart: neither overlap nor too close, without the exact
     // triangle tests (the expensive part of step 2e); touching or overlapping tight boxes
     // (distance 0) always go to the tests, decided by comparisons alone
-    const BoundingBox &bi = tight[i], &bj = tight[j];
-    const bool apart_x = bj.lo.x > bi.hi.x || bi.lo.x > bj.hi.x, apart_y = bj.lo.y > bi.hi.y || bi.lo.y > bj.hi.y;
-    if (apart_x || apart_y) {
-      const Rational dx = !apart_x ? Rational(0) : bj.lo.x > bi.hi.x ? bj.lo.x - bi.hi.x : bi.lo.x - bj.hi.x;
-      const Rational dy = !apart_y ? Rational(0) : bj.lo.y > bi.hi.y ? bj.lo.y - bi.hi.y : bi.lo.y - bj.hi.y;
-      if (dx * dx + dy * dy >= lambda2 * std::min(longest2[i], longest2[j])) continue;
-    }
+    const BoundingBox &bi = data[i]->tight, &bj = data[j]->tight;
+    if (boxes_disjoint(bi, bj) && squared_distance(bi, bj) >= lambda2 * std::min(data[i]->longest2, data[j]->longest2))
+      continue;
     pairs.emplace_back(i, j);
   }
   return pairs;
@@ -96,22 +105,22 @@ std::vector<std::pair<std::size_t, std::size_t>> DisjointEnvelopes::candidate_pa
 
 void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, RefinementMarks& marks,
                               const RunObserver& observer, unsigned threads) {
-  std::vector<Rational> area;
-  const std::vector<std::pair<std::size_t, std::size_t>> pairs = candidate_pairs(tris, area);
+  std::vector<const TriangleData*> data;
+  const std::vector<std::pair<std::size_t, std::size_t>> pairs = candidate_pairs(tris, data);
   // The exact tests of the pairs whose marks could still change (on any thread), then the
   // marks in pair order: a pair not useful at the start of the pass is not useful at its
   // turn either (marks only grow), so the marks are those of testing the pairs in order.
   std::vector<Violation> found(pairs.size(), Violation::None);
   parallel_for(threads, pairs.size(), [&](std::size_t k) {
     const auto [i, j] = pairs[k];
-    if (!useful(set, tris, area, i, j, marks)) return;
+    if (!useful(set, tris, data, i, j, marks)) return;
     observer.check_time();
     found[k] = test_pair(set, tris[i], tris[j]);
   });
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (found[k] == Violation::None) continue;
     const auto [i, j] = pairs[k];
-    if (!useful(set, tris, area, i, j, marks)) continue;
+    if (!useful(set, tris, data, i, j, marks)) continue;
     const EnvelopeTriangleView &a = tris[i], &b = tris[j];
     gaps_.check(set, a, b);  // InputError when the two curves are nearly coincident there
     ++set.stats.fail_overlap;
@@ -124,7 +133,7 @@ void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriang
       marks.mark(set, ca ? b : a);
       continue;
     }
-    const int c = area[i].compare(area[j]);
+    const int c = data[i]->area.compare(data[j]->area);
     if (c >= 0) marks.mark(set, a);
     if (c <= 0) marks.mark(set, b);
   }
@@ -134,8 +143,8 @@ void DisjointEnvelopes::check(EnvelopeSet& set, const std::vector<EnvelopeTriang
 std::vector<std::pair<std::size_t, std::size_t>> DisjointEnvelopes::violations(
     const EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, const RunObserver& observer,
     unsigned threads) const {
-  std::vector<Rational> area;
-  const std::vector<std::pair<std::size_t, std::size_t>> pairs = candidate_pairs(tris, area);
+  std::vector<const TriangleData*> data;
+  const std::vector<std::pair<std::size_t, std::size_t>> pairs = candidate_pairs(tris, data);
   std::vector<Violation> found(pairs.size(), Violation::None);
   parallel_for(threads, pairs.size(), [&](std::size_t k) {
     observer.check_time();
@@ -159,10 +168,10 @@ void DisjointEnvelopes::forget_piece(std::size_t piece) {
 // Skip the exact tests when every triangle a violation could refine is refined anyway
 // (a long envelope beside many small ones): the marks, hence the result, are the same.
 bool DisjointEnvelopes::useful(const EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris,
-                               const std::vector<Rational>& area, std::size_t i, std::size_t j,
+                               const std::vector<const TriangleData*>& data, std::size_t i, std::size_t j,
                                const RefinementMarks& marks) {
   const EnvelopeTriangleView &a = tris[i], &b = tris[j];
-  const int c = area[i].compare(area[j]);
+  const int c = data[i]->area.compare(data[j]->area);
   const bool ca = is_corner_element(set, a), cb = is_corner_element(set, b);
   return (c >= 0 && !marks.is_marked(set, a)) || (c <= 0 && !marks.is_marked(set, b)) ||
          (ca != cb && !marks.is_marked(set, ca ? b : a));
@@ -170,11 +179,16 @@ bool DisjointEnvelopes::useful(const EnvelopeSet& set, const std::vector<Envelop
 
 DisjointEnvelopes::Violation DisjointEnvelopes::test_pair(const EnvelopeSet& set, const EnvelopeTriangleView& a,
                                                           const EnvelopeTriangleView& b) const {
-  if (envelope::interiors_overlap(a.v, b.v)) return Violation::Overlap;
-  const bool too_close = !share_a_vertex(a, b) && !(beyond_exterior_edge(a, b) && beyond_exterior_edge(b, a)) &&
-                         !across_cusp(set, a, b) &&
-                         envelope::closer_than_margin(a.v, a.on_curve, b.v, b.on_curve, lambda_);
-  return too_close ? Violation::TooClose : Violation::None;
+  // Exempt from the margin (lambda 0: the overlap test alone): a shared vertex, a cusp
+  // sector; facing each other across the exterior is asked only of a pair found too close.
+  const bool margin = !share_a_vertex(a, b) && !across_cusp(set, a, b);
+  switch (envelope::relation(a.v, a.on_curve, b.v, b.on_curve, margin ? lambda_ : Rational(0))) {
+    case envelope::Relation::Overlap: return Violation::Overlap;
+    case envelope::Relation::TooClose:
+      return beyond_exterior_edge(a, b) && beyond_exterior_edge(b, a) ? Violation::None : Violation::TooClose;
+    case envelope::Relation::Apart: break;
+  }
+  return Violation::None;
 }
 
 bool DisjointEnvelopes::was_checked(const EnvelopeTriangleView& t) const {

@@ -20,6 +20,7 @@
 
 #include "envelope_triangles.hpp"
 #include "step2e_gap.hpp"
+#include "certmesh/geom/bounding_box.hpp"
 #include "certmesh/pipeline/observer.hpp"
 
 #include <utility>
@@ -58,16 +59,30 @@ class DisjointEnvelopes {
 
   enum class Violation : unsigned char { None, Overlap, TooClose };
 
+  // What the box filter and the marks need of one triangle, computed once: envelope
+  // triangles never change once built. Kept with the vertices it was computed from, so that
+  // a piece rebuilt at the same index (a merge reviving it) is recomputed, not trusted.
+  struct TriangleData {
+    std::array<Point2, 3> v;
+    BoundingBox tight, grown;  // grown by the margin bound lambda * (width + height)
+    Rational longest2, area;   // squared longest edge, |doubled area|
+  };
+  mutable std::vector<std::optional<TriangleData>> piece_data_;   // per piece * 2 + side
+  mutable std::vector<std::optional<TriangleData>> corner_data_;  // per corner
+  const TriangleData& data_of(const EnvelopeTriangleView& t) const;
+
   bool across_cusp(const EnvelopeSet& set, const EnvelopeTriangleView& a, const EnvelopeTriangleView& b) const;
   // Whether a violation of pair (i, j) could still add a mark.
   static bool useful(const EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris,
-                     const std::vector<Rational>& area, std::size_t i, std::size_t j, const RefinementMarks& marks);
+                     const std::vector<const TriangleData*>& data, std::size_t i, std::size_t j,
+                     const RefinementMarks& marks);
   // The exact tests of one pair (only reads: safe on any thread).
   Violation test_pair(const EnvelopeSet& set, const EnvelopeTriangleView& a, const EnvelopeTriangleView& b) const;
   // Pairs with an unchecked triangle whose grown boxes meet and whose tight boxes are not
-  // margin-far apart (comparisons only); fills area (twice the area of each triangle).
+  // margin-far apart (comparisons only); fills data (per triangle of tris, valid until the
+  // next call).
   std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vector<EnvelopeTriangleView>& tris,
-                                                                   std::vector<Rational>& area) const;
+                                                                   std::vector<const TriangleData*>& data) const;
   bool was_checked(const EnvelopeTriangleView& t) const;
   void record_checked(const EnvelopeTriangleView& t);
 };

@@ -57,7 +57,10 @@ void GapGuard::check(const EnvelopeSet& set, const EnvelopeTriangleView& a, cons
   const Piece& q = set.pieces[b.index];
   const CurveNetwork& net = *net_;
   if (p.curve == q.curve || net.curves[p.curve].is_virtual || net.curves[q.curve].is_virtual) return;
-  // cheapest first: chords at least the limit apart leave nothing to refuse
+  // cheapest first: chords at least the limit apart leave nothing to refuse (their
+  // bounding boxes' distance is a lower bound, found by comparisons and two products)
+  auto chord_box = [](const Piece& x) { return bounding_box({x.bez.front(), x.bez.back()}); };
+  if (squared_distance(chord_box(p), chord_box(q)) >= limit2_) return;
   const Rational chords2 = closed_segments_squared_distance(p.bez.front(), p.bez.back(), q.bez.front(), q.bez.back());
   if (chords2 >= limit2_) return;
   // in units of the limit, so that the square roots are bracketed relative to it

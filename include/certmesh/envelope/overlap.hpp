@@ -25,6 +25,13 @@ Rational triangle_area2(const Triangle2& t);
 
 bool interiors_overlap(const Triangle2& a, const Triangle2& b);
 
+// Both tests of step (2e) on one alignment of the six vertices (overlap.cpp): Overlap when
+// the interiors overlap, else TooClose when closer_than_margin holds (never for lambda 0),
+// else Apart.
+enum class Relation : unsigned char { Apart, Overlap, TooClose };
+Relation relation(const Triangle2& a, const std::array<bool, 3>& a_on_curve, const Triangle2& b,
+                  const std::array<bool, 3>& b_on_curve, const Rational& lambda);
+
 // True when the closed triangles are nearer than lambda * L (L as above), where the distance is the
 // minimum over point pairs (x in a, y in b) except pairs where x and y are both on-curve
 // vertices (on_curve flags per vertex). Candidates: edge crossings, collinear overlaps,

@@ -30,6 +30,9 @@ BoundingBox bounding_box(const std::vector<Point2>& points);
 bool boxes_disjoint(const BoundingBox& a, const BoundingBox& b);
 // The box grown by d on every side.
 BoundingBox grown(const BoundingBox& b, const Rational& d);
+// The squared distance between the closed boxes (0 when they meet): a lower bound on the
+// squared distance of anything inside them.
+Rational squared_distance(const BoundingBox& a, const BoundingBox& b);
 
 // Every pair (i, j), i < j, of boxes that are not disjoint and not both `old` (pairs among
 // old boxes were looked at before: incremental use), sorted, each once.
