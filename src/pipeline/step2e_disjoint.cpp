@@ -32,6 +32,9 @@ bool share_a_vertex(const EnvelopeTriangleView& a, const EnvelopeTriangleView& b
   return false;
 }
 
+// The slot of a curve envelope in the per piece * 2 + side tables.
+std::size_t piece_side(const EnvelopeTriangleView& t) { return 2 * t.index + static_cast<std::size_t>(t.side); }
+
 Rational longest_edge_squared(const std::array<Point2, 3>& v) {
   return std::max({squared_length(v[1] - v[0]), squared_length(v[2] - v[1]), squared_length(v[0] - v[2])});
 }
@@ -63,23 +66,22 @@ bool DisjointEnvelopes::across_cusp(const EnvelopeSet& set, const EnvelopeTriang
 }
 
 const DisjointEnvelopes::TriangleData& DisjointEnvelopes::data_of(const EnvelopeTriangleView& t) const {
-  std::vector<std::optional<TriangleData>>& store = t.is_corner ? corner_data_ : piece_data_;
-  const std::size_t k = t.is_corner ? t.index : 2 * t.index + static_cast<std::size_t>(t.side);
+  std::vector<std::unique_ptr<const TriangleData>>& store = t.is_corner ? corner_data_ : piece_data_;
+  const std::size_t k = t.is_corner ? t.index : piece_side(t);
   if (store.size() <= k) store.resize(k + 1);
-  std::optional<TriangleData>& d = store[k];
+  std::unique_ptr<const TriangleData>& d = store[k];
   if (!d || d->v != t.v) {
     const BoundingBox b = bounding_box(std::vector<Point2>(t.v.begin(), t.v.end()));
     // every edge is at most width + height long, so this covers lambda * longest edge
     const BoundingBox g = grown(b, lambda_ * ((b.hi.x - b.lo.x) + (b.hi.y - b.lo.y)));
-    d = TriangleData{t.v, b, g, longest_edge_squared(t.v), abs(envelope::triangle_area2(t.v))};
+    d = std::make_unique<const TriangleData>(
+        TriangleData{t.v, b, g, longest_edge_squared(t.v), abs(envelope::triangle_area2(t.v))});
   }
   return *d;
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> DisjointEnvelopes::candidate_pairs(
     const std::vector<EnvelopeTriangleView>& tris, std::vector<const TriangleData*>& data) const {
-  // first fill the stores (they may grow), then take addresses
-  for (const EnvelopeTriangleView& t : tris) data_of(t);
   data.clear();
   std::vector<BoundingBox> boxes;
   boxes.reserve(tris.size());
@@ -87,6 +89,14 @@ std::vector<std::pair<std::size_t, std::size_t>> DisjointEnvelopes::candidate_pa
     data.push_back(&data_of(t));
     boxes.push_back(data.back()->grown);
   }
+  // keep the data of these triangles only (the objects stay where they are)
+  std::vector<std::unique_ptr<const TriangleData>> pieces(piece_data_.size()), corners(corner_data_.size());
+  for (const EnvelopeTriangleView& t : tris) {
+    if (t.is_corner) corners[t.index] = std::move(corner_data_[t.index]);
+    else pieces[piece_side(t)] = std::move(piece_data_[piece_side(t)]);
+  }
+  piece_data_.swap(pieces);
+  corner_data_.swap(corners);
   std::vector<bool> checked(tris.size());
   for (std::size_t i = 0; i < tris.size(); ++i) checked[i] = was_checked(tris[i]);
   const Rational lambda2 = lambda_ * lambda_;
@@ -193,7 +203,7 @@ DisjointEnvelopes::Violation DisjointEnvelopes::test_pair(const EnvelopeSet& set
 
 bool DisjointEnvelopes::was_checked(const EnvelopeTriangleView& t) const {
   if (t.is_corner) return t.index < checked_corner_.size() && checked_corner_[t.index] == t.generation;
-  const std::size_t k = 2 * t.index + static_cast<std::size_t>(t.side);
+  const std::size_t k = piece_side(t);
   return k < checked_piece_side_.size() && checked_piece_side_[k];
 }
 
@@ -203,7 +213,7 @@ void DisjointEnvelopes::record_checked(const EnvelopeTriangleView& t) {
     checked_corner_[t.index] = t.generation;
     return;
   }
-  const std::size_t k = 2 * t.index + static_cast<std::size_t>(t.side);
+  const std::size_t k = piece_side(t);
   if (checked_piece_side_.size() <= k) checked_piece_side_.resize(k + 1, false);
   checked_piece_side_[k] = true;
 }

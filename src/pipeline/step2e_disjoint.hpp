@@ -23,6 +23,7 @@
 #include "certmesh/geom/bounding_box.hpp"
 #include "certmesh/pipeline/observer.hpp"
 
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -67,8 +68,9 @@ class DisjointEnvelopes {
     BoundingBox tight, grown;  // grown by the margin bound lambda * (width + height)
     Rational longest2, area;   // squared longest edge, |doubled area|
   };
-  mutable std::vector<std::optional<TriangleData>> piece_data_;   // per piece * 2 + side
-  mutable std::vector<std::optional<TriangleData>> corner_data_;  // per corner
+  // Only the triangles of the last pass are kept (a bisected piece's data is dropped).
+  mutable std::vector<std::unique_ptr<const TriangleData>> piece_data_;   // per piece * 2 + side
+  mutable std::vector<std::unique_ptr<const TriangleData>> corner_data_;  // per corner
   const TriangleData& data_of(const EnvelopeTriangleView& t) const;
 
   bool across_cusp(const EnvelopeSet& set, const EnvelopeTriangleView& a, const EnvelopeTriangleView& b) const;
