@@ -324,6 +324,12 @@ TEST_CASE("triangle_all_angles_at_least on triangles with known angles") {
   CHECK(accepted > 50);  // the random sample exercises the accepting branch
 }
 
+// (sum of the three cotangents)^2 of CCW (a, b, c), each cot = (edge dot product) / D.
+Rational square_of_cot_sum(const Point2& a, const Point2& b, const Point2& c) {
+  const Rational cot_sum = (dot(b - a, c - a) + dot(a - b, c - b) + dot(a - c, b - c)) / cross(b - a, c - a);
+  return cot_sum * cot_sum;
+}
+
 TEST_CASE("linear MIPS") {
   // Right isosceles: S = 4, D = 1: MIPS^2 = 16/3 (MIPS = 4/sqrt 3).
   CHECK(linear_mips_squared(P(0, 0), P(1, 0), P(0, 1)) == Rational(16, 3));
@@ -347,12 +353,15 @@ TEST_CASE("linear MIPS") {
     CHECK(*m2 > 4);  // 2 is reached only by equilateral triangles (never rational)
     // Appendix B: MIPS = (2/sqrt 3)(sin t2 csc t1 csc t3 + cot t2) = (2/sqrt 3) * the sum
     // of the three cotangents, each cot = (edge dot product) / D.
-    const Rational d = cross(b - a, c - a);
-    const Rational cot_sum = (dot(b - a, c - a) + dot(a - b, c - b) + dot(a - c, b - c)) / d;
-    CHECK(*m2 == Rational(4, 3) * cot_sum * cot_sum);
-    // Similarity invariance.
+    CHECK(*m2 == Rational(4, 3) * square_of_cot_sum(a, b, c));
+    // Similarity invariance, also across the integer tiers: a factor 2^90 or 2^200 takes the
+    // aligned numerators past two limbs, an odd denominator 3^41 past a 62-bit common one.
     const Rational k(static_cast<long>(rng() % 50) + 1, 3);
     CHECK(linear_mips_squared(a * k, b * k, c * k) == m2);
+    const Rational big = Rational(Integer(1) << (i % 2 == 0 ? 90 : 200));
+    CHECK(linear_mips_squared(a * big, b * big, c * big) == m2);
+    const Rational odd(1, boost::multiprecision::pow(Integer(3), 41));
+    CHECK(linear_mips_squared(a * odd, b * odd, c * odd) == m2);
   }
 }
 

@@ -176,25 +176,15 @@ struct AlignedPair {
 };
 
 std::optional<AlignedPair> aligned_fixed(const Triangle2& a, const Triangle2& b) {
-  const Rational* c[12];
+  std::array<const Rational*, 12> c;
   for (std::size_t i = 0; i < 3; ++i) {
     c[2 * i] = &a[i].x, c[2 * i + 1] = &a[i].y;
     c[6 + 2 * i] = &b[i].x, c[6 + 2 * i + 1] = &b[i].y;
   }
-  std::uint64_t odd[12], O = 1;
-  int twos[12], E = 0;
-  for (int i = 0; i < 12; ++i) {
-    if (!denominator_split(*c[i], odd[i], twos[i])) return std::nullopt;
-    if ((O = lcm_below_2_62(O, odd[i])) == 0) return std::nullopt;
-    E = std::max(E, twos[i]);
-  }
+  std::array<FixedInt<4>, 12> v;
   AlignedPair p;
-  for (int i = 0; i < 12; ++i) {
-    FixedInt<4>& out = i % 2 == 0 ? p.x[i / 2] : p.y[i / 2];
-    int bits = 0;
-    if (!scaled_numerator(*c[i], O / odd[i], E - twos[i], 253, out, bits)) return std::nullopt;
-    p.bits = std::max(p.bits, bits);
-  }
+  if (!align_to_fixed(c, 253, v, p.bits)) return std::nullopt;
+  for (std::size_t i = 0; i < 6; ++i) p.x[i] = v[2 * i], p.y[i] = v[2 * i + 1];
   return p;
 }
 

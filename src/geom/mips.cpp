@@ -1,6 +1,10 @@
 #include "certmesh/geom/mips.hpp"
 
 #include "certmesh/exact/bits.hpp"
+#include "certmesh/exact/fixed_int.hpp"
+#include "certmesh/geom/integer_predicates.hpp"
+
+#include <array>
 
 #include <stdexcept>
 
@@ -18,11 +22,51 @@ SumAndArea sum_and_area(const Point2& a, const Point2& b, const Point2& c) {
           cross(b - a, c - a)};
 }
 
+// S and A of the triangle with integer coordinates v = (ax, ay, bx, by, cx, cy), each below
+// 2^b with b <= fixed_tier_max_bits<2> = 125: differences are below 2^(b+1), their squares
+// and the cross product below 2^(2b+3), the sum of six squares below 2^(2b+5) <= 2^255: both
+// fit 4 limbs (the bounds of geom/integer_predicates.hpp), their squares 8.
+struct FixedMipsParts {
+  FixedInt<4> sum, area;
+};
+
+FixedMipsParts fixed_mips_parts(const std::array<FixedInt<2>, 6>& v) {
+  using namespace integer_predicates_detail;
+  const SignedMagnitude<2> abx = diff(v[2], v[0]), aby = diff(v[3], v[1]);
+  const SignedMagnitude<2> bcx = diff(v[4], v[2]), bcy = diff(v[5], v[3]);
+  const SignedMagnitude<2> acx = diff(v[4], v[0]), acy = diff(v[5], v[1]);
+  return {dot(abx, aby, abx, aby) + dot(bcx, bcy, bcx, bcy) + dot(acx, acy, acx, acy), cross(abx, aby, acx, acy)};
+}
+
+// s^2 / (3 a^2) in lowest terms (s, a > 0) from one gcd of s and a rather than of the
+// squares: with s = g s', a = g a' coprime, the only common factor of s'^2 and 3 a'^2 is 3,
+// present exactly when 3 divides s'.
+Rational squared_ratio_over_three(Integer s, Integer a) {
+  const Integer g = gcd(s, a);
+  s /= g;
+  a /= g;
+  Integer num = s * s, den = a * a;
+  if (mpz_divisible_ui_p(num.backend().data(), 3) != 0) num /= 3;
+  else den *= 3;
+  Rational r;
+  mpz_swap(mpq_numref(r.backend().data()), num.backend().data());
+  mpz_swap(mpq_denref(r.backend().data()), den.backend().data());
+  return r;
+}
+
 }  // namespace
 
 std::optional<Rational> linear_mips_squared(const Point2& a, const Point2& b, const Point2& c) {
   // Over the common denominator D of the coordinates s = S / D^2 and d = A / D^2 with integers
   // S, A, so s^2 / (3 d^2) = S^2 / (3 A^2): one reduction instead of a gcd per operation.
+  // The numerators usually fit two limbs (coarsening and step 4 call this thousands of
+  // times on dyadic mesh points): then S and A are formed without allocation.
+  std::array<FixedInt<2>, 6> v2;
+  if (int bits = 0; align_to_fixed({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y}, fixed_tier_max_bits<2>, v2, bits)) {
+    const FixedMipsParts p = fixed_mips_parts(v2);
+    if (sign_of(p.area) <= 0) return std::nullopt;
+    return squared_ratio_over_three(to_integer(p.sum), to_integer(p.area));
+  }
   const CommonDenominator cd = common_denominator_of({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y});
   const auto& v = cd.num;
   const Integer abx = v[2] - v[0], aby = v[3] - v[1], bcx = v[4] - v[2], bcy = v[5] - v[3];
@@ -30,7 +74,7 @@ std::optional<Rational> linear_mips_squared(const Point2& a, const Point2& b, co
   const Integer area = abx * (-cay) - aby * (-cax);  // cross(b - a, c - a)
   if (area.sign() <= 0) return std::nullopt;
   const Integer sum = abx * abx + aby * aby + bcx * bcx + bcy * bcy + cax * cax + cay * cay;
-  return Rational(sum * sum, 3 * area * area);
+  return squared_ratio_over_three(sum, area);
 }
 
 bool linear_mips_at_most(const Point2& a, const Point2& b, const Point2& c, const Rational& mu) {

@@ -23,6 +23,8 @@
 
 #include <gmp.h>
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <numeric>
@@ -344,6 +346,31 @@ bool scaled_numerator(const Rational& x, std::uint64_t factor, int shift, int ma
   if (shift > 0) r = shifted_left(r, shift);
   out = m->_mp_size < 0 ? -r : r;
   bits = b + shift;
+  return true;
+}
+
+// The K values c[i] over one common denominator O * 2^E (O odd, below 2^62; E the largest
+// power of two of any denominator), as the FixedInt<N> numerators out[i] = c[i] * O * 2^E,
+// each of at most max_bits bits (<= 64N - 1), with the largest bit length in `bits`; false
+// when the odd parts have no common multiple below 2^62 or a numerator needs more bits.
+// Multiplying every coordinate by one positive factor is an exact similarity: signs of
+// orientations and comparisons of squared lengths are unchanged.
+template <int N, std::size_t K>
+bool align_to_fixed(const std::array<const Rational*, K>& c, int max_bits, std::array<FixedInt<N>, K>& out,
+                    int& bits) {
+  std::uint64_t odd[K], O = 1;
+  int twos[K], E = 0;
+  for (std::size_t i = 0; i < K; ++i) {
+    if (!denominator_split(*c[i], odd[i], twos[i])) return false;
+    if ((O = lcm_below_2_62(O, odd[i])) == 0) return false;
+    E = std::max(E, twos[i]);
+  }
+  bits = 0;
+  for (std::size_t i = 0; i < K; ++i) {
+    int b = 0;
+    if (!scaled_numerator(*c[i], O / odd[i], E - twos[i], max_bits, out[i], b)) return false;
+    bits = std::max(bits, b);
+  }
   return true;
 }
 
