@@ -8,7 +8,7 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
+#include <unordered_map>
 
 namespace certmesh::pipeline {
 
@@ -91,7 +91,7 @@ std::vector<std::pair<std::size_t, std::size_t>> outer_angle_violations(const st
     std::size_t tri;
     bool opens_onto_exterior;  // the gap after `to` (CCW) is outside the domain
   };
-  std::map<Point2, std::vector<Wedge>> at;
+  std::unordered_map<Point2, std::vector<Wedge>, Point2Hash> at;
   for (std::size_t t = 0; t < tris.size(); ++t)
     for (int i = 0; i < 3; ++i) {
       if (!tris[t].on_curve[i]) continue;
@@ -116,6 +116,7 @@ std::vector<std::pair<std::size_t, std::size_t>> outer_angle_violations(const st
       found.emplace_back(a.tri, b.tri);
     }
   }
+  std::sort(found.begin(), found.end());  // the hash map's order is not a fixed one
   return found;
 }
 

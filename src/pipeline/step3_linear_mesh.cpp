@@ -9,7 +9,7 @@
 #include "certmesh/geom/predicates.hpp"
 
 #include <deque>
-#include <map>
+#include <unordered_map>
 #include <stdexcept>
 
 namespace certmesh::pipeline {
@@ -56,7 +56,7 @@ LinearMesh triangulate_envelopes(std::vector<EnvelopeElement> elements, bool box
   const BoundingBox inner = padded(bounding_box(all), Rational(1, 4));
   const BoundingBox outer = padded(inner, Rational(1, 4));
   LinearMesh m{cdt::Triangulation(outer.lo, outer.hi), std::move(elements), box_mode, {}};
-  std::map<Point2, cdt::VertexId> vid;
+  std::unordered_map<Point2, cdt::VertexId, Point2Hash> vid;
   auto vertex = [&](const Point2& p) {
     auto it = vid.find(p);
     if (it != vid.end()) return it->second;

@@ -106,11 +106,7 @@ class TriangleWarper {
   const CurveNetwork& net_;
   const MeshParams& params_;
   std::vector<std::optional<Rational>> sharp_warp_mips_;
-  // Exact points to their index (hashed: one exact comparison per lookup, not log n).
-  struct PointHash {
-    std::size_t operator()(const Point2& p) const { return hash_of(p.x) * 1000003u ^ hash_of(p.y); }
-  };
-  std::unordered_map<Point2, std::size_t, PointHash> index_;
+  std::unordered_map<Point2, std::size_t, Point2Hash> index_;  // exact points to their index
 
   WarpedTriangle warped(const LinearTriangle& t, std::size_t index) const {
     WarpedTriangle w;

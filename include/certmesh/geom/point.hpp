@@ -6,8 +6,10 @@
 // (cross(b - a, c - a) > 0 for a CCW triangle a, b, c).
 #pragma once
 
+#include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/number.hpp"
 
+#include <cstddef>
 #include <ostream>
 
 namespace certmesh {
@@ -46,5 +48,11 @@ inline Rational cross(const Point2& a, const Point2& b) { return a.x * b.y - a.y
 inline Rational squared_length(const Point2& a) { return dot(a, a); }
 inline Rational squared_distance(const Point2& a, const Point2& b) { return squared_length(b - a); }
 inline Point2 midpoint(const Point2& a, const Point2& b) { return (a + b) / Rational(2); }
+
+// Hash of the exact coordinates, for std::unordered_map keyed by points: one exact comparison
+// per lookup instead of the log n comparisons (and the ordering cost) of std::map.
+struct Point2Hash {
+  std::size_t operator()(const Point2& p) const { return hash_of(p.x) * 1000003u ^ hash_of(p.y); }
+};
 
 }  // namespace certmesh
