@@ -355,4 +355,31 @@ TEST_CASE("corner angles: exact cotangents of the control legs") {
   // A clockwise triangle has no interior angle at any corner.
   const auto cw = corner_angle_cots(linear_triangle(Point2(0, 0), Point2(0, 1), Point2(1, 0), 2));
   CHECK_FALSE((cw[0] || cw[1] || cw[2]));
+  // Perturbed nets with unrelated denominators: each cot is dot / cross of the legs taken in
+  // Rationals, and the smallest angle's cot is the largest of those that exist.
+  std::mt19937 rng(41);
+  for (int k = 0; k < 200; ++k) {
+    BezierTriangle r = linear_triangle(Point2(0, 0), Point2(3, 0), Point2(1, 2), 3);
+    for (Point2& p : r.net)
+      p += Point2(Rational(static_cast<long>(rng() % 201) - 100, static_cast<long>(rng() % 97) + 150),
+                  Rational(static_cast<long>(rng() % 201) - 100, static_cast<long>(rng() % 89) + 150));
+    const auto got = corner_angle_cots(r);
+    const std::array<std::array<Point2, 3>, 3> legs{{{r.at(3, 0, 0), r.at(2, 1, 0), r.at(2, 0, 1)},
+                                                    {r.at(0, 3, 0), r.at(0, 2, 1), r.at(1, 2, 0)},
+                                                    {r.at(0, 0, 3), r.at(1, 0, 2), r.at(0, 1, 2)}}};
+    std::optional<Rational> worst;
+    bool all = true;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const Point2 a = legs[c][1] - legs[c][0], b = legs[c][2] - legs[c][0];
+      const Rational area = cross(a, b);
+      REQUIRE(got[c].has_value() == (area > 0));
+      if (area > 0) {
+        CHECK(*got[c] == dot(a, b) / area);
+        if (!worst || *got[c] > *worst) worst = got[c];
+      } else {
+        all = false;
+      }
+    }
+    CHECK(smallest_corner_angle_cot(r) == (all ? worst : std::nullopt));
+  }
 }

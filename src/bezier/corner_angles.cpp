@@ -2,10 +2,22 @@
 #include "certmesh/bezier/corner_angles.hpp"
 
 #include "certmesh/bezier/triangle_ops.hpp"
+#include "certmesh/exact/bits.hpp"
 
 namespace certmesh {
 
-std::array<std::optional<Rational>, 3> corner_angle_cots(const BezierTriangle& t) {
+namespace {
+
+// dot(a, b) and cross(a, b) of one corner's legs, scaled by one positive factor (the square of
+// the common denominator of the three points' coordinates, so that everything is an Integer
+// and no gcd is taken): their quotient is the cot, unchanged by the scale.
+struct CornerCot {
+  Integer dot, cross;
+};
+
+using CornerCots = std::array<std::optional<CornerCot>, 3>;
+
+CornerCots scaled_corner_cots(const BezierTriangle& t) {
   require_triangle_net(t, "corner_angle_cots");
   if (t.degree < 1) throw InputError("corner_angle_cots: a Bézier triangle of degree 0 has no edges");
   const int n = t.degree;
@@ -15,25 +27,40 @@ std::array<std::optional<Rational>, 3> corner_angle_cots(const BezierTriangle& t
       {{{0, n}, {0, n - 1}, {1, n - 1}}},  // v1: towards v2, towards v0
       {{{0, 0}, {1, 0}, {0, 1}}},          // v2: towards v0, towards v1
   }};
-  std::array<std::optional<Rational>, 3> cots;
+  CornerCots cots;
   for (int c = 0; c < 3; ++c) {
     const auto& l = legs[static_cast<std::size_t>(c)];
     const Point2& v = t.at(l[0][0], l[0][1], n - l[0][0] - l[0][1]);
-    const Point2 a = t.at(l[1][0], l[1][1], n - l[1][0] - l[1][1]) - v;
-    const Point2 b = t.at(l[2][0], l[2][1], n - l[2][0] - l[2][1]) - v;
-    const Rational area = cross(a, b);
-    if (area > 0) cots[static_cast<std::size_t>(c)] = dot(a, b) / area;
+    const Point2& p = t.at(l[1][0], l[1][1], n - l[1][0] - l[1][1]);
+    const Point2& q = t.at(l[2][0], l[2][1], n - l[2][0] - l[2][1]);
+    const CommonDenominator cd = common_denominator_of({&v.x, &v.y, &p.x, &p.y, &q.x, &q.y});
+    const Integer ax = cd.num[2] - cd.num[0], ay = cd.num[3] - cd.num[1];
+    const Integer bx = cd.num[4] - cd.num[0], by = cd.num[5] - cd.num[1];
+    Integer cross = ax * by - ay * bx;
+    if (cross.sign() > 0) cots[static_cast<std::size_t>(c)] = CornerCot{ax * bx + ay * by, std::move(cross)};
   }
   return cots;
 }
 
+}  // namespace
+
+std::array<std::optional<Rational>, 3> corner_angle_cots(const BezierTriangle& t) {
+  std::array<std::optional<Rational>, 3> out;
+  const CornerCots cots = scaled_corner_cots(t);
+  for (std::size_t c = 0; c < 3; ++c)
+    if (cots[c]) out[c] = Rational(cots[c]->dot, cots[c]->cross);
+  return out;
+}
+
 std::optional<Rational> smallest_corner_angle_cot(const BezierTriangle& t) {
-  std::optional<Rational> worst;
-  for (const auto& c : corner_angle_cots(t)) {
+  // Compared by cross-multiplication (the crosses are > 0); one quotient at the end.
+  const CornerCots cots = scaled_corner_cots(t);
+  const CornerCot* worst = nullptr;
+  for (const auto& c : cots) {
     if (!c) return std::nullopt;
-    if (!worst || *c > *worst) worst = c;
+    if (!worst || c->dot * worst->cross > worst->dot * c->cross) worst = &*c;
   }
-  return worst;
+  return Rational(worst->dot, worst->cross);
 }
 
 }  // namespace certmesh
