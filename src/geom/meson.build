@@ -6,6 +6,7 @@ geom_sources = files(
   'circumcenter.cpp',
   'integer_predicates.cpp',
   'mips.cpp',
+  'predicates.cpp',
   'segment.cpp',
 )
 geom_lib = static_library('certmesh_geom', geom_sources,
