@@ -10,6 +10,7 @@
 // in the environment, each input is also written as DIR/SOURCE_NAME.json (curve JSON), so that
 // `certmesh mesh` outputs can be compared byte for byte across builds.
 #include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/gmp_pool.hpp"
 #include "certmesh/io/curve_json.hpp"
 #include "certmesh/pipeline/mesher.hpp"
 
@@ -141,6 +142,9 @@ void report(const std::string& name, const pipeline::MeshOptions& opt, const Cur
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As the certmesh command does (exact/gmp_pool.hpp); CERTMESH_BENCH_DEFAULT_ALLOCATOR=1 keeps
+  // GMP's own allocator, for before/after comparisons in one build.
+  if (std::getenv("CERTMESH_BENCH_DEFAULT_ALLOCATOR") == nullptr) install_gmp_pool();
   const std::string root = argc > 1 ? argv[1] : ".";
   const int randoms = argc > 2 ? std::stoi(argv[2]) : 10;
   const unsigned threads = argc > 5 ? static_cast<unsigned>(std::stoi(argv[5])) : 1;

@@ -13,6 +13,7 @@
 // Targets: 28.6° < 0.5 s and <= 1.2x Triangle's triangles; ~465k triangles < 60 s,
 // < 2 GiB.
 #include "certmesh/exact/decimal.hpp"
+#include "certmesh/exact/gmp_pool.hpp"
 #include "certmesh/exact/tan_bounds.hpp"
 #include "certmesh/io/triangle_files.hpp"
 #include "certmesh/pipeline/pslg_mesher.hpp"
@@ -112,6 +113,9 @@ void run_case(const certmesh::Pslg& g, const std::string& in, const std::optiona
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As the certmesh command does (exact/gmp_pool.hpp); CERTMESH_BENCH_DEFAULT_ALLOCATOR=1 keeps
+  // GMP's own allocator, for before/after comparisons in one build.
+  if (std::getenv("CERTMESH_BENCH_DEFAULT_ALLOCATOR") == nullptr) certmesh::install_gmp_pool();
   std::string in = "test/data/pslg/wavy1000.poly";
   std::vector<std::string> fractions{"1e-4", "1e-5"};
   for (int i = 1; i < argc; ++i) {

@@ -7,6 +7,7 @@
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/exact/fixed_int.hpp"
+#include "certmesh/exact/gmp_pool.hpp"
 #include "certmesh/exact/parallel.hpp"
 #include "certmesh/exact/sqrt_bounds.hpp"
 
@@ -549,4 +550,45 @@ TEST_CASE("parallel_for: nested calls run inline, with the same results") {
   bool all = true;
   for (std::size_t i = 0; i < sums.size(); ++i) all = all && sums[i] == i * (i + 1) / 2;
   CHECK(all);
+}
+
+TEST_CASE("pooled GMP allocation: the same values before and after it is installed") {
+  // Values made with GMP's default allocator, kept alive across the switch: they are later
+  // grown (realloc of a block the pool did not make) and freed by the pool's functions.
+  auto value = [](int k) {
+    return Rational(boost::multiprecision::pow(Integer(3), static_cast<unsigned>(k)) + k,
+                    (Integer(1) << k) * 7 + 1);
+  };
+  std::vector<Rational> before;
+  std::vector<std::string> text;
+  for (int k = 1; k <= 300; ++k) {
+    before.push_back(value(k));
+    text.push_back(before.back().str());
+  }
+  Integer grown_before = 1;
+  for (int i = 0; i < 3000; ++i) grown_before = grown_before * 3 + i;  // past the pool's largest class
+  if (!install_gmp_pool()) {
+    MESSAGE("skipped: no address range could be reserved for the pool");
+    return;
+  }
+  CHECK(install_gmp_pool());  // idempotent
+  for (int k = 1; k <= 300; ++k) {
+    CHECK(value(k).str() == text[static_cast<std::size_t>(k - 1)]);
+    CHECK(value(k) == before[static_cast<std::size_t>(k - 1)]);
+  }
+  Integer grown = 1;
+  for (int i = 0; i < 3000; ++i) grown = grown * 3 + i;
+  CHECK(grown == grown_before);
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    before[i] *= before[i];  // reallocates the pre-pool limbs
+    CHECK(before[i] == value(static_cast<int>(i) + 1) * value(static_cast<int>(i) + 1));
+  }
+  before.clear();
+  // Blocks made on worker threads and freed on this one (and the other way round).
+  std::vector<Integer> made(400);
+  parallel_for(4, made.size(), [&](std::size_t i) { made[i] = boost::multiprecision::pow(Integer(7), static_cast<unsigned>(i)); });
+  Integer check = 1;
+  for (std::size_t i = 0; i < made.size(); ++i, check *= 7) CHECK(made[i] == check);
+  parallel_for(4, made.size(), [&](std::size_t i) { made[i] = Integer(static_cast<long>(i)); });
+  for (std::size_t i = 0; i < made.size(); ++i) CHECK(made[i] == static_cast<long>(i));
 }

@@ -18,6 +18,7 @@
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/exact/gmp_pool.hpp"
 #include "certmesh/exact/number.hpp"
 #include "certmesh/geom/angle_degrees.hpp"
 #include "certmesh/io/curve_json.hpp"

@@ -3,6 +3,8 @@
 // turns escaped exceptions into exit code 4 with a message (never a crash).
 #include "command.hpp"
 
+#include "certmesh/exact/gmp_pool.hpp"
+
 #include <algorithm>
 #include <exception>
 #include <iostream>
@@ -34,6 +36,7 @@ static void print_usage(std::ostream& os) {
 
 int main(int argc, char** argv) {
   using namespace certmesh::cli;
+  certmesh::install_gmp_pool();  // exact/gmp_pool.hpp: allocation is a large part of exact arithmetic
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     print_usage(args.empty() ? std::cerr : std::cout);

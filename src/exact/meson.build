@@ -3,6 +3,7 @@ exact_sources = files(
   'binary64.cpp',
   'bits.cpp',
   'decimal.cpp',
+  'gmp_pool.cpp',
   'parallel.cpp',
   'sqrt_bounds.cpp',
   'tan_bounds.cpp',
