@@ -10,6 +10,7 @@
 #include "certmesh/pipeline/mesher.hpp"
 #include "certmesh/verify/verify_mesh.hpp"
 #include "mesh_checks.hpp"
+#include "test_util.hpp"
 
 #include <map>
 #include <set>
@@ -20,6 +21,7 @@
 
 using namespace certmesh;
 using certmesh::test::check_mesh;
+using certmesh::test::mesh_json_text;
 
 namespace {
 
@@ -53,12 +55,6 @@ std::multiset<std::vector<Point2>> warped_nets(const Mesh& m) {
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
     if (m.triangles[t].tag != ElementTag::Free) out.insert(m.element(t).net);
   return out;
-}
-
-std::string json_of(const Mesh& m) {
-  std::ostringstream o;
-  io::write_mesh_json(o, m);
-  return o.str();
 }
 
 }  // namespace
@@ -127,8 +123,8 @@ TEST_CASE("coarsening is deterministic: byte-identical across runs and thread co
     const CurveInput in = load(name);
     pipeline::MeshOptions one = options(5, Rational(1, 2), true), four = one;
     four.threads = 4;
-    const std::string a = json_of(pipeline::mesh_curves(in, one).mesh);
-    CHECK(a == json_of(pipeline::mesh_curves(in, one).mesh));
-    CHECK(a == json_of(pipeline::mesh_curves(in, four).mesh));
+    const std::string a = mesh_json_text(pipeline::mesh_curves(in, one).mesh);
+    CHECK(a == mesh_json_text(pipeline::mesh_curves(in, one).mesh));
+    CHECK(a == mesh_json_text(pipeline::mesh_curves(in, four).mesh));
   }
 }

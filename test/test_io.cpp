@@ -153,6 +153,7 @@ TEST_CASE("sha256 does not depend on how the bytes are split into updates") {
 
 using certmesh::test::contains;
 using certmesh::test::input_error_of;
+using certmesh::test::mesh_json_text;
 
 TEST_CASE("json keeps number text, member order and positions") {
   const std::string text = "{\"b\": [1, -0.5e+3, 1E2],\n \"a\": {\"x\": \"\\u00e9\\n\\\"\"},\n  \"z\": null}";
@@ -381,12 +382,6 @@ void check_same_mesh(const Mesh& a, const Mesh& b) {
   }
   CHECK(a.params == b.params);
   CHECK(a.provenance == b.provenance);
-}
-
-std::string mesh_json_text(const Mesh& m) {
-  std::ostringstream s;
-  io::write_mesh_json(s, m);
-  return s.str();
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 #pragma once
 
 #include "certmesh/exact/error.hpp"
+#include "certmesh/io/mesh_json.hpp"
 #include "certmesh/model/curve_input.hpp"
 
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +21,13 @@ std::string input_error_of(F&& f) {
     return e.what();
   }
   return "";
+}
+
+// The exact mesh JSON text of m, as `certmesh mesh` writes it (for byte comparisons).
+inline std::string mesh_json_text(const Mesh& m) {
+  std::ostringstream s;
+  io::write_mesh_json(s, m);
+  return s.str();
 }
 
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
