@@ -362,6 +362,19 @@ TEST_CASE("linear MIPS") {
     CHECK(linear_mips_squared(a * big, b * big, c * big) == m2);
     const Rational odd(1, boost::multiprecision::pow(Integer(3), 41));
     CHECK(linear_mips_squared(a * odd, b * odd, c * odd) == m2);
+    // The unreduced parts order triangles as the quotients do, also across scales.
+    const auto parts = linear_mips_parts(a, b, c), scaled = linear_mips_parts(a * big, b * big, c * big);
+    REQUIRE((parts && scaled));
+    CHECK(mips_squared_of(*parts) == *m2);
+    CHECK(compare_mips(*parts, *scaled) == 0);
+    Point2 d = random_point(rng, 40), e = random_point(rng, 40), f = random_point(rng, 40);
+    if (orient2d(d, e, f) < 0) std::swap(e, f);
+    if (const auto other = linear_mips_parts(d, e, f)) {
+      const Rational m2_other = mips_squared_of(*other);
+      CHECK(compare_mips(*parts, *other) == (*m2 < m2_other ? -1 : (m2_other < *m2 ? 1 : 0)));
+      CHECK(mips_squared_at_most(*parts, m2_other) == (*m2 <= m2_other));
+      CHECK(mips_squared_at_most(*parts, *m2));
+    }
   }
 }
 

@@ -38,13 +38,33 @@ FixedMipsParts fixed_mips_parts(const std::array<FixedInt<2>, 6>& v) {
   return {dot(abx, aby, abx, aby) + dot(bcx, bcy, bcx, bcy) + dot(acx, acy, acx, acy), cross(abx, aby, acx, acy)};
 }
 
-// s^2 / (3 a^2) in lowest terms (s, a > 0) from one gcd of s and a rather than of the
-// squares: with s = g s', a = g a' coprime, the only common factor of s'^2 and 3 a'^2 is 3,
-// present exactly when 3 divides s'.
-Rational squared_ratio_over_three(Integer s, Integer a) {
-  const Integer g = gcd(s, a);
-  s /= g;
-  a /= g;
+}  // namespace
+
+std::optional<LinearMipsParts> linear_mips_parts(const Point2& a, const Point2& b, const Point2& c) {
+  // Over the common denominator D of the coordinates s = S / D^2 and d = A / D^2 with integers
+  // S, A, so s^2 / (3 d^2) = S^2 / (3 A^2). The numerators usually fit two limbs (coarsening
+  // and step 4 call this thousands of times on dyadic mesh points): then S and A are formed
+  // without allocation.
+  std::array<FixedInt<2>, 6> v2;
+  if (int bits = 0; align_to_fixed({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y}, fixed_tier_max_bits<2>, v2, bits)) {
+    const FixedMipsParts p = fixed_mips_parts(v2);
+    if (sign_of(p.area) <= 0) return std::nullopt;
+    return LinearMipsParts{to_integer(p.sum), to_integer(p.area)};
+  }
+  const CommonDenominator cd = common_denominator_of({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y});
+  const auto& v = cd.num;
+  const Integer abx = v[2] - v[0], aby = v[3] - v[1], bcx = v[4] - v[2], bcy = v[5] - v[3];
+  const Integer cax = v[0] - v[4], cay = v[1] - v[5];
+  Integer area = abx * (-cay) - aby * (-cax);  // cross(b - a, c - a)
+  if (area.sign() <= 0) return std::nullopt;
+  return LinearMipsParts{abx * abx + aby * aby + bcx * bcx + bcy * bcy + cax * cax + cay * cay, std::move(area)};
+}
+
+Rational mips_squared_of(const LinearMipsParts& p) {
+  // One gcd of s and a rather than of the squares: with s = g s', a = g a' coprime, the only
+  // common factor of s'^2 and 3 a'^2 is 3, present exactly when 3 divides s'.
+  const Integer g = gcd(p.s, p.a);
+  const Integer s = p.s / g, a = p.a / g;
   Integer num = s * s, den = a * a;
   if (mpz_divisible_ui_p(num.backend().data(), 3) != 0) num /= 3;
   else den *= 3;
@@ -54,27 +74,21 @@ Rational squared_ratio_over_three(Integer s, Integer a) {
   return r;
 }
 
-}  // namespace
+int compare_mips(const LinearMipsParts& x, const LinearMipsParts& y) {
+  // s_x^2 / (3 a_x^2) against s_y^2 / (3 a_y^2), all four positive (s = 0 only for the
+  // zero of best-triangulation costs): the order of s_x a_y and s_y a_x.
+  const Integer l = x.s * y.a, r = y.s * x.a;
+  return l < r ? -1 : (r < l ? 1 : 0);
+}
+
+bool mips_squared_at_most(const LinearMipsParts& x, const Rational& mu2) {
+  return x.s * x.s * denominator_of(mu2) <= 3 * numerator_of(mu2) * x.a * x.a;
+}
 
 std::optional<Rational> linear_mips_squared(const Point2& a, const Point2& b, const Point2& c) {
-  // Over the common denominator D of the coordinates s = S / D^2 and d = A / D^2 with integers
-  // S, A, so s^2 / (3 d^2) = S^2 / (3 A^2): one reduction instead of a gcd per operation.
-  // The numerators usually fit two limbs (coarsening and step 4 call this thousands of
-  // times on dyadic mesh points): then S and A are formed without allocation.
-  std::array<FixedInt<2>, 6> v2;
-  if (int bits = 0; align_to_fixed({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y}, fixed_tier_max_bits<2>, v2, bits)) {
-    const FixedMipsParts p = fixed_mips_parts(v2);
-    if (sign_of(p.area) <= 0) return std::nullopt;
-    return squared_ratio_over_three(to_integer(p.sum), to_integer(p.area));
-  }
-  const CommonDenominator cd = common_denominator_of({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y});
-  const auto& v = cd.num;
-  const Integer abx = v[2] - v[0], aby = v[3] - v[1], bcx = v[4] - v[2], bcy = v[5] - v[3];
-  const Integer cax = v[0] - v[4], cay = v[1] - v[5];
-  const Integer area = abx * (-cay) - aby * (-cax);  // cross(b - a, c - a)
-  if (area.sign() <= 0) return std::nullopt;
-  const Integer sum = abx * abx + aby * aby + bcx * bcx + bcy * bcy + cax * cax + cay * cay;
-  return squared_ratio_over_three(sum, area);
+  const std::optional<LinearMipsParts> p = linear_mips_parts(a, b, c);
+  if (!p) return std::nullopt;
+  return mips_squared_of(*p);
 }
 
 bool linear_mips_at_most(const Point2& a, const Point2& b, const Point2& c, const Rational& mu) {

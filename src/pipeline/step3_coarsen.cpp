@@ -13,7 +13,8 @@ namespace {
 
 // The new triangles' acceptance test, as exact values: MIPS^2 of a CCW triangle within mu,
 // the size bound, and with --min-angle the angle bound that step 3 gave the free elements
-// (tan_linear, mesh_params.hpp); nullopt when the triangle is not allowed.
+// (tan_linear, mesh_params.hpp); nullopt when the triangle is not allowed. MIPS values are
+// kept as LinearMipsParts (geom/mips.hpp) and compared without reduced quotients.
 class FreeTriangleTest {
  public:
   explicit FreeTriangleTest(const MeshParams& params) : mu2_(params.options.mu * params.options.mu) {
@@ -21,12 +22,12 @@ class FreeTriangleTest {
     if (params.options.min_angle_degrees) tan_min_angle_ = params.tan_linear;
   }
 
-  std::optional<Rational> mips_squared(const Point2& a, const Point2& b, const Point2& c) const {
+  std::optional<LinearMipsParts> mips(const Point2& a, const Point2& b, const Point2& c) const {
     if (max_edge2_ && (squared_length(b - a) > *max_edge2_ || squared_length(c - b) > *max_edge2_ ||
                        squared_length(a - c) > *max_edge2_))
       return std::nullopt;
-    std::optional<Rational> m2 = linear_mips_squared(a, b, c);
-    if (!m2 || *m2 > mu2_) return std::nullopt;
+    std::optional<LinearMipsParts> m2 = linear_mips_parts(a, b, c);
+    if (!m2 || !mips_squared_at_most(*m2, mu2_)) return std::nullopt;
     if (tan_min_angle_ && !triangle_all_angles_at_least(a, b, c, *tan_min_angle_)) return std::nullopt;
     return m2;
   }
@@ -44,19 +45,22 @@ std::vector<std::array<std::size_t, 3>> best_triangulation(const std::vector<Poi
   const std::size_t n = p.size();
   // cost[i][l]: the best largest MIPS^2 over triangulations of the sub-polygon p_i .. p_l
   // (closed by the chord p_l p_i); split[i][l]: the apex j of the triangle on that chord.
-  std::vector<std::vector<std::optional<Rational>>> cost(n, std::vector<std::optional<Rational>>(n));
+  std::vector<std::vector<std::optional<LinearMipsParts>>> cost(n, std::vector<std::optional<LinearMipsParts>>(n));
   std::vector<std::vector<std::size_t>> split(n, std::vector<std::size_t>(n, 0));
-  for (std::size_t i = 0; i + 1 < n; ++i) cost[i][i + 1] = Rational(0);
+  for (std::size_t i = 0; i + 1 < n; ++i) cost[i][i + 1] = LinearMipsParts{Integer(0), Integer(1)};
+  const auto larger = [](const LinearMipsParts& x, const LinearMipsParts& y) -> const LinearMipsParts& {
+    return compare_mips(x, y) < 0 ? y : x;
+  };
   for (std::size_t len = 2; len < n; ++len)
     for (std::size_t i = 0; i + len < n; ++i) {
       const std::size_t l = i + len;
       for (std::size_t j = i + 1; j < l; ++j) {
         if (!cost[i][j] || !cost[j][l]) continue;
-        std::optional<Rational> t = test.mips_squared(p[i], p[j], p[l]);
+        std::optional<LinearMipsParts> t = test.mips(p[i], p[j], p[l]);
         if (!t) continue;
-        Rational worst = std::max({*t, *cost[i][j], *cost[j][l]});
-        if (!cost[i][l] || worst < *cost[i][l]) {
-          cost[i][l] = std::move(worst);
+        const LinearMipsParts& worst = larger(larger(*t, *cost[i][j]), *cost[j][l]);
+        if (!cost[i][l] || compare_mips(worst, *cost[i][l]) < 0) {
+          cost[i][l] = worst;
           split[i][l] = j;
         }
       }
@@ -96,7 +100,7 @@ bool try_remove(cdt::Triangulation& cdt, cdt::VertexId v, const FreeTriangleTest
   std::vector<std::array<cdt::VertexId, 3>> fresh;
   for (const auto& t : tri) {
     // the bound step 4 will write must be within mu too, not only the exact value
-    if (free_mips_upper(*linear_mips_squared(p[t[0]], p[t[1]], p[t[2]])) > mu) return false;
+    if (free_mips_upper(mips_squared_of(*linear_mips_parts(p[t[0]], p[t[1]], p[t[2]]))) > mu) return false;
     fresh.push_back({ring[t[0]], ring[t[1]], ring[t[2]]});
   }
   cdt.replace_star(v, fresh);
@@ -122,11 +126,14 @@ bool improve_by_flips(cdt::Triangulation& cdt, const FreeTriangleTest& test, con
       for (cdt::VertexId x : uv)
         if (x != tv[(i + 1) % 3] && x != tv[(i + 2) % 3]) dv = x;
       const Point2& d = cdt.point(dv);
-      const std::optional<Rational> n1 = test.mips_squared(a, b, d), n2 = test.mips_squared(a, d, c);
+      const std::optional<LinearMipsParts> n1 = test.mips(a, b, d), n2 = test.mips(a, d, c);
       if (!n1 || !n2) continue;
-      const std::optional<Rational> o1 = linear_mips_squared(a, b, c), o2 = linear_mips_squared(d, c, b);
-      if (!o1 || !o2 || std::max(*n1, *n2) >= std::max(*o1, *o2)) continue;
-      if (free_mips_upper(*n1) > mu || free_mips_upper(*n2) > mu) continue;
+      const std::optional<LinearMipsParts> o1 = linear_mips_parts(a, b, c), o2 = linear_mips_parts(d, c, b);
+      if (!o1 || !o2) continue;
+      const LinearMipsParts& new_worst = compare_mips(*n1, *n2) < 0 ? *n2 : *n1;
+      const LinearMipsParts& old_worst = compare_mips(*o1, *o2) < 0 ? *o2 : *o1;
+      if (compare_mips(new_worst, old_worst) >= 0) continue;
+      if (free_mips_upper(mips_squared_of(*n1)) > mu || free_mips_upper(mips_squared_of(*n2)) > mu) continue;
       cdt.flip_free_edge(t, i);
       any = true;
     }

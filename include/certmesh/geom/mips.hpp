@@ -20,6 +20,20 @@ namespace certmesh {
 // S^2 / (3 D^2); nullopt when D <= 0 (CW or degenerate: MIPS undefined or unbounded).
 std::optional<Rational> linear_mips_squared(const Point2& a, const Point2& b, const Point2& c);
 
+// S and D over one common denominator of the coordinates, as integers s, a (the same positive
+// factor on both: MIPS^2 = s^2 / (3 a^2)): MIPS values compared without forming reduced
+// quotients (no gcd), for the many comparisons of coarsening. nullopt when D <= 0.
+struct LinearMipsParts {
+  Integer s, a;
+};
+std::optional<LinearMipsParts> linear_mips_parts(const Point2& a, const Point2& b, const Point2& c);
+// s^2 / (3 a^2) in lowest terms (linear_mips_squared's value); a > 0.
+Rational mips_squared_of(const LinearMipsParts& p);
+// -1, 0, +1 as MIPS(x) <, =, > MIPS(y) (a > 0 and s >= 0 in both).
+int compare_mips(const LinearMipsParts& x, const LinearMipsParts& y);
+// MIPS^2 <= mu2 (mu2 >= 0).
+bool mips_squared_at_most(const LinearMipsParts& x, const Rational& mu2);
+
 // D > 0 and MIPS <= mu (mu >= 0), tested as S^2 <= 3 mu^2 D^2.
 bool linear_mips_at_most(const Point2& a, const Point2& b, const Point2& c, const Rational& mu);
 
