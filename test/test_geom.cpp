@@ -277,6 +277,14 @@ TEST_CASE("compare_angles agrees with an independent cosine comparison") {
     CHECK(compare_angles(a, {a.c * scale, a.s * scale}) == 0);
     CHECK(angle_at_least(u1, v1, b) == (expected >= 0));
     CHECK(angle_at_most(u1, v1, b) == (expected <= 0));
+    // Positive scalings of u and v keep the angle, in every integer tier of angle_between:
+    // two limbs, past them (2^200), and odd denominators past 62 bits (3^41).
+    const Rational tiny(1, boost::multiprecision::pow(Integer(3), 41));
+    const Rational huge = Rational(Integer(1) << 200);
+    for (const auto& [k1, k2] : {std::pair{scale, Rational(3, 5)}, std::pair{huge, scale}, std::pair{tiny, huge}}) {
+      CHECK(compare_angles(angle_between(u1 * k1, v1 * k2), a) == 0);
+      CHECK(compare_angles(angle_between(u1 * k1, v1 * k2), b) == expected);
+    }
   }
 }
 

@@ -1,6 +1,11 @@
 #include "certmesh/geom/angle.hpp"
 
+#include "certmesh/exact/bits.hpp"
+#include "certmesh/exact/fixed_int.hpp"
+#include "certmesh/geom/integer_predicates.hpp"
+
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <utility>
 
@@ -37,7 +42,18 @@ RationalAngle angle_between(const Point2& u, const Point2& v) {
   if ((u.x.is_zero() && u.y.is_zero()) || (v.x.is_zero() && v.y.is_zero())) {
     throw std::invalid_argument("angle_between: zero vector");
   }
-  return {dot(u, v), abs(cross(u, v))};
+  // Scaling u and v by the square of their coordinates' common denominator keeps the
+  // direction and makes dot and cross integers: no gcd, in two limbs when they fit.
+  const std::array<const Rational*, 4> coords{&u.x, &u.y, &v.x, &v.y};
+  std::array<FixedInt<2>, 4> w;
+  if (int bits = 0; align_to_fixed(coords, fixed_tier_max_bits<2>, w, bits)) {
+    using namespace integer_predicates_detail;
+    const SignedMagnitude<2> ux = magnitude(w[0]), uy = magnitude(w[1]), vx = magnitude(w[2]), vy = magnitude(w[3]);
+    return {Rational(to_integer(dot(ux, uy, vx, vy))), Rational(to_integer(abs_of(cross(ux, uy, vx, vy))))};
+  }
+  const CommonDenominator cd = common_denominator_of({coords.begin(), coords.end()});
+  const auto& n = cd.num;
+  return {Rational(n[0] * n[2] + n[1] * n[3]), Rational(abs(n[0] * n[3] - n[1] * n[2]))};
 }
 
 int compare_angles(const RationalAngle& a, const RationalAngle& b) {

@@ -46,7 +46,8 @@ RationalAngle add_angles(const RationalAngle& a, const RationalAngle& b);
 // k * a for k >= 0 (k = 0 gives 0°); std::logic_error when the result exceeds 180°.
 RationalAngle multiply_angle(const RationalAngle& a, int k);
 
-// Unsigned angle in [0°, 180°] between nonzero vectors u and v: direction (u.v, |u x v|).
+// Unsigned angle in [0°, 180°] between nonzero vectors u and v: direction (u.v, |u x v|),
+// as a positive multiple of it (integers over the common denominator of u and v).
 // std::invalid_argument for a zero vector.
 RationalAngle angle_between(const Point2& u, const Point2& v);
 
