@@ -41,13 +41,15 @@ constexpr std::size_t kMaxPairsPerLevel = 4096;
 // A piece of one input curve over [t0, t1], with its cached tests data and halves.
 struct Piece {
   BezierCurve c;
+  std::vector<Rational> w;  // empty: polynomial (bezier/weighted_curve.hpp)
   Rational t0, t1;
   BoundingBox box;
   mutable std::optional<std::vector<Point2>> hull_cache;  // only when boxes overlap
   mutable std::shared_ptr<const Piece> left, right;
 
-  Piece(BezierCurve curve, Rational a, Rational b)
-      : c(std::move(curve)), t0(std::move(a)), t1(std::move(b)), box(bounding_box(c.poles)) {}
+  Piece(WeightedCurve curve, Rational a, Rational b)
+      : c(std::move(curve.curve)), w(std::move(curve.weights)), t0(std::move(a)), t1(std::move(b)),
+        box(bounding_box(c.poles)) {}
 
   const std::vector<Point2>& hull() const {
     if (!hull_cache) hull_cache = convex_hull(c.poles);
@@ -61,10 +63,10 @@ struct Piece {
 
   void ensure_halves() const {
     if (left) return;
-    auto h = bernstein_split(c.poles, Rational(1, 2));
+    auto h = split(c, w, Rational(1, 2));
     const Rational mid = (t0 + t1) / 2;
-    left = std::make_shared<const Piece>(BezierCurve(std::move(h.first)), t0, mid);
-    right = std::make_shared<const Piece>(BezierCurve(std::move(h.second)), mid, t1);
+    left = std::make_shared<const Piece>(std::move(h.first), t0, mid);
+    right = std::make_shared<const Piece>(std::move(h.second), mid, t1);
   }
 };
 using PiecePtr = std::shared_ptr<const Piece>;
@@ -125,8 +127,8 @@ std::vector<Point2> vectors_from_joint(const BezierCurve& c, int e, const Point2
 }
 
 struct Search {
-  const BezierCurve& a;  // the input curves (common degree), for widened pieces
-  const BezierCurve& b;
+  const WeightedCurve& a;  // the input curves (common degree), for widened pieces
+  const WeightedCurve& b;
   int max_depth;
   std::vector<Point2> joints;
   std::optional<CurveIntersection> open;
@@ -157,7 +159,7 @@ std::optional<CurveIntersection> widened_crossing(const Piece& pa, const Piece& 
   for (int side = 0; side < 2; ++side) {
     const Piece& p = side == 0 ? pa : pb;
     const Piece& q = side == 0 ? pb : pa;
-    const BezierCurve& whole = side == 0 ? s.a : s.b;
+    const WeightedCurve& whole = side == 0 ? s.a : s.b;
     const Rational half_width = (p.t1 - p.t0) / 2;
     for (int e = 0; e < 2; ++e) {
       if (p.is_curve_end(e)) continue;
@@ -165,7 +167,7 @@ std::optional<CurveIntersection> widened_crossing(const Piece& pa, const Piece& 
       const Rational& t = p.end_parameter(e);
       const Rational lo = std::max(Rational(0), t - half_width);
       const Rational hi = std::min(Rational(1), t + half_width);
-      const BezierCurve wide = restrict_to(whole, lo, hi);
+      const BezierCurve wide = restrict_to(whole.curve, whole.weights, lo, hi).curve;
       if (side == 0 ? certified_crossing(wide, q.c) : certified_crossing(q.c, wide))
         return hit(side == 0 ? ParameterBox{lo, hi, q.t0, q.t1} : ParameterBox{q.t0, q.t1, lo, hi});
     }
@@ -177,7 +179,9 @@ std::optional<CurveIntersection> widened_crossing(const Piece& pa, const Piece& 
 std::optional<CurveIntersection> examine(const Pair& pair, int depth, Search& s, std::vector<Pair>& next) {
   const Piece& pa = *pair.a;
   const Piece& pb = *pair.b;
-  if (pa.c.poles == pb.c.poles || std::equal(pa.c.poles.begin(), pa.c.poles.end(), pb.c.poles.rbegin())) {
+  if ((pa.c.poles == pb.c.poles && pa.w == pb.w) ||
+      (std::equal(pa.c.poles.begin(), pa.c.poles.end(), pb.c.poles.rbegin()) &&
+       std::equal(pa.w.begin(), pa.w.end(), pb.w.rbegin(), pb.w.rend()))) {
     CurveIntersection r = hit(box_of(pa, pb));
     r.overlap = true;
     return r;
@@ -266,12 +270,12 @@ CurveIntersection intersect_segments(const BezierCurve& a, const BezierCurve& b)
 // An end point E of `a` on `b` at a parameter strictly inside (0, 1) (a T-contact that
 // halving at 1/2 cannot hit): a root of gcd(x_b - E.x, y_b - E.y) in (0, 1). Roots at
 // 0 and 1 are joints (b's end is E) and are divided out first.
-std::optional<CurveIntersection> end_point_on_curve(const BezierCurve& a, const BezierCurve& b, bool swapped,
+std::optional<CurveIntersection> end_point_on_curve(const BezierCurve& a, const WeightedCurve& b, bool swapped,
                                                     int max_depth) {
   for (int e = 0; e < 2; ++e) {
     const Point2& p = e == 0 ? a.front() : a.back();
     std::vector<Rational> bx, by;
-    for (const Point2& q : b.poles) {
+    for (const Point2& q : seen_from(b.curve, b.weights, p).poles) {
       bx.push_back(q.x - p.x);
       by.push_back(q.y - p.y);
     }
@@ -297,7 +301,8 @@ bool is_straight(const BezierCurve& c) {
 
 }  // namespace
 
-CurveIntersection intersect(const BezierCurve& a_in, const BezierCurve& b_in, int max_depth) {
+CurveIntersection intersect(const BezierCurve& a_in, const BezierCurve& b_in, int max_depth,
+                            const std::vector<Rational>& a_weights, const std::vector<Rational>& b_weights) {
   require_nondegenerate(a_in, "intersect (first curve)");
   require_nondegenerate(b_in, "intersect (second curve)");
   if (boxes_disjoint(bounding_box(a_in.poles), bounding_box(b_in.poles))) {
@@ -305,17 +310,19 @@ CurveIntersection intersect(const BezierCurve& a_in, const BezierCurve& b_in, in
     r.kind = IntersectionKind::Disjoint;
     return r;
   }
+  // The segment tests read the other curve's polynomial form; a straight rational curve
+  // is the segment as a point set, so it may be the segment side (only `where` differs).
   if (a_in.degree() == 1 && b_in.degree() == 1) return intersect_segments(a_in, b_in);
-  if (is_straight(a_in))
+  if (is_straight(a_in) && b_weights.empty())
     if (auto r = intersect_segment_curve(a_in.front(), a_in.back(), b_in, max_depth)) return *r;
-  if (is_straight(b_in))
+  if (is_straight(b_in) && a_weights.empty())
     if (auto r = intersect_segment_curve(b_in.front(), b_in.back(), a_in, max_depth)) {
       r->where = {r->where.b0, r->where.b1, r->where.a0, r->where.a1};
       return *r;
     }
   // A common degree makes identical arcs have identical poles.
   const int n = std::max(a_in.degree(), b_in.degree());
-  const BezierCurve a = elevate(a_in, n), b = elevate(b_in, n);
+  const WeightedCurve a = elevate(a_in, a_weights, n), b = elevate(b_in, b_weights, n);
 
   Search s{a, b, max_depth, {}, std::nullopt};
   std::vector<Pair> level{{std::make_shared<const Piece>(a, Rational(0), Rational(1)),
@@ -336,8 +343,8 @@ CurveIntersection intersect(const BezierCurve& a_in, const BezierCurve& b_in, in
   }
   if (s.open) {
     // Before giving up: the exact test for end points touching the other curve.
-    auto contact = end_point_on_curve(a, b, false, max_depth);
-    if (!contact) contact = end_point_on_curve(b, a, true, max_depth);
+    auto contact = end_point_on_curve(a.curve, b, false, max_depth);
+    if (!contact) contact = end_point_on_curve(b.curve, a, true, max_depth);
     if (contact) {
       contact->joints = s.joints;
       return *contact;
@@ -358,17 +365,18 @@ Rational to_whole(const Rational& t0, const Rational& t1, const Rational& u) { r
 
 }  // namespace
 
-SelfIntersection self_intersection(const BezierCurve& c, int max_depth) {
+SelfIntersection self_intersection(const BezierCurve& c, int max_depth, const std::vector<Rational>& weights) {
   require_nondegenerate(c, "self_intersection");
   SelfIntersection result;
   result.closed = c.front() == c.back();
   std::optional<SelfIntersection> open;
   struct Job {
     BezierCurve piece;
+    std::vector<Rational> w;
     Rational t0, t1;
     int depth;
   };
-  std::vector<Job> stack{{c, Rational(0), Rational(1), 0}};
+  std::vector<Job> stack{{c, weights, Rational(0), Rational(1), 0}};
   const Rational half(1, 2);
   while (!stack.empty()) {
     Job job = std::move(stack.back());
@@ -389,9 +397,10 @@ SelfIntersection self_intersection(const BezierCurve& c, int max_depth) {
       }
       continue;
     }
-    auto halves = split(job.piece, half);
+    auto halves = split(job.piece, job.w, half);
     const Rational mid = (job.t0 + job.t1) / 2;
-    const CurveIntersection r = intersect(halves.first, halves.second, max_depth);
+    const CurveIntersection r =
+        intersect(halves.first.curve, halves.second.curve, max_depth, halves.first.weights, halves.second.weights);
     const ParameterBox where{to_whole(job.t0, mid, r.where.a0), to_whole(job.t0, mid, r.where.a1),
                              to_whole(mid, job.t1, r.where.b0), to_whole(mid, job.t1, r.where.b1)};
     if (r.kind == IntersectionKind::Intersect) {
@@ -406,8 +415,8 @@ SelfIntersection self_intersection(const BezierCurve& c, int max_depth) {
       open->kind = SelfIntersectionKind::Undecided;
       open->where = where;
     }
-    stack.push_back({std::move(halves.second), mid, job.t1, job.depth + 1});
-    stack.push_back({std::move(halves.first), job.t0, mid, job.depth + 1});
+    stack.push_back({std::move(halves.second.curve), std::move(halves.second.weights), mid, job.t1, job.depth + 1});
+    stack.push_back({std::move(halves.first.curve), std::move(halves.first.weights), job.t0, mid, job.depth + 1});
   }
   if (open) return *open;
   result.kind = SelfIntersectionKind::Simple;

@@ -21,6 +21,7 @@ bezier_sources = files(
   'rational_curve.cpp',
   'rational_triangle.cpp',
   'rational_jacobian.cpp',
+  'weighted_curve.cpp',
 )
 bezier_lib = static_library('certmesh_bezier', bezier_sources,
   include_directories : inc, dependencies : [geom_dep])

@@ -69,28 +69,27 @@ BernsteinTriangle<Integer> times(const Scalar& s, const Integer& common) {
 
 }  // namespace
 
-RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t) {
-  require_rational_triangle(t, "rational_jacobian_polynomials");
-  const int n = t.degree();
-  if (n < 1) throw InputError("rational_jacobian_polynomials: a degree-0 triangle has no Jacobian");
-  const BernsteinTriangle<HomogeneousPoint> h = homogeneous_net(t);
+namespace {
+
+// D = n^2 H_0 . (H_1 x H_2) of the homogeneous net h (degree n >= 1).
+Scalar det_net(const BernsteinTriangle<HomogeneousPoint>& h) {
+  const int n = h.degree;
   std::array<std::array<Scalar, 3>, 3> H;  // H[l][c]: component c of H_l
   for (int l = 0; l < 3; ++l)
     for (int c = 0; c < 3; ++c) H[static_cast<std::size_t>(l)][static_cast<std::size_t>(c)] = component(shifted(h, l), c);
   const auto& H0 = H[0];
   const auto& H1 = H[1];
   const auto& H2 = H[2];
-  // D = n^2 H_0 . (H_1 x H_2).
   const Scalar cx = sum(product(H1[1], H2[2]), product(H1[2], H2[1]), Rational(-1));
   const Scalar cy = sum(product(H1[2], H2[0]), product(H1[0], H2[2]), Rational(-1));
   const Scalar cw = sum(product(H1[0], H2[1]), product(H1[1], H2[0]), Rational(-1));
-  RationalJacobianPolynomials out;
-  out.det = scaled(sum(sum(product(H0[0], cx), product(H0[1], cy)), product(H0[2], cw)), Rational(n) * Rational(n));
+  return scaled(sum(sum(product(H0[0], cx), product(H0[1], cy)), product(H0[2], cw)), Rational(n) * Rational(n));
+}
 
+// a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 with N_u = X_u w - X w_u, N_v likewise (degree 2n - 1).
+Scalar metric_numerator(const BernsteinTriangle<HomogeneousPoint>& h, const Rational& a, const Rational& b,
+                        const Rational& c) {
   const Scalar X = component(h, 0), Y = component(h, 1), W = component(h, 2);
-  out.weight_cube = product(product(W, W), W);
-  out.weight_det = product(W, out.det);
-  // N_u = X_u w - X w_u, N_v likewise (degree 2n - 1).
   const auto [Xu, Yu] = derivative(X, Y, false);
   const auto [Xv, Yv] = derivative(X, Y, true);
   const Scalar Wu = derivative(W, W, false).first, Wv = derivative(W, W, true).first;
@@ -98,10 +97,40 @@ RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTr
   const Scalar nuy = sum(product(Yu, W), product(Y, Wu), Rational(-1));
   const Scalar nvx = sum(product(Xv, W), product(X, Wv), Rational(-1));
   const Scalar nvy = sum(product(Yv, W), product(Y, Wv), Rational(-1));
-  // Qn = |N_u|^2 - N_u . N_v + |N_v|^2 = N_ux (N_ux - N_vx) + N_uy (N_uy - N_vy) + |N_v|^2.
-  out.q = sum(sum(product(nux, sum(nux, nvx, Rational(-1))), product(nuy, sum(nuy, nvy, Rational(-1)))),
-              sum(product(nvx, nvx), product(nvy, nvy)));
+  const Scalar uu = sum(product(nux, nux), product(nuy, nuy));
+  const Scalar uv = sum(product(nux, nvx), product(nuy, nvy));
+  const Scalar vv = sum(product(nvx, nvx), product(nvy, nvy));
+  return sum(sum(scaled(uu, a), uv, Rational(-2) * b), vv, c);
+}
+
+BernsteinTriangle<HomogeneousPoint> checked_net(const RationalBezierTriangle& t, const char* what) {
+  require_rational_triangle(t, what);
+  if (t.degree() < 1) throw InputError(std::string(what) + ": a degree-0 triangle has no Jacobian");
+  return homogeneous_net(t);
+}
+
+}  // namespace
+
+RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t) {
+  const BernsteinTriangle<HomogeneousPoint> h = checked_net(t, "rational_jacobian_polynomials");
+  RationalJacobianPolynomials out;
+  out.det = det_net(h);
+  const Scalar W = component(h, 2);
+  out.weight_cube = product(product(W, W), W);
+  out.weight_det = product(W, out.det);
+  // Qn = |N_u|^2 - N_u . N_v + |N_v|^2: the metric (1, 1/2, 1) of the equilateral triangle.
+  out.q = metric_numerator(h, Rational(1), Rational(1, 2), Rational(1));
   return out;
+}
+
+BernsteinTriangle<Rational> rational_metric_numerator(const RationalBezierTriangle& t, const Rational& a,
+                                                      const Rational& b, const Rational& c) {
+  return metric_numerator(checked_net(t, "rational_metric_numerator"), a, b, c);
+}
+
+BernsteinTriangle<Rational> rational_weight_det(const RationalBezierTriangle& t) {
+  const BernsteinTriangle<HomogeneousPoint> h = checked_net(t, "rational_weight_det");
+  return product(component(h, 2), det_net(h));
 }
 
 IntegerJacobianNets integer_quotient_nets(const Scalar& numerator, const Scalar& denominator) {

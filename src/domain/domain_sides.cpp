@@ -247,7 +247,7 @@ void apply_hole_points(std::vector<bool>& domain, const FaceArrangement& arr, co
     ErrorSite site = item_site("--hole", rules.source);
     site.point = std::array<Rational, 2>{h.x, h.y};
     for (std::size_t c = 0; c < loops.curves.size(); ++c)
-      if (point_on_curve(h, loops.curves[c].curve))
+      if (point_on_curve(h, seen_from(loops.curves[c].curve, loops.curves[c].weights, h)))
         throw InputError(rules.source + ": " + where + " lies on " + loops.describe(c), site);
     const std::size_t f = arr.face_at(h);
     if (f == 0) throw InputError(rules.source + ": " + where + " lies outside every loop", site);
@@ -289,7 +289,7 @@ struct FaceClassification {
     std::vector<bool> holds_curves(arr->face_count(), false);
     for (std::size_t c = 0; c < net.curves.size(); ++c)
       if (in_loops[c] == kNone && !net.curves[c].is_virtual) {
-        feature_face[c] = arr->face_at(evaluate(net.curves[c].curve, Rational(1, 2)));
+        feature_face[c] = arr->face_at(evaluate(net.curves[c].curve, net.curves[c].weights, Rational(1, 2)));
         holds_curves[feature_face[c]] = true;
       }
     domain = winding ? winding_rule(*arr, loops, contributions, input, rules)

@@ -3,6 +3,7 @@
 
 #include "certmesh/bezier/curve_ray.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
+#include "certmesh/bezier/weighted_curve.hpp"
 
 #include <numeric>
 #include <optional>
@@ -30,8 +31,8 @@ std::size_t FaceArrangement::face_at(const Point2& p) const {
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < cycles_.size(); ++i) {
     const Cycle& cy = cycles_[i];
-    if (cy.area <= 0 || !in_box(p, cy.box)) continue;
-    if (best && cycles_[*best].area <= cy.area) continue;
+    if (!cy.bounded || !in_box(p, cy.box)) continue;
+    if (best && inside_of(cycles_[*best], cy)) continue;
     if (inside(p, cy)) best = i;
   }
   return best ? face_[*best] : 0;
@@ -65,9 +66,26 @@ void FaceArrangement::trace_cycles() {
     for (std::size_t d = d0; cycle_of_[d] == kNone; d = next_dart(d)) {
       cycle_of_[d] = cycles_.size();
       cy.darts.push_back(d);
-      const BezierCurve& c = net_.curves[d / 2].curve;
-      cy.area += d % 2 == 0 ? x_dy_integral(c) : -x_dy_integral(c);
-      poles.insert(poles.end(), c.poles.begin(), c.poles.end());
+      const NetworkCurve& nc = net_.curves[d / 2];
+      cy.area_exact = cy.area_exact && !nc.is_rational();
+      poles.insert(poles.end(), nc.curve.poles.begin(), nc.curve.poles.end());
+    }
+    // The sign of the area: exact, or from bounds halved until they exclude 0.
+    for (int halvings = 2;; ++halvings) {
+      Rational lo = 0, hi = 0;
+      for (std::size_t d : cy.darts) {
+        const NetworkCurve& nc = net_.curves[d / 2];
+        const XdyBounds b = x_dy_bounds(nc.curve, nc.weights, halvings);
+        lo += d % 2 == 0 ? b.lo : -b.hi;
+        hi += d % 2 == 0 ? b.hi : -b.lo;
+      }
+      if (cy.area_exact || lo > 0 || hi <= 0) {
+        cy.bounded = lo > 0;
+        cy.area = cy.bounded ? lo : hi;
+        break;
+      }
+      if (halvings >= 16)
+        throw std::logic_error("the orientation of a cycle of rational curves stayed undecided after 2^16 pieces");
     }
     cy.box = bounding_box(poles);
     cycles_.push_back(std::move(cy));
@@ -91,7 +109,7 @@ void FaceArrangement::find_components() {
   }
   outer_of_.assign(count, kNone);
   for (std::size_t i = 0; i < cycles_.size(); ++i) {
-    if (cycles_[i].area > 0) {
+    if (cycles_[i].bounded) {
       ++bounded_count_;
       continue;
     }
@@ -110,7 +128,8 @@ bool FaceArrangement::inside(const Point2& p, const Cycle& cy) const {
     std::size_t crossings = 0;
     bool degenerate = false;
     for (std::size_t d : cy.darts) {
-      const auto n = ray_crossings(p, dir, net_.curves[d / 2].curve);
+      const NetworkCurve& nc = net_.curves[d / 2];
+      const auto n = ray_crossings(p, dir, seen_from(nc.curve, nc.weights, p));
       if (!n) {
         degenerate = true;
         break;
@@ -122,20 +141,25 @@ bool FaceArrangement::inside(const Point2& p, const Cycle& cy) const {
   throw std::logic_error("no ray from a joint avoids the joints and tangents of a curve loop");
 }
 
+bool FaceArrangement::inside_of(const Cycle& a, const Cycle& b) const {
+  if (a.area_exact && b.area_exact) return a.area <= b.area;
+  return inside(net_.curves[a.darts.front() / 2].curve.front(), b);
+}
+
 // Face index per cycle: 0 the unbounded face, then one per bounded cycle.
 std::vector<std::size_t> FaceArrangement::faces_of_cycles() const {
   std::vector<std::size_t> face(cycles_.size(), 0);
   std::size_t next = 1;
   for (std::size_t i = 0; i < cycles_.size(); ++i)
-    if (cycles_[i].area > 0) face[i] = next++;
+    if (cycles_[i].bounded) face[i] = next++;
   for (std::size_t comp = 0; comp < outer_of_.size(); ++comp) {
     const std::size_t outer = outer_of_[comp];
     const Point2& p = net_.curves[cycles_[outer].darts.front() / 2].curve.front();
     std::optional<std::size_t> best;
     for (std::size_t i = 0; i < cycles_.size(); ++i) {
       const Cycle& cy = cycles_[i];
-      if (cy.area <= 0 || cy.component == comp || !in_box(p, cy.box)) continue;
-      if (best && cycles_[*best].area <= cy.area) continue;
+      if (!cy.bounded || cy.component == comp || !in_box(p, cy.box)) continue;
+      if (best && inside_of(cycles_[*best], cy)) continue;
       if (inside(p, cy)) best = i;
     }
     face[outer] = best ? face[*best] : 0;

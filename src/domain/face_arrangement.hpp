@@ -11,6 +11,9 @@
 //           J                                 outside, which lies in the smallest bounded
 //                                             cycle of another component containing one of
 // its joints (exact ray parity, bezier/curve_ray.hpp), or in the unbounded face.
+// Rational curves: their x dy integral is not rational (a circle's area is pi), so a
+// cycle's sign is decided from certified bounds (weighted_curve.hpp x_dy_bounds), refined
+// until they exclude 0, and rays see each curve through seen_from.
 // Faces: 0 is the unbounded face, then one per bounded cycle.
 #pragma once
 
@@ -37,10 +40,16 @@ class FaceArrangement {
  private:
   struct Cycle {
     std::vector<std::size_t> darts;  // dart d: curve d / 2, forward iff d is even
-    Rational area;                   // signed, CCW positive
+    Rational area;                   // signed, CCW positive; exact only without rational curves
+    bool area_exact = true;          // else area is a bound of the right sign (bounded: a lower one)
+    bool bounded = false;            // area > 0
     BoundingBox box;
     std::size_t component = 0;
   };
+
+  // Cycle a lies inside cycle b (both bounded, nested or apart): by their exact areas, or,
+  // when a rational curve leaves an area inexact, by the ray parity of a's first joint.
+  bool inside_of(const Cycle& a, const Cycle& b) const;
 
   const CurveNetwork& net_;
   std::vector<Cycle> cycles_;

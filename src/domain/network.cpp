@@ -24,6 +24,11 @@ BezierCurve CurveNetwork::oriented_from(const CurveEnd& e) const {
   return e.at_start ? c : reversed(c);
 }
 
+std::vector<Rational> CurveNetwork::oriented_weights(const CurveEnd& e) const {
+  const std::vector<Rational>& w = curves[e.curve].weights;
+  return e.at_start ? w : std::vector<Rational>(w.rbegin(), w.rend());
+}
+
 std::string CurveNetwork::describe(std::size_t curve) const {
   const NetworkCurve& c = curves[curve];
   if (c.is_virtual) return "virtual bisector " + std::to_string(curve);
@@ -43,6 +48,13 @@ namespace {
 
 // Sign of K(end k) - K(end l) for two ends leaving in the same direction.
 int compare_bending(const CurveNetwork& net, const CurveEnd& k, const CurveEnd& l) {
+  // bending_at_start reads the polynomial form; a rational curve's curvature carries its
+  // weights too (not done yet)
+  for (const CurveEnd* e : {&k, &l})
+    if (net.curves[e->curve].is_rational())
+      throw InputError(net.describe(e->curve) + " is a rational curve leaving a joint in the same direction as " +
+                       net.describe(e == &k ? l.curve : k.curve) +
+                       " (a zero angle): zero angles at rational curves are not supported yet");
   const Point2 u = net.outgoing_tangent(k);
   return bending_at_start(net.oriented_from(k), u).compare(bending_at_start(net.oriented_from(l), u));
 }
@@ -113,7 +125,8 @@ std::string CurveNetwork::is_valid() const {
   }
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const NetworkCurve& nc = curves[c];
-    if (nc.curve.degree() != order) return describe(c) + " is not of the network order";
+    if (nc.curve.degree() != (nc.is_rational() ? order - 1 : order)) return describe(c) + " is not of the network order";
+    if (nc.is_rational() && nc.weights.size() != nc.curve.poles.size()) return describe(c) + ": weights do not match its poles";
     if (is_constant(nc.curve)) return describe(c) + " is constant";
     if (!nc.is_virtual && !(nc.input_t0 < nc.input_t1)) return describe(c) + " has an empty input range";
     if (joints[start_joint[c]].point != nc.curve.front() || joints[end_joint[c]].point != nc.curve.back())
@@ -141,7 +154,7 @@ ErrorSite curve_site(const CurveInput& input, std::size_t i) {
 CurveNetwork build_network(const CurveInput& input, int order, const std::vector<bool>* skip) {
   CurveNetwork net;
   int max_degree = 1;
-  for (const InputCurve& c : input.curves) max_degree = std::max(max_degree, c.curve.degree());
+  for (const InputCurve& c : input.curves) max_degree = std::max(max_degree, c.curve.degree() + (c.is_rational() ? 1 : 0));
   net.order = order == 0 ? max_degree : order;
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     const InputCurve& in = input.curves[i];
@@ -149,6 +162,11 @@ CurveNetwork build_network(const CurveInput& input, int order, const std::vector
     const std::string name = "curve " + std::to_string(i) + " (curve_id " + std::to_string(in.id) + ")";
     if (in.curve.poles.size() < 2 || is_constant(in.curve))
       throw InputError(input.source_name + ": " + name + " has zero length (all poles equal)", curve_site(input, i));
+    if (in.is_rational() && in.curve.degree() >= net.order)
+      throw InputError(input.source_name + ": " + name + ": rational curve of degree " + std::to_string(in.curve.degree()) +
+                           " needs --order >= " + std::to_string(in.curve.degree() + 1) +
+                           " (its envelope pieces are normalised to end weights 1, one degree up)",
+                       curve_site(input, i));
     if (in.curve.degree() > net.order)
       throw InputError(input.source_name + ": " + name + " has degree " + std::to_string(in.curve.degree()) +
                            ", above the requested order " + std::to_string(net.order),
@@ -159,15 +177,16 @@ CurveNetwork build_network(const CurveInput& input, int order, const std::vector
       throw InputError(input.source_name + ": " + name + ": " + *handle +
                            "; --repair-handles moves such handles by the smallest dyadic offset that keeps the curve valid",
                        curve_site(input, i));
-    require_regular(in.curve, input.source_name + ": " + name, curve_site(input, i));
-    BezierCurve elevated = elevate(in.curve, net.order);
-    if (elevated.front() == elevated.back()) {
+    if (in.is_rational()) require_regular(in.rational(), input.source_name + ": " + name, curve_site(input, i));
+    else require_regular(in.curve, input.source_name + ": " + name, curve_site(input, i));
+    WeightedCurve elevated = elevate(in.curve, in.weights, in.is_rational() ? net.order - 1 : net.order);
+    if (elevated.curve.front() == elevated.curve.back()) {
       // A closed curve has no base line (Def. 3.2): split it into two halves.
-      auto [a, b] = split(elevated, Rational(1, 2));
-      net.curves.push_back({std::move(a), i, Rational(0), Rational(1, 2), in.id, false, {}});
-      net.curves.push_back({std::move(b), i, Rational(1, 2), Rational(1), in.id, false, {}});
+      auto [a, b] = split(elevated.curve, elevated.weights, Rational(1, 2));
+      net.curves.push_back({std::move(a.curve), i, Rational(0), Rational(1, 2), in.id, false, {}, std::move(a.weights)});
+      net.curves.push_back({std::move(b.curve), i, Rational(1, 2), Rational(1), in.id, false, {}, std::move(b.weights)});
     } else {
-      net.curves.push_back({std::move(elevated), i, Rational(0), Rational(1), in.id, false, {}});
+      net.curves.push_back({std::move(elevated.curve), i, Rational(0), Rational(1), in.id, false, {}, std::move(elevated.weights)});
     }
   }
   net.rebuild_joints();

@@ -89,7 +89,6 @@ void refuse_curves_outside(PreparedDomain& d, const CurveInput& input, const Dom
 PreparedDomain prepare_domain(const CurveInput& input, const DomainOptions& options,
                               const std::function<void(const std::string&)>& progress) {
   if (input.curves.empty()) throw InputError(input.source_name + ": no curves", file_site(input.source_name));
-  require_polynomial_curves(input);
   PreparedDomain d;
   const std::vector<bool> skip = strokes_outside_fill(input, options);
   for (std::size_t i = 0; i < skip.size(); ++i)
@@ -146,7 +145,7 @@ std::vector<bool> strokes_outside_fill(const CurveInput& input, const DomainOpti
   merge_duplicate_curves(net);
   validate_network(net, input.source_name);
   std::vector<Point2> middles;
-  for (std::size_t i : strokes) middles.push_back(evaluate(input.curves[i].curve, Rational(1, 2)));
+  for (std::size_t i : strokes) middles.push_back(evaluate(input.curves[i].curve, input.curves[i].weights, Rational(1, 2)));
   const std::vector<bool> inside = points_in_domain(
       net, filled, loop_curves(filled),
       FaceRules{options.all_faces, options.hole_points, input.source_name, options.fill_rule}, middles);

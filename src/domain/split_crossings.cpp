@@ -93,7 +93,9 @@ std::size_t split_straight_crossings(CurveNetwork& net) {
   const std::size_t n = net.curves.size();
   std::vector<std::size_t> straight;
   for (std::size_t i = 0; i < n; ++i)
-    if (!net.curves[i].is_virtual && is_straight(net.curves[i].curve)) straight.push_back(i);
+    // a straight rational curve is cut nowhere (its parameter is not the segment's)
+    if (!net.curves[i].is_virtual && !net.curves[i].is_rational() && is_straight(net.curves[i].curve))
+      straight.push_back(i);
 
   // Pairs pruned by the boxes of the segments (sweep on x), as in validate_network.
   std::vector<BoundingBox> boxes(n);
@@ -113,7 +115,7 @@ std::size_t split_straight_crossings(CurveNetwork& net) {
   // An end point of a curved curve inside a straight one: a T-contact at a rational point.
   std::vector<Point2> curved_ends;
   for (std::size_t i = 0; i < n; ++i)
-    if (!net.curves[i].is_virtual && !is_straight(net.curves[i].curve)) {
+    if (!net.curves[i].is_virtual && (net.curves[i].is_rational() || !is_straight(net.curves[i].curve))) {
       curved_ends.push_back(net.curves[i].curve.front());
       curved_ends.push_back(net.curves[i].curve.back());
     }
@@ -145,11 +147,14 @@ std::size_t split_straight_crossings(CurveNetwork& net) {
 }
 
 std::size_t merge_duplicate_curves(CurveNetwork& net) {
-  std::map<std::vector<Point2>, std::size_t> first;  // poles, in the smaller of both directions
+  // poles and weights, in the smaller of both directions
+  using Key = std::pair<std::vector<Point2>, std::vector<Rational>>;
+  std::map<Key, std::size_t> first;
   std::vector<NetworkCurve> kept;
   std::size_t removed = 0;
   for (NetworkCurve& nc : net.curves) {
-    std::vector<Point2> key = nc.curve.poles, back(key.rbegin(), key.rend());
+    Key key{nc.curve.poles, nc.weights};
+    Key back{{key.first.rbegin(), key.first.rend()}, {key.second.rbegin(), key.second.rend()}};
     const bool reversed = back < key;
     if (reversed) key = back;
     auto [it, fresh] = first.emplace(key, kept.size());
@@ -158,7 +163,7 @@ std::size_t merge_duplicate_curves(CurveNetwork& net) {
       continue;
     }
     NetworkCurve& same = kept[it->second];
-    const bool same_direction = same.curve.poles == nc.curve.poles;
+    const bool same_direction = same.curve.poles == nc.curve.poles && same.weights == nc.weights;
     same.aliases.push_back({nc.input_index, same_direction ? nc.input_t0 : nc.input_t1,
                             same_direction ? nc.input_t1 : nc.input_t0});
     for (const CurveAlias& a : nc.aliases)

@@ -23,16 +23,17 @@ std::string approx(const Point2& p) { return "(" + to_decimal(p.x, 8) + ", " + t
 
 void check_curve(const CurveNetwork& net, std::size_t i, const std::string& src) {
   const BezierCurve& c = net.curves[i].curve;
-  const RegularityResult reg = regularity(c, 20);
+  const std::vector<Rational>& w = net.curves[i].weights;
+  const RegularityResult reg = w.empty() ? regularity(c, 20) : regularity(as_rational(c, w), 20);
   if (reg.status == Certainty::Fails)
     throw InputError(src + ": " + net.describe(i) + " is not regular: its derivative vanishes at t = " +
-                         to_decimal(reg.t0, 8) + ", point " + approx(evaluate(c, reg.t0)),
-                     net.site(src, {i}, evaluate(c, reg.t0)));
+                         to_decimal(reg.t0, 8) + ", point " + approx(evaluate(c, w, reg.t0)),
+                     net.site(src, {i}, evaluate(c, w, reg.t0)));
   if (reg.status == Certainty::Undecided)
     throw InputError(src + ": " + net.describe(i) + ": regularity could not be certified near t in [" +
                          to_decimal(reg.t0, 8) + ", " + to_decimal(reg.t1, 8) + "] (derivative nearly vanishes)",
-                     net.site(src, {i}, evaluate(c, reg.t0)));
-  const SelfIntersection self = self_intersection(c, 20);
+                     net.site(src, {i}, evaluate(c, w, reg.t0)));
+  const SelfIntersection self = self_intersection(c, 20, w);
   if (self.kind == SelfIntersectionKind::Intersect)
     throw InputError(src + ": " + net.describe(i) + " intersects itself" +
                          (self.point ? " at " + approx(*self.point) : std::string()),
@@ -46,7 +47,8 @@ void check_curve(const CurveNetwork& net, std::size_t i, const std::string& src)
 // (one drawn along a stretch of the other).
 bool tangent_contact(const CurveNetwork& net, std::size_t i, std::size_t j, const CurveIntersection& x) {
   if (!x.point || x.where.a0 != x.where.a1 || x.where.b0 != x.where.b1) return false;
-  return cross(derivative_at(net.curves[i].curve, x.where.a0), derivative_at(net.curves[j].curve, x.where.b0)) == 0;
+  return cross(derivative_at(net.curves[i].curve, net.curves[i].weights, x.where.a0),
+               derivative_at(net.curves[j].curve, net.curves[j].weights, x.where.b0)) == 0;
 }
 
 // The end of either curve nearest to a crossing at x, for the message: a contour that
@@ -70,9 +72,9 @@ std::string nearest_end(const CurveNetwork& net, std::size_t i, std::size_t j, c
 }
 
 void report(const CurveNetwork& net, std::size_t i, std::size_t j, const CurveIntersection& x,
-            const BezierCurve& piece_i, const std::string& src) {
+            const WeightedCurve& piece_i, const std::string& src) {
   const std::string both = net.describe(i) + " and " + net.describe(j);
-  const Point2 near = x.point ? *x.point : evaluate(piece_i, x.where.a0);
+  const Point2 near = x.point ? *x.point : evaluate(piece_i.curve, piece_i.weights, x.where.a0);
   switch (x.kind) {
     case IntersectionKind::Disjoint:
     case IntersectionKind::MeetAtSharedEndpoints:
@@ -85,6 +87,11 @@ void report(const CurveNetwork& net, std::size_t i, std::size_t j, const CurveIn
                              " with the same tangent, an end of one on the other: they touch there or coincide along "
                              "a stretch (partly coincident curves); split them where they part so that the common "
                              "part is one curve, or remove the duplicate",
+                         net.site(src, {i, j}, near));
+      if (net.curves[i].is_rational() || net.curves[j].is_rational())
+        throw InputError(src + ": " + both + " intersect other than at shared end points" +
+                             (x.point ? " at " : " at about ") + approx(near) + nearest_end(net, i, j, near) +
+                             ": crossings of rational curves are not split yet; cut the curves there in the input",
                          net.site(src, {i, j}, near));
       throw InputError(src + ": " + both + " intersect other than at shared end points" +
                            (x.point ? " at " : " at about ") + approx(near) + nearest_end(net, i, j, near) +
@@ -108,6 +115,10 @@ void check_tangent_pair(const CurveNetwork& net, std::size_t i, std::size_t j, c
                         const std::string& src) {
   const BezierCurve& a = net.curves[i].curve;
   const BezierCurve& b = net.curves[j].curve;
+  if (net.curves[i].is_rational() || net.curves[j].is_rational())  // tangent_joint.hpp reads polynomial forms
+    throw InputError(src + ": " + net.describe(i) + " and " + net.describe(j) +
+                         " meet at a zero angle at a joint: zero angles at rational curves are not supported yet",
+                     net.site(src, {i, j}));
   struct Cut {
     bool a_start, b_start;
     Rational ha, hb;
@@ -126,7 +137,7 @@ void check_tangent_pair(const CurveNetwork& net, std::size_t i, std::size_t j, c
                          net.site(src, {i, j}, p));
       cuts.push_back({a_start, b_start, sep->ha, sep->hb});
     }
-  if (cuts.empty()) report(net, i, j, first, a, src);
+  if (cuts.empty()) report(net, i, j, first, {a, {}}, src);
   // pieces: [0] the middle, then one per cut
   auto pieces = [&](const BezierCurve& c, bool of_a) {
     Rational lo = 0, hi = 1;
@@ -143,13 +154,14 @@ void check_tangent_pair(const CurveNetwork& net, std::size_t i, std::size_t j, c
   const std::vector<BezierCurve> pa = pieces(a, true), pb = pieces(b, false);
   for (std::size_t x = 0; x < pa.size(); ++x)
     for (std::size_t y = 0; y < pb.size(); ++y)
-      if (x == 0 || x != y) report(net, i, j, intersect(pa[x], pb[y], 28), pa[x], src);
+      if (x == 0 || x != y) report(net, i, j, intersect(pa[x], pb[y], 28), {pa[x], {}}, src);
 }
 
 void check_pair(const CurveNetwork& net, std::size_t i, std::size_t j, const std::string& src) {
-  const CurveIntersection x = intersect(net.curves[i].curve, net.curves[j].curve, 28);
+  const NetworkCurve &a = net.curves[i], &b = net.curves[j];
+  const CurveIntersection x = intersect(a.curve, b.curve, 28, a.weights, b.weights);
   if (x.kind == IntersectionKind::Undecided && x.tangent_at_joint) check_tangent_pair(net, i, j, x, src);
-  else report(net, i, j, x, net.curves[i].curve, src);
+  else report(net, i, j, x, {a.curve, a.weights}, src);
 }
 
 }  // namespace

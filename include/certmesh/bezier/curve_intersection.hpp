@@ -40,6 +40,7 @@
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
+#include "certmesh/bezier/weighted_curve.hpp"
 
 #include <optional>
 #include <vector>
@@ -67,7 +68,14 @@ struct CurveIntersection {
 };
 
 // Both curves need >= 2 poles, not all equal (InputError). Degrees may differ.
-CurveIntersection intersect(const BezierCurve& a, const BezierCurve& b, int max_depth = 24);
+// Rational curves: the poles with their weights (bezier/weighted_curve.hpp; empty: the
+// polynomial curve). Every test above reads only hulls, cones of control vectors and end
+// points, which positive weights leave valid; the halves are split in homogeneous
+// coordinates, the T-contact root test runs on the numerator X(t) - E.x w(t) (the curve
+// seen from E, weighted_curve.hpp seen_from), and the exact segment tests are used only
+// when the other curve is polynomial.
+CurveIntersection intersect(const BezierCurve& a, const BezierCurve& b, int max_depth = 24,
+                            const std::vector<Rational>& a_weights = {}, const std::vector<Rational>& b_weights = {});
 
 // Exact answer for the segment p -> q (as the first curve, parameter s) against c (second,
 // parameter t): the roots of f(t) = cross(q - p, c(t) - p) in [0, 1] are isolated (Sturm)
@@ -95,6 +103,7 @@ struct SelfIntersection {
 // A closed curve (p_0 == p_n) is Simple when it meets itself only there. Certificate for
 // a piece: its hodograph cone is < 180°, so the piece is strictly monotone in a direction;
 // otherwise halve and test both halves and the pair (sharing the middle point).
-SelfIntersection self_intersection(const BezierCurve& c, int max_depth = 16);
+// Rational c: its weights (the cone of the control legs encloses its tangents as well).
+SelfIntersection self_intersection(const BezierCurve& c, int max_depth = 16, const std::vector<Rational>& weights = {});
 
 }  // namespace certmesh

@@ -45,6 +45,16 @@ struct RationalJacobianPolynomials {
 // InputError for degree < 1 or a bad triangle (require_rational_triangle).
 RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t);
 
+// a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 (degree 4n - 2) for a metric (a, b, c): Qn for
+// (1, 1/2, 1); the MIPS numerator relative to a domain triangle with Gram entries
+// |e1|^2, e1.e2, |e2|^2 for (|e2|^2, e1.e2, |e1|^2) (envelope/warp_quality.hpp: MIPS =
+// that / (det E w D), the polynomial formula with x_u, x_v replaced by N_u / w^2, N_v / w^2).
+BernsteinTriangle<Rational> rational_metric_numerator(const RationalBezierTriangle& t, const Rational& a,
+                                                      const Rational& b, const Rational& c);
+
+// w D alone (degree 4n - 3).
+BernsteinTriangle<Rational> rational_weight_det(const RationalBezierTriangle& t);
+
 // The quotient numerator / denominator as IntegerJacobianNets (numerator in the q slot,
 // denominator in the det slot), the lower degree elevated to the higher, one common scale:
 // the form quality/'s quotient tests and enclosures take.

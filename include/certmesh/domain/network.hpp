@@ -22,6 +22,7 @@
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
+#include "certmesh/bezier/weighted_curve.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/model/curve_input.hpp"
 
@@ -47,6 +48,12 @@ struct NetworkCurve {
   long long id = 0;             // curve_id for messages
   bool is_virtual = false;
   std::vector<CurveAlias> aliases;
+  // Rational curves: one weight > 0 per pole of `curve` (bezier/weighted_curve.hpp), which
+  // is then of degree order - 1 (each envelope piece gets degree order: pipeline's
+  // piece_curve); empty: polynomial, of degree order.
+  std::vector<Rational> weights{};
+
+  bool is_rational() const { return !weights.empty(); }
 };
 
 struct CurveEnd {
@@ -70,6 +77,8 @@ struct CurveNetwork {
   Point2 outgoing_tangent(const CurveEnd& e) const;
   // The curve oriented away from the joint at that end (c(0) == joint).
   BezierCurve oriented_from(const CurveEnd& e) const;
+  // Its weights in the same orientation (empty for a polynomial curve).
+  std::vector<Rational> oriented_weights(const CurveEnd& e) const;
   std::string describe(std::size_t curve) const;  // "curve 3 (curve_id 7)"
   // Where an input problem is, for InputError: the file, the input curves of these network
   // curves (virtual ones left out) and a point, if any.
@@ -87,7 +96,10 @@ struct CurveNetwork {
   std::string is_valid() const;
 };
 
-// Elevates to `order` (0: max degree; smaller than a curve's degree is an InputError),
+// Elevates to `order` (0: the max degree, a rational curve's degree counting one more;
+// smaller than a curve's degree is an InputError, as is a rational curve of degree m with
+// order <= m: "rational curve of degree m needs --order >= m+1"; rational curves are
+// elevated to order - 1),
 // splits closed curves, builds joints. Throws InputError naming the curve for constant
 // curves.
 // `skip` (may be null): input curves left out of the network (stroke-only curves outside

@@ -1,0 +1,112 @@
+// bezier/weighted_curve.hpp: polynomial curves by curve_ops.hpp, rational ones by
+// rational_curve.hpp (homogeneous de Casteljau), chosen by whether weights are given.
+#include "certmesh/bezier/weighted_curve.hpp"
+
+#include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/curve_shape.hpp"
+
+#include <algorithm>
+
+namespace certmesh {
+
+RationalBezierCurve as_rational(const BezierCurve& c, const std::vector<Rational>& weights) {
+  if (weights.empty()) return with_unit_weights(c);
+  return RationalBezierCurve(c.poles, weights);
+}
+
+WeightedCurve as_weighted(const RationalBezierCurve& c) { return {BezierCurve(c.poles), c.weights}; }
+
+Point2 evaluate(const BezierCurve& c, const std::vector<Rational>& weights, const Rational& t) {
+  if (weights.empty()) return evaluate(c, t);
+  return evaluate(as_rational(c, weights), t);
+}
+
+Point2 derivative_at(const BezierCurve& c, const std::vector<Rational>& weights, const Rational& t) {
+  if (weights.empty()) return derivative_at(c, t);
+  return derivative_at(as_rational(c, weights), t);
+}
+
+WeightedCurve restrict_to(const BezierCurve& c, const std::vector<Rational>& weights, const Rational& t0,
+                          const Rational& t1) {
+  if (weights.empty()) return {restrict_to(c, t0, t1), {}};
+  return as_weighted(restrict_to(as_rational(c, weights), t0, t1));
+}
+
+std::pair<WeightedCurve, WeightedCurve> split(const BezierCurve& c, const std::vector<Rational>& weights,
+                                              const Rational& t) {
+  if (weights.empty()) {
+    auto halves = split(c, t);
+    return {{std::move(halves.first), {}}, {std::move(halves.second), {}}};
+  }
+  auto halves = split(as_rational(c, weights), t);
+  return {as_weighted(halves.first), as_weighted(halves.second)};
+}
+
+WeightedCurve elevate(const BezierCurve& c, const std::vector<Rational>& weights, int degree) {
+  if (weights.empty()) return {elevate(c, degree), {}};
+  return as_weighted(elevate(as_rational(c, weights), degree));
+}
+
+WeightedCurve reversed(const BezierCurve& c, const std::vector<Rational>& weights) {
+  return {reversed(c), std::vector<Rational>(weights.rbegin(), weights.rend())};
+}
+
+WeightedCurve with_unit_end_weights(const RationalBezierCurve& c) {
+  const std::vector<HomogeneousPoint> h = homogeneous_poles(c);
+  const int m = c.degree();
+  const Rational fa = Rational(1) / c.weights.front(), fb = Rational(1) / c.weights.back();
+  std::vector<HomogeneousPoint> out;
+  out.reserve(h.size() + 1);
+  // Bernstein product with the degree-1 f: c_k = ((m+1-k) h_k f_0 + k h_(k-1) f_1) / (m+1).
+  for (int k = 0; k <= m + 1; ++k) {
+    HomogeneousPoint ck(Rational(0), Rational(0), Rational(0));
+    if (k <= m) ck = ck + (Rational(m + 1 - k, m + 1) * fa) * h[static_cast<std::size_t>(k)];
+    if (k >= 1) ck = ck + (Rational(k, m + 1) * fb) * h[static_cast<std::size_t>(k - 1)];
+    out.push_back(ck);
+  }
+  return as_weighted(from_homogeneous(out));
+}
+
+BezierCurve seen_from(const BezierCurve& c, const std::vector<Rational>& weights, const Point2& p) {
+  if (weights.empty()) return c;
+  std::vector<Point2> poles;
+  poles.reserve(c.poles.size());
+  for (std::size_t i = 0; i < c.poles.size(); ++i) poles.push_back(p + weights[i] * (c.poles[i] - p));
+  return BezierCurve(std::move(poles));
+}
+
+namespace {
+
+Rational absolute(const Rational& r) { return r.sign() < 0 ? -r : r; }
+
+void add_piece_bounds(const RationalBezierCurve& piece, XdyBounds& b) {
+  const Point2& a = piece.poles.front();
+  const Point2& e = piece.poles.back();
+  const Rational chord = (a.x + e.x) * (e.y - a.y) / 2;
+  Rational lo_x = a.x, hi_x = a.x, variation = absolute(e.y - a.y);
+  for (std::size_t i = 0; i < piece.poles.size(); ++i) {
+    lo_x = std::min(lo_x, piece.poles[i].x);
+    hi_x = std::max(hi_x, piece.poles[i].x);
+    if (i > 0) variation += absolute(piece.poles[i].y - piece.poles[i - 1].y);
+  }
+  const Rational slack = (hi_x - lo_x) * variation / 2;
+  b.lo += chord - slack;
+  b.hi += chord + slack;
+}
+
+}  // namespace
+
+XdyBounds x_dy_bounds(const BezierCurve& c, const std::vector<Rational>& weights, int halvings) {
+  if (weights.empty()) {
+    const Rational v = x_dy_integral(c);
+    return {v, v};
+  }
+  XdyBounds b{Rational(0), Rational(0)};
+  const RationalBezierCurve whole = as_rational(c, weights);
+  const long count = 1L << std::max(0, halvings);
+  for (long k = 0; k < count; ++k)
+    add_piece_bounds(count == 1 ? whole : restrict_to(whole, Rational(k, count), Rational(k + 1, count)), b);
+  return b;
+}
+
+}  // namespace certmesh
