@@ -181,12 +181,7 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
 }
 
 // The order the mesh will have: --order, else the largest input degree (domain/network.hpp).
-int effective_order(const CurveInput& input, int order) {
-  if (order > 0) return order;
-  int degree = 1;
-  for (const InputCurve& c : input.curves) degree = std::max(degree, c.curve.degree());
-  return degree;
-}
+int effective_order(const CurveInput& input, int order) { return order > 0 ? order : default_order(input); }
 
 // The oracle on the mesher's own output: a disagreement is a bug of the mesher.
 void check_fresh_mesh(const Mesh& mesh, const CurveInput& input, const pipeline::MeshOptions& opt) {
@@ -236,7 +231,13 @@ int run(const std::vector<std::string>& argv) {
     check_outputs(all_paths);
 
     // IN.svg: read by io/svg_input.hpp (--arcs-to-cubics approximates arcs; refusals name SVG elements).
-    const InputDomain input = read_input_domain(in, args.flag("--arcs-to-cubics"), opt.max_bits, args.flag("--repair-handles"));
+    const InputDomain input =
+        read_input_domain(in, args.flag("--arcs-to-cubics"), opt.max_bits, args.flag("--repair-handles"), true);
+    if (refine > 0)
+      for (const InputCurve& c : input.curves.curves)
+        if (c.is_rational())
+          throw UsageError("--refine: uniform refinement of rational meshes is not supported yet (" +
+                           input.curves.source_name + " has rational curves)");
     check_formats_fit(outs, effective_order(input.curves, opt.order));
     pipeline::MeshResult r;
     try {

@@ -153,9 +153,7 @@ ErrorSite curve_site(const CurveInput& input, std::size_t i) {
 
 CurveNetwork build_network(const CurveInput& input, int order, const std::vector<bool>* skip) {
   CurveNetwork net;
-  int max_degree = 1;
-  for (const InputCurve& c : input.curves) max_degree = std::max(max_degree, c.curve.degree() + (c.is_rational() ? 1 : 0));
-  net.order = order == 0 ? max_degree : order;
+  net.order = order == 0 ? default_order(input) : order;
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     const InputCurve& in = input.curves[i];
     if (skip && (*skip)[i]) continue;

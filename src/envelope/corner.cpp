@@ -30,8 +30,8 @@ bool is_zero(const Point2& v) { return v.x.sign() == 0 && v.y.sign() == 0; }
 
 // Direction of travel along c at t (away from the joint). A vanishing derivative at an
 // end falls back to the first nonzero control vector (curve_shape.hpp).
-Point2 forward_tangent(const BezierCurve& c, const Rational& t) {
-  Point2 d = derivative_at(c, t);
+Point2 forward_tangent(const BezierCurve& c, const std::vector<Rational>& w, const Rational& t) {
+  Point2 d = derivative_at(c, w, t);
   if (!is_zero(d)) return d;
   if (t.sign() == 0) return start_tangent(c);
   if (t == 1) return -end_tangent(c);
@@ -49,9 +49,17 @@ struct Sector {
   std::size_t i, j;  // c_i -> c_j counter-clockwise
 };
 
-void set_point(const BezierCurve& c, const Rational& t, Point2& p, Point2& tangent) {
-  p = evaluate(c, t);
-  tangent = forward_tangent(c, t);
+void set_point(const BezierCurve& c, const std::vector<Rational>& w, const Rational& t, Point2& p, Point2& tangent) {
+  p = evaluate(c, w, t);
+  tangent = forward_tangent(c, w, t);
+}
+
+// The corner triangle's curved edge: the curve over [from, to], normalised to end weights
+// 1 when rational (weighted_curve.hpp), so that it equals the net of the curve piece there.
+WeightedCurve curve_edge(const BezierCurve& c, const std::vector<Rational>& w, const Rational& from, const Rational& to) {
+  WeightedCurve e = restrict_to(c, w, from, to);
+  if (e.is_rational()) e = with_unit_end_weights(as_rational(e.curve, e.weights));
+  return e;
 }
 
 // The outer angle at `at` (forward tangent `tangent`) towards `other` is in
@@ -80,8 +88,10 @@ bool radius_hopeless(const Bracket& a, const Bracket& b, const RationalAngle& ph
 CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& curves,
                               const std::vector<int>& sector_starts,
                               const Rational& r_squared_start, const QualityParams& params,
-                              int max_halvings) {
+                              int max_halvings, const std::vector<std::vector<Rational>>& weights) {
   const std::size_t m = curves.size();
+  const std::vector<Rational> none;
+  const auto w = [&](std::size_t i) -> const std::vector<Rational>& { return i < weights.size() ? weights[i] : none; };
   const std::string where = joint_name(p0);
   if (m < 2) throw InputError("corner envelope at " + where + ": needs at least two curves");
   for (std::size_t i = 0; i < m; ++i) {
@@ -123,8 +133,8 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
   std::vector<Bracket> br(m);
   for (std::size_t i = 0; i < m; ++i) {
     if (!in_sector[i]) continue;
-    set_point(curves[i], br[i].t_s, br[i].s, br[i].ts);
-    set_point(curves[i], br[i].t_q, br[i].q, br[i].tq);
+    set_point(curves[i], w(i), br[i].t_s, br[i].s, br[i].ts);
+    set_point(curves[i], w(i), br[i].t_q, br[i].q, br[i].tq);
     // The start radius must not exceed the curve's reach: |c(1) - p0|^2 >= r^2.
     while (squared_distance(p0, br[i].q) < r2) halve();
   }
@@ -159,7 +169,7 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
       for (std::size_t i = 0; i < m; ++i)
         if (in_sector[i]) {
           br[i].t_s = 0;
-          set_point(curves[i], br[i].t_s, br[i].s, br[i].ts);
+          set_point(curves[i], w(i), br[i].t_s, br[i].s, br[i].ts);
         }
       continue;
     }
@@ -167,15 +177,15 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
       if (!in_sector[i]) continue;
       Bracket& b = br[i];
       const Rational t = (b.t_s + b.t_q) / 2;
-      const Point2 p = evaluate(curves[i], t);
+      const Point2 p = evaluate(curves[i], w(i), t);
       if (squared_distance(p0, p) >= r2) {
         b.t_q = t;
         b.q = p;
-        b.tq = forward_tangent(curves[i], t);
+        b.tq = forward_tangent(curves[i], w(i), t);
       } else {
         b.t_s = t;
         b.s = p;
-        b.ts = forward_tangent(curves[i], t);
+        b.ts = forward_tangent(curves[i], w(i), t);
       }
     }
     ++tightenings;
@@ -187,12 +197,12 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
   for (std::size_t i = 0; i < m; ++i)
     if (in_sector[i]) result.t_q[i] = br[i].t_q;
   for (const Sector& s : sectors) {
-    const BezierCurve e0 = restrict_to(curves[s.i], Rational(0), br[s.i].t_q);
-    const BezierCurve e1({br[s.i].q, br[s.j].q});
-    const BezierCurve e2 = restrict_to(curves[s.j], br[s.j].t_q, Rational(0));
+    const WeightedCurve e0 = curve_edge(curves[s.i], w(s.i), Rational(0), br[s.i].t_q);
+    const WeightedCurve e1{BezierCurve({br[s.i].q, br[s.j].q}), {}};
+    const WeightedCurve e2 = curve_edge(curves[s.j], w(s.j), br[s.j].t_q, Rational(0));
     EnvelopeTriangle t;
     t.domain = {p0, br[s.i].q, br[s.j].q};
-    t.warp = from_edges(e0, e1, e2);
+    set_warp(t, e0, e1, e2);
     t.side = Side::Left;
     result.triangles.push_back(std::move(t));
   }
@@ -239,12 +249,7 @@ std::optional<Rational> corner_mips_limit_at_zero_radius(const EnvelopeTriangle&
 
 WarpCheck check_corner_warp(const EnvelopeTriangle& t, const QualityParams& params,
                             const std::optional<Rational>& mips_limit) {
-  const SubdivisionLimits limits{params.quality_depth, SubdivisionLimits{}.max_subnets};
-  if (scaled_jacobian_at_least(t.warp, params.rho, limits).answer != Certainty::Holds)
-    return {false, WarpCheck::ScaledJacobian};
-  if (mips_limit && warp_mips_at_most(t.warp, t.domain, *mips_limit, params.quality_depth) != Certainty::Holds)
-    return {false, WarpCheck::Mips};
-  return {true, WarpCheck::None};
+  return check_warp(t, params, mips_limit);
 }
 
 }  // namespace certmesh::envelope

@@ -1,6 +1,7 @@
 #include "certmesh/envelope/warp_quality.hpp"
 
 #include "certmesh/bezier/jacobian.hpp"
+#include "certmesh/bezier/rational_jacobian.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/bezier/triangle_product.hpp"
 #include "certmesh/exact/bits.hpp"
@@ -143,20 +144,51 @@ Certainty warp_mips_at_most(const BezierTriangle& g, const std::array<Point2, 3>
   }, limits).answer;
 }
 
+namespace {
+
 // The worst piece is refined until its bound is within 2^-12 of the largest exact corner
-// value, at the depth limit, or after 16 * depth splits (keeps the statistics cheap).
+// value, at the depth limit, or after 16 * depth splits (keeps the statistics cheap); the
+// bound (of q / det, divided by det_scale) rounded up to the 2^-40 grid.
+std::optional<Rational> quotient_upper(const IntegerJacobianNets& nets, const Rational& det_scale, int depth) {
+  const std::size_t splits = 16 * static_cast<std::size_t>(std::max(depth, 1));
+  const QuotientEnclosure e = max_quotient_enclosure(
+      nets, [](const Rational& lower, const Rational& upper) { return upper <= lower * Rational(4097, 4096); },
+      SubdivisionLimits{depth, 1 + 4 * splits});
+  if (!e.valid_corners || !e.upper) return std::nullopt;
+  const Rational bound = *e.upper / det_scale;
+  const long grid = 40;  // round up: short numbers in the statistics
+  return Rational(ceil_to_integer(bound * power_of_two(grid))) * power_of_two(-grid);
+}
+
+// Numerator and det E * w D of the rational MIPS relative to the domain (header).
+IntegerJacobianNets rational_mips_nets(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain) {
+  const Rational det_e = domain_det(domain);
+  const DomainMetric m = domain_metric(domain);
+  BernsteinTriangle<Rational> wd = rational_weight_det(g);
+  for (Rational& v : wd.net) v *= det_e;
+  return integer_quotient_nets(rational_metric_numerator(g, m.e2e2, m.e1e2, m.e1e1), wd);
+}
+
+}  // namespace
+
 std::optional<Rational> warp_mips_upper(const BezierTriangle& g, const std::array<Point2, 3>& domain,
                                         int depth) {
   const IntegerMetric m = integer_metric(domain_metric(domain), domain_det(domain));
-  const std::size_t splits = 16 * static_cast<std::size_t>(std::max(depth, 1));
-  const QuotientEnclosure e = max_quotient_enclosure(
-      integer_mips_nets(g, m),
-      [](const Rational& lower, const Rational& upper) { return upper <= lower * Rational(4097, 4096); },
-      SubdivisionLimits{depth, 1 + 4 * splits});
-  if (!e.valid_corners || !e.upper) return std::nullopt;
-  const Rational bound = *e.upper / Rational(m.det_e);
-  const long grid = 40;  // round up: short numbers in the statistics
-  return Rational(ceil_to_integer(bound * power_of_two(grid))) * power_of_two(-grid);
+  return quotient_upper(integer_mips_nets(g, m), Rational(m.det_e), depth);
+}
+
+Certainty rational_warp_mips_at_most(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,
+                                     const Rational& mu, int depth) {
+  const Integer a = numerator_of(mu), b = denominator_of(mu);
+  const SubdivisionLimits limits{depth, std::numeric_limits<std::size_t>::max()};
+  return quotient_at_most(rational_mips_nets(g, domain), [&](const Integer& q, const Integer& det) {
+    return b * q <= a * det;
+  }, limits).answer;
+}
+
+std::optional<Rational> rational_warp_mips_upper(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,
+                                                 int depth) {
+  return quotient_upper(rational_mips_nets(g, domain), Rational(1), depth);
 }
 
 }  // namespace certmesh::envelope

@@ -3,11 +3,19 @@
 
 #include "certmesh/exact/error.hpp"
 
+#include <algorithm>
+
 namespace certmesh {
 
 RationalBezierCurve InputCurve::rational() const {
   if (!is_rational()) return with_unit_weights(curve);
   return RationalBezierCurve(curve.poles, weights);
+}
+
+int default_order(const CurveInput& input) {
+  int order = 1;
+  for (const InputCurve& c : input.curves) order = std::max(order, c.curve.degree() + (c.is_rational() ? 1 : 0));
+  return order;
 }
 
 void require_polynomial_curves(const CurveInput& input) {

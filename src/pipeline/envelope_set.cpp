@@ -10,12 +10,20 @@
 
 namespace certmesh::pipeline {
 
+WeightedCurve piece_curve(const CurveNetwork& net, std::size_t curve, const Rational& s0, const Rational& s1) {
+  const NetworkCurve& nc = net.curves[curve];
+  if (!nc.is_rational()) return {restrict_to(nc.curve, s0, s1), {}};
+  return with_unit_end_weights(restrict_to(as_rational(nc.curve, nc.weights), s0, s1));
+}
+
 void EnvelopeSet::add_piece(const CurveNetwork& net, std::size_t curve, const Rational& s0, const Rational& s1) {
   Piece p;
   p.curve = curve;
   p.s0 = s0;
   p.s1 = s1;
-  p.bez = restrict_to(net.curves[curve].curve, s0, s1);
+  WeightedCurve c = piece_curve(net, curve, s0, s1);
+  p.bez = std::move(c.curve);
+  p.weights = std::move(c.weights);
   pieces.push_back(std::move(p));
 }
 
@@ -66,7 +74,8 @@ std::string EnvelopeSet::is_valid(const CurveNetwork& net, bool step2_done) cons
   }
   for (const Piece& p : pieces) {
     if (!p.alive) continue;
-    if (p.bez.poles != restrict_to(net.curves[p.curve].curve, p.s0, p.s1).poles)
+    const WeightedCurve expected = piece_curve(net, p.curve, p.s0, p.s1);
+    if (p.bez.poles != expected.curve.poles || p.weights != expected.weights)
       return "a piece of " + net.describe(p.curve) + " that is not the curve's restriction";
     for (int s = 0; s < 2; ++s) {
       if (p.env[s]) {

@@ -41,7 +41,8 @@ inline constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 struct Piece {
   std::size_t curve = 0;      // network curve
   Rational s0, s1;            // parameter range on it, s0 < s1
-  BezierCurve bez;            // the network curve restricted to [s0, s1]
+  BezierCurve bez;            // the network curve restricted to [s0, s1] (piece_curve)
+  std::vector<Rational> weights;  // rational curves: bez's weights, both end weights 1; else empty
   // joint index whose corner fan holds this piece (never bisected), if any
   std::optional<std::size_t> corner_joint;
   // per side: the corner triangle covering it (index into EnvelopeSet::corners), if any
@@ -98,6 +99,12 @@ struct JointCorners {
   std::vector<Rational> limit;
   Rational r_squared;
 };
+
+// The network curve over [s0, s1] at the mesh order: the restriction (curve_ops.hpp) of a
+// polynomial curve; for a rational one (degree order - 1) the restriction normalised to end
+// weights 1 (bezier/weighted_curve.hpp, one degree up), so that everything outside the
+// envelopes stays polynomial and the two envelopes of the piece share its net exactly.
+WeightedCurve piece_curve(const CurveNetwork& net, std::size_t curve, const Rational& s0, const Rational& s1);
 
 struct EnvelopeSet {
   std::vector<Piece> pieces;          // alive ones are the current cover of the network

@@ -45,7 +45,7 @@ NetworkCurve virtual_bisector_segment(const CurveNetwork& net, const Joint& j, c
     const BezierCurve seg = elevate(BezierCurve(std::vector<Point2>{j.point, j.point + scale * w}), net.order);
     bool clear = true;
     for (std::size_t c = 0; c < input_curves && clear; ++c) {
-      auto x = intersect(seg, net.curves[c].curve, 24);
+      auto x = intersect(seg, net.curves[c].curve, 24, {}, net.curves[c].weights);
       clear = x.kind == IntersectionKind::Disjoint || x.kind == IntersectionKind::MeetAtSharedEndpoints;
     }
     if (clear) return {seg, kNone, Rational(0), Rational(1), -1, true, {}};
@@ -118,18 +118,24 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
   const Joint& j = net.joints[ji];
   JointCorners& jc = set.joints[ji];
   std::vector<BezierCurve> oriented;
-  for (std::size_t k = 0; k < j.ends.size(); ++k) {
-    BezierCurve c = net.oriented_from(j.ends[k]);
-    if (jc.limit[k] != 1) c = restrict_to(c, Rational(0), jc.limit[k]);
-    oriented.push_back(std::move(c));
-  }
+  std::vector<std::vector<Rational>> weights;  // empty entries: polynomial curves
+  const auto restrict_end = [&](std::size_t k) {
+    WeightedCurve c{net.oriented_from(j.ends[k]), net.oriented_weights(j.ends[k])};
+    if (jc.limit[k] != 1) c = restrict_to(c.curve, c.weights, Rational(0), jc.limit[k]);
+    oriented[k] = std::move(c.curve);
+    weights[k] = std::move(c.weights);
+  };
+  oriented.resize(j.ends.size());
+  weights.resize(j.ends.size());
+  for (std::size_t k = 0; k < j.ends.size(); ++k) restrict_end(k);
   int sharp_compensation_failures = 0;
   for (int attempt = 0;; ++attempt) {
     obs.check_time();
     if (attempt > 200)
       throw LimitError("corner envelope at the joint " + approx(j.point) +
                        " did not reach the quality bounds after 200 radius halvings");
-    const envelope::CornerResult res = envelope::corner_envelopes(j.point, oriented, jc.sectors, r2_start, p.quality);
+    const envelope::CornerResult res =
+        envelope::corner_envelopes(j.point, oriented, jc.sectors, r2_start, p.quality, 200, weights);
     std::vector<std::optional<Rational>> limits(jc.sectors.size());
     bool ok = true, sharp_failed = false;
     for (std::size_t s = 0; s < jc.sectors.size() && ok; ++s) {
@@ -167,7 +173,7 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
     for (std::size_t k = 0; k < j.ends.size(); ++k) {
       if (res.t_q[k] >= 1) continue;  // not in a corner sector
       jc.limit[k] *= res.t_q[k];
-      oriented[k] = restrict_to(net.oriented_from(j.ends[k]), Rational(0), jc.limit[k]);
+      restrict_end(k);
     }
     r2_start = res.r_squared / 2;
     ++set.stats.radius_halvings;

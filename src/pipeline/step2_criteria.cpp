@@ -44,7 +44,7 @@ PieceOutcome certify_piece(const EnvelopeSet& set, const Piece& p, const MeshPar
       out.failure = &EnvelopeStats::fail_apex;
       return out;
     }
-    envelope::EnvelopeTriangle e = envelope::curve_envelope(p.bez, side_of(s), *o);
+    envelope::EnvelopeTriangle e = envelope::curve_envelope(p.bez, side_of(s), *o, p.weights);
     const envelope::WarpCheck chk = envelope::check_warp(e, params.quality, params.mu_g);
     if (!chk.ok) {
       out.failure = chk.reason == envelope::WarpCheck::ScaledJacobian ? &EnvelopeStats::fail_sj : &EnvelopeStats::fail_mips;

@@ -29,14 +29,22 @@ void bisect(EnvelopeSet& set, const CurveNetwork& net, std::size_t pi, const Mes
   const Rational t = split_parameter(p.bez, params.options.split);
   if (t != Rational(1, 2)) ++set.stats.off_center_splits;
   const Rational s0 = p.s0, s1 = p.s1, mid = s0 + t * (s1 - s0);
-  auto [a, b] = split(p.bez, t);
   Piece left, right;
   left.curve = right.curve = p.curve;
   left.s0 = s0;
   left.s1 = right.s0 = mid;
   right.s1 = s1;
-  left.bez = std::move(a);
-  right.bez = std::move(b);
+  if (p.weights.empty()) {
+    auto [a, b] = split(p.bez, t);
+    left.bez = std::move(a);
+    right.bez = std::move(b);
+  } else {  // normalised again from the network curve (a split keeps the degree, not the end weights)
+    WeightedCurve a = piece_curve(net, p.curve, s0, mid), b = piece_curve(net, p.curve, mid, s1);
+    left.bez = std::move(a.curve);
+    left.weights = std::move(a.weights);
+    right.bez = std::move(b.curve);
+    right.weights = std::move(b.weights);
+  }
   set.pieces.push_back(std::move(left));
   set.pieces.push_back(std::move(right));
 }

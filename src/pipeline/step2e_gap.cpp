@@ -70,7 +70,7 @@ void GapGuard::check(const EnvelopeSet& set, const EnvelopeTriangleView& a, cons
   const Rational gap2 = units * units * limit2_;
   if (!small_against_joints(net, p, q, gap2)) return;
   const Rational gap = units * size_ * power_of_two(-kGapBits);
-  const Point2 near = evaluate(p.bez, Rational(1, 2));
+  const Point2 near = evaluate(p.bez, p.weights, Rational(1, 2));
   throw InputError(source_ + ": " + net.describe(p.curve) + " and " + net.describe(q.curve) +
                        " come within about " + to_decimal(gap, 3) + " of each other near " + approx(near) +
                        " where they do not meet, less than 2^-" + std::to_string(kGapBits) + " of the drawing's size " +

@@ -12,8 +12,10 @@
 #include "certmesh/geom/mips.hpp"
 #include "certmesh/geom/predicates.hpp"
 #include "certmesh/quality/element_certificate.hpp"
+#include "certmesh/quality/rational_certificate.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace certmesh::pipeline {
@@ -62,6 +64,7 @@ struct LinearTriangle {
 // One warped element before its control points get indices.
 struct WarpedTriangle {
   BezierTriangle bez;
+  BernsteinTriangle<Rational> weights{0, {}};  // rational elements: per control point; empty: all 1
   MeshElement me;  // without nodes
   bool sharp = false;
   std::vector<CurveEdge> curve_edges;
@@ -96,9 +99,16 @@ class TriangleWarper {
     if (!stats.min_sj || *me.sj_lower < *stats.min_sj) stats.min_sj = me.sj_lower;
     auto& worst = w.sharp ? stats.max_mips_sharp_corners : stats.max_mips_away_from_corners;
     if (me.mips_upper && (!worst || *me.mips_upper > *worst)) worst = me.mips_upper;
-    for (Point2& q : w.bez.net) me.nodes.push_back(point_index(mesh, std::move(q)));
+    for (std::size_t g = 0; g < w.bez.net.size(); ++g)
+      me.nodes.push_back(point_index(mesh, std::move(w.bez.net[g]), w.weights.net.empty() ? one_ : w.weights.net[g]));
     for (CurveEdge& c : w.curve_edges) mesh.curve_edges.push_back(std::move(c));
     mesh.triangles.push_back(std::move(me));
+  }
+
+  // The per-point weights once every element is in: left empty when all are 1, so that a
+  // polynomial mesh is written as before (model/mesh.hpp).
+  void finish(Mesh& mesh) {
+    if (rational_points_) mesh.point_weights = std::move(weights_);
   }
 
  private:
@@ -111,6 +121,9 @@ class TriangleWarper {
     std::size_t operator()(const Point2& p) const { return hash_of(p.x) * 1000003u ^ hash_of(p.y); }
   };
   std::unordered_map<Point2, std::size_t, PointHash> index_;
+  std::vector<Rational> weights_;  // per mesh point
+  bool rational_points_ = false;   // some weight differs from 1
+  const Rational one_{1};
 
   WarpedTriangle warped(const LinearTriangle& t, std::size_t index) const {
     WarpedTriangle w;
@@ -126,7 +139,15 @@ class TriangleWarper {
     }
     const EnvelopeElement& e = m_.elements[t.envelope];
     const auto& d = e.tri->domain;
-    w.bez = subtriangle(e.tri->warp, std::array<Bary, 3>{barycentric_of(p[0], d), barycentric_of(p[1], d), barycentric_of(p[2], d)});
+    const std::array<Bary, 3> corners{barycentric_of(p[0], d), barycentric_of(p[1], d), barycentric_of(p[2], d)};
+    if (e.tri->is_rational()) {
+      // the restriction of the homogeneous warp, projected (rational_triangle.hpp)
+      RationalBezierTriangle r = subtriangle(e.tri->rational(), corners);
+      w.bez = std::move(r.poles);
+      w.weights = std::move(r.weights);
+    } else {
+      w.bez = subtriangle(e.tri->warp, corners);
+    }
     w.me.tag = e.tag;
     w.me.sj_lower = params_.options.rho;  // certified on the whole envelope triangle by step 2d
     w.sharp = w.me.sharp_corner = e.exempt();
@@ -141,7 +162,8 @@ class TriangleWarper {
     // shortest edge spans two envelope edges at a corner without that (cdt/refine.hpp):
     // such an element gets its own certificate of the Bézier triangle instead.
     if (!w.sharp && w.me.mips_upper && *w.me.mips_upper > params_.options.mu) {
-      const ElementCertificate own = certify_element(w.bez, {}, 32);
+      const ElementCertificate own = w.weights.net.empty() ? certify_element(w.bez, {}, 32)
+                                                           : certify_element(RationalBezierTriangle{w.bez, w.weights}, {}, 32);
       if (own.mips_upper && *own.mips_upper < *w.me.mips_upper) w.me.mips_upper = own.mips_upper;
     }
     add_curve_edges(w.curve_edges, index, p, e, net_);
@@ -149,9 +171,18 @@ class TriangleWarper {
   }
 
   // Most nodes are shared with earlier elements: try_emplace copies nothing for those.
-  std::size_t point_index(Mesh& mesh, Point2&& p) {
+  // Points are stored once with one weight: elements sharing an edge restrict one
+  // homogeneous map to it (or meet on a curve piece's shared normalised net, or on straight
+  // edges of weight 1), so a second weight at the same point is a bug, not an input problem.
+  std::size_t point_index(Mesh& mesh, Point2&& p, const Rational& weight) {
     auto [it, fresh] = index_.try_emplace(std::move(p), mesh.points.size());
-    if (fresh) mesh.points.push_back(it->first);
+    if (fresh) {
+      mesh.points.push_back(it->first);
+      weights_.push_back(weight);
+      rational_points_ = rational_points_ || weight != 1;
+    } else if (weights_[it->second] != weight) {
+      throw std::logic_error("step 4: mesh point " + std::to_string(it->second) + " gets two different weights");
+    }
     return it->second;
   }
 };
@@ -179,7 +210,7 @@ std::vector<std::optional<Rational>> sharp_warp_bounds(const LinearMesh& m, cons
   parallel_for(params.options.threads, m.elements.size(), [&](std::size_t e) {
     if (!used[e]) return;
     observer.check_time();
-    bound[e] = envelope::warp_mips_upper(m.elements[e].tri->warp, m.elements[e].tri->domain, params.options.quality_depth);
+    bound[e] = envelope::warp_mips_bound(*m.elements[e].tri, params.options.quality_depth);
   });
   return bound;
 }
@@ -211,6 +242,7 @@ Mesh warp_linear_mesh(const LinearMesh& linear, const CurveNetwork& net, const M
     });
     for (WarpedTriangle& w : block) warper.add(mesh, std::move(w), stats);
   }
+  warper.finish(mesh);
   stats.max_bits = max_bits;
   return mesh;
 }

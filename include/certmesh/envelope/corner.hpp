@@ -36,6 +36,9 @@
 //  - The acceptance test (line 5) runs first in each round: any rational q_i that passes
 //    the exact checks is taken, also before the bracket looks promising.
 // Limit: after max_halvings halvings a LimitError names the joint's coordinates.
+// Rational curves: `weights` per curve (bezier/weighted_curve.hpp; missing or empty:
+// polynomial); circle points and tangents at t are the rational curve's, and the curved
+// edges are the normalised nets of the pieces, the warp homogeneous (warp.hpp).
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
@@ -61,7 +64,7 @@ struct CornerResult {
 CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& curves,
                               const std::vector<int>& sector_starts,
                               const Rational& r_squared_start, const QualityParams& params,
-                              int max_halvings = 200);
+                              int max_halvings = 200, const std::vector<std::vector<Rational>>& weights = {});
 
 // The corner angle of a corner triangle (angle at p0 between its two curved edges'
 // tangents) is below phi: MIPS <= mu at such a corner needs compensation (Sec. 5.4.1).

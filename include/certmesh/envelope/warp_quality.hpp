@@ -29,6 +29,7 @@
 
 #include "certmesh/bezier/barycentric.hpp"
 #include "certmesh/bezier/certainty.hpp"
+#include "certmesh/bezier/rational_triangle.hpp"
 #include "certmesh/bezier/triangle.hpp"
 #include "certmesh/exact/number.hpp"
 
@@ -70,5 +71,16 @@ Certainty warp_mips_at_most(const BezierTriangle& g, const std::array<Point2, 3>
 // `depth` levels); nullopt when det X > 0 could not be certified (no finite bound).
 std::optional<Rational> warp_mips_upper(const BezierTriangle& g, const std::array<Point2, 3>& domain,
                                         int depth);
+
+// Rational maps F = X / w (bezier/rational_jacobian.hpp): with N_u = X_u w - X w_u the
+// derivative is F_u = N_u / w^2, so the formula above becomes
+//   MIPS = (|e2|^2 |N_u|^2 - 2 (e1.e2) N_u.N_v + |e1|^2 |N_v|^2) / (det E * w D),
+// numerator rational_metric_numerator (degree 4n - 2), w D rational_weight_det (4n - 3),
+// certified by the same termwise quotient test and subdivision (det E folded into the
+// denominator net). The weights must be positive (InputError otherwise).
+Certainty rational_warp_mips_at_most(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,
+                                     const Rational& mu, int depth);
+std::optional<Rational> rational_warp_mips_upper(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,
+                                                 int depth);
 
 }  // namespace certmesh::envelope

@@ -7,8 +7,8 @@
 // Rational curves (curve JSON "RationalBezier", exact SVG circles, ellipses and arcs) carry
 // one positive weight per pole in `weights`; the curve is then
 // sum w_i p_i B_i / sum w_i B_i (bezier/rational_curve.hpp). A curve whose weights are all
-// equal is exactly the polynomial one and is stored with `weights` empty. The meshing
-// pipeline handles polynomial curves only so far: require_polynomial_curves refuses the others.
+// equal is exactly the polynomial one and is stored with `weights` empty. The mesher handles
+// them (README "Rational curves"); require_polynomial_curves is for the commands that do not.
 //
 // Contour groups say how a drawing fills (SVG paths, font glyphs): each curve belongs to
 // one group; a filled group's closed contours bound the domain by its fill rule (the
@@ -53,6 +53,11 @@ struct CurveInput {
   std::vector<InputCurve> curves;
   std::vector<ContourGroup> groups;  // empty: no fill information (the nesting rule)
 };
+
+// The mesh order when none is asked for: the largest degree, a rational curve's counting
+// one more (its envelope pieces are normalised to end weights 1 one degree up, README
+// "Rational curves"); at least 1.
+int default_order(const CurveInput& input);
 
 // InputError (exit 2) naming the file and the first rational curve ("curve 3 (curve_id 7)")
 // when `input` has one: meshing rational curves is not supported yet.
