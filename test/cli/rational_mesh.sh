@@ -1,0 +1,42 @@
+#!/bin/bash
+# CLI checks of `certmesh mesh` on domains bounded by rational curves (exact circles, README
+# "Rational curves"): each domain of test/data/rational/ meshed at mu 5, rho 0.5, orders 3
+# and 4, and every output certified by `verify --curves` against the input (exact
+# conformity up to Möbius maps); order 2 refused by name; threads 1 and 4 byte-identical.
+# Args: certmesh-binary data-dir project-root. Exit non-zero on failure.
+set -u
+BIN=$1
+R=$2/rational
+. "$(dirname "$0")/lib/expect.sh"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+
+for domain in quarter_disc unit_disc annulus plate_3_holes rounded_rectangle; do
+  for order in 3 4; do
+    out="$TMP/$domain-$order.json"
+    expect 0 "certified: min scaled Jacobian >= 0.5" "$BIN" mesh "$R/$domain.json" --order "$order" --mu 5 --rho 0.5 -o "$out"
+    grep -q '"weights"' "$out" && pass || fail "$domain order $order: no per-point weights in the mesh"
+    expect 0 "0 curves not fully covered" "$BIN" verify "$out" --curves "$R/$domain.json" --rho 0.5 --mu 5
+    expect 0 "PASS" "$BIN" verify "$out" --curves "$R/$domain.json" --rho 0.5 --mu 5
+  done
+done
+
+# order = degree: the normalised pieces need one degree more (exit 2, nothing written)
+expect 2 "curve 0 (curve_id 0): rational curve of degree 2 needs --order >= 3" \
+  "$BIN" mesh "$R/unit_disc.json" --order 2 -o "$TMP/o2.json"
+[ ! -e "$TMP/o2.json" ] && pass || fail "a refused order left $TMP/o2.json"
+# the default order counts the rational degree one up
+expect 0 "order 3" "$BIN" mesh "$R/quarter_disc.json" -o "$TMP/default.json"
+# refusals that still apply
+expect 2 "uniform refinement of rational meshes is not supported yet" \
+  "$BIN" mesh "$R/unit_disc.json" --refine 1 -o "$TMP/r.json"
+expect 2 "crossings of rational curves are not split yet" "$BIN" mesh "$R/crossing_arcs.json" -o "$TMP/x.json"
+[ ! -e "$TMP/x.json" ] && [ ! -e "$TMP/r.json" ] && pass || fail "a refused input left an output file"
+
+# the output does not depend on the thread count
+expect 0 "" "$BIN" mesh "$R/unit_disc.json" --threads 1 -o "$TMP/t1.json" --quiet
+expect 0 "" "$BIN" mesh "$R/unit_disc.json" --threads 4 -o "$TMP/t4.json" --quiet
+cmp -s "$TMP/t1.json" "$TMP/t4.json" && pass || fail "unit disc: --threads 1 and 4 differ"
+
+echo "rational_mesh: $passes passed, $failures failed"
+[ "$failures" = 0 ]
