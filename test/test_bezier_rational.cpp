@@ -8,6 +8,8 @@
 #include "certmesh/bezier/rational_curve.hpp"
 #include "certmesh/bezier/rational_jacobian.hpp"
 #include "certmesh/bezier/triangle_subdivision.hpp"
+#include "certmesh/bezier/curve_intersection.hpp"
+#include "certmesh/bezier/weighted_curve.hpp"
 #include "certmesh/quality/rational_certificate.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/geom/predicates.hpp"
@@ -441,4 +443,84 @@ TEST_CASE("rational quality: the quarter disc is certified, and the bounds hold 
   folded.poles.at(1, 1, 0) = Point2(-2, -2);
   CHECK(validity(folded).answer == Certainty::Fails);
   CHECK(scaled_jacobian_at_least(folded, Rational(1, 10)).answer == Certainty::Fails);
+}
+
+// --- curves as poles + weights (bezier/weighted_curve.hpp)
+
+TEST_CASE("weighted curve: end-weight normalisation keeps every point at its parameter, end weights 1") {
+  std::mt19937 rng(2026);
+  for (int trial = 0; trial < 30; ++trial) {
+    const RationalBezierCurve c = random_rational_curve(rng, 1 + trial % 4);
+    const WeightedCurve n = with_unit_end_weights(c);
+    CHECK(n.curve.degree() == c.degree() + 1);
+    CHECK(n.weights.front() == 1);
+    CHECK(n.weights.back() == 1);
+    for (const Rational& w : n.weights) CHECK(w > 0);
+    for (const Rational& t : sample_parameters()) CHECK(evaluate(n.curve, n.weights, t) == evaluate(c, t));
+    // independent of a common scale of the homogeneous net, and commutes with reversal
+    RationalBezierCurve scaled = c;
+    for (Rational& w : scaled.weights) w *= Rational(7, 3);
+    const WeightedCurve ns = with_unit_end_weights(scaled);
+    CHECK(ns.curve.poles == n.curve.poles);
+    CHECK(ns.weights == n.weights);
+    RationalBezierCurve back = c;
+    std::reverse(back.poles.begin(), back.poles.end());
+    std::reverse(back.weights.begin(), back.weights.end());
+    const WeightedCurve nb = with_unit_end_weights(back), nr = reversed(n.curve, n.weights);
+    CHECK(nb.curve.poles == nr.curve.poles);
+    CHECK(nb.weights == nr.weights);
+  }
+  // the quarter circle's pieces: on the circle at every sample
+  const WeightedCurve piece = with_unit_end_weights(restrict_to(quarter_circle(), Rational(1, 3), Rational(5, 7)));
+  for (const Rational& t : sample_parameters()) CHECK(on_unit_circle(evaluate(piece.curve, piece.weights, t)));
+}
+
+TEST_CASE("weighted curve: seen from p, a rational curve is p + w(t) (c(t) - p)") {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const RationalBezierCurve c = random_rational_curve(rng, 2 + trial % 3);
+    const Point2 p(random_rational(rng, -5, 5), random_rational(rng, -5, 5));
+    const BezierCurve s = seen_from(BezierCurve(c.poles), c.weights, p);
+    for (const Rational& t : sample_parameters())
+      CHECK(evaluate(s, t) - p == bernstein_evaluate(c.weights, t) * (evaluate(c, t) - p));
+  }
+  const BezierCurve poly({{0, 0}, {1, 2}, {3, 1}});
+  CHECK(seen_from(poly, {}, Point2(5, 5)) == poly);
+}
+
+TEST_CASE("weighted curve: x dy bounds of the quarter circle hold pi/4 and tighten") {
+  const RationalBezierCurve q = quarter_circle();
+  Rational last_width = -1;
+  for (int halvings : {0, 2, 4, 6}) {
+    const XdyBounds b = x_dy_bounds(BezierCurve(q.poles), q.weights, halvings);
+    CHECK(b.lo <= Rational(333, 106) / 4);  // 333/106 < pi < 355/113
+    CHECK(b.hi >= Rational(355, 113) / 4);
+    if (last_width >= 0) CHECK(b.hi - b.lo < last_width / 2);
+    last_width = b.hi - b.lo;
+  }
+  const BezierCurve poly({{0, 0}, {1, 2}, {3, 1}});
+  const XdyBounds exact = x_dy_bounds(poly, {}, 3);
+  CHECK(exact.lo == exact.hi);
+}
+
+TEST_CASE("weighted curve: intersections of rational curves") {
+  const RationalBezierCurve q = quarter_circle();
+  const BezierCurve arc(q.poles);
+  // sides of the quarter disc meet it at the joints only
+  const CurveIntersection side = intersect(BezierCurve({{0, 0}, {1, 0}}), arc, 24, {}, q.weights);
+  CHECK(side.kind == IntersectionKind::MeetAtSharedEndpoints);
+  // the diagonal crosses it at (1/sqrt2, 1/sqrt2): found, not at a joint
+  const CurveIntersection diagonal = intersect(BezierCurve({{0, 0}, {2, 2}}), arc, 24, {}, q.weights);
+  CHECK(diagonal.kind == IntersectionKind::Intersect);
+  // a segment ending on the arc at the rational point (3/5, 4/5): the exact T-contact test
+  const CurveIntersection contact = intersect(elevate(BezierCurve({{0, 0}, {Rational(3, 5), Rational(4, 5)}}), 2), arc,
+                                              24, {}, q.weights);
+  REQUIRE(contact.kind == IntersectionKind::Intersect);
+  REQUIRE(contact.point.has_value());
+  CHECK(*contact.point == Point2(Rational(3, 5), Rational(4, 5)));
+  // two arcs of one circle meeting end to end; a quarter circle is simple
+  const RationalBezierCurve next({{0, 1}, {-1, 1}, {-1, 0}}, {Rational(1), Rational(1), Rational(2)});
+  CHECK(intersect(arc, BezierCurve(next.poles), 24, q.weights, next.weights).kind ==
+        IntersectionKind::MeetAtSharedEndpoints);
+  CHECK(self_intersection(arc, 16, q.weights).kind == SelfIntersectionKind::Simple);
 }

@@ -793,3 +793,54 @@ TEST_CASE("Appendix E: the warp limit that keeps a corner angle") {
   CHECK_THROWS_AS(warp_mips_for_angle(t, tan25, Rational(2)), std::invalid_argument);
 }
 
+
+// --- rational warps (envelope/warp.hpp, warp_quality.hpp)
+
+TEST_CASE("rational warp: equal weights give the polynomial warp's answers") {
+  // a cubic envelope of the kind step 2 builds, then the same map with every weight 3
+  const BezierCurve c({{0, 0}, {1, 1}, {2, 1}, {3, 0}});
+  const auto o = apex(c, Side::Left, kParams);
+  REQUIRE(o.has_value());
+  const EnvelopeTriangle t = curve_envelope(c, Side::Left, *o);
+  const RationalBezierTriangle same{t.warp, {t.warp.degree, std::vector<Rational>(t.warp.net.size(), Rational(3))}};
+  const auto upper = warp_mips_upper(t.warp, t.domain, 8);
+  REQUIRE(upper.has_value());
+  const auto r_upper = rational_warp_mips_upper(same, t.domain, 8);
+  REQUIRE(r_upper.has_value());
+  CHECK(rational_warp_mips_at_most(same, t.domain, *upper + Rational(1, 100), 8) == Certainty::Holds);
+  // the exact value at the apex corner refutes any smaller limit, for both forms
+  const Rational at_corner = *warp_mips_at(t.warp, t.domain, bary_corner(2));
+  CHECK(warp_mips_at_most(t.warp, t.domain, at_corner - Rational(1, 100), 8) == Certainty::Fails);
+  CHECK(rational_warp_mips_at_most(same, t.domain, at_corner - Rational(1, 100), 8) == Certainty::Fails);
+  CHECK(*r_upper >= at_corner);
+}
+
+TEST_CASE("rational warp: a quarter-circle piece, weight 1 on the straight edges, the arc on edge 0") {
+  const RationalBezierCurve q({{1, 0}, {1, 1}, {0, 1}}, {Rational(1), Rational(1), Rational(2)});
+  const WeightedCurve piece = with_unit_end_weights(restrict_to(q, Rational(0), Rational(1, 16)));
+  REQUIRE(piece.curve.degree() == 3);
+  for (Side side : {Side::Left, Side::Right}) {
+    const auto o = apex(piece.curve, side, kParams);
+    REQUIRE(o.has_value());
+    const EnvelopeTriangle t = curve_envelope(piece.curve, side, *o, piece.weights);
+    REQUIRE(t.is_rational());
+    REQUIRE(t.has_positive_weights());
+    const RationalBezierTriangle r = t.rational();
+    for (int l : {1, 2})
+      for (const Rational& w : edge_curve(r, l).weights) CHECK(w == 1);
+    const RationalBezierCurve e0 = edge_curve(r, 0);
+    for (int k = 0; k <= 8; ++k) {
+      const Point2 p = evaluate(e0, Rational(k, 8));
+      CHECK(p.x * p.x + p.y * p.y == 1);
+    }
+    // edge 0 is the piece itself (reversed on the Right), point for point
+    const WeightedCurve expected = side == Side::Left ? piece : reversed(piece.curve, piece.weights);
+    CHECK(e0.poles == expected.curve.poles);
+    CHECK(e0.weights == expected.weights);
+    CHECK(check_warp(t, kParams, *mu_g_lower(kParams.mu, kParams.tan_phi)).ok);
+    // the certified bound is at least the exact MIPS at the corners of the domain
+    const auto bound = rational_warp_mips_upper(r, t.domain, kParams.quality_depth);
+    REQUIRE(bound.has_value());
+    CHECK(rational_warp_mips_at_most(r, t.domain, *bound, kParams.quality_depth) == Certainty::Holds);
+  }
+}

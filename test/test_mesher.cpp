@@ -19,6 +19,7 @@
 #include "certmesh/pipeline/mesher.hpp"
 #include "certmesh/pipeline/uniform_refinement.hpp"
 #include "certmesh/verify/verify_mesh.hpp"
+#include "certmesh/quality/rational_certificate.hpp"
 #include "mesh_checks.hpp"
 #include "test_util.hpp"
 
@@ -1008,4 +1009,91 @@ TEST_CASE("--min-angle: met on the examples, refused before work where the bound
     if (!e.sharp_corner) CHECK(cot_angle_at_least(*e.angle_lower, Rational(15)));
   at15.mu = Rational(10);
   CHECK(contains(input_error_of([&] { pipeline::mesh_curves(joint, at15); }), "(13.63 degrees)"));
+}
+
+// --- domains bounded by exact circles (rational quadratic arcs, README "Rational curves")
+
+namespace {
+
+// Centre and squared radius of a circular arc (p, corner, q) with weights (1, 1, 2) (or
+// reversed), as the test domains of test/data/rational/ have them: the centre is p + q - corner.
+struct Circle {
+  Point2 centre;
+  Rational r2;
+};
+Circle circle_of(const InputCurve& c) {
+  const Point2 centre = c.curve.poles[0] + c.curve.poles[2] - c.curve.poles[1];
+  return {centre, squared_length(c.curve.poles[0] - centre)};
+}
+
+}  // namespace
+
+TEST_CASE("rational circles: exact curve edges, certified rational elements, conforming") {
+  const std::string dir = std::string(CERTMESH_TEST_DATA) + "/rational/";
+  struct Case {
+    const char* file;
+    int order;
+  };
+  for (const Case& k : {Case{"quarter_disc.json", 3}, Case{"unit_disc.json", 3}, Case{"unit_disc.json", 4},
+                        Case{"annulus.json", 3}, Case{"plate_3_holes.json", 3}, Case{"rounded_rectangle.json", 4}}) {
+    CAPTURE(k.file);
+    CAPTURE(k.order);
+    const CurveInput in = io::read_curve_json(dir + k.file);
+    pipeline::MeshOptions opt;
+    opt.mu = 5;
+    opt.rho = Rational(1, 2);
+    opt.order = k.order;
+    const pipeline::MeshResult r = pipeline::mesh_curves(in, opt);
+    const Mesh& m = r.mesh;
+    REQUIRE(m.is_valid() == "");
+    CHECK(m.order == k.order);
+    REQUIRE(m.is_rational());
+    // every point of every element edge on a circle lies on it exactly (samples at rational t)
+    std::size_t on_circles = 0;
+    for (const CurveEdge& ce : m.curve_edges) {
+      const InputCurve& ic = in.curves[ce.curve];
+      if (!ic.is_rational()) continue;
+      const Circle circle = circle_of(ic);
+      const RationalBezierCurve edge = edge_curve(m.rational_element(ce.triangle), ce.edge);
+      for (int s = 0; s <= 6; ++s) {
+        const Point2 p = evaluate(edge, Rational(s, 6));
+        CHECK(squared_length(p - circle.centre) == circle.r2);
+      }
+      ++on_circles;
+    }
+    CHECK(on_circles > 0);
+    // elements off the envelopes stay polynomial; rational ones are certified as such
+    std::size_t rational_elements = 0;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const RationalBezierTriangle e = m.rational_element(t);
+      bool rational = false;
+      for (const Rational& w : e.weights.net) rational = rational || w != 1;
+      if (!rational) continue;
+      ++rational_elements;
+      CHECK(m.triangles[t].tag != ElementTag::Free);
+      CHECK(validity(e).answer == Certainty::Holds);
+    }
+    CHECK(rational_elements > 0);
+    // the oracle: claims re-proven, rho and mu, shared edges, curve conformity and cover
+    verify::VerifyOptions vo;
+    vo.rho = opt.rho;
+    vo.mu = opt.mu;
+    vo.curves = &in;
+    const verify::VerifyReport rep = verify::verify_mesh(m, vo);
+    if (!rep.findings.empty()) CAPTURE(rep.findings.front().what);
+    CHECK(rep.pass());
+    CHECK(rep.claims_refuted + rep.claims_undecided == 0);
+    REQUIRE(rep.curves.has_value());
+    CHECK(rep.curves->conforming());
+  }
+}
+
+TEST_CASE("rational circles: order = degree refused by name, polynomial output unchanged by the rational path") {
+  const CurveInput disc = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/unit_disc.json");
+  pipeline::MeshOptions opt;
+  opt.order = 2;
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(disc, opt); }),
+                 "curve 0 (curve_id 0): rational curve of degree 2 needs --order >= 3"));
+  // a polynomial mesh keeps point_weights empty (version 1 output, golden bytes)
+  CHECK(run("disc4.json").mesh.point_weights.empty());
 }
