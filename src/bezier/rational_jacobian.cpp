@@ -111,12 +111,13 @@ BernsteinTriangle<HomogeneousPoint> checked_net(const RationalBezierTriangle& t,
 
 }  // namespace
 
-RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t) {
+RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t, bool with_mips) {
   const BernsteinTriangle<HomogeneousPoint> h = checked_net(t, "rational_jacobian_polynomials");
   RationalJacobianPolynomials out;
   out.det = det_net(h);
   const Scalar W = component(h, 2);
   out.weight_cube = product(product(W, W), W);
+  if (!with_mips) return out;
   out.weight_det = product(W, out.det);
   // Qn = |N_u|^2 - N_u . N_v + |N_v|^2: the metric (1, 1/2, 1) of the equilateral triangle.
   out.q = metric_numerator(h, Rational(1), Rational(1, 2), Rational(1));

@@ -1,6 +1,8 @@
 // bezier/rational_triangle.hpp: homogeneous net in, projection out.
 #include "certmesh/bezier/rational_triangle.hpp"
 
+#include <boost/multiprecision/integer.hpp>
+
 #include "certmesh/bezier/triangle_subdivision.hpp"
 
 namespace certmesh {
@@ -58,6 +60,23 @@ RationalBezierCurve edge_curve(const RationalBezierTriangle& t, int l) {
 
 RationalBezierTriangle with_unit_weights(const BezierTriangle& t) {
   return {t, {t.degree, std::vector<Rational>(t.net.size(), Rational(1))}};
+}
+
+RationalBezierTriangle with_integer_homogeneous_net(const RationalBezierTriangle& t) {
+  Integer common = 1;
+  const auto take = [&](const Rational& v) {
+    const Integer d = denominator_of(v);
+    if (d != 1) common = boost::multiprecision::lcm(common, d);
+  };
+  for (std::size_t k = 0; k < t.poles.net.size(); ++k) {
+    take(t.weights.net[k]);
+    take(t.weights.net[k] * t.poles.net[k].x);
+    take(t.weights.net[k] * t.poles.net[k].y);
+  }
+  RationalBezierTriangle out = t;
+  const Rational scale(common);
+  for (Rational& w : out.weights.net) w *= scale;
+  return out;
 }
 
 }  // namespace certmesh

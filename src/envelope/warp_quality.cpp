@@ -161,7 +161,8 @@ std::optional<Rational> quotient_upper(const IntegerJacobianNets& nets, const Ra
 }
 
 // Numerator and det E * w D of the rational MIPS relative to the domain (header).
-IntegerJacobianNets rational_mips_nets(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain) {
+IntegerJacobianNets rational_mips_nets(const RationalBezierTriangle& g_in, const std::array<Point2, 3>& domain) {
+  const RationalBezierTriangle g = with_integer_homogeneous_net(g_in);
   const Rational det_e = domain_det(domain);
   const DomainMetric m = domain_metric(domain);
   BernsteinTriangle<Rational> wd = rational_weight_det(g);

@@ -4,18 +4,19 @@
 
 namespace certmesh {
 
-RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t) {
-  const RationalJacobianPolynomials p = rational_jacobian_polynomials(t);
-  return {integer_polynomial_net(p.det), integer_quotient_nets(p.q, p.weight_det),
+RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t, bool with_mips) {
+  // every quotient below has homogeneous degree 0: short integers, the same answers
+  const RationalJacobianPolynomials p = rational_jacobian_polynomials(with_integer_homogeneous_net(t), with_mips);
+  return {integer_polynomial_net(p.det), with_mips ? integer_quotient_nets(p.q, p.weight_det) : IntegerJacobianNets{},
           integer_quotient_nets(p.det, p.weight_cube), integer_quotient_nets(p.weight_cube, p.det)};
 }
 
 CertifiedAnswer validity(const RationalBezierTriangle& t, const SubdivisionLimits& limits) {
-  return validity(integer_polynomial_net(rational_jacobian_polynomials(t).det), limits);
+  return validity(integer_polynomial_net(rational_jacobian_polynomials(with_integer_homogeneous_net(t), false).det), limits);
 }
 
 CertifiedAnswer mips_at_most(const RationalBezierTriangle& t, const Rational& mu, const SubdivisionLimits& limits) {
-  const RationalJacobianPolynomials p = rational_jacobian_polynomials(t);
+  const RationalJacobianPolynomials p = rational_jacobian_polynomials(with_integer_homogeneous_net(t));
   return mips_at_most(integer_quotient_nets(p.q, p.weight_det), mu, limits);
 }
 
@@ -46,7 +47,7 @@ CertifiedAnswer scaled_jacobian_at_least(const RationalBezierTriangle& t, const 
     out.answer = Certainty::Holds;
     return out;
   }
-  const Enclosure e = scaled_jacobian_enclosure(rational_quality_nets(t), options);
+  const Enclosure e = scaled_jacobian_enclosure(rational_quality_nets(t, false), options);
   out.depth = e.depth;
   out.subnets = e.subnets;
   if (e.lower >= rho && sign_of(e.lower) > 0) out.answer = Certainty::Holds;

@@ -42,8 +42,10 @@ struct RationalJacobianPolynomials {
   BernsteinTriangle<Rational> weight_det;   // w D, degree 4n - 3
 };
 
-// InputError for degree < 1 or a bad triangle (require_rational_triangle).
-RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t);
+// InputError for degree < 1 or a bad triangle (require_rational_triangle). Without
+// `with_mips`, q and weight_det are left empty (validity and the scaled Jacobian need D and
+// w^3 only; Qn, of the highest degree, is most of the cost).
+RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t, bool with_mips = true);
 
 // a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 (degree 4n - 2) for a metric (a, b, c): Qn for
 // (1, 1/2, 1); the MIPS numerator relative to a domain triangle with Gram entries

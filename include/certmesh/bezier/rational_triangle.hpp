@@ -48,6 +48,11 @@ RationalBezierTriangle subtriangle(const RationalBezierTriangle& t, const std::a
 // Local edge l (v_l -> v_(l+1)) as a rational Bézier curve.
 RationalBezierCurve edge_curve(const RationalBezierTriangle& t, int l);
 
+// The same map with every weight times the smallest positive integer that makes the
+// homogeneous points (w p, w) integers. Quotients of homogeneous degree 0 (det J = D / w^3,
+// MIPS = Qn / (w D)) do not change; their nets are then products of short integers.
+RationalBezierTriangle with_integer_homogeneous_net(const RationalBezierTriangle& t);
+
 // A polynomial triangle as the rational one with all weights 1.
 RationalBezierTriangle with_unit_weights(const BezierTriangle& t);
 

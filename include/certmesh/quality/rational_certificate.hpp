@@ -27,7 +27,8 @@ struct RationalQualityNets {
   IntegerJacobianNets cube_over_det;  // q = w^3, det = D
 };
 
-RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t);
+// Without `with_mips` the mips slot is left empty (what validity and the scaled Jacobian read).
+RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t, bool with_mips = true);
 
 CertifiedAnswer validity(const RationalBezierTriangle& t, const SubdivisionLimits& limits = {});
 CertifiedAnswer mips_at_most(const RationalBezierTriangle& t, const Rational& mu, const SubdivisionLimits& limits = {});
