@@ -25,9 +25,10 @@ void require_polynomial_curves(const CurveInput& input) {
     site.curves = {i};
     throw InputError(input.source_name + ": curve " + std::to_string(i) + " (curve_id " +
                          std::to_string(input.curves[i].id) +
-                         ") is a rational Bézier curve: meshing rational curves is not supported yet (the curve is "
-                         "read exactly; `mesh`, `render --curves`, `verify --repair-handles` and `verify` of an MSH file refuse it); SVG circles, ellipses and "
-                         "arcs can be approximated by cubic Béziers with --arcs-to-cubics",
+                         ") is a rational Bézier curve: not supported yet here (the curve is read exactly; `render "
+                         "--curves`, `--repair-handles` and `verify` of an MSH file refuse rational curves, `mesh` and "
+                         "`verify` of an exact mesh JSON take them); SVG circles, ellipses and arcs can be approximated by "
+                         "cubic Béziers with --arcs-to-cubics",
                      std::move(site));
   }
 }

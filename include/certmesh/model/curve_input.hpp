@@ -60,7 +60,8 @@ struct CurveInput {
 int default_order(const CurveInput& input);
 
 // InputError (exit 2) naming the file and the first rational curve ("curve 3 (curve_id 7)")
-// when `input` has one: meshing rational curves is not supported yet.
+// when `input` has one: for the commands that do not take rational curves yet (`render
+// --curves`, `--repair-handles`, `verify` of an MSH file).
 void require_polynomial_curves(const CurveInput& input);
 
 }  // namespace certmesh

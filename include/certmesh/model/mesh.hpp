@@ -12,7 +12,8 @@
 // (bezier/rational_triangle.hpp). Weights are per point, not per element node: nodes are
 // shared, and two elements sharing an edge reproduce the same rational edge curve only if
 // they agree on its weights too, which per-point storage makes true by construction.
-// Empty: every weight 1 (a polynomial mesh, the only kind the mesher writes today).
+// Empty: every weight 1 (a polynomial mesh; the mesher writes weights only for domains with
+// rational curves, README "Rational curves").
 #pragma once
 
 #include "certmesh/bezier/rational_triangle.hpp"
