@@ -34,7 +34,6 @@ Scalar scaled(Scalar a, const Rational& f) {
   return a;
 }
 
-Scalar product(const Scalar& a, const Scalar& b) { return bernstein_product(a, b); }
 
 // Derivative nets along u and v (jacobian.hpp's R) of the scalar pair (a, b), as a Point2
 // net so that derivative_u / derivative_v do the work.
@@ -70,6 +69,22 @@ BernsteinTriangle<Integer> times(const Scalar& s, const Integer& common) {
 }  // namespace
 
 namespace {
+
+// The Bernstein product on integers: both nets over their common denominators, the raw
+// product of triangle_product.hpp (binomial weights), then one division per coefficient.
+// Exactly bernstein_product's values, without a gcd in the inner loop.
+Scalar product(const Scalar& a, const Scalar& b) {
+  const Integer da = common_denominator({&a}), db = common_denominator({&b});
+  const BernsteinTriangle<Integer> ia = times(a, da), ib = times(b, db);
+  const std::vector<Integer> raw =
+      bernstein_product_raw<Integer>(ia, ib, [](const Integer& x, const Integer& y) { return x * y; });
+  const ProductTable& table = product_table(a.degree, b.degree);
+  const Integer dab = da * db;
+  Scalar out{a.degree + b.degree, {}};
+  out.net.reserve(raw.size());
+  for (std::size_t g = 0; g < raw.size(); ++g) out.net.emplace_back(raw[g], table.result_multinomial[g] * dab);
+  return out;
+}
 
 // D = n^2 H_0 . (H_1 x H_2) of the homogeneous net h (degree n >= 1).
 Scalar det_net(const BernsteinTriangle<HomogeneousPoint>& h) {
