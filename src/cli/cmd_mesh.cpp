@@ -40,7 +40,13 @@ const char* kUsage =
     "than phi that no compensation reaches (mu_phi(corner angle) >= mu, paper Sec. 5.4.1);\n"
     "those elements are flagged sharp_corner in every output. -o - writes the exact JSON to stdout. Exit: 0 done, 2 bad input, 3 limit.\n"
     "IN may be an SVG drawing (IN.svg); --arcs-to-cubics approximates its arcs and circles (without it\n"
-    "they are read exactly as rational curves, which meshing does not support yet: exit 2).\n"
+    "they are read exactly as rational curves).\n"
+    "Rational curves (curve JSON \"RationalBezier\", SVG circles, ellipses and arcs) are meshed\n"
+    "exactly: elements along them are rational Bézier triangles (per-point weights, exact mesh\n"
+    "JSON version 2), certified like the others. A rational curve of degree m needs --order >=\n"
+    "m + 1 (default: the largest degree, a rational one counting m + 1; quadratic arcs: 3);\n"
+    "exit 2 otherwise. Also exit 2: rational curves crossing others (not split yet), leaving a\n"
+    "joint in the same direction as another curve (zero angles), --refine, --repair-handles.\n"
     "--repair-handles: a handle equal to its end point (not regular) moves by the smallest\n"
     "dyadic offset towards the next control point that keeps the curve valid (recorded in\n"
     "the provenance; give it to `verify --curves` too).\n"
@@ -181,12 +187,7 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
 }
 
 // The order the mesh will have: --order, else the largest input degree (domain/network.hpp).
-int effective_order(const CurveInput& input, int order) {
-  if (order > 0) return order;
-  int degree = 1;
-  for (const InputCurve& c : input.curves) degree = std::max(degree, c.curve.degree());
-  return degree;
-}
+int effective_order(const CurveInput& input, int order) { return order > 0 ? order : default_order(input); }
 
 // The oracle on the mesher's own output: a disagreement is a bug of the mesher.
 void check_fresh_mesh(const Mesh& mesh, const CurveInput& input, const pipeline::MeshOptions& opt) {
@@ -236,7 +237,13 @@ int run(const std::vector<std::string>& argv) {
     check_outputs(all_paths);
 
     // IN.svg: read by io/svg_input.hpp (--arcs-to-cubics approximates arcs; refusals name SVG elements).
-    const InputDomain input = read_input_domain(in, args.flag("--arcs-to-cubics"), opt.max_bits, args.flag("--repair-handles"));
+    const InputDomain input =
+        read_input_domain(in, args.flag("--arcs-to-cubics"), opt.max_bits, args.flag("--repair-handles"), true);
+    if (refine > 0)
+      for (const InputCurve& c : input.curves.curves)
+        if (c.is_rational())
+          throw UsageError("--refine: uniform refinement of rational meshes is not supported yet (" +
+                           input.curves.source_name + " has rational curves)");
     check_formats_fit(outs, effective_order(input.curves, opt.order));
     pipeline::MeshResult r;
     try {
