@@ -19,8 +19,16 @@ geometry (exact boundary). gmsh's order-2 meshes approximate the arcs by quadrat
 Printed: L2 and H1-seminorm errors, observed rates (log2 of successive ratios; for the
 gmsh series, per sqrt(dof)), dofs and elements. Markdown tables, for bench/README.md.
 
-Usage: python3 bench/fem/convergence.py [--certmesh build/src/cli/certmesh] [--h0 0.4]
-       [--kmax 4]
+Second study, the true unit disc (README "Rational curves"): -lap u = f with
+u = (1 - x^2 - y^2) exp(x), so u = 0 on the circle, f = exp(x) (x^2 + y^2 + 4x + 3), and the
+Dirichlet data is 0 at every boundary node, as an analyst poses it. Meshes: certmesh of
+test/data/rational/unit_disc.json (4 rational quadratic arcs: the exact circle; order 3, the
+MSH Lagrange nodes interpolate it) against certmesh of disc_cubic.json (4 cubic arcs,
+|r - 1| <= 2.7e-4: the boundary condition is imposed on the wrong curve, so the error stalls
+near that distance), both --order 3 --max-edge H.
+
+Usage: /usr/bin/python3 bench/fem/convergence.py [--certmesh build/src/cli/certmesh] [--h0 0.4]
+       [--kmax 4] [--only true-disc]
 Skips (exit 0, with a message) when getfem or gmsh is absent.
 """
 import argparse
@@ -35,16 +43,22 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
 
-def exact_u(x, y, np):
-    return np.exp(x) * np.sin(2 * y)
+class Problem:
+    """A manufactured solution: u and its gradient as getfem expressions, f = -lap u, and
+    the Dirichlet data at the boundary nodes (u itself, or 0 on the true circle)."""
+
+    def __init__(self, u, grad_u, f, data):
+        self.u, self.grad_u, self.f, self.data = u, grad_u, f, data
 
 
-U = "exp(X(1))*sin(2*X(2))"
-GRAD_U = "[exp(X(1))*sin(2*X(2)); 2*exp(X(1))*cos(2*X(2))]"
-F = "3*exp(X(1))*sin(2*X(2))"
+SMOOTH = Problem("exp(X(1))*sin(2*X(2))", "[exp(X(1))*sin(2*X(2)); 2*exp(X(1))*cos(2*X(2))]",
+                 "3*exp(X(1))*sin(2*X(2))", lambda x, y, np: np.exp(x) * np.sin(2 * y))
+TRUE_DISC = Problem("(1-X(1)*X(1)-X(2)*X(2))*exp(X(1))",
+                    "[(1-X(1)*X(1)-X(2)*X(2)-2*X(1))*exp(X(1)); -2*X(2)*exp(X(1))]",
+                    "(X(1)*X(1)+X(2)*X(2)+4*X(1)+3)*exp(X(1))", lambda x, y, np: 0 * x)
 
 
-def solve(gf, np, path, k):
+def solve(gf, np, path, k, problem=SMOOTH):
     """L2 and H1-seminorm errors of P_k on the mesh file, its dofs and elements."""
     m = gf.Mesh('import', 'gmsh', path)
     mf = gf.MeshFem(m, 1)
@@ -55,13 +69,13 @@ def solve(gf, np, path, k):
     md = gf.Model('real')
     md.add_fem_variable('u', mf)
     md.add_Laplacian_brick(mim, 'u')
-    md.add_source_term_generic_assembly_brick(mim, F + '*Test_u')
+    md.add_source_term_generic_assembly_brick(mim, problem.f + '*Test_u')
     xy = mf.basic_dof_nodes()
-    md.add_initialized_fem_data('g', mf, exact_u(xy[0], xy[1], np))
+    md.add_initialized_fem_data('g', mf, problem.data(xy[0], xy[1], np))
     md.add_Dirichlet_condition_with_multipliers(mim, 'u', mf, boundary, 'g')
     md.solve()
-    l2 = math.sqrt(gf.asm_generic(mim, 0, f'sqr(u - {U})', -1, md))
-    h1 = math.sqrt(gf.asm_generic(mim, 0, f'Norm_sqr(Grad_u - {GRAD_U})', -1, md))
+    l2 = math.sqrt(gf.asm_generic(mim, 0, f'sqr(u - {problem.u})', -1, md))
+    h1 = math.sqrt(gf.asm_generic(mim, 0, f'Norm_sqr(Grad_u - {problem.grad_u})', -1, md))
     return l2, h1, mf.nbdof(), m.nbcvs()
 
 
@@ -101,6 +115,7 @@ def main():
     ap.add_argument("--certmesh", default=os.path.join(ROOT, "build", "src", "cli", "certmesh"))
     ap.add_argument("--h0", type=float, default=0.4)
     ap.add_argument("--kmax", type=int, default=4)
+    ap.add_argument("--only", choices=["true-disc"], help="run only the true-disc study")
     args = ap.parse_args()
     try:
         import numpy as np
@@ -114,9 +129,20 @@ def main():
     disc = os.path.join(HERE, "disc_cubic.json")
     geo = os.path.join(HERE, "disc_cubic.geo")
     t_start = time.time()
+    hs = [args.h0 / 2 ** j for j in range(4)]
     with tempfile.TemporaryDirectory() as tmp:
+        circle = os.path.join(ROOT, "test", "data", "rational", "unit_disc.json")
+        for name, src in (("rational arcs (the exact circle)", circle), ("cubic arcs", disc)):
+            rows = []
+            for h in hs:
+                out = os.path.join(tmp, f"true_{os.path.basename(src)}_{h}.msh")
+                run([args.certmesh, "mesh", src, "--order", "3", "--max-edge", repr(h), "--quiet", "-o", out])
+                rows.append((f"{h:g}", {k: solve(gf, np, out, k, TRUE_DISC) for k in (2, 3)}))
+            table(f"true unit disc, u = 0 on the boundary nodes: certmesh --max-edge H, {name}", "H", rows)
+        if args.only == "true-disc":
+            print(f"\ntotal {time.time() - t_start:.0f} s")
+            return 0
         rows = []
-        hs = [args.h0 / 2 ** j for j in range(4)]
         for h in hs:
             out = os.path.join(tmp, f"edge_{h}.msh")
             run([args.certmesh, "mesh", disc, "--order", "3", "--max-edge", repr(h), "--quiet", "-o", out])
