@@ -1,5 +1,9 @@
 // bezier/rational_jacobian.hpp: D as the triple product n^2 det[H_0, H_1, H_2], N_u and
-// N_v by the quotient rule's numerators, all products by bezier/triangle_product.hpp.
+// N_v by the quotient rule's numerators. Every product is taken on integers in the scaled
+// Bernstein form c_g = C(d; g) b_g (the coefficients of the barycentric monomials
+// u0^i u1^j u2^k, triangle_product.hpp): there a product is a plain convolution and a sum
+// is a sum, so no Rational (and no gcd) appears between the homogeneous net and the
+// finished polynomial, which is divided once per coefficient by C(d; g) and its scale.
 #include "certmesh/bezier/rational_jacobian.hpp"
 
 #include <boost/multiprecision/integer.hpp>
@@ -22,18 +26,6 @@ Scalar component(const BernsteinTriangle<HomogeneousPoint>& h, int c) {
 BernsteinTriangle<HomogeneousPoint> shifted(const BernsteinTriangle<HomogeneousPoint>& h, int l) {
   return de_casteljau_step(h, bary_corner(l));
 }
-
-Scalar sum(const Scalar& a, const Scalar& b, const Rational& sb = Rational(1)) {
-  Scalar s = a;
-  for (std::size_t g = 0; g < s.net.size(); ++g) s.net[g] += sb * b.net[g];
-  return s;
-}
-
-Scalar scaled(Scalar a, const Rational& f) {
-  for (Rational& v : a.net) v *= f;
-  return a;
-}
-
 
 // Derivative nets along u and v (jacobian.hpp's R) of the scalar pair (a, b), as a Point2
 // net so that derivative_u / derivative_v do the work.
@@ -66,87 +58,226 @@ BernsteinTriangle<Integer> times(const Scalar& s, const Integer& common) {
   return out;
 }
 
-}  // namespace
+// C(d; g) by storage index g (the product table of degrees d and 0 holds them).
+const std::vector<Integer>& multinomials(int d) { return product_table(d, 0).result_multinomial; }
 
-namespace {
+// A polynomial of degree `degree` in the scaled Bernstein form: c_g = C(d; g) b_g times the
+// scale of the homogeneous net it was built from (kept by the caller).
+struct Monomials {
+  int degree = 0;
+  std::vector<Integer> c;
+};
 
-// The Bernstein product on integers: both nets over their common denominators, the raw
-// product of triangle_product.hpp (binomial weights), then one division per coefficient.
-// Exactly bernstein_product's values, without a gcd in the inner loop.
-Scalar product(const Scalar& a, const Scalar& b) {
-  const Integer da = common_denominator({&a}), db = common_denominator({&b});
-  const BernsteinTriangle<Integer> ia = times(a, da), ib = times(b, db);
-  const std::vector<Integer> raw =
-      bernstein_product_raw<Integer>(ia, ib, [](const Integer& x, const Integer& y) { return x * y; });
-  const ProductTable& table = product_table(a.degree, b.degree);
-  const Integer dab = da * db;
-  Scalar out{a.degree + b.degree, {}};
-  out.net.reserve(raw.size());
-  for (std::size_t g = 0; g < raw.size(); ++g) out.net.emplace_back(raw[g], table.result_multinomial[g] * dab);
+// The scaled form of a net whose entries times `scale` are integers (linear in the
+// homogeneous net of common denominator `scale`).
+Monomials monomials(const Scalar& s, const Integer& scale) {
+  const std::vector<Integer>& m = multinomials(s.degree);
+  Monomials out{s.degree, {}};
+  out.c.reserve(s.net.size());
+  for (std::size_t g = 0; g < s.net.size(); ++g)
+    out.c.push_back(numerator_of(s.net[g]) * (scale / denominator_of(s.net[g])) * m[g]);
   return out;
 }
 
-// D = n^2 H_0 . (H_1 x H_2) of the homogeneous net h (degree n >= 1).
-Scalar det_net(const BernsteinTriangle<HomogeneousPoint>& h) {
-  const int n = h.degree;
-  std::array<std::array<Scalar, 3>, 3> H;  // H[l][c]: component c of H_l
-  for (int l = 0; l < 3; ++l)
-    for (int c = 0; c < 3; ++c) H[static_cast<std::size_t>(l)][static_cast<std::size_t>(c)] = component(shifted(h, l), c);
+// The product: a convolution of monomial coefficients (the table's index triples).
+Monomials operator*(const Monomials& a, const Monomials& b) {
+  const ProductTable& table = product_table(a.degree, b.degree);
+  Monomials out{a.degree + b.degree, std::vector<Integer>(triangle_net_size(a.degree + b.degree))};
+  for (const ProductTerm& t : table.terms)
+    mpz_addmul(out.c[t.g].backend().data(), a.c[t.r].backend().data(), b.c[t.s].backend().data());
+  return out;
+}
+
+// a + f b for nets of one degree.
+Monomials combined(Monomials a, const Monomials& b, const Integer& f) {
+  for (std::size_t g = 0; g < a.c.size(); ++g) mpz_addmul(a.c[g].backend().data(), f.backend().data(), b.c[g].backend().data());
+  return a;
+}
+
+Monomials operator-(const Monomials& a, const Monomials& b) { return combined(a, b, Integer(-1)); }
+Monomials operator+(const Monomials& a, const Monomials& b) { return combined(a, b, Integer(1)); }
+
+// The Bernstein net of m / scale.
+Scalar bernstein(const Monomials& m, const Integer& scale) {
+  const std::vector<Integer>& mult = multinomials(m.degree);
+  Scalar out{m.degree, {}};
+  out.net.reserve(m.c.size());
+  for (std::size_t g = 0; g < m.c.size(); ++g) out.net.emplace_back(m.c[g], mult[g] * scale);
+  return out;
+}
+
+// (u0 + u1 + u2)^k = 1 has the scaled coefficients C(k; g): the product with it is the
+// degree elevation by k.
+Monomials elevated(const Monomials& m, int degree) {
+  if (m.degree == degree) return m;
+  return m * Monomials{degree - m.degree, multinomials(degree - m.degree)};
+}
+
+// m / scale as Bernstein integers b_g = c_g cofactor_g over common_multiple * scale
+// (cofactor_g = common_multiple / C(d; g), triangle_product.hpp).
+std::pair<BernsteinTriangle<Integer>, Integer> bernstein_integers(const Monomials& m, const Integer& scale) {
+  const ProductTable& table = product_table(m.degree, 0);
+  BernsteinTriangle<Integer> net{m.degree, {}};
+  net.net.reserve(m.c.size());
+  for (std::size_t g = 0; g < m.c.size(); ++g) net.net.push_back(m.c[g] * table.cofactor[g]);
+  return {std::move(net), table.common_multiple * scale};
+}
+
+// Entries and scale divided by their gcd: the scale is then the lcm of the entries' reduced
+// denominators, exactly the nets integer_quotient_nets / integer_polynomial_net give.
+IntegerJacobianNets reduced(BernsteinTriangle<Integer> det, BernsteinTriangle<Integer> q, Integer scale) {
+  Integer g = scale;
+  for (const BernsteinTriangle<Integer>* n : {&det, &q})
+    for (const Integer& v : n->net) {
+      if (g == 1) break;
+      if (v != 0) g = boost::multiprecision::gcd(g, v);
+    }
+  if (g != 1) {
+    for (BernsteinTriangle<Integer>* n : {&det, &q})
+      for (Integer& v : n->net) mpz_divexact(v.backend().data(), v.backend().data(), g.backend().data());
+    mpz_divexact(scale.backend().data(), scale.backend().data(), g.backend().data());
+  }
+  return {std::move(det), std::move(q), Rational(scale)};
+}
+
+// numerator / denominator (each over its positive scale) at the higher degree, one scale.
+IntegerJacobianNets quotient_nets(const Monomials& num, const Integer& num_scale, const Monomials& den,
+                                  const Integer& den_scale) {
+  const int d = std::max(num.degree, den.degree);
+  auto [a, sa] = bernstein_integers(elevated(num, d), num_scale);
+  auto [b, sb] = bernstein_integers(elevated(den, d), den_scale);
+  const Integer common = boost::multiprecision::lcm(sa, sb);
+  const Integer fa = common / sa, fb = common / sb;
+  if (fa != 1) for (Integer& v : a.net) v *= fa;
+  if (fb != 1) for (Integer& v : b.net) v *= fb;
+  return reduced(std::move(b), std::move(a), common);
+}
+
+// The homogeneous net's common denominator L: every net linear in h (components, H_l,
+// derivatives) has integer entries times L, a form of homogeneous degree k gets L^k.
+struct Homogeneous {
+  BernsteinTriangle<HomogeneousPoint> h;
+  Integer scale;
+};
+
+Homogeneous with_scale(BernsteinTriangle<HomogeneousPoint> h) {
+  const Scalar x = component(h, 0), y = component(h, 1), w = component(h, 2);
+  Integer scale = common_denominator({&x, &y, &w});
+  return {std::move(h), std::move(scale)};
+}
+
+// D = n^2 H_0 . (H_1 x H_2) of the homogeneous net (degree n >= 1), times scale^3.
+Monomials det_monomials(const Homogeneous& hs) {
+  const int n = hs.h.degree;
+  std::array<std::array<Monomials, 3>, 3> H;  // H[l][c]: component c of H_l
+  for (int l = 0; l < 3; ++l) {
+    const BernsteinTriangle<HomogeneousPoint> hl = shifted(hs.h, l);
+    for (int c = 0; c < 3; ++c)
+      H[static_cast<std::size_t>(l)][static_cast<std::size_t>(c)] = monomials(component(hl, c), hs.scale);
+  }
   const auto& H0 = H[0];
   const auto& H1 = H[1];
   const auto& H2 = H[2];
-  const Scalar cx = sum(product(H1[1], H2[2]), product(H1[2], H2[1]), Rational(-1));
-  const Scalar cy = sum(product(H1[2], H2[0]), product(H1[0], H2[2]), Rational(-1));
-  const Scalar cw = sum(product(H1[0], H2[1]), product(H1[1], H2[0]), Rational(-1));
-  return scaled(sum(sum(product(H0[0], cx), product(H0[1], cy)), product(H0[2], cw)), Rational(n) * Rational(n));
+  const Monomials cx = H1[1] * H2[2] - H1[2] * H2[1];
+  const Monomials cy = H1[2] * H2[0] - H1[0] * H2[2];
+  const Monomials cw = H1[0] * H2[1] - H1[1] * H2[0];
+  Monomials d = H0[0] * cx + H0[1] * cy + H0[2] * cw;
+  const Integer n2 = Integer(n) * n;
+  for (Integer& v : d.c) v *= n2;
+  return d;
 }
 
-// a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 with N_u = X_u w - X w_u, N_v likewise (degree 2n - 1).
-Scalar metric_numerator(const BernsteinTriangle<HomogeneousPoint>& h, const Rational& a, const Rational& b,
-                        const Rational& c) {
-  const Scalar X = component(h, 0), Y = component(h, 1), W = component(h, 2);
+// |N_u|^2, N_u . N_v and |N_v|^2 with N_u = X_u w - X w_u, N_v likewise, times scale^4.
+std::array<Monomials, 3> gram_monomials(const Homogeneous& hs) {
+  const Scalar X = component(hs.h, 0), Y = component(hs.h, 1), W = component(hs.h, 2);
   const auto [Xu, Yu] = derivative(X, Y, false);
   const auto [Xv, Yv] = derivative(X, Y, true);
   const Scalar Wu = derivative(W, W, false).first, Wv = derivative(W, W, true).first;
-  const Scalar nux = sum(product(Xu, W), product(X, Wu), Rational(-1));
-  const Scalar nuy = sum(product(Yu, W), product(Y, Wu), Rational(-1));
-  const Scalar nvx = sum(product(Xv, W), product(X, Wv), Rational(-1));
-  const Scalar nvy = sum(product(Yv, W), product(Y, Wv), Rational(-1));
-  const Scalar uu = sum(product(nux, nux), product(nuy, nuy));
-  const Scalar uv = sum(product(nux, nvx), product(nuy, nvy));
-  const Scalar vv = sum(product(nvx, nvx), product(nvy, nvy));
-  return sum(sum(scaled(uu, a), uv, Rational(-2) * b), vv, c);
+  const Integer& s = hs.scale;
+  const Monomials mx = monomials(X, s), my = monomials(Y, s), mw = monomials(W, s);
+  const Monomials mwu = monomials(Wu, s), mwv = monomials(Wv, s);
+  const Monomials nux = monomials(Xu, s) * mw - mx * mwu;
+  const Monomials nuy = monomials(Yu, s) * mw - my * mwu;
+  const Monomials nvx = monomials(Xv, s) * mw - mx * mwv;
+  const Monomials nvy = monomials(Yv, s) * mw - my * mwv;
+  return {nux * nux + nuy * nuy, nux * nvx + nuy * nvy, nvx * nvx + nvy * nvy};
 }
 
-BernsteinTriangle<HomogeneousPoint> checked_net(const RationalBezierTriangle& t, const char* what) {
+// a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 over the integers: the metric times the common
+// denominator K of (a, 2b, c); the value is the result over K scale^4 (second).
+std::pair<Monomials, Integer> metric_monomials(const Homogeneous& hs, const Rational& a, const Rational& b,
+                                               const Rational& c) {
+  const std::array<Monomials, 3> gram = gram_monomials(hs);
+  const std::array<Rational, 3> metric{a, Rational(-2) * b, c};
+  Integer k = 1;
+  for (const Rational& m : metric) k = boost::multiprecision::lcm(k, denominator_of(m));
+  std::array<Integer, 3> f;
+  for (std::size_t i = 0; i < 3; ++i) f[i] = numerator_of(metric[i]) * (k / denominator_of(metric[i]));
+  Monomials out = gram[0];
+  for (Integer& v : out.c) v *= f[0];
+  out = combined(combined(std::move(out), gram[1], f[1]), gram[2], f[2]);
+  const Integer& s = hs.scale;
+  return {std::move(out), k * s * s * s * s};
+}
+
+Homogeneous checked_net(const RationalBezierTriangle& t, const char* what) {
   require_rational_triangle(t, what);
   if (t.degree() < 1) throw InputError(std::string(what) + ": a degree-0 triangle has no Jacobian");
-  return homogeneous_net(t);
+  return with_scale(homogeneous_net(t));
 }
 
 }  // namespace
 
 RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t, bool with_mips) {
-  const BernsteinTriangle<HomogeneousPoint> h = checked_net(t, "rational_jacobian_polynomials");
+  const Homogeneous hs = checked_net(t, "rational_jacobian_polynomials");
+  const Integer& s = hs.scale;
   RationalJacobianPolynomials out;
-  out.det = det_net(h);
-  const Scalar W = component(h, 2);
-  out.weight_cube = product(product(W, W), W);
+  const Monomials d = det_monomials(hs);
+  const Monomials w = monomials(component(hs.h, 2), s);
+  out.det = bernstein(d, s * s * s);
+  out.weight_cube = bernstein(w * w * w, s * s * s);
   if (!with_mips) return out;
-  out.weight_det = product(W, out.det);
+  out.weight_det = bernstein(w * d, s * s * s * s);
   // Qn = |N_u|^2 - N_u . N_v + |N_v|^2: the metric (1, 1/2, 1) of the equilateral triangle.
-  out.q = metric_numerator(h, Rational(1), Rational(1, 2), Rational(1));
+  const auto [q, q_scale] = metric_monomials(hs, Rational(1), Rational(1, 2), Rational(1));
+  out.q = bernstein(q, q_scale);
   return out;
 }
 
-BernsteinTriangle<Rational> rational_metric_numerator(const RationalBezierTriangle& t, const Rational& a,
-                                                      const Rational& b, const Rational& c) {
-  return metric_numerator(checked_net(t, "rational_metric_numerator"), a, b, c);
+RationalQuotientNets rational_quotient_nets(const RationalBezierTriangle& t, bool with_mips) {
+  const Homogeneous hs = checked_net(t, "rational_quotient_nets");
+  const Integer& s = hs.scale;
+  const Integer s3 = s * s * s;
+  const Monomials d = det_monomials(hs);
+  const Monomials w = monomials(component(hs.h, 2), s);
+  const Monomials w3 = w * w * w;
+  RationalQuotientNets out;
+  auto [det, det_scale] = bernstein_integers(d, s3);
+  out.det = reduced(std::move(det), {}, std::move(det_scale));
+  out.det_over_cube = quotient_nets(d, s3, w3, s3);
+  out.cube_over_det = quotient_nets(w3, s3, d, s3);
+  if (with_mips) {
+    const auto [q, q_scale] = metric_monomials(hs, Rational(1), Rational(1, 2), Rational(1));
+    out.mips = quotient_nets(q, q_scale, w * d, s3 * s);
+  }
+  return out;
 }
 
-BernsteinTriangle<Rational> rational_weight_det(const RationalBezierTriangle& t) {
-  const BernsteinTriangle<HomogeneousPoint> h = checked_net(t, "rational_weight_det");
-  return product(component(h, 2), det_net(h));
+IntegerJacobianNets rational_det_net(const RationalBezierTriangle& t) {
+  const Homogeneous hs = checked_net(t, "rational_det_net");
+  auto [det, det_scale] = bernstein_integers(det_monomials(hs), hs.scale * hs.scale * hs.scale);
+  return reduced(std::move(det), {}, std::move(det_scale));
+}
+
+IntegerJacobianNets rational_metric_quotient_nets(const RationalBezierTriangle& t, const Rational& a,
+                                                  const Rational& b, const Rational& c, const Rational& det_factor) {
+  const Homogeneous hs = checked_net(t, "rational_metric_quotient_nets");
+  const Integer& s = hs.scale;
+  const auto [q, q_scale] = metric_monomials(hs, a, b, c);
+  Monomials wd = monomials(component(hs.h, 2), s) * det_monomials(hs);
+  const Integer f = numerator_of(det_factor);
+  if (f != 1) for (Integer& v : wd.c) v *= f;
+  return quotient_nets(q, q_scale, wd, s * s * s * s * denominator_of(det_factor));
 }
 
 IntegerJacobianNets integer_quotient_nets(const Scalar& numerator, const Scalar& denominator) {

@@ -165,9 +165,7 @@ IntegerJacobianNets rational_mips_nets(const RationalBezierTriangle& g_in, const
   const RationalBezierTriangle g = with_integer_homogeneous_net(g_in);
   const Rational det_e = domain_det(domain);
   const DomainMetric m = domain_metric(domain);
-  BernsteinTriangle<Rational> wd = rational_weight_det(g);
-  for (Rational& v : wd.net) v *= det_e;
-  return integer_quotient_nets(rational_metric_numerator(g, m.e2e2, m.e1e2, m.e1e1), wd);
+  return rational_metric_quotient_nets(g, m.e2e2, m.e1e2, m.e1e1, det_e);
 }
 
 }  // namespace

@@ -6,18 +6,17 @@ namespace certmesh {
 
 RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t, bool with_mips) {
   // every quotient below has homogeneous degree 0: short integers, the same answers
-  const RationalJacobianPolynomials p = rational_jacobian_polynomials(with_integer_homogeneous_net(t), with_mips);
-  return {integer_polynomial_net(p.det), with_mips ? integer_quotient_nets(p.q, p.weight_det) : IntegerJacobianNets{},
-          integer_quotient_nets(p.det, p.weight_cube), integer_quotient_nets(p.weight_cube, p.det)};
+  return rational_quotient_nets(with_integer_homogeneous_net(t), with_mips);
 }
 
 CertifiedAnswer validity(const RationalBezierTriangle& t, const SubdivisionLimits& limits) {
-  return validity(integer_polynomial_net(rational_jacobian_polynomials(with_integer_homogeneous_net(t), false).det), limits);
+  return validity(rational_det_net(with_integer_homogeneous_net(t)), limits);
 }
 
 CertifiedAnswer mips_at_most(const RationalBezierTriangle& t, const Rational& mu, const SubdivisionLimits& limits) {
-  const RationalJacobianPolynomials p = rational_jacobian_polynomials(with_integer_homogeneous_net(t));
-  return mips_at_most(integer_quotient_nets(p.q, p.weight_det), mu, limits);
+  // Qn over w D: the metric (1, 1/2, 1) of the equilateral triangle
+  const RationalBezierTriangle g = with_integer_homogeneous_net(t);
+  return mips_at_most(rational_metric_quotient_nets(g, Rational(1), Rational(1, 2), Rational(1), Rational(1)), mu, limits);
 }
 
 Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const EnclosureOptions& options) {

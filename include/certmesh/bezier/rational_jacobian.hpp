@@ -47,15 +47,27 @@ struct RationalJacobianPolynomials {
 // w^3 only; Qn, of the highest degree, is most of the cost).
 RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t, bool with_mips = true);
 
-// a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 (degree 4n - 2) for a metric (a, b, c): Qn for
-// (1, 1/2, 1); the MIPS numerator relative to a domain triangle with Gram entries
-// |e1|^2, e1.e2, |e2|^2 for (|e2|^2, e1.e2, |e1|^2) (envelope/warp_quality.hpp: MIPS =
-// that / (det E w D), the polynomial formula with x_u, x_v replaced by N_u / w^2, N_v / w^2).
-BernsteinTriangle<Rational> rational_metric_numerator(const RationalBezierTriangle& t, const Rational& a,
-                                                      const Rational& b, const Rational& c);
+// The quotients as the integer nets quality/ reads, built on integers from the homogeneous
+// net to the end (equal to integer_polynomial_net / integer_quotient_nets of the
+// polynomials above, net for net and scale for scale; no Rational net in between).
+struct RationalQuotientNets {
+  IntegerJacobianNets det;            // D alone
+  IntegerJacobianNets mips;           // q = Qn, det = w D (empty without `with_mips`)
+  IntegerJacobianNets det_over_cube;  // q = D, det = w^3
+  IntegerJacobianNets cube_over_det;  // q = w^3, det = D
+};
+RationalQuotientNets rational_quotient_nets(const RationalBezierTriangle& t, bool with_mips = true);
 
-// w D alone (degree 4n - 3).
-BernsteinTriangle<Rational> rational_weight_det(const RationalBezierTriangle& t);
+// D alone (validity).
+IntegerJacobianNets rational_det_net(const RationalBezierTriangle& t);
+
+// a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 (degree 4n - 2) over det_factor * w D (4n - 3): Qn
+// for the metric (1, 1/2, 1) and factor 1; the MIPS numerator relative to a domain triangle
+// with Gram entries |e1|^2, e1.e2, |e2|^2 for (|e2|^2, e1.e2, |e1|^2) and factor det E
+// (envelope/warp_quality.hpp: MIPS = that / (det E w D), the polynomial formula with x_u,
+// x_v replaced by N_u / w^2, N_v / w^2).
+IntegerJacobianNets rational_metric_quotient_nets(const RationalBezierTriangle& t, const Rational& a,
+                                                  const Rational& b, const Rational& c, const Rational& det_factor);
 
 // The quotient numerator / denominator as IntegerJacobianNets (numerator in the q slot,
 // denominator in the det slot), the lower degree elevated to the higher, one common scale:

@@ -75,7 +75,7 @@ std::optional<Rational> warp_mips_upper(const BezierTriangle& g, const std::arra
 // Rational maps F = X / w (bezier/rational_jacobian.hpp): with N_u = X_u w - X w_u the
 // derivative is F_u = N_u / w^2, so the formula above becomes
 //   MIPS = (|e2|^2 |N_u|^2 - 2 (e1.e2) N_u.N_v + |e1|^2 |N_v|^2) / (det E * w D),
-// numerator rational_metric_numerator (degree 4n - 2), w D rational_weight_det (4n - 3),
+// numerator (degree 4n - 2) over det E * w D (4n - 3) from rational_metric_quotient_nets,
 // certified by the same termwise quotient test and subdivision (det E folded into the
 // denominator net). The weights must be positive (InputError otherwise).
 Certainty rational_warp_mips_at_most(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,

@@ -20,12 +20,8 @@
 
 namespace certmesh {
 
-struct RationalQualityNets {
-  IntegerJacobianNets det;            // D alone
-  IntegerJacobianNets mips;           // q = Qn, det = w D
-  IntegerJacobianNets det_over_cube;  // q = D, det = w^3
-  IntegerJacobianNets cube_over_det;  // q = w^3, det = D
-};
+// D; Qn over w D; D over w^3; w^3 over D (bezier/rational_jacobian.hpp).
+using RationalQualityNets = RationalQuotientNets;
 
 // Without `with_mips` the mips slot is left empty (what validity and the scaled Jacobian read).
 RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t, bool with_mips = true);
