@@ -395,6 +395,51 @@ TEST_CASE("rational det J: random rational triangles agree with the quotient rul
     }
 }
 
+TEST_CASE("rational quotient nets: the integer path equals the Rational polynomials' nets exactly") {
+  // rational_quotient_nets builds on integers end to end; the nets and scales must be the
+  // ones integer_polynomial_net / integer_quotient_nets make of the Rational polynomials
+  // (non-integer homogeneous nets here, so the homogeneous scale is not 1).
+  const auto same = [](const IntegerJacobianNets& x, const IntegerJacobianNets& y) {
+    return x.det.degree == y.det.degree && x.det.net == y.det.net && x.q.degree == y.q.degree && x.q.net == y.q.net &&
+           x.scale == y.scale;
+  };
+  const auto ratio = [](const IntegerJacobianNets& x, const Bary& u) {
+    const auto value = [&](const BernsteinTriangle<Integer>& n) {
+      BernsteinTriangle<Rational> r{n.degree, {}};
+      for (const Integer& v : n.net) r.net.emplace_back(v);
+      return evaluate(r, u);
+    };
+    return value(x.q) / value(x.det);
+  };
+  std::mt19937 rng(2718);
+  for (int n = 1; n <= 4; ++n)
+    for (int trial = 0; trial < 3; ++trial) {
+      RationalBezierTriangle t{{n, {}}, {n, {}}};
+      for (std::size_t g = 0; g < triangle_net_size(n); ++g) {
+        t.poles.net.emplace_back(random_rational(rng, -9, 9), random_rational(rng, -9, 9));
+        t.weights.net.push_back(random_rational(rng, 1, 9));
+      }
+      const RationalJacobianPolynomials jp = rational_jacobian_polynomials(t);
+      const RationalQuotientNets nets = rational_quotient_nets(t);
+      CHECK(same(nets.det, integer_polynomial_net(jp.det)));
+      CHECK(same(rational_det_net(t), integer_polynomial_net(jp.det)));
+      CHECK(same(nets.mips, integer_quotient_nets(jp.q, jp.weight_det)));
+      CHECK(same(nets.det_over_cube, integer_quotient_nets(jp.det, jp.weight_cube)));
+      CHECK(same(nets.cube_over_det, integer_quotient_nets(jp.weight_cube, jp.det)));
+      const Rational half(1, 2);
+      CHECK(same(rational_metric_quotient_nets(t, 1, half, 1, 1), nets.mips));
+      // linear in the metric, inversely proportional to the det factor
+      const IntegerJacobianNets m1 = rational_metric_quotient_nets(t, 3, Rational(-1, 3), Rational(2, 7), 1);
+      const IntegerJacobianNets m2 = rational_metric_quotient_nets(t, 2, Rational(-5, 6), Rational(-5, 7), 1);
+      const IntegerJacobianNets m3 = rational_metric_quotient_nets(t, 1, half, 1, Rational(5, 3));
+      for (const Bary& u : sample_barycentrics(2)) {
+        if (evaluate(jp.weight_det, u) == 0) continue;
+        CHECK(ratio(m1, u) - ratio(m2, u) == ratio(nets.mips, u));
+        CHECK(ratio(m3, u) * Rational(5, 3) == ratio(nets.mips, u));
+      }
+    }
+}
+
 TEST_CASE("rational quality: unit weights give the polynomial certificates") {
   const BezierTriangle map{2, {{0, 0}, {1, Rational(-1, 5)}, {Rational(1, 4), Rational(1, 2)}, {2, 0},
                                {Rational(3, 2), Rational(1, 2)}, {1, 2}}};
