@@ -397,8 +397,8 @@ TEST_CASE("rational det J: random rational triangles agree with the quotient rul
 
 TEST_CASE("rational quotient nets: the integer path equals the Rational polynomials' nets exactly") {
   // rational_quotient_nets builds on integers end to end; the nets and scales must be the
-  // ones integer_polynomial_net / integer_quotient_nets make of the Rational polynomials
-  // (non-integer homogeneous nets here, so the homogeneous scale is not 1).
+  // ones integer_polynomial_net / integer_quotient_nets make of the Rational polynomials of
+  // the integer homogeneous net (random rational weights here, so that net is not t's).
   const auto same = [](const IntegerJacobianNets& x, const IntegerJacobianNets& y) {
     return x.det.degree == y.det.degree && x.det.net == y.det.net && x.q.degree == y.q.degree && x.q.net == y.q.net &&
            x.scale == y.scale;
@@ -419,19 +419,21 @@ TEST_CASE("rational quotient nets: the integer path equals the Rational polynomi
         t.poles.net.emplace_back(random_rational(rng, -9, 9), random_rational(rng, -9, 9));
         t.weights.net.push_back(random_rational(rng, 1, 9));
       }
-      const RationalJacobianPolynomials jp = rational_jacobian_polynomials(t);
-      const RationalQuotientNets nets = rational_quotient_nets(t);
+      const RationalJacobianPolynomials jp = rational_jacobian_polynomials(with_integer_homogeneous_net(t));
+      const RationalJacobianFactors f = rational_jacobian_factors(t);
+      const RationalQuotientNets nets = rational_quotient_nets(f);
       CHECK(same(nets.det, integer_polynomial_net(jp.det)));
-      CHECK(same(rational_det_net(t), integer_polynomial_net(jp.det)));
+      CHECK(same(rational_det_net(f), integer_polynomial_net(jp.det)));
+      CHECK(same(rational_quotient_nets(f, false).cube_over_det, nets.cube_over_det));
       CHECK(same(nets.mips, integer_quotient_nets(jp.q, jp.weight_det)));
       CHECK(same(nets.det_over_cube, integer_quotient_nets(jp.det, jp.weight_cube)));
       CHECK(same(nets.cube_over_det, integer_quotient_nets(jp.weight_cube, jp.det)));
       const Rational half(1, 2);
-      CHECK(same(rational_metric_quotient_nets(t, 1, half, 1, 1), nets.mips));
+      CHECK(same(rational_metric_quotient_nets(f, 1, half, 1, 1), nets.mips));
       // linear in the metric, inversely proportional to the det factor
-      const IntegerJacobianNets m1 = rational_metric_quotient_nets(t, 3, Rational(-1, 3), Rational(2, 7), 1);
-      const IntegerJacobianNets m2 = rational_metric_quotient_nets(t, 2, Rational(-5, 6), Rational(-5, 7), 1);
-      const IntegerJacobianNets m3 = rational_metric_quotient_nets(t, 1, half, 1, Rational(5, 3));
+      const IntegerJacobianNets m1 = rational_metric_quotient_nets(f, 3, Rational(-1, 3), Rational(2, 7), 1);
+      const IntegerJacobianNets m2 = rational_metric_quotient_nets(f, 2, Rational(-5, 6), Rational(-5, 7), 1);
+      const IntegerJacobianNets m3 = rational_metric_quotient_nets(f, 1, half, 1, Rational(5, 3));
       for (const Bary& u : sample_barycentrics(2)) {
         if (evaluate(jp.weight_det, u) == 0) continue;
         CHECK(ratio(m1, u) - ratio(m2, u) == ratio(nets.mips, u));

@@ -155,25 +155,21 @@ IntegerJacobianNets quotient_nets(const Monomials& num, const Integer& num_scale
 
 // The homogeneous net's common denominator L: every net linear in h (components, H_l,
 // derivatives) has integer entries times L, a form of homogeneous degree k gets L^k.
-struct Homogeneous {
-  BernsteinTriangle<HomogeneousPoint> h;
-  Integer scale;
-};
-
-Homogeneous with_scale(BernsteinTriangle<HomogeneousPoint> h) {
+Integer homogeneous_scale(const BernsteinTriangle<HomogeneousPoint>& h) {
   const Scalar x = component(h, 0), y = component(h, 1), w = component(h, 2);
-  Integer scale = common_denominator({&x, &y, &w});
-  return {std::move(h), std::move(scale)};
+  return common_denominator({&x, &y, &w});
 }
 
+Monomials as_monomials(const BernsteinTriangle<Integer>& scaled) { return {scaled.degree, scaled.net}; }
+
 // D = n^2 H_0 . (H_1 x H_2) of the homogeneous net (degree n >= 1), times scale^3.
-Monomials det_monomials(const Homogeneous& hs) {
-  const int n = hs.h.degree;
+Monomials det_monomials(const BernsteinTriangle<HomogeneousPoint>& h, const Integer& scale) {
+  const int n = h.degree;
   std::array<std::array<Monomials, 3>, 3> H;  // H[l][c]: component c of H_l
   for (int l = 0; l < 3; ++l) {
-    const BernsteinTriangle<HomogeneousPoint> hl = shifted(hs.h, l);
+    const BernsteinTriangle<HomogeneousPoint> hl = shifted(h, l);
     for (int c = 0; c < 3; ++c)
-      H[static_cast<std::size_t>(l)][static_cast<std::size_t>(c)] = monomials(component(hl, c), hs.scale);
+      H[static_cast<std::size_t>(l)][static_cast<std::size_t>(c)] = monomials(component(hl, c), scale);
   }
   const auto& H0 = H[0];
   const auto& H1 = H[1];
@@ -188,12 +184,11 @@ Monomials det_monomials(const Homogeneous& hs) {
 }
 
 // |N_u|^2, N_u . N_v and |N_v|^2 with N_u = X_u w - X w_u, N_v likewise, times scale^4.
-std::array<Monomials, 3> gram_monomials(const Homogeneous& hs) {
-  const Scalar X = component(hs.h, 0), Y = component(hs.h, 1), W = component(hs.h, 2);
+std::array<Monomials, 3> gram_monomials(const BernsteinTriangle<HomogeneousPoint>& h, const Integer& s) {
+  const Scalar X = component(h, 0), Y = component(h, 1), W = component(h, 2);
   const auto [Xu, Yu] = derivative(X, Y, false);
   const auto [Xv, Yv] = derivative(X, Y, true);
   const Scalar Wu = derivative(W, W, false).first, Wv = derivative(W, W, true).first;
-  const Integer& s = hs.scale;
   const Monomials mx = monomials(X, s), my = monomials(Y, s), mw = monomials(W, s);
   const Monomials mwu = monomials(Wu, s), mwv = monomials(Wv, s);
   const Monomials nux = monomials(Xu, s) * mw - mx * mwu;
@@ -205,9 +200,9 @@ std::array<Monomials, 3> gram_monomials(const Homogeneous& hs) {
 
 // a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 over the integers: the metric times the common
 // denominator K of (a, 2b, c); the value is the result over K scale^4 (second).
-std::pair<Monomials, Integer> metric_monomials(const Homogeneous& hs, const Rational& a, const Rational& b,
-                                               const Rational& c) {
-  const std::array<Monomials, 3> gram = gram_monomials(hs);
+std::pair<Monomials, Integer> metric_monomials(const BernsteinTriangle<HomogeneousPoint>& h, const Integer& s,
+                                               const Rational& a, const Rational& b, const Rational& c) {
+  const std::array<Monomials, 3> gram = gram_monomials(h, s);
   const std::array<Rational, 3> metric{a, Rational(-2) * b, c};
   Integer k = 1;
   for (const Rational& m : metric) k = boost::multiprecision::lcm(k, denominator_of(m));
@@ -216,67 +211,72 @@ std::pair<Monomials, Integer> metric_monomials(const Homogeneous& hs, const Rati
   Monomials out = gram[0];
   for (Integer& v : out.c) v *= f[0];
   out = combined(combined(std::move(out), gram[1], f[1]), gram[2], f[2]);
-  const Integer& s = hs.scale;
   return {std::move(out), k * s * s * s * s};
 }
 
-Homogeneous checked_net(const RationalBezierTriangle& t, const char* what) {
+BernsteinTriangle<HomogeneousPoint> checked_net(const RationalBezierTriangle& t, const char* what) {
   require_rational_triangle(t, what);
   if (t.degree() < 1) throw InputError(std::string(what) + ": a degree-0 triangle has no Jacobian");
-  return with_scale(homogeneous_net(t));
+  return homogeneous_net(t);
 }
 
 }  // namespace
 
 RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t, bool with_mips) {
-  const Homogeneous hs = checked_net(t, "rational_jacobian_polynomials");
-  const Integer& s = hs.scale;
+  const BernsteinTriangle<HomogeneousPoint> h = checked_net(t, "rational_jacobian_polynomials");
+  const Integer s = homogeneous_scale(h);
   RationalJacobianPolynomials out;
-  const Monomials d = det_monomials(hs);
-  const Monomials w = monomials(component(hs.h, 2), s);
+  const Monomials d = det_monomials(h, s);
+  const Monomials w = monomials(component(h, 2), s);
   out.det = bernstein(d, s * s * s);
   out.weight_cube = bernstein(w * w * w, s * s * s);
   if (!with_mips) return out;
   out.weight_det = bernstein(w * d, s * s * s * s);
   // Qn = |N_u|^2 - N_u . N_v + |N_v|^2: the metric (1, 1/2, 1) of the equilateral triangle.
-  const auto [q, q_scale] = metric_monomials(hs, Rational(1), Rational(1, 2), Rational(1));
+  const auto [q, q_scale] = metric_monomials(h, s, Rational(1), Rational(1, 2), Rational(1));
   out.q = bernstein(q, q_scale);
   return out;
 }
 
-RationalQuotientNets rational_quotient_nets(const RationalBezierTriangle& t, bool with_mips) {
-  const Homogeneous hs = checked_net(t, "rational_quotient_nets");
-  const Integer& s = hs.scale;
+RationalJacobianFactors rational_jacobian_factors(const RationalBezierTriangle& t) {
+  RationalJacobianFactors f;
+  f.homogeneous = checked_net(with_integer_homogeneous_net(t), "rational_jacobian_factors");
+  f.scale = homogeneous_scale(f.homogeneous);
+  Monomials d = det_monomials(f.homogeneous, f.scale);
+  Monomials w = monomials(component(f.homogeneous, 2), f.scale);
+  f.det_scaled = {d.degree, std::move(d.c)};
+  f.weight_scaled = {w.degree, std::move(w.c)};
+  return f;
+}
+
+RationalQuotientNets rational_quotient_nets(const RationalJacobianFactors& f, bool with_mips) {
+  const Integer& s = f.scale;
   const Integer s3 = s * s * s;
-  const Monomials d = det_monomials(hs);
-  const Monomials w = monomials(component(hs.h, 2), s);
+  const Monomials d = as_monomials(f.det_scaled), w = as_monomials(f.weight_scaled);
   const Monomials w3 = w * w * w;
   RationalQuotientNets out;
-  auto [det, det_scale] = bernstein_integers(d, s3);
-  out.det = reduced(std::move(det), {}, std::move(det_scale));
+  out.det = rational_det_net(f);
   out.det_over_cube = quotient_nets(d, s3, w3, s3);
   out.cube_over_det = quotient_nets(w3, s3, d, s3);
   if (with_mips) {
-    const auto [q, q_scale] = metric_monomials(hs, Rational(1), Rational(1, 2), Rational(1));
+    const auto [q, q_scale] = metric_monomials(f.homogeneous, s, Rational(1), Rational(1, 2), Rational(1));
     out.mips = quotient_nets(q, q_scale, w * d, s3 * s);
   }
   return out;
 }
 
-IntegerJacobianNets rational_det_net(const RationalBezierTriangle& t) {
-  const Homogeneous hs = checked_net(t, "rational_det_net");
-  auto [det, det_scale] = bernstein_integers(det_monomials(hs), hs.scale * hs.scale * hs.scale);
+IntegerJacobianNets rational_det_net(const RationalJacobianFactors& f) {
+  auto [det, det_scale] = bernstein_integers(as_monomials(f.det_scaled), f.scale * f.scale * f.scale);
   return reduced(std::move(det), {}, std::move(det_scale));
 }
 
-IntegerJacobianNets rational_metric_quotient_nets(const RationalBezierTriangle& t, const Rational& a,
+IntegerJacobianNets rational_metric_quotient_nets(const RationalJacobianFactors& f, const Rational& a,
                                                   const Rational& b, const Rational& c, const Rational& det_factor) {
-  const Homogeneous hs = checked_net(t, "rational_metric_quotient_nets");
-  const Integer& s = hs.scale;
-  const auto [q, q_scale] = metric_monomials(hs, a, b, c);
-  Monomials wd = monomials(component(hs.h, 2), s) * det_monomials(hs);
-  const Integer f = numerator_of(det_factor);
-  if (f != 1) for (Integer& v : wd.c) v *= f;
+  const Integer& s = f.scale;
+  const auto [q, q_scale] = metric_monomials(f.homogeneous, s, a, b, c);
+  Monomials wd = as_monomials(f.weight_scaled) * as_monomials(f.det_scaled);
+  const Integer k = numerator_of(det_factor);
+  if (k != 1) for (Integer& v : wd.c) v *= k;
   return quotient_nets(q, q_scale, wd, s * s * s * s * denominator_of(det_factor));
 }
 

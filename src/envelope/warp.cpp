@@ -82,10 +82,11 @@ WarpCheck check_warp(const EnvelopeTriangle& t, const QualityParams& params, con
     if (!t.has_positive_weights()) return {false, WarpCheck::ScaledJacobian};
     EnclosureOptions options;
     options.limits = limits;
-    if (scaled_jacobian_at_least(t.rational(), params.rho, options).answer != Certainty::Holds)
+    // D and w once for (2d) and (2c)
+    const RationalJacobianFactors f = rational_jacobian_factors(t.rational());
+    if (scaled_jacobian_at_least(f, params.rho, options).answer != Certainty::Holds)
       return {false, WarpCheck::ScaledJacobian};
-    if (mips_limit &&
-        rational_warp_mips_at_most(t.rational(), t.domain, *mips_limit, params.quality_depth) != Certainty::Holds)
+    if (mips_limit && rational_warp_mips_at_most(f, t.domain, *mips_limit, params.quality_depth) != Certainty::Holds)
       return {false, WarpCheck::Mips};
     return {true, WarpCheck::None};
   }

@@ -161,11 +161,9 @@ std::optional<Rational> quotient_upper(const IntegerJacobianNets& nets, const Ra
 }
 
 // Numerator and det E * w D of the rational MIPS relative to the domain (header).
-IntegerJacobianNets rational_mips_nets(const RationalBezierTriangle& g_in, const std::array<Point2, 3>& domain) {
-  const RationalBezierTriangle g = with_integer_homogeneous_net(g_in);
-  const Rational det_e = domain_det(domain);
+IntegerJacobianNets rational_mips_nets(const RationalJacobianFactors& f, const std::array<Point2, 3>& domain) {
   const DomainMetric m = domain_metric(domain);
-  return rational_metric_quotient_nets(g, m.e2e2, m.e1e2, m.e1e1, det_e);
+  return rational_metric_quotient_nets(f, m.e2e2, m.e1e2, m.e1e1, domain_det(domain));
 }
 
 }  // namespace
@@ -176,18 +174,23 @@ std::optional<Rational> warp_mips_upper(const BezierTriangle& g, const std::arra
   return quotient_upper(integer_mips_nets(g, m), Rational(m.det_e), depth);
 }
 
-Certainty rational_warp_mips_at_most(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,
+Certainty rational_warp_mips_at_most(const RationalJacobianFactors& f, const std::array<Point2, 3>& domain,
                                      const Rational& mu, int depth) {
   const Integer a = numerator_of(mu), b = denominator_of(mu);
   const SubdivisionLimits limits{depth, std::numeric_limits<std::size_t>::max()};
-  return quotient_at_most(rational_mips_nets(g, domain), [&](const Integer& q, const Integer& det) {
+  return quotient_at_most(rational_mips_nets(f, domain), [&](const Integer& q, const Integer& det) {
     return b * q <= a * det;
   }, limits).answer;
 }
 
+Certainty rational_warp_mips_at_most(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,
+                                     const Rational& mu, int depth) {
+  return rational_warp_mips_at_most(rational_jacobian_factors(g), domain, mu, depth);
+}
+
 std::optional<Rational> rational_warp_mips_upper(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,
                                                  int depth) {
-  return quotient_upper(rational_mips_nets(g, domain), Rational(1), depth);
+  return quotient_upper(rational_mips_nets(rational_jacobian_factors(g), domain), Rational(1), depth);
 }
 
 }  // namespace certmesh::envelope

@@ -5,18 +5,17 @@
 namespace certmesh {
 
 RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t, bool with_mips) {
-  // every quotient below has homogeneous degree 0: short integers, the same answers
-  return rational_quotient_nets(with_integer_homogeneous_net(t), with_mips);
+  return rational_quotient_nets(rational_jacobian_factors(t), with_mips);
 }
 
 CertifiedAnswer validity(const RationalBezierTriangle& t, const SubdivisionLimits& limits) {
-  return validity(rational_det_net(with_integer_homogeneous_net(t)), limits);
+  return validity(rational_det_net(rational_jacobian_factors(t)), limits);
 }
 
 CertifiedAnswer mips_at_most(const RationalBezierTriangle& t, const Rational& mu, const SubdivisionLimits& limits) {
   // Qn over w D: the metric (1, 1/2, 1) of the equilateral triangle
-  const RationalBezierTriangle g = with_integer_homogeneous_net(t);
-  return mips_at_most(rational_metric_quotient_nets(g, Rational(1), Rational(1, 2), Rational(1), Rational(1)), mu, limits);
+  const RationalJacobianFactors f = rational_jacobian_factors(t);
+  return mips_at_most(rational_metric_quotient_nets(f, Rational(1), Rational(1, 2), Rational(1), Rational(1)), mu, limits);
 }
 
 Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const EnclosureOptions& options) {
@@ -39,20 +38,26 @@ Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const Enclo
   return out;
 }
 
-CertifiedAnswer scaled_jacobian_at_least(const RationalBezierTriangle& t, const Rational& rho,
+CertifiedAnswer scaled_jacobian_at_least(const RationalJacobianFactors& f, const Rational& rho,
                                          const EnclosureOptions& options) {
   CertifiedAnswer out;
   if (sign_of(rho) <= 0) {
     out.answer = Certainty::Holds;
     return out;
   }
-  const Enclosure e = scaled_jacobian_enclosure(rational_quality_nets(t, false), options);
+  const RationalQualityNets nets = rational_quotient_nets(f, false);
+  const Enclosure e = scaled_jacobian_enclosure(nets, options);
   out.depth = e.depth;
   out.subnets = e.subnets;
   if (e.lower >= rho && sign_of(e.lower) > 0) out.answer = Certainty::Holds;
-  else if (e.upper < rho && (sign_of(e.upper) > 0 || validity(t, options.limits).answer == Certainty::Fails))
+  else if (e.upper < rho && (sign_of(e.upper) > 0 || validity(nets.det, options.limits).answer == Certainty::Fails))
     out.answer = Certainty::Fails;
   return out;
+}
+
+CertifiedAnswer scaled_jacobian_at_least(const RationalBezierTriangle& t, const Rational& rho,
+                                         const EnclosureOptions& options) {
+  return scaled_jacobian_at_least(rational_jacobian_factors(t), rho, options);
 }
 
 ElementCertificate certify_element(const RationalBezierTriangle& t, const EnclosureOptions& options, int sqrt_bits) {

@@ -48,25 +48,41 @@ struct RationalJacobianPolynomials {
 RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t, bool with_mips = true);
 
 // The quotients as the integer nets quality/ reads, built on integers from the homogeneous
-// net to the end (equal to integer_polynomial_net / integer_quotient_nets of the
-// polynomials above, net for net and scale for scale; no Rational net in between).
+// net to the end: net for net and scale for scale those integer_polynomial_net /
+// integer_quotient_nets make of rational_jacobian_polynomials(with_integer_homogeneous_net(t)),
+// without a Rational net in between.
 struct RationalQuotientNets {
   IntegerJacobianNets det;            // D alone
   IntegerJacobianNets mips;           // q = Qn, det = w D (empty without `with_mips`)
   IntegerJacobianNets det_over_cube;  // q = D, det = w^3
   IntegerJacobianNets cube_over_det;  // q = w^3, det = D
 };
-RationalQuotientNets rational_quotient_nets(const RationalBezierTriangle& t, bool with_mips = true);
+
+// What every quotient of one triangle is built from, computed once (one warp check's
+// scaled Jacobian and MIPS tests share it): the homogeneous net of
+// with_integer_homogeneous_net(t) (the quotients have homogeneous degree 0: same answers,
+// short integers) with its common denominator `scale` L, and D and w in the scaled
+// Bernstein form c_g = C(d; g) b_g (bezier/triangle_product.hpp) times L^3 and L.
+struct RationalJacobianFactors {
+  BernsteinTriangle<HomogeneousPoint> homogeneous;
+  Integer scale;
+  BernsteinTriangle<Integer> det_scaled;     // degree 3n - 3
+  BernsteinTriangle<Integer> weight_scaled;  // degree n
+};
+// InputError as rational_jacobian_polynomials.
+RationalJacobianFactors rational_jacobian_factors(const RationalBezierTriangle& t);
+
+RationalQuotientNets rational_quotient_nets(const RationalJacobianFactors& f, bool with_mips = true);
 
 // D alone (validity).
-IntegerJacobianNets rational_det_net(const RationalBezierTriangle& t);
+IntegerJacobianNets rational_det_net(const RationalJacobianFactors& f);
 
 // a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 (degree 4n - 2) over det_factor * w D (4n - 3): Qn
 // for the metric (1, 1/2, 1) and factor 1; the MIPS numerator relative to a domain triangle
 // with Gram entries |e1|^2, e1.e2, |e2|^2 for (|e2|^2, e1.e2, |e1|^2) and factor det E
 // (envelope/warp_quality.hpp: MIPS = that / (det E w D), the polynomial formula with x_u,
 // x_v replaced by N_u / w^2, N_v / w^2).
-IntegerJacobianNets rational_metric_quotient_nets(const RationalBezierTriangle& t, const Rational& a,
+IntegerJacobianNets rational_metric_quotient_nets(const RationalJacobianFactors& f, const Rational& a,
                                                   const Rational& b, const Rational& c, const Rational& det_factor);
 
 // The quotient numerator / denominator as IntegerJacobianNets (numerator in the q slot,

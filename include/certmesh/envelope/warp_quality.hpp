@@ -29,7 +29,7 @@
 
 #include "certmesh/bezier/barycentric.hpp"
 #include "certmesh/bezier/certainty.hpp"
-#include "certmesh/bezier/rational_triangle.hpp"
+#include "certmesh/bezier/rational_jacobian.hpp"
 #include "certmesh/bezier/triangle.hpp"
 #include "certmesh/exact/number.hpp"
 
@@ -79,6 +79,9 @@ std::optional<Rational> warp_mips_upper(const BezierTriangle& g, const std::arra
 // certified by the same termwise quotient test and subdivision (det E folded into the
 // denominator net). The weights must be positive (InputError otherwise).
 Certainty rational_warp_mips_at_most(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,
+                                     const Rational& mu, int depth);
+// The same from the factors shared with the scaled Jacobian test (warp.hpp's check_warp).
+Certainty rational_warp_mips_at_most(const RationalJacobianFactors& f, const std::array<Point2, 3>& domain,
                                      const Rational& mu, int depth);
 std::optional<Rational> rational_warp_mips_upper(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,
                                                  int depth);

@@ -36,6 +36,9 @@ Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const Enclo
 // two attained values) is < rho, Undecided otherwise (rho within the enclosure's tolerance).
 CertifiedAnswer scaled_jacobian_at_least(const RationalBezierTriangle& t, const Rational& rho,
                                          const EnclosureOptions& options = {});
+// The same from the factors a caller shares with other tests of the triangle.
+CertifiedAnswer scaled_jacobian_at_least(const RationalJacobianFactors& f, const Rational& rho,
+                                         const EnclosureOptions& options = {});
 
 ElementCertificate certify_element(const RationalBezierTriangle& t, const EnclosureOptions& options = {},
                                    int sqrt_bits = 20);
