@@ -20,12 +20,8 @@
 
 namespace certmesh {
 
-struct RationalQualityNets {
-  IntegerJacobianNets det;            // D alone
-  IntegerJacobianNets mips;           // q = Qn, det = w D
-  IntegerJacobianNets det_over_cube;  // q = D, det = w^3
-  IntegerJacobianNets cube_over_det;  // q = w^3, det = D
-};
+// D; Qn over w D; D over w^3; w^3 over D (bezier/rational_jacobian.hpp).
+using RationalQualityNets = RationalQuotientNets;
 
 // Without `with_mips` the mips slot is left empty (what validity and the scaled Jacobian read).
 RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t, bool with_mips = true);
@@ -39,6 +35,9 @@ Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const Enclo
 // Holds when the enclosure's lower end is >= rho, Fails when its upper end (an exact ratio of
 // two attained values) is < rho, Undecided otherwise (rho within the enclosure's tolerance).
 CertifiedAnswer scaled_jacobian_at_least(const RationalBezierTriangle& t, const Rational& rho,
+                                         const EnclosureOptions& options = {});
+// The same from the factors a caller shares with other tests of the triangle.
+CertifiedAnswer scaled_jacobian_at_least(const RationalJacobianFactors& f, const Rational& rho,
                                          const EnclosureOptions& options = {});
 
 ElementCertificate certify_element(const RationalBezierTriangle& t, const EnclosureOptions& options = {},
