@@ -42,6 +42,16 @@ Rational random_rational(std::mt19937& rng, int lo, int hi, int max_den = 8) {
   return Rational(num(rng), den(rng));
 }
 
+// Degree n, poles in [-9, 9]^2 and weights in [1/8, 9], both with denominators up to 8.
+RationalBezierTriangle random_rational_triangle(std::mt19937& rng, int n) {
+  RationalBezierTriangle t{{n, {}}, {n, {}}};
+  for (std::size_t g = 0; g < triangle_net_size(n); ++g) {
+    t.poles.net.emplace_back(random_rational(rng, -9, 9), random_rational(rng, -9, 9));
+    t.weights.net.push_back(random_rational(rng, 1, 9));
+  }
+  return t;
+}
+
 RationalBezierCurve random_rational_curve(std::mt19937& rng, int degree) {
   RationalBezierCurve c;
   for (int i = 0; i <= degree; ++i) {
@@ -380,11 +390,7 @@ TEST_CASE("rational det J: random rational triangles agree with the quotient rul
   std::mt19937 rng(1604);
   for (int n = 1; n <= 4; ++n)
     for (int trial = 0; trial < 3; ++trial) {
-      RationalBezierTriangle t{{n, {}}, {n, {}}};
-      for (std::size_t g = 0; g < triangle_net_size(n); ++g) {
-        t.poles.net.emplace_back(random_rational(rng, -9, 9), random_rational(rng, -9, 9));
-        t.weights.net.push_back(random_rational(rng, 1, 9));
-      }
+      const RationalBezierTriangle t = random_rational_triangle(rng, n);
       const RationalJacobianPolynomials jp = rational_jacobian_polynomials(t);
       for (const Bary& u : sample_barycentrics(3)) {
         const Rational w = evaluate(t.weights, u);
@@ -414,11 +420,7 @@ TEST_CASE("rational quotient nets: the integer path equals the Rational polynomi
   std::mt19937 rng(2718);
   for (int n = 1; n <= 4; ++n)
     for (int trial = 0; trial < 3; ++trial) {
-      RationalBezierTriangle t{{n, {}}, {n, {}}};
-      for (std::size_t g = 0; g < triangle_net_size(n); ++g) {
-        t.poles.net.emplace_back(random_rational(rng, -9, 9), random_rational(rng, -9, 9));
-        t.weights.net.push_back(random_rational(rng, 1, 9));
-      }
+      const RationalBezierTriangle t = random_rational_triangle(rng, n);
       const RationalJacobianPolynomials jp = rational_jacobian_polynomials(with_integer_homogeneous_net(t));
       const RationalJacobianFactors f = rational_jacobian_factors(t);
       const RationalQuotientNets nets = rational_quotient_nets(f);
