@@ -429,6 +429,7 @@ TEST_CASE("rational quotient nets: the integer path equals the Rational polynomi
       CHECK(same(rational_quotient_nets(f, false).cube_over_det, nets.cube_over_det));
       CHECK(same(nets.mips, integer_quotient_nets(jp.q, jp.weight_det)));
       CHECK(same(nets.det_over_cube, integer_quotient_nets(jp.det, jp.weight_cube)));
+      CHECK(same(rational_det_over_cube_nets(f), nets.det_over_cube));
       CHECK(same(nets.cube_over_det, integer_quotient_nets(jp.weight_cube, jp.det)));
       const Rational half(1, 2);
       CHECK(same(rational_metric_quotient_nets(f, 1, half, 1, 1), nets.mips));
@@ -492,6 +493,44 @@ TEST_CASE("rational quality: the quarter disc is certified, and the bounds hold 
   folded.poles.at(1, 1, 0) = Point2(-2, -2);
   CHECK(validity(folded).answer == Certainty::Fails);
   CHECK(scaled_jacobian_at_least(folded, Rational(1, 10)).answer == Certainty::Fails);
+}
+
+TEST_CASE("rational quality: the scaled Jacobian decision agrees with the enclosure and with exact values") {
+  // Valid rational triangles: the lattice points of (0,0), (4,0), (1,3) moved by up to 1/4,
+  // weights in [1, 3]. The decision (one subdivision of D and w^3) must never contradict the
+  // certified enclosure, must fail just above an exactly attained ratio, and its failure
+  // witnesses must be exact points whose det J ratio is below rho.
+  std::mt19937 rng(4242);
+  std::size_t checked = 0;
+  for (int n = 1; n <= 4; ++n)
+    for (int trial = 0; trial < 4; ++trial) {
+      RationalBezierTriangle t{{n, std::vector<Point2>(triangle_net_size(n))},
+                               {n, std::vector<Rational>(triangle_net_size(n))}};
+      for (int i = n; i >= 0; --i)
+        for (int j = n - i; j >= 0; --j) {
+          const Rational u(i, n), v(j, n);
+          t.poles.at(i, j, n - i - j) = Point2(4 * u + v + random_rational(rng, -1, 1) / 4,
+                                               3 * v + random_rational(rng, -1, 1) / 4);
+          t.weights.at(i, j, n - i - j) = 1 + random_rational(rng, 0, 2);
+        }
+      const ElementCertificate c = certify_element(t);
+      if (c.valid != Certainty::Holds) continue;
+      ++checked;
+      CAPTURE(n);
+      std::vector<Rational> dets;
+      for (const Bary& u : sample_barycentrics(6)) dets.push_back(jacobian_at(t, u).det);
+      const Rational lo = *std::min_element(dets.begin(), dets.end());
+      const Rational hi = *std::max_element(dets.begin(), dets.end());
+      CHECK(scaled_jacobian_at_least(t, c.scaled_jacobian.lower).answer != Certainty::Fails);
+      CHECK(scaled_jacobian_at_least(t, c.scaled_jacobian.lower * Rational(9, 10)).answer == Certainty::Holds);
+      const Rational above = lo / hi + Rational(1, 100);
+      const CertifiedAnswer fails = scaled_jacobian_at_least(t, above);
+      REQUIRE(fails.answer == Certainty::Fails);
+      REQUIRE(fails.witness);
+      REQUIRE(fails.witness_other);
+      CHECK(jacobian_at(t, *fails.witness).det < above * jacobian_at(t, *fails.witness_other).det);
+    }
+  CHECK(checked >= 12);
 }
 
 // --- curves as poles + weights (bezier/weighted_curve.hpp)

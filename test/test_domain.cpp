@@ -544,3 +544,39 @@ TEST_CASE("degenerate handles: refused by name, repaired on request by a small d
   check_mesh(fixed, r.mesh, MeshOptions{});
   CHECK(repair_degenerate_handles(fixed).empty());  // nothing left to repair
 }
+
+TEST_CASE("rational curves are balanced: about equal end speeds, the same points at the mapped parameters") {
+  // The unit disc's quarter circles (1, 1, 2) move twice as fast at one end as at the other.
+  CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/unit_disc.json");
+  DomainOptions opt;
+  opt.order = 3;
+  const PreparedDomain d = prepare_domain(in, opt);
+  REQUIRE(d.net.curves.size() == 4);
+  for (const NetworkCurve& nc : d.net.curves) {
+    CAPTURE(nc.id);
+    REQUIRE(nc.is_rational());
+    CHECK(nc.moebius_rho != 1);
+    const Rational v0 = squared_length(derivative_at(nc.curve, nc.weights, Rational(0)));
+    const Rational v1 = squared_length(derivative_at(nc.curve, nc.weights, Rational(1)));
+    // rho within 2^-7 of the fourth root: the squared speeds agree to a few percent
+    CHECK(v1 / v0 >= Rational(15, 16));
+    CHECK(v1 / v0 <= Rational(16, 15));
+    const InputCurve& ic = in.curves[nc.input_index];
+    for (int k = 0; k <= 8; ++k) {
+      const Rational u(k, 8);
+      const Rational t = nc.input_t0 + nc.input_fraction(u) * (nc.input_t1 - nc.input_t0);
+      CHECK(evaluate(nc.curve, nc.weights, u) == evaluate(ic.curve, ic.weights, t));
+    }
+  }
+  CHECK(d.net.curves[0].input_fraction(Rational(0)) == 0);
+  CHECK(d.net.curves[0].input_fraction(Rational(1)) == 1);
+  // a polynomial curve is left as it is
+  CurveInput mixed;
+  add(mixed, {{0, 0}, {1, 0}});
+  mixed.curves.push_back(in.curves[0]);
+  mixed.curves.back().curve = BezierCurve({{1, 0}, {1, 1}, {0, 1}});
+  mixed.curves.back().weights = {Rational(3), Rational(1), Rational(1)};
+  add(mixed, {{0, 1}, {0, 0}});
+  const PreparedDomain m = prepare_domain(mixed, opt);
+  for (const NetworkCurve& nc : m.net.curves) CHECK((nc.moebius_rho == 1) == !nc.is_rational());
+}

@@ -1097,3 +1097,17 @@ TEST_CASE("rational circles: order = degree refused by name, polynomial output u
   // a polynomial mesh keeps point_weights empty (version 1 output, golden bytes)
   CHECK(run("disc4.json").mesh.point_weights.empty());
 }
+
+TEST_CASE("rational circles: the balanced unit disc needs no more envelopes than its cubic approximation") {
+  // Quarter circles (1, 1, 2) bisected at the parameter midpoint split the arc 53 : 37
+  // degrees; balanced (domain/network.hpp) they split at about 45 : 45, as the cubic arcs do.
+  pipeline::MeshOptions opt;
+  opt.mu = 5;
+  opt.rho = Rational(1, 2);
+  opt.order = 3;
+  const pipeline::MeshResult exact =
+      pipeline::mesh_curves(io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/unit_disc.json"), opt);
+  const pipeline::MeshResult cubic = run("disc4.json", opt);
+  CHECK(exact.stats.curve_envelopes <= cubic.stats.curve_envelopes);
+  CHECK(exact.mesh.triangles.size() <= cubic.mesh.triangles.size());
+}

@@ -8,6 +8,8 @@
 
 #include <boost/multiprecision/integer.hpp>
 
+#include <optional>
+
 namespace certmesh {
 
 namespace {
@@ -20,25 +22,6 @@ Scalar component(const BernsteinTriangle<HomogeneousPoint>& h, int c) {
   s.net.reserve(h.net.size());
   for (const HomogeneousPoint& p : h.net) s.net.push_back(c == 0 ? p.x : c == 1 ? p.y : p.w);
   return s;
-}
-
-// H_l: the degree-(n-1) net h_(ijk + e_l), one de Casteljau step at corner l.
-BernsteinTriangle<HomogeneousPoint> shifted(const BernsteinTriangle<HomogeneousPoint>& h, int l) {
-  return de_casteljau_step(h, bary_corner(l));
-}
-
-// Derivative nets along u and v (jacobian.hpp's R) of the scalar pair (a, b), as a Point2
-// net so that derivative_u / derivative_v do the work.
-std::pair<Scalar, Scalar> derivative(const Scalar& a, const Scalar& b, bool along_v) {
-  BezierTriangle pair{a.degree, {}};
-  for (std::size_t g = 0; g < a.net.size(); ++g) pair.net.emplace_back(a.net[g], b.net[g]);
-  const BezierTriangle d = along_v ? derivative_v(pair) : derivative_u(pair);
-  std::pair<Scalar, Scalar> out{{d.degree, {}}, {d.degree, {}}};
-  for (const Point2& p : d.net) {
-    out.first.net.push_back(p.x);
-    out.second.net.push_back(p.y);
-  }
-  return out;
 }
 
 Integer common_denominator(const std::vector<const Scalar*>& nets) {
@@ -68,15 +51,34 @@ struct Monomials {
   std::vector<Integer> c;
 };
 
-// The scaled form of a net whose entries times `scale` are integers (linear in the
-// homogeneous net of common denominator `scale`).
-Monomials monomials(const Scalar& s, const Integer& scale) {
+using IntegerNet = BernsteinTriangle<Integer>;
+
+// The scaled form of an integer net (the homogeneous net's common denominator already in it).
+Monomials monomials(const IntegerNet& s) {
   const std::vector<Integer>& m = multinomials(s.degree);
   Monomials out{s.degree, {}};
   out.c.reserve(s.net.size());
-  for (std::size_t g = 0; g < s.net.size(); ++g)
-    out.c.push_back(numerator_of(s.net[g]) * (scale / denominator_of(s.net[g])) * m[g]);
+  for (std::size_t g = 0; g < s.net.size(); ++g) out.c.push_back(s.net[g] * m[g]);
   return out;
+}
+
+// Entries (ijk + e_l) of a degree-n net: the degree-(n-1) net H_l (one de Casteljau step at
+// corner l, which only selects entries). n (H_0 - H_2) and n (H_1 - H_2) are the derivative
+// nets along u and v of jacobian.hpp's reference triangle.
+IntegerNet shifted(const IntegerNet& a, int l) {
+  const int m = a.degree - 1;
+  IntegerNet out{m, {}};
+  out.net.reserve(triangle_net_size(m));
+  for (int i = m; i >= 0; --i)
+    for (int j = m - i; j >= 0; --j) out.net.push_back(a.at(i + (l == 0 ? 1 : 0), j + (l == 1 ? 1 : 0), 0));
+  return out;
+}
+
+IntegerNet derivative(const IntegerNet& a, bool along_v) {
+  IntegerNet d = shifted(a, along_v ? 1 : 0);
+  const IntegerNet corner2 = shifted(a, 2);
+  for (std::size_t g = 0; g < d.net.size(); ++g) d.net[g] = a.degree * (d.net[g] - corner2.net[g]);
+  return d;
 }
 
 // The product: a convolution of monomial coefficients (the table's index triples).
@@ -85,6 +87,18 @@ Monomials operator*(const Monomials& a, const Monomials& b) {
   Monomials out{a.degree + b.degree, std::vector<Integer>(triangle_net_size(a.degree + b.degree))};
   for (const ProductTerm& t : table.terms)
     mpz_addmul(out.c[t.g].backend().data(), a.c[t.r].backend().data(), b.c[t.s].backend().data());
+  return out;
+}
+
+// a * a, each unordered pair of indices once (about half the products of a * a).
+Monomials squared(const Monomials& a) {
+  const ProductTable& table = product_table(a.degree, a.degree);
+  Monomials out{2 * a.degree, std::vector<Integer>(triangle_net_size(2 * a.degree))};
+  for (const ProductTerm& t : table.terms)
+    if (t.r < t.s) mpz_addmul(out.c[t.g].backend().data(), a.c[t.r].backend().data(), a.c[t.s].backend().data());
+  for (Integer& v : out.c) mpz_mul_2exp(v.backend().data(), v.backend().data(), 1);
+  for (const ProductTerm& t : table.terms)
+    if (t.r == t.s) mpz_addmul(out.c[t.g].backend().data(), a.c[t.r].backend().data(), a.c[t.r].backend().data());
   return out;
 }
 
@@ -160,17 +174,29 @@ Integer homogeneous_scale(const BernsteinTriangle<HomogeneousPoint>& h) {
   return common_denominator({&x, &y, &w});
 }
 
+// The homogeneous net times its common denominator `scale`: integer x, y and w nets.
+HomogeneousIntegers scaled_components(const BernsteinTriangle<HomogeneousPoint>& h, const Integer& scale) {
+  HomogeneousIntegers out;
+  for (int c = 0; c < 3; ++c) {
+    IntegerNet& n = out[static_cast<std::size_t>(c)];
+    n.degree = h.degree;
+    n.net.reserve(h.net.size());
+    for (const HomogeneousPoint& p : h.net) {
+      const Rational& v = c == 0 ? p.x : c == 1 ? p.y : p.w;
+      n.net.push_back(numerator_of(v) * (scale / denominator_of(v)));
+    }
+  }
+  return out;
+}
+
 Monomials as_monomials(const BernsteinTriangle<Integer>& scaled) { return {scaled.degree, scaled.net}; }
 
 // D = n^2 H_0 . (H_1 x H_2) of the homogeneous net (degree n >= 1), times scale^3.
-Monomials det_monomials(const BernsteinTriangle<HomogeneousPoint>& h, const Integer& scale) {
-  const int n = h.degree;
+Monomials det_monomials(const HomogeneousIntegers& h) {
+  const int n = h[0].degree;
   std::array<std::array<Monomials, 3>, 3> H;  // H[l][c]: component c of H_l
-  for (int l = 0; l < 3; ++l) {
-    const BernsteinTriangle<HomogeneousPoint> hl = shifted(h, l);
-    for (int c = 0; c < 3; ++c)
-      H[static_cast<std::size_t>(l)][static_cast<std::size_t>(c)] = monomials(component(hl, c), scale);
-  }
+  for (int l = 0; l < 3; ++l)
+    for (std::size_t c = 0; c < 3; ++c) H[static_cast<std::size_t>(l)][c] = monomials(shifted(h[c], l));
   const auto& H0 = H[0];
   const auto& H1 = H[1];
   const auto& H2 = H[2];
@@ -183,35 +209,46 @@ Monomials det_monomials(const BernsteinTriangle<HomogeneousPoint>& h, const Inte
   return d;
 }
 
-// |N_u|^2, N_u . N_v and |N_v|^2 with N_u = X_u w - X w_u, N_v likewise, times scale^4.
-std::array<Monomials, 3> gram_monomials(const BernsteinTriangle<HomogeneousPoint>& h, const Integer& s) {
-  const Scalar X = component(h, 0), Y = component(h, 1), W = component(h, 2);
-  const auto [Xu, Yu] = derivative(X, Y, false);
-  const auto [Xv, Yv] = derivative(X, Y, true);
-  const Scalar Wu = derivative(W, W, false).first, Wv = derivative(W, W, true).first;
-  const Monomials mx = monomials(X, s), my = monomials(Y, s), mw = monomials(W, s);
-  const Monomials mwu = monomials(Wu, s), mwv = monomials(Wv, s);
-  const Monomials nux = monomials(Xu, s) * mw - mx * mwu;
-  const Monomials nuy = monomials(Yu, s) * mw - my * mwu;
-  const Monomials nvx = monomials(Xv, s) * mw - mx * mwv;
-  const Monomials nvy = monomials(Yv, s) * mw - my * mwv;
-  return {nux * nux + nuy * nuy, nux * nvx + nuy * nvy, nvx * nvx + nvy * nvy};
+// N_u = X_u w - X w_u and N_v likewise, x and y components, times scale^2.
+struct NormalMonomials {
+  std::array<Monomials, 2> u, v;
+};
+NormalMonomials normal_monomials(const HomogeneousIntegers& h) {
+  const IntegerNet& W = h[2];
+  const Monomials mw = monomials(W), mwu = monomials(derivative(W, false)), mwv = monomials(derivative(W, true));
+  NormalMonomials out;
+  for (std::size_t c = 0; c < 2; ++c) {
+    const Monomials m = monomials(h[c]);
+    out.u[c] = monomials(derivative(h[c], false)) * mw - m * mwu;
+    out.v[c] = monomials(derivative(h[c], true)) * mw - m * mwv;
+  }
+  return out;
 }
 
-// a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 over the integers: the metric times the common
-// denominator K of (a, 2b, c); the value is the result over K scale^4 (second).
-std::pair<Monomials, Integer> metric_monomials(const BernsteinTriangle<HomogeneousPoint>& h, const Integer& s,
-                                               const Rational& a, const Rational& b, const Rational& c) {
-  const std::array<Monomials, 3> gram = gram_monomials(h, s);
+// a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 over the integers: the metric times 2 K, K the common
+// denominator of (a, 2b, c); the value is the result over 2 K scale^4 (second). Per
+// component, with f = K (a, -2b, c),
+//     f0 N_u^2 + f1 N_u N_v + f2 N_v^2 = ((2 f0 - f1) N_u^2 + f1 (N_u + N_v)^2 + (2 f2 - f1) N_v^2) / 2:
+// three squares (each about half a product) instead of three products.
+std::pair<Monomials, Integer> metric_monomials(const HomogeneousIntegers& h, const Integer& s, const Rational& a,
+                                               const Rational& b, const Rational& c) {
+  const NormalMonomials n = normal_monomials(h);
   const std::array<Rational, 3> metric{a, Rational(-2) * b, c};
   Integer k = 1;
   for (const Rational& m : metric) k = boost::multiprecision::lcm(k, denominator_of(m));
   std::array<Integer, 3> f;
   for (std::size_t i = 0; i < 3; ++i) f[i] = numerator_of(metric[i]) * (k / denominator_of(metric[i]));
-  Monomials out = gram[0];
-  for (Integer& v : out.c) v *= f[0];
-  out = combined(combined(std::move(out), gram[1], f[1]), gram[2], f[2]);
-  return {std::move(out), k * s * s * s * s};
+  const Integer fu = 2 * f[0] - f[1], fv = 2 * f[2] - f[1];
+  std::optional<Monomials> out;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Monomials& nu = n.u[i];
+    const Monomials& nv = n.v[i];
+    Monomials part = squared(nu);
+    for (Integer& v : part.c) v *= fu;
+    part = combined(combined(std::move(part), squared(nu + nv), f[1]), squared(nv), fv);
+    out = out ? *out + part : std::move(part);
+  }
+  return {std::move(*out), 2 * k * s * s * s * s};
 }
 
 BernsteinTriangle<HomogeneousPoint> checked_net(const RationalBezierTriangle& t, const char* what) {
@@ -223,11 +260,12 @@ BernsteinTriangle<HomogeneousPoint> checked_net(const RationalBezierTriangle& t,
 }  // namespace
 
 RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t, bool with_mips) {
-  const BernsteinTriangle<HomogeneousPoint> h = checked_net(t, "rational_jacobian_polynomials");
-  const Integer s = homogeneous_scale(h);
+  const BernsteinTriangle<HomogeneousPoint> hr = checked_net(t, "rational_jacobian_polynomials");
+  const Integer s = homogeneous_scale(hr);
+  const HomogeneousIntegers h = scaled_components(hr, s);
   RationalJacobianPolynomials out;
-  const Monomials d = det_monomials(h, s);
-  const Monomials w = monomials(component(h, 2), s);
+  const Monomials d = det_monomials(h);
+  const Monomials w = monomials(h[2]);
   out.det = bernstein(d, s * s * s);
   out.weight_cube = bernstein(w * w * w, s * s * s);
   if (!with_mips) return out;
@@ -240,10 +278,11 @@ RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTr
 
 RationalJacobianFactors rational_jacobian_factors(const RationalBezierTriangle& t) {
   RationalJacobianFactors f;
-  f.homogeneous = checked_net(with_integer_homogeneous_net(t), "rational_jacobian_factors");
-  f.scale = homogeneous_scale(f.homogeneous);
-  Monomials d = det_monomials(f.homogeneous, f.scale);
-  Monomials w = monomials(component(f.homogeneous, 2), f.scale);
+  const BernsteinTriangle<HomogeneousPoint> h = checked_net(with_integer_homogeneous_net(t), "rational_jacobian_factors");
+  f.scale = homogeneous_scale(h);
+  f.homogeneous = scaled_components(h, f.scale);
+  Monomials d = det_monomials(f.homogeneous);
+  Monomials w = monomials(f.homogeneous[2]);
   f.det_scaled = {d.degree, std::move(d.c)};
   f.weight_scaled = {w.degree, std::move(w.c)};
   return f;
@@ -256,13 +295,19 @@ RationalQuotientNets rational_quotient_nets(const RationalJacobianFactors& f, bo
   const Monomials w3 = w * w * w;
   RationalQuotientNets out;
   out.det = rational_det_net(f);
-  out.det_over_cube = quotient_nets(d, s3, w3, s3);
+  out.det_over_cube = quotient_nets(d, s3, w3, s3);  // as rational_det_over_cube_nets, w^3 shared
   out.cube_over_det = quotient_nets(w3, s3, d, s3);
   if (with_mips) {
     const auto [q, q_scale] = metric_monomials(f.homogeneous, s, Rational(1), Rational(1, 2), Rational(1));
     out.mips = quotient_nets(q, q_scale, w * d, s3 * s);
   }
   return out;
+}
+
+IntegerJacobianNets rational_det_over_cube_nets(const RationalJacobianFactors& f) {
+  const Integer s3 = f.scale * f.scale * f.scale;
+  const Monomials w = as_monomials(f.weight_scaled);
+  return quotient_nets(as_monomials(f.det_scaled), s3, w * w * w, s3);
 }
 
 IntegerJacobianNets rational_det_net(const RationalJacobianFactors& f) {

@@ -3,10 +3,12 @@
 
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_regularity.hpp"
+#include "certmesh/bezier/rational_curve.hpp"
 #include "certmesh/domain/repair_handles.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/tangent_joint.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/exact/sqrt_bounds.hpp"
 #include "certmesh/geom/direction_order.hpp"
 
 #include <algorithm>
@@ -150,6 +152,37 @@ ErrorSite curve_site(const CurveInput& input, std::size_t i) {
 }
 
 }  // namespace
+
+Rational NetworkCurve::input_fraction(const Rational& u) const {
+  if (moebius_rho == 1) return u;
+  return moebius_rho * u / ((1 - u) + moebius_rho * u);
+}
+
+namespace {
+
+// A dyadic near x^(1/4) for x > 0 (x >= 1 bracketed relative to its size, x < 1 through 1/x).
+Rational fourth_root_near(const Rational& x) {
+  if (x < 1) return Rational(1) / fourth_root_near(Rational(1) / x);
+  return sqrt_lower(sqrt_lower(x, 8), 8);
+}
+
+}  // namespace
+
+void balance_rational_speeds(CurveNetwork& net) {
+  for (NetworkCurve& nc : net.curves) {
+    if (!nc.is_rational()) continue;
+    const Rational v0 = squared_length(derivative_at(nc.curve, nc.weights, Rational(0)));
+    const Rational v1 = squared_length(derivative_at(nc.curve, nc.weights, Rational(1)));
+    if (v0 == 0 || v1 == 0) continue;
+    // speeds rho v0 and v1 / rho after the reweighting: equal for rho^4 = v1^2 / v0^2
+    const Rational rho = fourth_root_near(v1 / v0);
+    if (rho == 1) continue;
+    WeightedCurve b = as_weighted(reweighted(as_rational(nc.curve, nc.weights), rho));
+    nc.curve = std::move(b.curve);
+    nc.weights = std::move(b.weights);
+    nc.moebius_rho *= rho;  // Möbius maps compose by multiplying their factors
+  }
+}
 
 CurveNetwork build_network(const CurveInput& input, int order, const std::vector<bool>* skip) {
   CurveNetwork net;

@@ -99,6 +99,7 @@ PreparedDomain prepare_domain(const CurveInput& input, const DomainOptions& opti
   if (d.net.curves.empty()) throw InputError(input.source_name + ": no curves left to mesh", file_site(input.source_name));
   d.split_points = split_straight_crossings(d.net);
   d.merged_duplicates = merge_duplicate_curves(d.net);
+  balance_rational_speeds(d.net);
   d.zero_angles = validate_network(d.net, input.source_name);
   const bool boxed_for_unenclosed = decide_sides(d, input, options, progress);
   tell(progress, "validated " + std::to_string(input.curves.size()) + " curves" +

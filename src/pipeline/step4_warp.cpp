@@ -23,8 +23,9 @@ namespace certmesh::pipeline {
 namespace {
 
 // The parameter on an input curve that runs from t_start to t_end along the network curve.
-Rational input_parameter(const EdgeOnCurve& oc, const Rational& sigma, const Rational& t_start, const Rational& t_end) {
-  const Rational s = oc.s_from + sigma * (oc.s_to - oc.s_from);
+Rational input_parameter(const EdgeOnCurve& oc, const domain::NetworkCurve& nc, const Rational& sigma,
+                         const Rational& t_start, const Rational& t_end) {
+  const Rational s = nc.input_fraction(oc.s_from + sigma * (oc.s_to - oc.s_from));
   return t_start + s * (t_end - t_start);
 }
 
@@ -45,7 +46,7 @@ void add_curve_edges(std::vector<CurveEdge>& out, std::size_t triangle, const st
       const Rational sx = dot(x - a, b - a) / len2, sy = dot(y - a, b - a) / len2;
       const NetworkCurve& nc = net.curves[oc->curve];
       auto emit = [&](std::size_t input_index, const Rational& t_start, const Rational& t_end) {
-        out.push_back({input_index, input_parameter(*oc, sx, t_start, t_end), input_parameter(*oc, sy, t_start, t_end),
+        out.push_back({input_index, input_parameter(*oc, nc, sx, t_start, t_end), input_parameter(*oc, nc, sy, t_start, t_end),
                        triangle, k});
       };
       emit(nc.input_index, nc.input_t0, nc.input_t1);

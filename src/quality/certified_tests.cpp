@@ -3,6 +3,7 @@
 
 #include "certmesh/quality/jacobian_subnet.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace certmesh {
@@ -116,22 +117,80 @@ struct ExactValue {
   int corner = 0;
 };
 
-struct DetLeaf {
-  JacobianSubnet net;
-  Rational lo, hi;  // smallest and largest coefficient value
+// Bounds of a measure F over one sub-net; bounded = false when the sub-net gives none.
+struct SpreadBounds {
+  bool bounded = false;
+  Rational lo, hi;
 };
 
-DetLeaf make_leaf(JacobianSubnet s, const IntegerJacobianNets& nets, ExactValue& smallest, ExactValue& largest) {
-  const auto [lo, hi] = min_max_index(s.det.net);
-  DetLeaf leaf{std::move(s), {}, {}};
-  leaf.lo = subnet_value(leaf.net.det.net[lo], nets, leaf.net.level);
-  leaf.hi = subnet_value(leaf.net.det.net[hi], nets, leaf.net.level);
-  for (int l = 0; l < 3; ++l) {
-    const Rational v = subnet_value(leaf.net.det.net[triangle_corner_index(leaf.net.det.degree, l)], nets, leaf.net.level);
-    if (v < smallest.value) smallest = {v, leaf.net.path, l};
-    if (v > largest.value) largest = {v, leaf.net.path, l};
+struct SpreadLeaf {
+  JacobianSubnet net;
+  SpreadBounds b;
+};
+
+// min F >= rho max F over the domain, by splitting only the sub-nets that keep the bounds
+// apart (a too small minimum, a too large maximum, or no bounds). `bounds(s)` gives a
+// sub-net's SpreadBounds, `corner(s, l)` the exact value of F at its corner l (nullopt: F is
+// not defined there; the answer is then Undecided).
+template <class Bounds, class Corner>
+CertifiedAnswer spread_at_least(JacobianSubnet root, const Rational& rho, const SubdivisionLimits& limits,
+                                const Bounds& bounds, const Corner& corner) {
+  CertifiedAnswer out;
+  std::optional<ExactValue> smallest, largest;
+  bool undefined = false;
+  const auto make_leaf = [&](JacobianSubnet s) {
+    for (int l = 0; l < 3; ++l) {
+      std::optional<Rational> v = corner(s, l);
+      if (!v) {
+        undefined = true;
+        continue;
+      }
+      if (!smallest || *v < smallest->value) smallest = ExactValue{*v, s.path, l};
+      if (!largest || *v > largest->value) largest = ExactValue{std::move(*v), s.path, l};
+    }
+    SpreadBounds b = bounds(s);
+    return SpreadLeaf{std::move(s), std::move(b)};
+  };
+  std::vector<SpreadLeaf> leaves;
+  leaves.push_back(make_leaf(std::move(root)));
+  for (;;) {
+    bool all_bounded = true;
+    std::optional<Rational> lower, upper;
+    for (const SpreadLeaf& f : leaves) {
+      if (f.net.level > out.depth) out.depth = f.net.level;
+      if (!f.b.bounded) {
+        all_bounded = false;
+        continue;
+      }
+      if (!lower || f.b.lo < *lower) lower = f.b.lo;
+      if (!upper || f.b.hi > *upper) upper = f.b.hi;
+    }
+    if (all_bounded && lower->sign() > 0 && *lower >= rho * *upper) {
+      out.answer = Certainty::Holds;
+      return out;
+    }
+    if (smallest && (smallest->value.sign() <= 0 || smallest->value < rho * largest->value)) {
+      out.answer = Certainty::Fails;
+      out.witness = subnet_corners(smallest->path)[static_cast<std::size_t>(smallest->corner)];
+      out.witness_other = subnet_corners(largest->path)[static_cast<std::size_t>(largest->corner)];
+      return out;
+    }
+    if (undefined) return out;
+    std::vector<SpreadLeaf> next;
+    bool split_any = false;
+    for (SpreadLeaf& f : leaves) {
+      const bool culprit = !f.b.bounded || !all_bounded || f.b.lo < rho * *upper || rho * f.b.hi > *lower;
+      if (!culprit || f.net.level >= limits.max_depth || out.subnets + 4 > limits.max_subnets) {
+        next.push_back(std::move(f));
+        continue;
+      }
+      for (JacobianSubnet& c : split_subnet(f.net)) next.push_back(make_leaf(std::move(c)));
+      out.subnets += 4;
+      split_any = true;
+    }
+    if (!split_any) return out;  // Undecided
+    leaves = std::move(next);
   }
-  return leaf;
 }
 
 }  // namespace
@@ -152,47 +211,42 @@ CertifiedAnswer scaled_jacobian_at_least(const IntegerJacobianNets& nets, const 
       return out;
     }
   }
-  const std::size_t c0 = triangle_corner_index(nets.det.degree, 0);
-  ExactValue smallest{subnet_value(nets.det.net[c0], nets, 0), {}, 0};
-  ExactValue largest = smallest;
-  std::vector<DetLeaf> leaves;
-  leaves.push_back(make_leaf(root_subnet(nets, false), nets, smallest, largest));
-  for (;;) {
-    Rational lower = leaves.front().lo, upper = leaves.front().hi;
-    for (const DetLeaf& f : leaves) {
-      if (f.lo < lower) lower = f.lo;
-      if (f.hi > upper) upper = f.hi;
-      if (f.net.level > out.depth) out.depth = f.net.level;
-    }
-    if (lower.sign() > 0 && lower >= rho * upper) {
-      out.answer = Certainty::Holds;
-      return out;
-    }
-    if (smallest.value.sign() <= 0 || smallest.value < rho * largest.value) {
-      out.answer = Certainty::Fails;
-      out.witness = subnet_corners(smallest.path)[static_cast<std::size_t>(smallest.corner)];
-      out.witness_other = subnet_corners(largest.path)[static_cast<std::size_t>(largest.corner)];
-      return out;
-    }
-    // Split the sub-nets that keep the bounds apart: a too small minimum or a too large maximum.
-    std::vector<DetLeaf> next;
-    bool split_any = false;
-    for (DetLeaf& f : leaves) {
-      const bool culprit = f.lo < rho * upper || rho * f.hi > lower;
-      if (!culprit || f.net.level >= limits.max_depth || out.subnets + 4 > limits.max_subnets) {
-        next.push_back(std::move(f));
-        continue;
-      }
-      for (JacobianSubnet& c : split_subnet(f.net)) next.push_back(make_leaf(std::move(c), nets, smallest, largest));
-      out.subnets += 4;
-      split_any = true;
-    }
-    if (!split_any) {
-      out.answer = Certainty::Undecided;
-      return out;
-    }
-    leaves = std::move(next);
+  return spread_at_least(
+      root_subnet(nets, false), rho, limits,
+      [&](const JacobianSubnet& s) {
+        const auto [lo, hi] = min_max_index(s.det.net);
+        return SpreadBounds{true, subnet_value(s.det.net[lo], nets, s.level), subnet_value(s.det.net[hi], nets, s.level)};
+      },
+      [&](const JacobianSubnet& s, int l) -> std::optional<Rational> {
+        return subnet_value(s.det.net[triangle_corner_index(s.det.degree, l)], nets, s.level);
+      });
+}
+
+CertifiedAnswer quotient_spread_at_least(const IntegerJacobianNets& nets, const Rational& rho,
+                                         const SubdivisionLimits& limits) {
+  require_q(nets, "quotient_spread_at_least");
+  if (rho.sign() <= 0) {
+    CertifiedAnswer out;
+    out.answer = Certainty::Holds;
+    return out;
   }
+  return spread_at_least(
+      root_subnet(nets, true), rho, limits,
+      [](const JacobianSubnet& s) {
+        // q_g / det_g compared as q_g det_h against q_h det_g (every det_g > 0)
+        std::size_t lo = 0, hi = 0;
+        for (std::size_t g = 0; g < s.det.net.size(); ++g) {
+          if (s.det.net[g].sign() <= 0) return SpreadBounds{};
+          if (s.q.net[g] * s.det.net[lo] < s.q.net[lo] * s.det.net[g]) lo = g;
+          if (s.q.net[g] * s.det.net[hi] > s.q.net[hi] * s.det.net[g]) hi = g;
+        }
+        return SpreadBounds{true, Rational(s.q.net[lo], s.det.net[lo]), Rational(s.q.net[hi], s.det.net[hi])};
+      },
+      [](const JacobianSubnet& s, int l) -> std::optional<Rational> {
+        const std::size_t c = triangle_corner_index(s.det.degree, l);
+        if (s.det.net[c].sign() <= 0) return std::nullopt;
+        return Rational(s.q.net[c], s.det.net[c]);  // the sub-net's common scale cancels
+      });
 }
 
 CertifiedAnswer scaled_jacobian_at_least(const BezierTriangle& map, const Rational& rho,

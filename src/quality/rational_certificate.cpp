@@ -40,19 +40,9 @@ Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const Enclo
 
 CertifiedAnswer scaled_jacobian_at_least(const RationalJacobianFactors& f, const Rational& rho,
                                          const EnclosureOptions& options) {
-  CertifiedAnswer out;
-  if (sign_of(rho) <= 0) {
-    out.answer = Certainty::Holds;
-    return out;
-  }
-  const RationalQualityNets nets = rational_quotient_nets(f, false);
-  const Enclosure e = scaled_jacobian_enclosure(nets, options);
-  out.depth = e.depth;
-  out.subnets = e.subnets;
-  if (e.lower >= rho && sign_of(e.lower) > 0) out.answer = Certainty::Holds;
-  else if (e.upper < rho && (sign_of(e.upper) > 0 || validity(nets.det, options.limits).answer == Certainty::Fails))
-    out.answer = Certainty::Fails;
-  return out;
+  // A decision, not an enclosure: one subdivision of (D, w^3) serves both ends, and it
+  // stops as soon as the bounds are rho apart.
+  return quotient_spread_at_least(rational_det_over_cube_nets(f), rho, options.limits);
 }
 
 CertifiedAnswer scaled_jacobian_at_least(const RationalBezierTriangle& t, const Rational& rho,

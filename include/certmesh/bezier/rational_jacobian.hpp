@@ -33,6 +33,8 @@
 #include "certmesh/bezier/jacobian.hpp"
 #include "certmesh/bezier/rational_triangle.hpp"
 
+#include <array>
+
 namespace certmesh {
 
 struct RationalJacobianPolynomials {
@@ -63,8 +65,9 @@ struct RationalQuotientNets {
 // with_integer_homogeneous_net(t) (the quotients have homogeneous degree 0: same answers,
 // short integers) with its common denominator `scale` L, and D and w in the scaled
 // Bernstein form c_g = C(d; g) b_g (bezier/triangle_product.hpp) times L^3 and L.
+using HomogeneousIntegers = std::array<BernsteinTriangle<Integer>, 3>;  // x, y, w nets
 struct RationalJacobianFactors {
-  BernsteinTriangle<HomogeneousPoint> homogeneous;
+  HomogeneousIntegers homogeneous;  // the homogeneous net times scale, as integers
   Integer scale;
   BernsteinTriangle<Integer> det_scaled;     // degree 3n - 3
   BernsteinTriangle<Integer> weight_scaled;  // degree n
@@ -76,6 +79,9 @@ RationalQuotientNets rational_quotient_nets(const RationalJacobianFactors& f, bo
 
 // D alone (validity).
 IntegerJacobianNets rational_det_net(const RationalJacobianFactors& f);
+
+// D over w^3 alone (the scaled Jacobian's quotient), as in rational_quotient_nets.
+IntegerJacobianNets rational_det_over_cube_nets(const RationalJacobianFactors& f);
 
 // a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 (degree 4n - 2) over det_factor * w D (4n - 3): Qn
 // for the metric (1, 1/2, 1) and factor 1; the MIPS numerator relative to a domain triangle

@@ -52,8 +52,14 @@ struct NetworkCurve {
   // is then of degree order - 1 (each envelope piece gets degree order: pipeline's
   // piece_curve); empty: polynomial, of degree order.
   std::vector<Rational> weights{};
+  // Rational curves: the Möbius factor rho of balance_rational_speeds (rational_curve.hpp's
+  // `reweighted`); this curve at u is the input range at the fraction input_fraction(u).
+  Rational moebius_rho{1};
 
   bool is_rational() const { return !weights.empty(); }
+  // rho u / ((1 - u) + rho u): where network parameter u lies in [input_t0, input_t1], as a
+  // fraction of that range (u itself for rho = 1).
+  Rational input_fraction(const Rational& u) const;
 };
 
 struct CurveEnd {
@@ -105,5 +111,14 @@ struct CurveNetwork {
 // `skip` (may be null): input curves left out of the network (stroke-only curves outside
 // every filled shape, prepare.hpp); their indices stay those of the input.
 CurveNetwork build_network(const CurveInput& input, int order, const std::vector<bool>* skip = nullptr);
+
+// Reparametrises every rational curve by a Möbius map (same points, same ends, weights
+// w_i rho^i) with rho ~ (|c'(1)| / |c'(0)|)^(1/2), a dyadic rational within about 2^-7 of
+// it, so that its speed is about the same at both ends. A conic arc in a standard form with
+// w_0 != w_n (a quarter circle (1, 1, 2)) moves twice as fast at one end as at the other;
+// step 2 bisects at the parameter midpoint (Sec. 5.2) and its warps carry that speed, so an
+// unbalanced arc needs more envelopes (the unit disc of 4 such arcs: 24 against 16).
+// Polynomial curves are unchanged. Run last, when the network's curves are final.
+void balance_rational_speeds(CurveNetwork& net);
 
 }  // namespace certmesh::domain

@@ -51,6 +51,14 @@ CertifiedAnswer scaled_jacobian_at_least(const IntegerJacobianNets& nets, const 
 CertifiedAnswer scaled_jacobian_at_least(const BezierTriangle& map, const Rational& rho,
                                          const SubdivisionLimits& limits = {});
 
+// The same spread test for a quotient F = Q / det (Q in the q slot, det > 0 on the domain):
+// min F >= rho max F, Holds from the termwise bounds min_g and max_g of Q_g / Det_g over
+// sub-nets whose Det_g are all > 0 (a convex combination, as in quotient_at_most), Fails
+// from exact corner values (F <= 0 somewhere, or min < rho max: witness and witness_other).
+// The scaled Jacobian D / w^3 of a rational triangle (quality/rational_certificate.hpp).
+CertifiedAnswer quotient_spread_at_least(const IntegerJacobianNets& nets, const Rational& rho,
+                                         const SubdivisionLimits& limits = {});
+
 // The termwise test behind mips_at_most, for any measure Q / det that must stay <= c for a
 // constant c (Q may be another polynomial in the nets' q slot: envelope/warp_quality.hpp
 // puts the MIPS numerator relative to a general domain there). `within(q, det)` is called

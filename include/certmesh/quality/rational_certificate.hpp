@@ -6,8 +6,8 @@
 //   valid            D > 0 on the domain (w > 0 there, so det J = D / w^3 > 0): validity on D;
 //   MIPS <= mu       (2/sqrt3) Qn / (w D) <= mu: the termwise quotient test of mips_at_most
 //                    with Qn in the q slot and w D (elevated) in the det slot;
-//   scaled Jacobian  min (D / w^3) / max (D / w^3), enclosed from two quotient enclosures
-//                    (max_quotient_enclosure): max (w^3 / D) in [L1, U1] and
+//   scaled Jacobian  min (D / w^3) / max (D / w^3); certify_element encloses it from two
+//                    quotient enclosures (max_quotient_enclosure): max (w^3 / D) in [L1, U1] and
 //                    max (D / w^3) in [L2, U2] give  SJ in [1 / (U1 U2), 1 / (L1 L2)]
 //                    (L1, L2 exact values at sub-net corners, U1, U2 certified bounds).
 //
@@ -32,8 +32,10 @@ CertifiedAnswer mips_at_most(const RationalBezierTriangle& t, const Rational& mu
 // [0, 0] when some exact value of D is <= 0 (not valid) or no bound was found.
 Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const EnclosureOptions& options = {});
 
-// Holds when the enclosure's lower end is >= rho, Fails when its upper end (an exact ratio of
-// two attained values) is < rho, Undecided otherwise (rho within the enclosure's tolerance).
+// min (D / w^3) >= rho max (D / w^3) decided on one subdivision of the pair (D, w^3)
+// (quotient_spread_at_least of certified_tests.hpp), not from the enclosure above: Holds
+// from termwise bounds, Fails from two exact values (witness, witness_other), Undecided
+// within the limits otherwise (options.limits; the tolerances are not read).
 CertifiedAnswer scaled_jacobian_at_least(const RationalBezierTriangle& t, const Rational& rho,
                                          const EnclosureOptions& options = {});
 // The same from the factors a caller shares with other tests of the triangle.
