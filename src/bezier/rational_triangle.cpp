@@ -50,7 +50,23 @@ RationalBezierTriangle elevate_to(const RationalBezierTriangle& t, int degree) {
 }
 
 RationalBezierTriangle subtriangle(const RationalBezierTriangle& t, const std::array<Bary, 3>& corners) {
-  return from_homogeneous(subtriangle(homogeneous_net(t), corners));
+  // Blossoming is linear in the control points, so the homogeneous net's sub-triangle is
+  // taken componentwise, on the integer path of the polynomial subtriangle (triangle_integer.cpp):
+  // (X, Y) as one map, (w, 0) as another.
+  const BernsteinTriangle<HomogeneousPoint> h = homogeneous_net(t);
+  BezierTriangle xy{h.degree, {}}, w0{h.degree, {}};
+  xy.net.reserve(h.net.size());
+  w0.net.reserve(h.net.size());
+  for (const HomogeneousPoint& p : h.net) {
+    xy.net.emplace_back(p.x, p.y);
+    w0.net.emplace_back(p.w, Rational(0));
+  }
+  const BezierTriangle sub_xy = subtriangle(xy, corners), sub_w = subtriangle(w0, corners);
+  BernsteinTriangle<HomogeneousPoint> out{h.degree, {}};
+  out.net.reserve(h.net.size());
+  for (std::size_t g = 0; g < h.net.size(); ++g)
+    out.net.emplace_back(sub_xy.net[g].x, sub_xy.net[g].y, sub_w.net[g].x);
+  return from_homogeneous(out);
 }
 
 RationalBezierCurve edge_curve(const RationalBezierTriangle& t, int l) {
