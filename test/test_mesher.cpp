@@ -9,6 +9,7 @@
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/jacobian.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
+#include "certmesh/bezier/weighted_curve.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/curve_json.hpp"
@@ -19,6 +20,7 @@
 #include "certmesh/pipeline/mesher.hpp"
 #include "certmesh/pipeline/uniform_refinement.hpp"
 #include "certmesh/verify/verify_mesh.hpp"
+#include "certmesh/quality/jacobian_subnet.hpp"
 #include "certmesh/quality/rational_certificate.hpp"
 #include "mesh_checks.hpp"
 #include "test_util.hpp"
@@ -1026,7 +1028,91 @@ Circle circle_of(const InputCurve& c) {
   return {centre, squared_length(c.curve.poles[0] - centre)};
 }
 
+// Certified bounds of an element's area, the integral of det J = D / w^3 over the reference
+// triangle (area 1/2), for a valid element (D > 0): on each sub-net of (D, w^3) at `depth`
+// levels the integral of D is exact (the mean of its Bernstein coefficients times the
+// sub-triangle's area) and w^3 lies between its smallest and largest coefficient. A
+// polynomial element's area is exact (signed_area).
+struct Bounds {
+  Rational lo, hi;
+};
+Bounds element_area(const RationalBezierTriangle& e, int depth) {
+  bool polynomial = true;
+  for (const Rational& w : e.weights.net) polynomial = polynomial && w == 1;
+  if (polynomial) {
+    const Rational a = signed_area(e.poles);
+    return {a, a};
+  }
+  const IntegerJacobianNets nets = rational_det_over_cube_nets(rational_jacobian_factors(e));
+  Bounds b{0, 0};
+  std::vector<JacobianSubnet> level{root_subnet(nets, true)};
+  for (int d = 0; d < depth; ++d) {
+    std::vector<JacobianSubnet> next;
+    for (const JacobianSubnet& s : level)
+      for (JacobianSubnet& c : split_subnet(s)) next.push_back(std::move(c));
+    level = std::move(next);
+  }
+  const Rational leaf_area = Rational(1, 2) / Rational(Integer(1) << (2 * depth));
+  for (const JacobianSubnet& s : level) {
+    Integer sum = 0;  // D's coefficients (q slot), w^3's (det slot), on one scale
+    for (const Integer& v : s.q.net) sum += v;
+    const auto [lo, hi] = min_max_index(s.det.net);
+    REQUIRE(s.det.net[lo] > 0);
+    const Rational integral_d_scaled = leaf_area * Rational(sum, static_cast<long>(s.q.net.size()));
+    b.lo += integral_d_scaled / Rational(s.det.net[hi]);
+    b.hi += integral_d_scaled / Rational(s.det.net[lo]);
+  }
+  return b;
+}
+
 }  // namespace
+
+TEST_CASE("rational circles: the elements' det J integrals and the boundary's x dy integral enclose 3 pi / 4") {
+  // The annulus 1/2 <= r <= 1: no rational area to compare with, so both sides of Green's
+  // identity (sum over elements of the integral of det J = the boundary integral of x dy)
+  // are certified enclosures, each tight enough that one missing or doubled element would
+  // leave the interval 333/106 < pi < 355/113: widths below 1/300 of the area and below the
+  // smallest element (measured: elements [2.35461, 2.35788] at 3 subdivision levels, boundary
+  // [2.35416, 2.35823] at 2^11 pieces per arc; 3 pi / 4 = 2.35619).
+  const CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/annulus.json");
+  pipeline::MeshOptions opt;
+  opt.mu = 5;
+  opt.rho = Rational(1, 2);
+  opt.order = 3;
+  const Mesh m = pipeline::mesh_curves(in, opt).mesh;
+  Bounds elements{0, 0};
+  Rational smallest_element;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const Bounds a = element_area(m.rational_element(t), 3);
+    REQUIRE(a.lo > 0);
+    REQUIRE(a.lo <= a.hi);
+    elements.lo += a.lo;
+    elements.hi += a.hi;
+    if (t == 0 || a.lo < smallest_element) smallest_element = a.lo;
+  }
+  // the outer circle (curves 0-3) and the inner one (4-7) both run counter-clockwise
+  Bounds boundary{0, 0};
+  for (std::size_t c = 0; c < in.curves.size(); ++c) {
+    const XdyBounds x = x_dy_bounds(in.curves[c].curve, in.curves[c].weights, 11);
+    if (c < 4) {
+      boundary.lo += x.lo;
+      boundary.hi += x.hi;
+    } else {
+      boundary.lo -= x.hi;
+      boundary.hi -= x.lo;
+    }
+  }
+  const Rational pi_lo(333, 106), pi_hi(355, 113), three_quarters(3, 4);
+  for (const Bounds& b : {elements, boundary}) {
+    CAPTURE(to_decimal(b.lo, 8));
+    CAPTURE(to_decimal(b.hi, 8));
+    CHECK(b.lo <= three_quarters * pi_hi);
+    CHECK(b.hi >= three_quarters * pi_lo);
+    CHECK(b.hi - b.lo <= three_quarters * pi_hi / 300);
+  }
+  CHECK(elements.hi - elements.lo < smallest_element);
+  CHECK(std::max(elements.lo, boundary.lo) <= std::min(elements.hi, boundary.hi));
+}
 
 TEST_CASE("rational circles: exact curve edges, certified rational elements, conforming") {
   const std::string dir = std::string(CERTMESH_TEST_DATA) + "/rational/";
