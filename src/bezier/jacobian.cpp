@@ -68,9 +68,9 @@ V weight_as(const ProductTerm& t) {
 
 template <class V>
 void raw_products(const BernsteinTriangle<Vec<V>>& du, const BernsteinTriangle<Vec<V>>& dv,
-                  const ProductTable& table, std::vector<V>& det, std::vector<V>& q) {
+                  const ProductTable& table, bool with_q, std::vector<V>& det, std::vector<V>& q) {
   det.assign(table.result_multinomial.size(), V(0));
-  q.assign(table.result_multinomial.size(), V(0));
+  q.assign(with_q ? table.result_multinomial.size() : 0, V(0));
   for (const ProductTerm& t : table.terms) {
     const Vec<V>& ur = du.net[t.r];
     const Vec<V>& vr = dv.net[t.r];
@@ -78,7 +78,7 @@ void raw_products(const BernsteinTriangle<Vec<V>>& du, const BernsteinTriangle<V
     const Vec<V>& vs = dv.net[t.s];
     const V w = weight_as<V>(t);
     det[t.g] += w * (ur.x * vs.y - ur.y * vs.x);
-    q[t.g] += w * (ur.x * (us.x - vs.x) + ur.y * (us.y - vs.y) + vr.x * vs.x + vr.y * vs.y);
+    if (with_q) q[t.g] += w * (ur.x * (us.x - vs.x) + ur.y * (us.y - vs.y) + vr.x * vs.x + vr.y * vs.y);
   }
 }
 
@@ -101,7 +101,7 @@ std::size_t bits_of(std::size_t v) {
 
 }  // namespace
 
-IntegerJacobianNets integer_jacobian_nets(const BezierTriangle& p) {
+IntegerJacobianNets integer_jacobian_nets(const BezierTriangle& p, bool with_q) {
   require_map(p, "integer_jacobian_nets");
   Integer common = 1;
   for (const Point2& c : p.net)
@@ -135,23 +135,21 @@ IntegerJacobianNets integer_jacobian_nets(const BezierTriangle& p) {
     for (const IntVec& c : ip.net) ipw.net.push_back({c.x.convert_to<long>(), c.y.convert_to<long>()});  // mpz_get_si
     const auto diff = [](const Vec<Wide>& a, const Vec<Wide>& b) { return Vec<Wide>{a.x - b.x, a.y - b.y}; };
     std::vector<Wide> wd, wq;
-    raw_products(derivative_net(ipw, false, diff), derivative_net(ipw, true, diff), table, wd, wq);
+    raw_products(derivative_net(ipw, false, diff), derivative_net(ipw, true, diff), table, with_q, wd, wq);
     det.reserve(wd.size());
     q.reserve(wq.size());
     for (std::size_t g = 0; g < wd.size(); ++g) {
       const Wide cof = table.small_cofactor[g];
       det.push_back(from_int128(wd[g] * cof));
-      q.push_back(from_int128(wq[g] * cof));
+      if (with_q) q.push_back(from_int128(wq[g] * cof));
     }
   } else {
     BernsteinTriangle<Vec<Integer>> ipz{p.degree, {}};
     for (const IntVec& c : ip.net) ipz.net.push_back({c.x, c.y});
     const auto diff = [](const Vec<Integer>& a, const Vec<Integer>& b) { return Vec<Integer>{a.x - b.x, a.y - b.y}; };
-    raw_products(derivative_net(ipz, false, diff), derivative_net(ipz, true, diff), table, det, q);
-    for (std::size_t g = 0; g < det.size(); ++g) {
-      det[g] *= table.cofactor[g];
-      q[g] *= table.cofactor[g];
-    }
+    raw_products(derivative_net(ipz, false, diff), derivative_net(ipz, true, diff), table, with_q, det, q);
+    for (std::size_t g = 0; g < det.size(); ++g) det[g] *= table.cofactor[g];
+    for (std::size_t g = 0; g < q.size(); ++g) q[g] *= table.cofactor[g];
   }
   const int d = 2 * (p.degree - 1);
   const Integer n2 = Integer(p.degree) * p.degree;

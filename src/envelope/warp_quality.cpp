@@ -12,6 +12,7 @@
 #include <boost/multiprecision/integer.hpp>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -72,22 +73,43 @@ IntegerJacobianNets integer_mips_nets(const BezierTriangle& g, const IntegerMetr
       const IntVec& pv = ip.at(i, j + 1, k);
       uv.net.push_back({{pu.x - base.x, pu.y - base.y}, {pv.x - base.x, pv.y - base.y}});
     }
-  const auto dot_i = [](const IntVec& a, const IntVec& b) { return a.x * b.x + a.y * b.y; };
-  // Summing over all ordered pairs (r, s) symmetrises the mixed and the cross terms.
-  std::vector<Integer> num = bernstein_product_raw<Integer>(uv, uv, [&](const Pair& a, const Pair& b) {
-    return m.e2e2 * dot_i(a.u, b.u) - m.e1e2 * (dot_i(a.u, b.v) + dot_i(a.v, b.u)) + m.e1e1 * dot_i(a.v, b.v);
-  });
-  std::vector<Integer> det = bernstein_product_raw<Integer>(uv, uv, [](const Pair& a, const Pair& b) {
-    return a.u.x * b.v.y - a.u.y * b.v.x;
-  });
-  const ProductTable& table = product_table(d1, d1);
+  // The scaled Bernstein form (entry r times C(d1; r)) makes both products plain
+  // convolutions over the product table's index pairs (mpz_addmul). The MIPS numerator is
+  // sum over c in {x, y} of (u_c, v_c)_r M (u_c, v_c)_s with the symmetric
+  // M = [[e2e2, -e1e2], [-e1e2, e1e1]]: M is applied once per entry, and each unordered
+  // pair {r, s} is taken once (its two ordered terms are equal).
+  const std::vector<Integer>& mult = product_table(d1, 0).result_multinomial;
+  const std::size_t size = uv.net.size();
+  std::vector<std::array<Integer, 4>> pv(size), mv(size);  // (u_x, u_y, v_x, v_y), M applied
+  for (std::size_t r = 0; r < size; ++r) {
+    const Pair& e = uv.net[r];
+    pv[r] = {mult[r] * e.u.x, mult[r] * e.u.y, mult[r] * e.v.x, mult[r] * e.v.y};
+    for (std::size_t c = 0; c < 2; ++c) {
+      mv[r][c] = m.e2e2 * pv[r][c] - m.e1e2 * pv[r][c + 2];
+      mv[r][c + 2] = m.e1e1 * pv[r][c + 2] - m.e1e2 * pv[r][c];
+    }
+  }
+  const ProductTable& square = product_table(d1, d1);
+  std::vector<Integer> num(triangle_net_size(2 * d1)), det(num.size());
+  const auto add_mips_term = [&](const ProductTerm& t) {
+    for (std::size_t k = 0; k < 4; ++k)
+      mpz_addmul(num[t.g].backend().data(), mv[t.r][k].backend().data(), pv[t.s][k].backend().data());
+  };
+  for (const ProductTerm& t : square.terms) {
+    if (t.r < t.s) add_mips_term(t);
+    mpz_addmul(det[t.g].backend().data(), pv[t.r][0].backend().data(), pv[t.s][3].backend().data());
+    mpz_submul(det[t.g].backend().data(), pv[t.r][1].backend().data(), pv[t.s][2].backend().data());
+  }
+  for (Integer& v : num) mpz_mul_2exp(v.backend().data(), v.backend().data(), 1);
+  for (const ProductTerm& t : square.terms)
+    if (t.r == t.s) add_mips_term(t);
   for (std::size_t k = 0; k < det.size(); ++k) {
-    num[k] *= table.cofactor[k];
-    det[k] *= table.cofactor[k];
+    num[k] *= square.cofactor[k];
+    det[k] *= square.cofactor[k];
   }
   const Integer n2 = Integer(g.degree) * g.degree;
   return {{2 * d1, std::move(det)}, {2 * d1, std::move(num)},
-          Rational(table.common_multiple * common * common, n2)};
+          Rational(square.common_multiple * common * common, n2)};
 }
 
 Rational domain_det(const std::array<Point2, 3>& domain) {

@@ -70,7 +70,7 @@ CertifiedAnswer validity(const IntegerJacobianNets& nets, const SubdivisionLimit
 }
 
 CertifiedAnswer validity(const BezierTriangle& map, const SubdivisionLimits& limits) {
-  return validity(integer_jacobian_nets(map), limits);
+  return validity(integer_jacobian_nets(map, false), limits);
 }
 
 CertifiedAnswer mips_at_most(const IntegerJacobianNets& nets, const Rational& mu, const SubdivisionLimits& limits) {
@@ -251,7 +251,7 @@ CertifiedAnswer quotient_spread_at_least(const IntegerJacobianNets& nets, const 
 
 CertifiedAnswer scaled_jacobian_at_least(const BezierTriangle& map, const Rational& rho,
                                          const SubdivisionLimits& limits) {
-  return scaled_jacobian_at_least(integer_jacobian_nets(map), rho, limits);
+  return scaled_jacobian_at_least(integer_jacobian_nets(map, false), rho, limits);
 }
 
 }  // namespace certmesh

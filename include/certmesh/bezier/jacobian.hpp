@@ -44,7 +44,8 @@ struct IntegerJacobianNets {
   Rational scale;  // > 0
 };
 
-IntegerJacobianNets integer_jacobian_nets(const BezierTriangle& p);
+// Without `with_q` the q net is left empty (validity and the scaled Jacobian read det only).
+IntegerJacobianNets integer_jacobian_nets(const BezierTriangle& p, bool with_q = true);
 
 // The exact signed area of the map's image, the integral of det J over R: every Bernstein
 // basis polynomial of one degree integrates to the same value, so it is the mean of the
