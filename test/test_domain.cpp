@@ -558,9 +558,10 @@ TEST_CASE("rational curves are balanced: about equal end speeds, the same points
     CHECK(nc.moebius_rho != 1);
     const Rational v0 = squared_length(derivative_at(nc.curve, nc.weights, Rational(0)));
     const Rational v1 = squared_length(derivative_at(nc.curve, nc.weights, Rational(1)));
-    // rho within 2^-7 of the fourth root: the squared speeds agree to a few percent
-    CHECK(v1 / v0 >= Rational(15, 16));
-    CHECK(v1 / v0 <= Rational(16, 15));
+    // rho^4 within a factor 1 +- 1/16 of the squared-speed ratio (a little more: the bracket
+    // comes from square-root bounds), so the squared speeds now agree within about 7%
+    CHECK(v1 / v0 >= Rational(8, 9));
+    CHECK(v1 / v0 <= Rational(9, 8));
     const InputCurve& ic = in.curves[nc.input_index];
     for (int k = 0; k <= 8; ++k) {
       const Rational u(k, 8);

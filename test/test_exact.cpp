@@ -9,6 +9,7 @@
 #include "certmesh/exact/fixed_int.hpp"
 #include "certmesh/exact/gmp_pool.hpp"
 #include "certmesh/exact/parallel.hpp"
+#include "certmesh/exact/simplest_rational.hpp"
 #include "certmesh/exact/sqrt_bounds.hpp"
 
 #include <random>
@@ -591,4 +592,33 @@ TEST_CASE("pooled GMP allocation: the same values before and after it is install
   for (std::size_t i = 0; i < made.size(); ++i, check *= 7) CHECK(made[i] == check);
   parallel_for(4, made.size(), [&](std::size_t i) { made[i] = Integer(static_cast<long>(i)); });
   for (std::size_t i = 0; i < made.size(); ++i) CHECK(made[i] == static_cast<long>(i));
+}
+
+TEST_CASE("simplest_rational_in: known answers, inside, and no smaller denominator fits") {
+  CHECK(simplest_rational_in(Rational(1, 3), Rational(1, 2)) == Rational(1, 2));
+  CHECK(simplest_rational_in(Rational(3), Rational(5)) == 3);
+  CHECK(simplest_rational_in(Rational(5, 2), Rational(27, 10)) == Rational(5, 2));
+  CHECK(simplest_rational_in(Rational(696, 1000), Rational(718, 1000)) == Rational(5, 7));  // near 1/sqrt 2
+  CHECK(simplest_rational_in(Rational(22, 7), Rational(22, 7)) == Rational(22, 7));
+  CHECK_THROWS_AS(simplest_rational_in(Rational(0), Rational(1)), InputError);
+  CHECK_THROWS_AS(simplest_rational_in(Rational(2), Rational(1)), InputError);
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> num(1, 2000), den(1, 300);
+  for (int trial = 0; trial < 300; ++trial) {
+    Rational a(num(rng), den(rng)), b(num(rng), den(rng));
+    if (a > b) std::swap(a, b);
+    const Rational s = simplest_rational_in(a, b);
+    CAPTURE(a.str());
+    CAPTURE(b.str());
+    CHECK(a <= s);
+    CHECK(s <= b);
+    // no denominator below s's has a numerator in [a, b]: ceil(a d) > b d
+    const long q = denominator_of(s).convert_to<long>();
+    for (long d = 1; d < q; ++d) {
+      const Rational ad = a * d;
+      Integer c = numerator_of(ad) / denominator_of(ad);
+      if (Rational(c) < ad) c += 1;
+      CHECK(Rational(c) > b * d);
+    }
+  }
 }

@@ -8,6 +8,7 @@
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/tangent_joint.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/exact/simplest_rational.hpp"
 #include "certmesh/exact/sqrt_bounds.hpp"
 #include "certmesh/geom/direction_order.hpp"
 
@@ -160,10 +161,14 @@ Rational NetworkCurve::input_fraction(const Rational& u) const {
 
 namespace {
 
-// A dyadic near x^(1/4) for x > 0 (x >= 1 bracketed relative to its size, x < 1 through 1/x).
+// The simplest rational rho with rho^4 within a factor 1 +- 1/16 of x > 0 (the bracket is
+// widened a little by the square-root bounds), so that the reweighted curve's weights stay
+// short: the quarter circle's 1/sqrt 2 becomes 5/7.
 Rational fourth_root_near(const Rational& x) {
-  if (x < 1) return Rational(1) / fourth_root_near(Rational(1) / x);
-  return sqrt_lower(sqrt_lower(x, 8), 8);
+  if (x < 1) return Rational(1) / fourth_root_near(Rational(1) / x);  // brackets relative to the size
+  const Rational lo = sqrt_lower(sqrt_lower(x * Rational(15, 16), 16), 16);
+  const Rational hi = sqrt_upper(sqrt_upper(x * Rational(17, 16), 16), 16);
+  return simplest_rational_in(lo, hi);
 }
 
 }  // namespace
@@ -174,7 +179,7 @@ void balance_rational_speeds(CurveNetwork& net) {
     const Rational v0 = squared_length(derivative_at(nc.curve, nc.weights, Rational(0)));
     const Rational v1 = squared_length(derivative_at(nc.curve, nc.weights, Rational(1)));
     if (v0 == 0 || v1 == 0) continue;
-    // speeds rho v0 and v1 / rho after the reweighting: equal for rho^4 = v1^2 / v0^2
+    // speeds rho |c'(0)| and |c'(1)| / rho after the reweighting: equal for rho^4 = v1 / v0
     const Rational rho = fourth_root_near(v1 / v0);
     if (rho == 1) continue;
     WeightedCurve b = as_weighted(reweighted(as_rational(nc.curve, nc.weights), rho));

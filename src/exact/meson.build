@@ -5,6 +5,7 @@ exact_sources = files(
   'decimal.cpp',
   'gmp_pool.cpp',
   'parallel.cpp',
+  'simplest_rational.cpp',
   'sqrt_bounds.cpp',
   'tan_bounds.cpp',
 )
