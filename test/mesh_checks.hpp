@@ -26,7 +26,7 @@ struct CheckReport {
   std::size_t elements = 0, curve_edges = 0, interior_edges = 0;
   std::size_t covered_sides = 0;  // (curve, side) pairs covered by element edges
   std::size_t regions = 0;
-  Rational area;                  // exact, sum over the elements
+  Rational area;                  // exact, sum over the elements (0 for a rational mesh)
 };
 
 inline CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipeline::MeshOptions& opt,
@@ -58,9 +58,10 @@ inline CheckReport check_mesh(const CurveInput& in, const Mesh& m, const pipelin
       CHECK(*e.mips_upper <= opt.mu);
     }
   }
-  REQUIRE(rep.area.has_value());  // polynomial elements: the exact area is known
+  // polynomial elements: the exact area is known; rational ones have none (area 0 here)
+  if (!m.is_rational()) REQUIRE(rep.area.has_value());
   return {m.triangles.size(), rep.curves->exact, rep.edges.interior, rep.curves->covered_sides, regions.size(),
-          *rep.area};
+          rep.area.value_or(Rational(0))};
 }
 
 // Exact area enclosed by a loop of input curves (Green: the x dy integral).

@@ -13,6 +13,7 @@
 #include "certmesh/quality/rational_certificate.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/geom/predicates.hpp"
+#include "test_util.hpp"
 
 #include <doctest/doctest.h>
 
@@ -276,12 +277,7 @@ RationalBezierTriangle quarter_disc() {
   return t;
 }
 
-std::vector<Bary> sample_barycentrics(int q) {
-  std::vector<Bary> out;
-  for (int i = 0; i <= q; ++i)
-    for (int j = 0; i + j <= q; ++j) out.push_back({Rational(i, q), Rational(j, q), Rational(q - i - j, q)});
-  return out;
-}
+using certmesh::test::sample_barycentrics;
 
 // det J and Q of F = X / w at u, by the quotient rule on the homogeneous derivatives
 // (independent of rational_jacobian's Euler form): reference map of bezier/jacobian.hpp,

@@ -41,6 +41,7 @@ using certmesh::test::range;
 using certmesh::test::segment;
 using certmesh::test::add_polygon;
 using certmesh::test::input_error_of;
+using certmesh::test::sample_barycentrics;
 
 namespace {
 
@@ -1065,6 +1066,19 @@ Bounds element_area(const RationalBezierTriangle& e, int depth) {
   return b;
 }
 
+CurveInput rational_input(const std::string& file) {
+  return io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/" + file);
+}
+
+// The options of the rational tests: mu 5, rho 1/2, the given order.
+pipeline::MeshOptions rational_options(int order) {
+  pipeline::MeshOptions opt;
+  opt.mu = 5;
+  opt.rho = Rational(1, 2);
+  opt.order = order;
+  return opt;
+}
+
 }  // namespace
 
 TEST_CASE("rational circles: the elements' det J integrals and the boundary's x dy integral enclose 3 pi / 4") {
@@ -1074,12 +1088,8 @@ TEST_CASE("rational circles: the elements' det J integrals and the boundary's x 
   // leave the interval 333/106 < pi < 355/113: widths below 1/300 of the area and below the
   // smallest element (measured: elements [2.35461, 2.35788] at 3 subdivision levels, boundary
   // [2.35416, 2.35823] at 2^11 pieces per arc; 3 pi / 4 = 2.35619).
-  const CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/annulus.json");
-  pipeline::MeshOptions opt;
-  opt.mu = 5;
-  opt.rho = Rational(1, 2);
-  opt.order = 3;
-  const Mesh m = pipeline::mesh_curves(in, opt).mesh;
+  const CurveInput in = rational_input("annulus.json");
+  const Mesh m = pipeline::mesh_curves(in, rational_options(3)).mesh;
   Bounds elements{0, 0};
   Rational smallest_element;
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
@@ -1115,7 +1125,6 @@ TEST_CASE("rational circles: the elements' det J integrals and the boundary's x 
 }
 
 TEST_CASE("rational circles: exact curve edges, certified rational elements, conforming") {
-  const std::string dir = std::string(CERTMESH_TEST_DATA) + "/rational/";
   struct Case {
     const char* file;
     int order;
@@ -1124,11 +1133,8 @@ TEST_CASE("rational circles: exact curve edges, certified rational elements, con
                         Case{"annulus.json", 3}, Case{"plate_3_holes.json", 3}, Case{"rounded_rectangle.json", 4}}) {
     CAPTURE(k.file);
     CAPTURE(k.order);
-    const CurveInput in = io::read_curve_json(dir + k.file);
-    pipeline::MeshOptions opt;
-    opt.mu = 5;
-    opt.rho = Rational(1, 2);
-    opt.order = k.order;
+    const CurveInput in = rational_input(k.file);
+    const pipeline::MeshOptions opt = rational_options(k.order);
     const pipeline::MeshResult r = pipeline::mesh_curves(in, opt);
     const Mesh& m = r.mesh;
     REQUIRE(m.is_valid() == "");
@@ -1161,16 +1167,7 @@ TEST_CASE("rational circles: exact curve edges, certified rational elements, con
     }
     CHECK(rational_elements > 0);
     // the oracle: claims re-proven, rho and mu, shared edges, curve conformity and cover
-    verify::VerifyOptions vo;
-    vo.rho = opt.rho;
-    vo.mu = opt.mu;
-    vo.curves = &in;
-    const verify::VerifyReport rep = verify::verify_mesh(m, vo);
-    if (!rep.findings.empty()) CAPTURE(rep.findings.front().what);
-    CHECK(rep.pass());
-    CHECK(rep.claims_refuted + rep.claims_undecided == 0);
-    REQUIRE(rep.curves.has_value());
-    CHECK(rep.curves->conforming());
+    check_mesh(in, m, opt);
   }
 }
 
@@ -1187,13 +1184,41 @@ TEST_CASE("rational circles: order = degree refused by name, polynomial output u
 TEST_CASE("rational circles: the balanced unit disc needs no more envelopes than its cubic approximation") {
   // Quarter circles (1, 1, 2) bisected at the parameter midpoint split the arc 53 : 37
   // degrees; balanced (domain/network.hpp) they split at about 45 : 45, as the cubic arcs do.
-  pipeline::MeshOptions opt;
-  opt.mu = 5;
-  opt.rho = Rational(1, 2);
-  opt.order = 3;
-  const pipeline::MeshResult exact =
-      pipeline::mesh_curves(io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/unit_disc.json"), opt);
+  const pipeline::MeshOptions opt = rational_options(3);
+  const pipeline::MeshResult exact = pipeline::mesh_curves(rational_input("unit_disc.json"), opt);
   const pipeline::MeshResult cubic = run("disc4.json", opt);
   CHECK(exact.stats.curve_envelopes <= cubic.stats.curve_envelopes);
   CHECK(exact.mesh.triangles.size() <= cubic.mesh.triangles.size());
+}
+
+TEST_CASE("--refine of a rational mesh: children of the homogeneous nets, still exact circles, verified") {
+  const CurveInput in = rational_input("plate_3_holes.json");
+  const pipeline::MeshOptions opt = rational_options(3);
+  const Mesh parent = pipeline::mesh_curves(in, opt).mesh;
+  REQUIRE(parent.is_rational());
+  CHECK_THROWS_AS(pipeline::refine_uniformly(parent, 1, opt.max_elements), InputError);  // needs the curves
+  const Mesh refined = pipeline::refine_uniformly(parent, 1, opt.max_elements, 10, &in);
+  REQUIRE(refined.is_valid() == "");
+  REQUIRE(refined.triangles.size() == 4 * parent.triangles.size());
+  CHECK(refined.curve_edges.size() == 2 * parent.curve_edges.size());
+  // each child is its parent's map restricted: equal at the child's corners' images, and
+  // the sub-triangle numbering is midpoint_split's
+  const std::array<Bary, 3> whole{bary_corner(0), bary_corner(1), bary_corner(2)};
+  for (std::size_t t = 0; t < refined.triangles.size(); ++t) {
+    const RationalBezierTriangle p = parent.rational_element(t / 4), c = refined.rational_element(t);
+    const std::array<Bary, 3> corners = midpoint_child_corners(whole, static_cast<int>(t % 4));
+    for (const Bary& u : sample_barycentrics(2)) {
+      const Bary in_parent{u[0] * corners[0][0] + u[1] * corners[1][0] + u[2] * corners[2][0],
+                           u[0] * corners[0][1] + u[1] * corners[1][1] + u[2] * corners[2][1],
+                           u[0] * corners[0][2] + u[1] * corners[1][2] + u[2] * corners[2][2]};
+      CHECK(evaluate(c, u) == evaluate(p, in_parent));
+    }
+    CHECK(refined.triangles[t].sj_lower >= parent.triangles[t / 4].sj_lower);
+  }
+  const BezierTriangle poly = parent.element(0);
+  const std::array<BezierTriangle, 4> split = midpoint_split(poly);
+  for (int k = 0; k < 4; ++k)
+    CHECK(subtriangle(with_unit_weights(poly), midpoint_child_corners(whole, k)).poles.net ==
+          split[static_cast<std::size_t>(k)].net);
+  CHECK(check_mesh(in, refined, opt).curve_edges == refined.curve_edges.size());
 }

@@ -1,6 +1,7 @@
 // test/test_util.hpp — small helpers shared by the doctest suites.
 #pragma once
 
+#include "certmesh/bezier/barycentric.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/mesh_json.hpp"
 #include "certmesh/model/curve_input.hpp"
@@ -45,6 +46,14 @@ inline void add_polygon(CurveInput& in, const std::vector<std::pair<int, int>>& 
     in.curves.push_back(segment(static_cast<long long>(in.curves.size()), Rational(x0, scale), Rational(y0, scale),
                                 Rational(x1, scale), Rational(y1, scale)));
   }
+}
+
+// The barycentrics (i, j, q - i - j) / q of the domain: a lattice of exact sample points.
+inline std::vector<Bary> sample_barycentrics(int q) {
+  std::vector<Bary> out;
+  for (int i = 0; i <= q; ++i)
+    for (int j = 0; i + j <= q; ++j) out.push_back({Rational(i, q), Rational(j, q), Rational(q - i - j, q)});
+  return out;
 }
 
 }  // namespace certmesh::test

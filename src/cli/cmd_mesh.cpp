@@ -46,7 +46,7 @@ const char* kUsage =
     "JSON version 2), certified like the others. A rational curve of degree m needs --order >=\n"
     "m + 1 (default: the largest degree, a rational one counting m + 1; quadratic arcs: 3);\n"
     "exit 2 otherwise. Also exit 2: rational curves crossing others (not split yet), leaving a\n"
-    "joint in the same direction as another curve (zero angles), --refine, --repair-handles.\n"
+    "joint in the same direction as another curve (zero angles), --repair-handles.\n"
     "--repair-handles: a handle equal to its end point (not regular) moves by the smallest\n"
     "dyadic offset towards the next control point that keeps the curve valid (recorded in\n"
     "the provenance; give it to `verify --curves` too).\n"
@@ -239,11 +239,6 @@ int run(const std::vector<std::string>& argv) {
     // IN.svg: read by io/svg_input.hpp (--arcs-to-cubics approximates arcs; refusals name SVG elements).
     const InputDomain input =
         read_input_domain(in, args.flag("--arcs-to-cubics"), opt.max_bits, args.flag("--repair-handles"), true);
-    if (refine > 0)
-      for (const InputCurve& c : input.curves.curves)
-        if (c.is_rational())
-          throw UsageError("--refine: uniform refinement of rational meshes is not supported yet (" +
-                           input.curves.source_name + " has rational curves)");
     check_formats_fit(outs, effective_order(input.curves, opt.order));
     pipeline::MeshResult r;
     try {
@@ -256,7 +251,7 @@ int run(const std::vector<std::string>& argv) {
       throw;
     }
     if (refine > 0) {
-      r.mesh = pipeline::refine_uniformly(r.mesh, refine, opt.max_elements, opt.quality_depth);
+      r.mesh = pipeline::refine_uniformly(r.mesh, refine, opt.max_elements, opt.quality_depth, &input.curves);
       r.mesh.params["refine"] = std::to_string(refine);
       // The children's new corners have angles of their own: --min-angle is checked again.
       if (opt.min_angle_degrees) pipeline::check_min_angle(r.mesh, *opt.min_angle_degrees);

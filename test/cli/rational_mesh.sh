@@ -2,7 +2,8 @@
 # CLI checks of `certmesh mesh` on domains bounded by rational curves (exact circles, README
 # "Rational curves"): each domain of test/data/rational/ meshed at mu 5, rho 0.5, orders 3
 # and 4, and every output certified by `verify --curves` against the input (exact
-# conformity up to Möbius maps); order 2 refused by name; threads 1 and 4 byte-identical.
+# conformity up to Möbius maps); --refine of a rational mesh; order 2 refused by name;
+# threads 1 and 4 byte-identical.
 # Args: certmesh-binary data-dir project-root. Exit non-zero on failure.
 set -u
 BIN=$1
@@ -27,11 +28,16 @@ expect 2 "curve 0 (curve_id 0): rational curve of degree 2 needs --order >= 3" \
 [ ! -e "$TMP/o2.json" ] && pass || fail "a refused order left $TMP/o2.json"
 # the default order counts the rational degree one up
 expect 0 "order 3" "$BIN" mesh "$R/quarter_disc.json" -o "$TMP/default.json"
+# --refine splits the homogeneous nets: 4^K times the elements, still exactly on the circles
+expect 0 "certified: min scaled Jacobian >= 0.5" "$BIN" mesh "$R/annulus.json" --mu 5 --rho 0.5 -o "$TMP/a0.json"
+expect 0 "--refine 2: " "$BIN" mesh "$R/annulus.json" --mu 5 --rho 0.5 --refine 2 -o "$TMP/a2.json" -o "$TMP/a2.msh"
+count() { python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['triangles']))" "$1"; }
+[ "$(count "$TMP/a2.json")" = "$(( 16 * $(count "$TMP/a0.json") ))" ] && pass || fail "annulus --refine 2: not 16 times the elements"
+expect 0 "PASS" "$BIN" verify "$TMP/a2.json" --curves "$R/annulus.json" --rho 0.5 --mu 5
+expect 0 "0 curves not fully covered" "$BIN" verify "$TMP/a2.json" --curves "$R/annulus.json"
 # refusals that still apply
-expect 2 "uniform refinement of rational meshes is not supported yet" \
-  "$BIN" mesh "$R/unit_disc.json" --refine 1 -o "$TMP/r.json"
 expect 2 "crossings of rational curves are not split yet" "$BIN" mesh "$R/crossing_arcs.json" -o "$TMP/x.json"
-[ ! -e "$TMP/x.json" ] && [ ! -e "$TMP/r.json" ] && pass || fail "a refused input left an output file"
+[ ! -e "$TMP/x.json" ] && pass || fail "a refused input left an output file"
 
 # the output does not depend on the thread count
 expect 0 "" "$BIN" mesh "$R/unit_disc.json" --threads 1 -o "$TMP/t1.json" --quiet

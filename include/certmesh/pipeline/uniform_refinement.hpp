@@ -16,13 +16,20 @@
 // children are similar to their parent: same bounds exactly. Tags and regions are kept.
 #pragma once
 
+#include "certmesh/model/curve_input.hpp"
 #include "certmesh/model/mesh.hpp"
 
 #include <cstddef>
 
 namespace certmesh::pipeline {
 
+// Rational meshes (point_weights): the homogeneous nets are split, so children keep exact
+// weights; a curve_edge's split parameter is where the edge's own midpoint lies on its input
+// curve (edge and input agree up to a Möbius map), which needs `input`, the curves the mesh
+// was made from (InputError without them). Polynomial meshes of polynomial curves split at
+// (t0 + t1) / 2 and need no input.
 // LimitError (limit "--max-elements") when the result would have more than max_elements.
-Mesh refine_uniformly(const Mesh& mesh, int times, std::size_t max_elements, int quality_depth = 10);
+Mesh refine_uniformly(const Mesh& mesh, int times, std::size_t max_elements, int quality_depth = 10,
+                      const CurveInput* input = nullptr);
 
 }  // namespace certmesh::pipeline
