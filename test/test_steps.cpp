@@ -12,6 +12,7 @@
 #include "envelope_triangles.hpp"
 #include "mesh_checks.hpp"
 #include "mesh_params.hpp"
+#include "step2_criteria.hpp"
 #include "step2_loop.hpp"
 #include "step3_linear_mesh.hpp"
 #include "step4_warp.hpp"
@@ -36,6 +37,7 @@ void check_envelopes(const CurveNetwork& net, const EnvelopeSet& env, const Mesh
   const std::vector<EnvelopeTriangleView> tris = envelope_triangles(env);
   for (std::size_t i = 0; i < tris.size(); ++i)
     for (std::size_t j = i + 1; j < tris.size(); ++j) CHECK_FALSE(envelope::interiors_overlap(tris[i].v, tris[j].v));
+  CHECK(outer_angle_violations(tris, p).empty());  // 2b holds at the end
   for (const Piece& piece : env.pieces)
     for (const auto& e : piece.env)
       if (e) CHECK(envelope::check_warp(*e, p.quality, p.mu_g).ok);
@@ -186,4 +188,30 @@ TEST_CASE("derive_params: every option the algorithm cannot honour is refused by
   CHECK(option_of(o) == "--tan-phi-linear");
   o.tan_phi_linear = t;
   CHECK(derive_params(o).tan_linear == t);
+}
+
+TEST_CASE("2b with its cache: violations are found every pass, passing vertices are remembered and skipped") {
+  const MeshParams params = derive_params(MeshOptions{});
+  const Point2 v(0, 0);
+  // two curve envelopes at v with a gap of about 5.7 degrees between them (below phi_outer)
+  EnvelopeTriangleView a{{v, Point2(1, 0), Point2(1, Rational(1, 10))}, {true, true, false}, {false, false, false},
+                         false, 0, 0, 0};
+  EnvelopeTriangleView b{{v, Point2(1, Rational(2, 10)), Point2(0, 1)}, {true, true, false}, {false, false, false},
+                         false, 1, 0, 0};
+  std::vector<EnvelopeTriangleView> tris{a, b};
+  OuterAngleCache cache;
+  for (int pass = 0; pass < 2; ++pass) {
+    CAPTURE(pass);
+    const auto found = outer_angle_violations(tris, params, &cache);
+    REQUIRE(found.size() == 1);
+    CHECK(found[0] == std::pair<std::size_t, std::size_t>(0, 1));
+    CHECK(cache.passed.count(v) == 0);  // a failing vertex is never remembered
+  }
+  // piece 1 bisected: a new triangle (piece 2) leaves a wide gap; v passes and is remembered
+  tris[1] = {{v, Point2(1, 1), Point2(0, 1)}, {true, true, false}, {false, false, false}, false, 2, 0, 0};
+  CHECK(outer_angle_violations(tris, params, &cache).empty());
+  REQUIRE(cache.passed.count(v) == 1);
+  CHECK(cache.passed.at(v).size() == 2);
+  CHECK(outer_angle_violations(tris, params, &cache).empty());
+  CHECK(outer_angle_violations(tris, params).empty());  // the same answer without the cache
 }

@@ -85,24 +85,39 @@ void build_curve_envelopes(EnvelopeSet& set, const MeshParams& params, Refinemen
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> outer_angle_violations(const std::vector<EnvelopeTriangleView>& tris,
-                                                                        const MeshParams& params) {
+                                                                        const MeshParams& params,
+                                                                        OuterAngleCache* cache) {
   struct Wedge {
     Point2 from, to;
     std::size_t tri;
     bool opens_onto_exterior;  // the gap after `to` (CCW) is outside the domain
   };
-  std::unordered_map<Point2, std::vector<Wedge>, Point2Hash> at;
+  // (triangle, corner) of every on-curve vertex, grouped by the vertex
+  std::unordered_map<Point2, std::vector<std::pair<std::size_t, int>>, Point2Hash> at;
   for (std::size_t t = 0; t < tris.size(); ++t)
-    for (int i = 0; i < 3; ++i) {
-      if (!tris[t].on_curve[i]) continue;
-      const Point2& v = tris[t].v[i];
-      at[v].push_back({tris[t].v[(i + 1) % 3] - v, tris[t].v[(i + 2) % 3] - v, t,
-                       tris[t].exterior_beyond[static_cast<std::size_t>((i + 2) % 3)]});
-    }
+    for (int i = 0; i < 3; ++i)
+      if (tris[t].on_curve[i]) at[tris[t].v[i]].emplace_back(t, i);
+  const auto key_of = [&](const std::pair<std::size_t, int>& c) {
+    const EnvelopeTriangleView& t = tris[c.first];
+    return OuterAngleCache::Key{t.is_corner, t.index, t.side, t.generation, c.second};
+  };
   std::vector<std::pair<std::size_t, std::size_t>> found;
-  for (auto& [v, wedges] : at) {
-    if (wedges.size() < 2) continue;
+  for (const auto& [v, corners] : at) {
+    if (corners.size() < 2) continue;
+    std::vector<OuterAngleCache::Key> keys;
+    if (cache) {
+      keys.reserve(corners.size());
+      for (const auto& c : corners) keys.push_back(key_of(c));
+      const auto it = cache->passed.find(v);
+      if (it != cache->passed.end() && it->second == keys) continue;  // the same wedges passed before
+    }
+    std::vector<Wedge> wedges;
+    wedges.reserve(corners.size());
+    for (const auto& [t, i] : corners)
+      wedges.push_back({tris[t].v[(i + 1) % 3] - v, tris[t].v[(i + 2) % 3] - v, t,
+                        tris[t].exterior_beyond[static_cast<std::size_t>((i + 2) % 3)]});
     std::sort(wedges.begin(), wedges.end(), [](const Wedge& a, const Wedge& b) { return direction_less(a.from, b.from); });
+    const std::size_t before = found.size();
     for (std::size_t w = 0; w < wedges.size(); ++w) {
       const Wedge& a = wedges[w];
       const Wedge& b = wedges[(w + 1) % wedges.size()];
@@ -115,14 +130,15 @@ std::vector<std::pair<std::size_t, std::size_t>> outer_angle_violations(const st
       }
       found.emplace_back(a.tri, b.tri);
     }
+    if (cache && found.size() == before) cache->passed[v] = std::move(keys);
   }
   std::sort(found.begin(), found.end());  // the hash map's order is not a fixed one
   return found;
 }
 
 void check_outer_angles(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, const MeshParams& params,
-                        RefinementMarks& marks) {
-  for (const auto& [a, b] : outer_angle_violations(tris, params)) {
+                        RefinementMarks& marks, OuterAngleCache& cache) {
+  for (const auto& [a, b] : outer_angle_violations(tris, params, &cache)) {
     ++set.stats.fail_outer_angle;
     marks.mark(set, to_refine(set, tris[a], tris[b]));
   }

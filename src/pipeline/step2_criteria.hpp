@@ -18,6 +18,7 @@
 #include "mesh_params.hpp"
 #include "certmesh/pipeline/observer.hpp"
 
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -26,11 +27,31 @@ namespace certmesh::pipeline {
 void build_curve_envelopes(EnvelopeSet& set, const MeshParams& params, RefinementMarks& marks,
                            const RunObserver& observer);
 
-// The pairs (indices into tris) of the gaps 2b refuses, in a fixed order (no marks).
+// 2b passes of one bisection loop: the vertices whose gaps passed, each with the envelope
+// triangles it had then. The test at a vertex reads nothing but the wedges of those
+// triangles, and within one loop an envelope triangle never changes under its name (a curve
+// envelope is built once per piece and side, a corner's triangles once per generation; a
+// bisection or a shrink makes new names), so a vertex with the same names in a later pass
+// passes again and is skipped: only vertices next to new triangles are tested.
+struct OuterAngleCache {
+  struct Key {
+    bool corner;
+    std::size_t index;  // piece or corner
+    int side;
+    std::size_t generation;
+    int at;  // which corner of the triangle is the vertex
+    bool operator==(const Key&) const = default;
+  };
+  std::unordered_map<Point2, std::vector<Key>, Point2Hash> passed;
+};
+
+// The pairs (indices into tris) of the gaps 2b refuses, in a fixed order (no marks). With a
+// cache, vertices it holds with unchanged wedges are skipped and passing ones recorded.
 std::vector<std::pair<std::size_t, std::size_t>> outer_angle_violations(const std::vector<EnvelopeTriangleView>& tris,
-                                                                        const MeshParams& params);
+                                                                        const MeshParams& params,
+                                                                        OuterAngleCache* cache = nullptr);
 
 void check_outer_angles(EnvelopeSet& set, const std::vector<EnvelopeTriangleView>& tris, const MeshParams& params,
-                        RefinementMarks& marks);
+                        RefinementMarks& marks, OuterAngleCache& cache);
 
 }  // namespace certmesh::pipeline

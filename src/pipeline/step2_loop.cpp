@@ -79,6 +79,7 @@ std::string progress_line(const EnvelopeSet& set, std::size_t triangles, const R
 // The bisection loop of step 2, on a set fresh from step 1.
 void bisection_loop(EnvelopeSet& set, const CurveNetwork& net, const MeshParams& params, RunObserver& obs,
                     DisjointEnvelopes& disjoint) {
+  OuterAngleCache outer_angles;
   for (;;) {
     obs.check_time();
     ++set.stats.iterations;
@@ -91,7 +92,7 @@ void bisection_loop(EnvelopeSet& set, const CurveNetwork& net, const MeshParams&
       const std::vector<EnvelopeTriangleView> tris = envelope_triangles(set);
       {
         auto timer = obs.time(&StepTimes::step2b);
-        check_outer_angles(set, tris, params, marks);
+        check_outer_angles(set, tris, params, marks, outer_angles);
       }
       {
         auto timer = obs.time(&StepTimes::step2e);
