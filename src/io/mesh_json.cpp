@@ -16,7 +16,8 @@ namespace {
 
 constexpr std::string_view kOptionsPrefix = "options.";
 
-std::string quoted_rational(const Rational& r) { return json_quote(to_fraction_string(r)); }
+// "p/q": digits, '-' and '/' only, nothing json_quote would escape.
+std::string quoted_rational(const Rational& r) { return '"' + to_fraction_string(r) + '"'; }
 
 std::string optional_rational(const std::optional<Rational>& r) {
   return r ? quoted_rational(*r) : std::string("null");
