@@ -8,8 +8,6 @@
 
 #include <boost/multiprecision/integer.hpp>
 
-#include <optional>
-
 namespace certmesh {
 
 namespace {
@@ -92,13 +90,10 @@ Monomials operator*(const Monomials& a, const Monomials& b) {
 
 // a * a, each unordered pair of indices once (about half the products of a * a).
 Monomials squared(const Monomials& a) {
-  const ProductTable& table = product_table(a.degree, a.degree);
   Monomials out{2 * a.degree, std::vector<Integer>(triangle_net_size(2 * a.degree))};
-  for (const ProductTerm& t : table.terms)
-    if (t.r < t.s) mpz_addmul(out.c[t.g].backend().data(), a.c[t.r].backend().data(), a.c[t.s].backend().data());
-  for (Integer& v : out.c) mpz_mul_2exp(v.backend().data(), v.backend().data(), 1);
-  for (const ProductTerm& t : table.terms)
-    if (t.r == t.s) mpz_addmul(out.c[t.g].backend().data(), a.c[t.r].backend().data(), a.c[t.r].backend().data());
+  add_symmetric_products(product_table(a.degree, a.degree), out.c, [&](Integer& g, std::size_t r, std::size_t s) {
+    mpz_addmul(g.backend().data(), a.c[r].backend().data(), a.c[s].backend().data());
+  });
   return out;
 }
 
@@ -176,17 +171,7 @@ Integer homogeneous_scale(const BernsteinTriangle<HomogeneousPoint>& h) {
 
 // The homogeneous net times its common denominator `scale`: integer x, y and w nets.
 HomogeneousIntegers scaled_components(const BernsteinTriangle<HomogeneousPoint>& h, const Integer& scale) {
-  HomogeneousIntegers out;
-  for (int c = 0; c < 3; ++c) {
-    IntegerNet& n = out[static_cast<std::size_t>(c)];
-    n.degree = h.degree;
-    n.net.reserve(h.net.size());
-    for (const HomogeneousPoint& p : h.net) {
-      const Rational& v = c == 0 ? p.x : c == 1 ? p.y : p.w;
-      n.net.push_back(numerator_of(v) * (scale / denominator_of(v)));
-    }
-  }
-  return out;
+  return {times(component(h, 0), scale), times(component(h, 1), scale), times(component(h, 2), scale)};
 }
 
 Monomials as_monomials(const BernsteinTriangle<Integer>& scaled) { return {scaled.degree, scaled.net}; }
@@ -239,16 +224,14 @@ std::pair<Monomials, Integer> metric_monomials(const HomogeneousIntegers& h, con
   std::array<Integer, 3> f;
   for (std::size_t i = 0; i < 3; ++i) f[i] = numerator_of(metric[i]) * (k / denominator_of(metric[i]));
   const Integer fu = 2 * f[0] - f[1], fv = 2 * f[2] - f[1];
-  std::optional<Monomials> out;
-  for (std::size_t i = 0; i < 2; ++i) {
+  const auto component_part = [&](std::size_t i) {
     const Monomials& nu = n.u[i];
     const Monomials& nv = n.v[i];
     Monomials part = squared(nu);
     for (Integer& v : part.c) v *= fu;
-    part = combined(combined(std::move(part), squared(nu + nv), f[1]), squared(nv), fv);
-    out = out ? *out + part : std::move(part);
-  }
-  return {std::move(*out), 2 * k * s * s * s * s};
+    return combined(combined(std::move(part), squared(nu + nv), f[1]), squared(nv), fv);
+  };
+  return {component_part(0) + component_part(1), 2 * k * s * s * s * s};
 }
 
 BernsteinTriangle<HomogeneousPoint> checked_net(const RationalBezierTriangle& t, const char* what) {

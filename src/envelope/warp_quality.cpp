@@ -91,18 +91,13 @@ IntegerJacobianNets integer_mips_nets(const BezierTriangle& g, const IntegerMetr
   }
   const ProductTable& square = product_table(d1, d1);
   std::vector<Integer> num(triangle_net_size(2 * d1)), det(num.size());
-  const auto add_mips_term = [&](const ProductTerm& t) {
-    for (std::size_t k = 0; k < 4; ++k)
-      mpz_addmul(num[t.g].backend().data(), mv[t.r][k].backend().data(), pv[t.s][k].backend().data());
-  };
-  for (const ProductTerm& t : square.terms) {
-    if (t.r < t.s) add_mips_term(t);
+  add_symmetric_products(square, num, [&](Integer& g, std::size_t r, std::size_t s) {
+    for (std::size_t k = 0; k < 4; ++k) mpz_addmul(g.backend().data(), mv[r][k].backend().data(), pv[s][k].backend().data());
+  });
+  for (const ProductTerm& t : square.terms) {  // det is not symmetric in (r, s): every ordered pair
     mpz_addmul(det[t.g].backend().data(), pv[t.r][0].backend().data(), pv[t.s][3].backend().data());
     mpz_submul(det[t.g].backend().data(), pv[t.r][1].backend().data(), pv[t.s][2].backend().data());
   }
-  for (Integer& v : num) mpz_mul_2exp(v.backend().data(), v.backend().data(), 1);
-  for (const ProductTerm& t : square.terms)
-    if (t.r == t.s) add_mips_term(t);
   for (std::size_t k = 0; k < det.size(); ++k) {
     num[k] *= square.cofactor[k];
     det[k] *= square.cofactor[k];

@@ -44,9 +44,9 @@ void certify_child(MeshElement& child, const RationalBezierTriangle& net, int de
 
 // The four children of element t, poles and weights (for a rational mesh the sub-triangles
 // of midpoint_split's numbering, taken on the homogeneous net: exact restrictions again).
-std::array<RationalBezierTriangle, 4> children_of(const Mesh& mesh, std::size_t t) {
+std::array<RationalBezierTriangle, 4> children_of(const Mesh& mesh, bool rational, std::size_t t) {
   std::array<RationalBezierTriangle, 4> out;
-  if (!mesh.is_rational()) {
+  if (!rational) {
     const std::array<BezierTriangle, 4> c = midpoint_split(mesh.element(t));
     for (std::size_t k = 0; k < 4; ++k) out[k] = with_unit_weights(c[k]);
     return out;
@@ -61,9 +61,9 @@ std::array<RationalBezierTriangle, 4> children_of(const Mesh& mesh, std::size_t 
 // curve a on [t0, t1] up to a Möbius map, e(s) = a(phi(s)) with phi(s) = rho s / ((1 - s) +
 // rho s) (rational_curve.hpp), so e'(0) = rho a'(0) and phi(1/2) = rho / (1 + rho); rho = 1
 // where neither is rational (the edge is the elevated restriction itself).
-Rational edge_midpoint(const Mesh& mesh, const CurveEdge& ce, const CurveInput* input) {
+Rational edge_midpoint(const Mesh& mesh, bool rational, const CurveEdge& ce, const CurveInput* input) {
   const Rational half_way = (ce.t0 + ce.t1) / 2;
-  if (!mesh.is_rational() && (!input || !input->curves.at(ce.curve).is_rational())) return half_way;
+  if (!rational && (!input || !input->curves.at(ce.curve).is_rational())) return half_way;
   if (!input) throw InputError("refine_uniformly: a rational mesh needs its input curves (curve_edges parameters)");
   const Point2 e0 = derivative_at(edge_curve(mesh.rational_element(ce.triangle), ce.edge), Rational(0));
   const Point2 a0 = derivative_at(restrict_to(input->curves.at(ce.curve).rational(), ce.t0, ce.t1), Rational(0));
@@ -77,10 +77,11 @@ Mesh split_once(const Mesh& mesh, const CurveInput* input, int depth) {
   out.order = mesh.order;
   out.params = mesh.params;
   out.provenance = mesh.provenance;
+  const bool rational = mesh.is_rational();  // a scan of the weights: once, not per element
   std::map<Point2, std::size_t> index;
   std::vector<Rational> weights;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    for (const RationalBezierTriangle& c : children_of(mesh, t)) {
+    for (const RationalBezierTriangle& c : children_of(mesh, rational, t)) {
       MeshElement e = mesh.triangles[t];
       e.nodes.clear();
       for (std::size_t g = 0; g < c.poles.net.size(); ++g) {
@@ -98,9 +99,9 @@ Mesh split_once(const Mesh& mesh, const CurveInput* input, int depth) {
       out.triangles.push_back(std::move(e));
     }
   }
-  if (mesh.is_rational()) out.point_weights = std::move(weights);
+  if (rational) out.point_weights = std::move(weights);
   for (const CurveEdge& ce : mesh.curve_edges) {
-    const Rational tm = edge_midpoint(mesh, ce, input);
+    const Rational tm = edge_midpoint(mesh, rational, ce, input);
     const std::size_t first = 4 * ce.triangle;
     out.curve_edges.push_back({ce.curve, ce.t0, tm, first + static_cast<std::size_t>(ce.edge), ce.edge});
     out.curve_edges.push_back({ce.curve, tm, ce.t1, first + static_cast<std::size_t>((ce.edge + 1) % 3), ce.edge});

@@ -136,6 +136,10 @@ template <class Bounds, class Corner>
 CertifiedAnswer spread_at_least(JacobianSubnet root, const Rational& rho, const SubdivisionLimits& limits,
                                 const Bounds& bounds, const Corner& corner) {
   CertifiedAnswer out;
+  if (rho.sign() <= 0) {  // the spread is never negative
+    out.answer = Certainty::Holds;
+    return out;
+  }
   std::optional<ExactValue> smallest, largest;
   bool undefined = false;
   const auto make_leaf = [&](JacobianSubnet s) {
@@ -179,7 +183,8 @@ CertifiedAnswer spread_at_least(JacobianSubnet root, const Rational& rho, const 
     std::vector<SpreadLeaf> next;
     bool split_any = false;
     for (SpreadLeaf& f : leaves) {
-      const bool culprit = !f.b.bounded || !all_bounded || f.b.lo < rho * *upper || rho * f.b.hi > *lower;
+      // lower, upper: over the bounded sub-nets (set whenever f is bounded)
+      const bool culprit = !f.b.bounded || f.b.lo < rho * *upper || rho * f.b.hi > *lower;
       if (!culprit || f.net.level >= limits.max_depth || out.subnets + 4 > limits.max_subnets) {
         next.push_back(std::move(f));
         continue;
@@ -197,16 +202,12 @@ CertifiedAnswer spread_at_least(JacobianSubnet root, const Rational& rho, const 
 
 CertifiedAnswer scaled_jacobian_at_least(const IntegerJacobianNets& nets, const Rational& rho,
                                          const SubdivisionLimits& limits) {
-  CertifiedAnswer out;
-  if (rho.sign() <= 0) {
-    out.answer = Certainty::Holds;
-    return out;
-  }
   // Fast path, the common case: every coefficient positive and min >= rho max at level 0.
   {
     const auto [lo, hi] = min_max_index(nets.det.net);
     const Integer& mn = nets.det.net[lo];
     if (mn.sign() > 0 && denominator_of(rho) * mn >= numerator_of(rho) * nets.det.net[hi]) {
+      CertifiedAnswer out;
       out.answer = Certainty::Holds;
       return out;
     }
@@ -225,11 +226,6 @@ CertifiedAnswer scaled_jacobian_at_least(const IntegerJacobianNets& nets, const 
 CertifiedAnswer quotient_spread_at_least(const IntegerJacobianNets& nets, const Rational& rho,
                                          const SubdivisionLimits& limits) {
   require_q(nets, "quotient_spread_at_least");
-  if (rho.sign() <= 0) {
-    CertifiedAnswer out;
-    out.answer = Certainty::Holds;
-    return out;
-  }
   return spread_at_least(
       root_subnet(nets, true), rho, limits,
       [](const JacobianSubnet& s) {

@@ -52,6 +52,19 @@ std::vector<S> bernstein_product_raw(const BernsteinTriangle<A>& a, const Bernst
   return raw;
 }
 
+// out_g += sum_{r+s=g} f(r, s) for a symmetric f (f(r, s) = f(s, r), a table of one degree
+// with itself, e.g. a square): each unordered pair {r, s} is taken once and doubled, then
+// the diagonal added; about half the work of all ordered pairs. add(out_g, r, s) adds
+// f(r, s) to out_g (storage indices). `out` starts at zero (its terms are doubled).
+template <class Add>
+void add_symmetric_products(const ProductTable& square, std::vector<Integer>& out, Add add) {
+  for (const ProductTerm& t : square.terms)
+    if (t.r < t.s) add(out[t.g], t.r, t.s);
+  for (Integer& v : out) mpz_mul_2exp(v.backend().data(), v.backend().data(), 1);
+  for (const ProductTerm& t : square.terms)
+    if (t.r == t.s) add(out[t.g], t.r, t.r);
+}
+
 // The exact product polynomial (degree m1 + m2); f as above, returning a Rational.
 template <class A, class B, class F>
 BernsteinTriangle<Rational> bernstein_product(const BernsteinTriangle<A>& a, const BernsteinTriangle<B>& b, F f) {

@@ -114,11 +114,11 @@ CurveNetwork build_network(const CurveInput& input, int order, const std::vector
 
 // Reparametrises every rational curve by a Möbius map (same points, same ends, weights
 // w_i rho^i) with rho ~ (|c'(1)| / |c'(0)|)^(1/2): the simplest rational with rho^4 within a
-// factor 1 +- 1/16 of that ratio squared (exact/simplest_rational.hpp; 5/7 for a quarter
-// circle (1, 1, 2)), so that its speed is about the same at both ends and its weights short. A conic arc in a standard form with
-// w_0 != w_n (a quarter circle (1, 1, 2)) moves twice as fast at one end as at the other;
-// step 2 bisects at the parameter midpoint (Sec. 5.2) and its warps carry that speed, so an
-// unbalanced arc needs more envelopes (the unit disc of 4 such arcs: 24 against 16).
+// factor 1 +- 1/16 of that ratio squared (exact/simplest_rational.hpp), so that its speed is
+// about the same at both ends and its weights stay short. A conic arc in a standard form
+// with w_0 != w_n (a quarter circle (1, 1, 2); rho = 5/7) moves twice as fast at one end as
+// at the other; step 2 bisects at the parameter midpoint (Sec. 5.2) and its warps carry that
+// speed, so an unbalanced arc needs more envelopes (the unit disc of 4 such arcs: 24, not 16).
 // Polynomial curves are unchanged. Run last, when the network's curves are final.
 void balance_rational_speeds(CurveNetwork& net);
 
