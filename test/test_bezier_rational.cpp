@@ -10,6 +10,7 @@
 #include "certmesh/bezier/triangle_subdivision.hpp"
 #include "certmesh/bezier/curve_intersection.hpp"
 #include "certmesh/bezier/weighted_curve.hpp"
+#include "certmesh/exact/sqrt_bounds.hpp"
 #include "certmesh/quality/rational_certificate.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/geom/predicates.hpp"
@@ -557,6 +558,51 @@ TEST_CASE("weighted curve: end-weight normalisation keeps every point at its par
   // the quarter circle's pieces: on the circle at every sample
   const WeightedCurve piece = with_unit_end_weights(restrict_to(quarter_circle(), Rational(1, 3), Rational(5, 7)));
   for (const Rational& t : sample_parameters()) CHECK(on_unit_circle(evaluate(piece.curve, piece.weights, t)));
+}
+
+TEST_CASE("weighted curve: near-unit end weights keep the degree and the points (Möbius), ends within 2^-8 of 1") {
+  const Rational tol = power_of_two(-8);
+  // q(w) is 1 inside the tolerance, else W = w q^m lands inside it, for weights of any size
+  for (int m = 1; m <= 4; ++m)
+    for (const Rational& w : {Rational(1), Rational(257, 256), Rational(2), Rational(1, 2), Rational(10, 9),
+                              Rational(3, 1000), Rational(1000000007, 3), power_of_two(41)}) {
+      CAPTURE(m);
+      CAPTURE(w);
+      const Rational q = near_unit_factor(w, m), big_w = near_unit_weight(w, m);
+      Rational power(1);
+      for (int i = 0; i < m; ++i) power *= q;
+      CHECK(big_w == w * power);
+      CHECK(big_w >= 1 - tol);
+      CHECK(big_w <= 1 + tol);
+      if (w >= 1 - tol && w <= 1 + tol) CHECK(q == 1);
+    }
+  CHECK(near_unit_factor(Rational(2), 2) == Rational(12, 17));  // the simplest: W = 288/289
+  CHECK(exact_root(Rational(8, 27), 3) == Rational(2, 3));
+  CHECK(!exact_root(Rational(2), 2));
+  CHECK(root_bounds(Rational(2), 3, 20).lower <= root_bounds(Rational(2), 3, 20).upper);
+  CHECK(root_bounds(Rational(27, 8), 3, 4).lower == Rational(3, 2));
+  CHECK(root_bounds(Rational(27, 8), 3, 4).upper == Rational(3, 2));
+  std::mt19937 rng(2027);
+  for (int trial = 0; trial < 30; ++trial) {
+    const RationalBezierCurve c = random_rational_curve(rng, 1 + trial % 4);
+    const WeightedCurve n = with_near_unit_end_weights(c);
+    CHECK(n.curve.degree() == c.degree());
+    CHECK(n.curve.poles == c.poles);
+    CHECK(n.weights.front() == near_unit_weight(c.weights.front(), c.degree()));
+    CHECK(n.weights.back() == near_unit_weight(c.weights.back(), c.degree()));
+    const Rational rho = near_unit_factor(c.weights.back(), c.degree()) / near_unit_factor(c.weights.front(), c.degree());
+    for (const Rational& t : sample_parameters())
+      CHECK(evaluate(n.curve, n.weights, t) == evaluate(c, rho * t / ((1 - t) + rho * t)));
+    // commutes with reversal: the two envelopes of a piece share its net
+    RationalBezierCurve back = c;
+    std::reverse(back.poles.begin(), back.poles.end());
+    std::reverse(back.weights.begin(), back.weights.end());
+    const WeightedCurve nb = with_near_unit_end_weights(back), nr = reversed(n.curve, n.weights);
+    CHECK(nb.curve.poles == nr.curve.poles);
+    CHECK(nb.weights == nr.weights);
+    CHECK(weight_at(c.weights, Rational(0)) == c.weights.front());
+    CHECK(weight_at(c.weights, Rational(1, 3)) == weight_at(restrict_to(c, Rational(1, 3), Rational(1)).weights, Rational(0)));
+  }
 }
 
 TEST_CASE("weighted curve: seen from p, a rational curve is p + w(t) (c(t) - p)") {

@@ -545,6 +545,45 @@ TEST_CASE("degenerate handles: refused by name, repaired on request by a small d
   CHECK(repair_degenerate_handles(fixed).empty());  // nothing left to repair
 }
 
+TEST_CASE("joint weights at order 2: one weight per joint near 1, the same points at the mapped parameters") {
+  const Rational tol = power_of_two(-8);
+  for (const char* file : {"unit_disc.json", "quarter_disc.json", "plate_3_holes.json", "rounded_rectangle.json"}) {
+    CAPTURE(file);
+    CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/" + file);
+    DomainOptions opt;
+    opt.order = 2;
+    const PreparedDomain d = prepare_domain(in, opt);
+    REQUIRE(d.net.pieces == PieceWeights::NearUnitEnds);
+    REQUIRE(d.net.is_valid() == "");
+    std::size_t weighted_joints = 0;
+    for (const Joint& j : d.net.joints) {
+      const Rational w = d.net.end_weight(j.ends.front());
+      for (const CurveEnd& e : j.ends) CHECK(d.net.end_weight(e) == w);
+      CHECK(w >= 1 - tol);
+      CHECK(w <= 1 + tol);
+      weighted_joints += w != 1;
+    }
+    // the quarter circles' class-2 ends: a weight near 1 but not 1 (50/49 and the like)
+    CHECK(weighted_joints > 0);
+    for (const NetworkCurve& nc : d.net.curves) {
+      CAPTURE(nc.id);
+      CHECK(nc.curve.degree() == 2);
+      const InputCurve& ic = in.curves[nc.input_index];
+      for (int k = 0; k <= 8; ++k) {
+        const Rational u(k, 8);
+        const Rational t = nc.input_t0 + nc.input_fraction(u) * (nc.input_t1 - nc.input_t0);
+        const Point2 expected = ic.is_rational() ? evaluate(ic.curve, ic.weights, t) : evaluate(ic.curve, t);
+        CHECK(evaluate(nc.curve, nc.weights, u) == expected);
+      }
+    }
+  }
+  // the polynomial pipeline is untouched at order 3
+  CurveInput disc = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/unit_disc.json");
+  DomainOptions three;
+  three.order = 3;
+  CHECK(prepare_domain(disc, three).net.pieces == PieceWeights::UnitEnds);
+}
+
 TEST_CASE("rational curves are balanced: about equal end speeds, the same points at the mapped parameters") {
   // The unit disc's quarter circles (1, 1, 2) move twice as fast at one end as at the other.
   CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/unit_disc.json");

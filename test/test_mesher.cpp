@@ -1088,40 +1088,44 @@ TEST_CASE("rational circles: the elements' det J integrals and the boundary's x 
   // leave the interval 333/106 < pi < 355/113: widths below 1/300 of the area and below the
   // smallest element (measured: elements [2.35461, 2.35788] at 3 subdivision levels, boundary
   // [2.35416, 2.35823] at 2^11 pieces per arc; 3 pi / 4 = 2.35619).
+  // Order 2 has projective free elements beside the moved vertices (step 4): they count too.
   const CurveInput in = rational_input("annulus.json");
-  const Mesh m = pipeline::mesh_curves(in, rational_options(3)).mesh;
-  Bounds elements{0, 0};
-  Rational smallest_element;
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    const Bounds a = element_area(m.rational_element(t), 3);
-    REQUIRE(a.lo > 0);
-    REQUIRE(a.lo <= a.hi);
-    elements.lo += a.lo;
-    elements.hi += a.hi;
-    if (t == 0 || a.lo < smallest_element) smallest_element = a.lo;
-  }
-  // the outer circle (curves 0-3) and the inner one (4-7) both run counter-clockwise
-  Bounds boundary{0, 0};
-  for (std::size_t c = 0; c < in.curves.size(); ++c) {
-    const XdyBounds x = x_dy_bounds(in.curves[c].curve, in.curves[c].weights, 11);
-    if (c < 4) {
-      boundary.lo += x.lo;
-      boundary.hi += x.hi;
-    } else {
-      boundary.lo -= x.hi;
-      boundary.hi -= x.lo;
+  for (const int order : {2, 3}) {
+    CAPTURE(order);
+    const Mesh m = pipeline::mesh_curves(in, rational_options(order)).mesh;
+    Bounds elements{0, 0};
+    Rational smallest_element;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const Bounds a = element_area(m.rational_element(t), 3);
+      REQUIRE(a.lo > 0);
+      REQUIRE(a.lo <= a.hi);
+      elements.lo += a.lo;
+      elements.hi += a.hi;
+      if (t == 0 || a.lo < smallest_element) smallest_element = a.lo;
     }
+    // the outer circle (curves 0-3) and the inner one (4-7) both run counter-clockwise
+    Bounds boundary{0, 0};
+    for (std::size_t c = 0; c < in.curves.size(); ++c) {
+      const XdyBounds x = x_dy_bounds(in.curves[c].curve, in.curves[c].weights, 11);
+      if (c < 4) {
+        boundary.lo += x.lo;
+        boundary.hi += x.hi;
+      } else {
+        boundary.lo -= x.hi;
+        boundary.hi -= x.lo;
+      }
+    }
+    const Rational pi_lo(333, 106), pi_hi(355, 113), three_quarters(3, 4);
+    for (const Bounds& b : {elements, boundary}) {
+      CAPTURE(to_decimal(b.lo, 8));
+      CAPTURE(to_decimal(b.hi, 8));
+      CHECK(b.lo <= three_quarters * pi_hi);
+      CHECK(b.hi >= three_quarters * pi_lo);
+      CHECK(b.hi - b.lo <= three_quarters * pi_hi / 300);
+    }
+    CHECK(elements.hi - elements.lo < smallest_element);
+    CHECK(std::max(elements.lo, boundary.lo) <= std::min(elements.hi, boundary.hi));
   }
-  const Rational pi_lo(333, 106), pi_hi(355, 113), three_quarters(3, 4);
-  for (const Bounds& b : {elements, boundary}) {
-    CAPTURE(to_decimal(b.lo, 8));
-    CAPTURE(to_decimal(b.hi, 8));
-    CHECK(b.lo <= three_quarters * pi_hi);
-    CHECK(b.hi >= three_quarters * pi_lo);
-    CHECK(b.hi - b.lo <= three_quarters * pi_hi / 300);
-  }
-  CHECK(elements.hi - elements.lo < smallest_element);
-  CHECK(std::max(elements.lo, boundary.lo) <= std::min(elements.hi, boundary.hi));
 }
 
 TEST_CASE("rational circles: exact curve edges, certified rational elements, conforming") {
@@ -1129,8 +1133,12 @@ TEST_CASE("rational circles: exact curve edges, certified rational elements, con
     const char* file;
     int order;
   };
+  // Order 2 is the conics' own degree: pieces with end weights near 1, projective free
+  // elements where a warp moves a vertex (step 4).
   for (const Case& k : {Case{"quarter_disc.json", 3}, Case{"unit_disc.json", 3}, Case{"unit_disc.json", 4},
-                        Case{"annulus.json", 3}, Case{"plate_3_holes.json", 3}, Case{"rounded_rectangle.json", 4}}) {
+                        Case{"annulus.json", 3}, Case{"plate_3_holes.json", 3}, Case{"rounded_rectangle.json", 4},
+                        Case{"quarter_disc.json", 2}, Case{"unit_disc.json", 2}, Case{"annulus.json", 2},
+                        Case{"plate_3_holes.json", 2}, Case{"rounded_rectangle.json", 2}}) {
     CAPTURE(k.file);
     CAPTURE(k.order);
     const CurveInput in = rational_input(k.file);
@@ -1154,29 +1162,47 @@ TEST_CASE("rational circles: exact curve edges, certified rational elements, con
       ++on_circles;
     }
     CHECK(on_circles > 0);
-    // elements off the envelopes stay polynomial; rational ones are certified as such
-    std::size_t rational_elements = 0;
+    // elements off the envelopes stay polynomial (order 2: or projective, straight with the
+    // weights of their corners, near 1); rational ones are certified as such
+    std::size_t rational_elements = 0, projective_free = 0;
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       const RationalBezierTriangle e = m.rational_element(t);
       bool rational = false;
       for (const Rational& w : e.weights.net) rational = rational || w != 1;
       if (!rational) continue;
       ++rational_elements;
-      CHECK(m.triangles[t].tag != ElementTag::Free);
       CHECK(validity(e).answer == Certainty::Holds);
+      if (m.triangles[t].tag != ElementTag::Free) continue;
+      REQUIRE(k.order == 2);
+      std::array<Point2, 3> corners;
+      std::array<Rational, 3> weights;
+      for (int l = 0; l < 3; ++l) {
+        const std::size_t g = triangle_corner_index(e.degree(), l);
+        corners[l] = e.poles.net[g];
+        weights[l] = e.weights.net[g];
+        CHECK(weights[l] >= 1 - power_of_two(-8));
+        CHECK(weights[l] <= 1 + power_of_two(-8));
+      }
+      const RationalBezierTriangle straight = projective_triangle(corners, weights, e.degree());
+      CHECK(straight.poles.net == e.poles.net);
+      CHECK(straight.weights.net == e.weights.net);
+      ++projective_free;
     }
     CHECK(rational_elements > 0);
+    if (k.order == 2) CHECK(projective_free > 0);
     // the oracle: claims re-proven, rho and mu, shared edges, curve conformity and cover
     check_mesh(in, m, opt);
   }
 }
 
-TEST_CASE("rational circles: order = degree refused by name, polynomial output unchanged by the rational path") {
-  const CurveInput disc = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/unit_disc.json");
-  pipeline::MeshOptions opt;
-  opt.order = 2;
-  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(disc, opt); }),
-                 "curve 0 (curve_id 0): rational curve of degree 2 needs --order >= 3"));
+TEST_CASE("rational circles: order = degree refused where joint weights cannot agree, polynomial output unchanged") {
+  // A quarter of the unit circle (end ratio 2) closed by an arc of the circle about (2, 2)
+  // through the same ends (ratio 10/9): 20 is no square, so one joint cannot take one weight.
+  const CurveInput crescent = rational_input("crescent.json");
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(crescent, rational_options(2)); }),
+                 "cannot share one weight at the joint (0, 1) at order 2"));
+  CHECK(contains(input_error_of([&] { pipeline::mesh_curves(crescent, rational_options(2)); }), "--order 3 meshes it"));
+  check_mesh(crescent, pipeline::mesh_curves(crescent, rational_options(3)).mesh, rational_options(3));
   // a polynomial mesh keeps point_weights empty (version 1 output, golden bytes)
   CHECK(run("disc4.json").mesh.point_weights.empty());
 }

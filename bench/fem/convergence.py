@@ -25,7 +25,8 @@ Dirichlet data is 0 at every boundary node, as an analyst poses it. Meshes: cert
 test/data/rational/unit_disc.json (4 rational quadratic arcs: the exact circle; order 3, the
 MSH Lagrange nodes interpolate it) against certmesh of disc_cubic.json (4 cubic arcs,
 |r - 1| <= 2.7e-4: the boundary condition is imposed on the wrong curve, so the error stalls
-near that distance), both --order 3 --max-edge H.
+near that distance), both --order 3 --max-edge H; and the rational arcs at --order 2, where
+the mesh's own quadratic rational elements carry the circle (isoparametric P2).
 
 Usage: /usr/bin/python3 bench/fem/convergence.py [--certmesh build/src/cli/certmesh] [--h0 0.4]
        [--kmax 4] [--only true-disc]
@@ -139,6 +140,12 @@ def main():
                 run([args.certmesh, "mesh", src, "--order", "3", "--max-edge", repr(h), "--quiet", "-o", out])
                 rows.append((f"{h:g}", {k: solve(gf, np, out, k, TRUE_DISC) for k in (2, 3)}))
             table(f"true unit disc, u = 0 on the boundary nodes: certmesh --max-edge H, {name}", "H", rows)
+        rows = []
+        for h in hs:
+            out = os.path.join(tmp, f"true_order2_{h}.msh")
+            run([args.certmesh, "mesh", circle, "--order", "2", "--max-edge", repr(h), "--quiet", "-o", out])
+            rows.append((f"{h:g}", {2: solve(gf, np, out, 2, TRUE_DISC)}))
+        table("true unit disc: certmesh --order 2 --max-edge H, rational arcs (isoparametric P2)", "H", rows)
         if args.only == "true-disc":
             print(f"\ntotal {time.time() - t_start:.0f} s")
             return 0

@@ -74,6 +74,13 @@ RationalBezierCurve edge_curve(const RationalBezierTriangle& t, int l) {
   return RationalBezierCurve(edge_net(t.poles, l), edge_net(t.weights, l));
 }
 
+RationalBezierTriangle projective_triangle(const std::array<Point2, 3>& corners, const std::array<Rational, 3>& weights,
+                                           int n) {
+  BernsteinTriangle<HomogeneousPoint> h{1, {}};  // degree-1 order: v0, v1, v2
+  for (int l = 0; l < 3; ++l) h.net.push_back(HomogeneousPoint::of(corners[l], weights[l]));
+  return from_homogeneous(elevate_to(h, n));
+}
+
 RationalBezierTriangle with_unit_weights(const BezierTriangle& t) {
   return {t, {t.degree, std::vector<Rational>(t.net.size(), Rational(1))}};
 }

@@ -4,6 +4,9 @@
 
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
+#include "certmesh/exact/bits.hpp"
+#include "certmesh/exact/simplest_rational.hpp"
+#include "certmesh/exact/sqrt_bounds.hpp"
 
 #include <algorithm>
 
@@ -65,6 +68,47 @@ WeightedCurve with_unit_end_weights(const RationalBezierCurve& c) {
     out.push_back(ck);
   }
   return as_weighted(from_homogeneous(out));
+}
+
+Rational weight_at(const std::vector<Rational>& weights, const Rational& t) {
+  if (weights.empty()) return Rational(1);
+  std::vector<Rational> b = weights;
+  const Rational s = 1 - t;
+  for (std::size_t r = b.size() - 1; r > 0; --r)
+    for (std::size_t i = 0; i < r; ++i) b[i] = s * b[i] + t * b[i + 1];
+  return b.front();
+}
+
+Rational near_unit_factor(const Rational& w, int m) {
+  static const Rational tolerance = power_of_two(-8);
+  if (w >= 1 - tolerance && w <= 1 + tolerance) return Rational(1);
+  // w = 2^(m e) v with v in [2^-m, 2^m], so that the root brackets below are relative
+  const long e = (static_cast<long>(bit_length(numerator_of(w))) - static_cast<long>(bit_length(denominator_of(w)))) / m;
+  const Rational v = w * power_of_two(-m * e);
+  // q^m v in [1 - tol, 1 + tol]: an inner bracket of the two m-th roots
+  const Rational lo = root_bounds((1 - tolerance) / v, m, 16).upper, hi = root_bounds((1 + tolerance) / v, m, 16).lower;
+  return simplest_rational_in(lo, hi) * power_of_two(-e);
+}
+
+Rational near_unit_weight(const Rational& w, int m) {
+  const Rational q = near_unit_factor(w, m);
+  Rational out = w;
+  for (int i = 0; i < m; ++i) out *= q;
+  return out;
+}
+
+WeightedCurve with_near_unit_end_weights(const RationalBezierCurve& c) {
+  const int m = c.degree();
+  const Rational q0 = near_unit_factor(c.weights.front(), m), qm = near_unit_factor(c.weights.back(), m);
+  RationalBezierCurve r = reweighted(c, qm / q0);
+  Rational scale(1);
+  for (int i = 0; i < m; ++i) scale *= q0;
+  for (Rational& w : r.weights) w *= scale;
+  return as_weighted(r);
+}
+
+WeightedCurve normalised_piece(const RationalBezierCurve& c, PieceWeights mode) {
+  return mode == PieceWeights::UnitEnds ? with_unit_end_weights(c) : with_near_unit_end_weights(c);
 }
 
 BezierCurve seen_from(const BezierCurve& c, const std::vector<Rational>& weights, const Point2& p) {

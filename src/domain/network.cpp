@@ -7,6 +7,7 @@
 #include "certmesh/domain/repair_handles.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/tangent_joint.hpp"
+#include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/exact/simplest_rational.hpp"
 #include "certmesh/exact/sqrt_bounds.hpp"
@@ -30,6 +31,12 @@ BezierCurve CurveNetwork::oriented_from(const CurveEnd& e) const {
 std::vector<Rational> CurveNetwork::oriented_weights(const CurveEnd& e) const {
   const std::vector<Rational>& w = curves[e.curve].weights;
   return e.at_start ? w : std::vector<Rational>(w.rbegin(), w.rend());
+}
+
+Rational CurveNetwork::end_weight(const CurveEnd& e) const {
+  const std::vector<Rational>& w = curves[e.curve].weights;
+  if (w.empty()) return Rational(1);
+  return e.at_start ? w.front() : w.back();
 }
 
 std::string CurveNetwork::describe(std::size_t curve) const {
@@ -128,7 +135,8 @@ std::string CurveNetwork::is_valid() const {
   }
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const NetworkCurve& nc = curves[c];
-    if (nc.curve.degree() != (nc.is_rational() ? order - 1 : order)) return describe(c) + " is not of the network order";
+    const bool one_below = nc.is_rational() && pieces == PieceWeights::UnitEnds;
+    if (nc.curve.degree() != (one_below ? order - 1 : order)) return describe(c) + " is not of the network order";
     if (nc.is_rational() && nc.weights.size() != nc.curve.poles.size()) return describe(c) + ": weights do not match its poles";
     if (is_constant(nc.curve)) return describe(c) + " is constant";
     if (!nc.is_virtual && !(nc.input_t0 < nc.input_t1)) return describe(c) + " has an empty input range";
@@ -189,20 +197,94 @@ void balance_rational_speeds(CurveNetwork& net) {
   }
 }
 
+WeightedCurve weighted_segment(const Point2& a, const Point2& b, const Rational& wa, const Rational& wb, int order) {
+  const BezierCurve seg(std::vector<Point2>{a, b});
+  if (wa == 1 && wb == 1) return {elevate(seg, order), {}};
+  return as_weighted(elevate(RationalBezierCurve(seg.poles, {wa, wb}), order));
+}
+
+namespace {
+
+// A polynomial curve that is the elevated segment of its ends (uniform speed): it takes any
+// end weights as a rational segment.
+bool is_uniform_segment(const NetworkCurve& nc, int order) {
+  return !nc.is_rational() && elevate(BezierCurve(std::vector<Point2>{nc.curve.front(), nc.curve.back()}), order).poles ==
+                                  nc.curve.poles;
+}
+
+}  // namespace
+
+void share_joint_weights(CurveNetwork& net, const std::string& source_name) {
+  const std::size_t n = net.curves.size();
+  std::vector<char> free_segment(n);
+  for (std::size_t c = 0; c < n; ++c) free_segment[c] = is_uniform_segment(net.curves[c], net.order);
+  const auto ratio = [&](std::size_t c) {  // w_n / w_0 of curve c
+    const NetworkCurve& nc = net.curves[c];
+    return nc.is_rational() ? nc.weights.back() / nc.weights.front() : Rational(1);
+  };
+  std::vector<std::optional<Rational>> weight(net.joints.size());
+  for (std::size_t root = 0; root < net.joints.size(); ++root) {
+    if (weight[root]) continue;
+    weight[root] = Rational(1);
+    std::vector<std::size_t> stack{root};
+    while (!stack.empty()) {
+      const std::size_t j = stack.back();
+      stack.pop_back();
+      for (const CurveEnd& e : net.joints[j].ends) {
+        if (free_segment[e.curve]) continue;
+        const std::size_t k = e.at_start ? net.end_joint[e.curve] : net.start_joint[e.curve];
+        const Rational wanted = *weight[j] * (e.at_start ? ratio(e.curve) : 1 / ratio(e.curve));  // up to order-th powers
+        if (!weight[k]) {
+          weight[k] = near_unit_weight(wanted, net.order);
+          stack.push_back(k);
+        } else if (!exact_root(*weight[k] / wanted, net.order)) {
+          throw InputError(source_name + ": the curves around the loop through " + net.describe(e.curve) +
+                               " cannot share one weight at the joint (" + to_decimal(net.joints[k].point.x) + ", " +
+                               to_decimal(net.joints[k].point.y) + ") at order " + std::to_string(net.order) +
+                               " (the end-weight ratios of its rational curves multiply to no rational " +
+                               std::to_string(net.order) + "-th power); --order " +
+                               std::to_string(net.order + 1) + " meshes it",
+                           net.site(source_name, {e.curve}, net.joints[k].point));
+        }
+      }
+    }
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    NetworkCurve& nc = net.curves[c];
+    const Rational& ws = *weight[net.start_joint[c]];
+    const Rational& we = *weight[net.end_joint[c]];
+    if (free_segment[c]) {
+      if (ws == 1 && we == 1) continue;
+      WeightedCurve seg = weighted_segment(nc.curve.front(), nc.curve.back(), ws, we, net.order);
+      nc.curve = std::move(seg.curve);
+      nc.weights = std::move(seg.weights);
+      nc.moebius_rho *= we / ws;  // the segment of weights (1, rho) is the uniform one at rho u / (1 - u + rho u)
+      continue;
+    }
+    if (!nc.is_rational() && ws == 1 && we == 1) continue;
+    const RationalBezierCurve r = as_rational(nc.curve, nc.weights);
+    const Rational scale = ws / r.weights.front();
+    const Rational rho = *exact_root(we / (scale * r.weights.back()), net.order);  // an order-th power by construction
+    RationalBezierCurve out = reweighted(r, rho);
+    for (Rational& w : out.weights) w *= scale;
+    nc.weights = std::move(out.weights);
+    nc.moebius_rho *= rho;
+  }
+}
+
 CurveNetwork build_network(const CurveInput& input, int order, const std::vector<bool>* skip) {
   CurveNetwork net;
   net.order = order == 0 ? default_order(input) : order;
+  for (std::size_t i = 0; i < input.curves.size(); ++i)
+    if (!(skip && (*skip)[i]) && input.curves[i].is_rational() && input.curves[i].curve.degree() >= net.order)
+      net.pieces = PieceWeights::NearUnitEnds;
+  const bool one_below = net.pieces == PieceWeights::UnitEnds;
   for (std::size_t i = 0; i < input.curves.size(); ++i) {
     const InputCurve& in = input.curves[i];
     if (skip && (*skip)[i]) continue;
     const std::string name = "curve " + std::to_string(i) + " (curve_id " + std::to_string(in.id) + ")";
     if (in.curve.poles.size() < 2 || is_constant(in.curve))
       throw InputError(input.source_name + ": " + name + " has zero length (all poles equal)", curve_site(input, i));
-    if (in.is_rational() && in.curve.degree() >= net.order)
-      throw InputError(input.source_name + ": " + name + ": rational curve of degree " + std::to_string(in.curve.degree()) +
-                           " needs --order >= " + std::to_string(in.curve.degree() + 1) +
-                           " (its envelope pieces are normalised to end weights 1, one degree up)",
-                       curve_site(input, i));
     if (in.curve.degree() > net.order)
       throw InputError(input.source_name + ": " + name + " has degree " + std::to_string(in.curve.degree()) +
                            ", above the requested order " + std::to_string(net.order),
@@ -215,7 +297,7 @@ CurveNetwork build_network(const CurveInput& input, int order, const std::vector
                        curve_site(input, i));
     if (in.is_rational()) require_regular(in.rational(), input.source_name + ": " + name, curve_site(input, i));
     else require_regular(in.curve, input.source_name + ": " + name, curve_site(input, i));
-    WeightedCurve elevated = elevate(in.curve, in.weights, in.is_rational() ? net.order - 1 : net.order);
+    WeightedCurve elevated = elevate(in.curve, in.weights, in.is_rational() && one_below ? net.order - 1 : net.order);
     if (elevated.curve.front() == elevated.curve.back()) {
       // A closed curve has no base line (Def. 3.2): split it into two halves.
       auto [a, b] = split(elevated.curve, elevated.weights, Rational(1, 2));

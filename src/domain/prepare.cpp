@@ -100,6 +100,7 @@ PreparedDomain prepare_domain(const CurveInput& input, const DomainOptions& opti
   d.split_points = split_straight_crossings(d.net);
   d.merged_duplicates = merge_duplicate_curves(d.net);
   balance_rational_speeds(d.net);
+  if (d.net.pieces == PieceWeights::NearUnitEnds) share_joint_weights(d.net, input.source_name);
   d.zero_angles = validate_network(d.net, input.source_name);
   const bool boxed_for_unenclosed = decide_sides(d, input, options, progress);
   tell(progress, "validated " + std::to_string(input.curves.size()) + " curves" +

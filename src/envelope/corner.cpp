@@ -54,11 +54,12 @@ void set_point(const BezierCurve& c, const std::vector<Rational>& w, const Ratio
   tangent = forward_tangent(c, w, t);
 }
 
-// The corner triangle's curved edge: the curve over [from, to], normalised to end weights
-// 1 when rational (weighted_curve.hpp), so that it equals the net of the curve piece there.
-WeightedCurve curve_edge(const BezierCurve& c, const std::vector<Rational>& w, const Rational& from, const Rational& to) {
+// The corner triangle's curved edge: the curve over [from, to], normalised as `pieces` says
+// when rational (weighted_curve.hpp), so that it equals the net of the curve piece there.
+WeightedCurve curve_edge(const BezierCurve& c, const std::vector<Rational>& w, const Rational& from, const Rational& to,
+                         PieceWeights pieces) {
   WeightedCurve e = restrict_to(c, w, from, to);
-  if (e.is_rational()) e = with_unit_end_weights(as_rational(e.curve, e.weights));
+  if (e.is_rational()) e = normalised_piece(as_rational(e.curve, e.weights), pieces);
   return e;
 }
 
@@ -88,7 +89,8 @@ bool radius_hopeless(const Bracket& a, const Bracket& b, const RationalAngle& ph
 CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& curves,
                               const std::vector<int>& sector_starts,
                               const Rational& r_squared_start, const QualityParams& params,
-                              int max_halvings, const std::vector<std::vector<Rational>>& weights) {
+                              int max_halvings, const std::vector<std::vector<Rational>>& weights,
+                              PieceWeights pieces) {
   const std::size_t m = curves.size();
   const std::vector<Rational> none;
   const auto w = [&](std::size_t i) -> const std::vector<Rational>& { return i < weights.size() ? weights[i] : none; };
@@ -197,9 +199,9 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
   for (std::size_t i = 0; i < m; ++i)
     if (in_sector[i]) result.t_q[i] = br[i].t_q;
   for (const Sector& s : sectors) {
-    const WeightedCurve e0 = curve_edge(curves[s.i], w(s.i), Rational(0), br[s.i].t_q);
+    const WeightedCurve e0 = curve_edge(curves[s.i], w(s.i), Rational(0), br[s.i].t_q, pieces);
     const WeightedCurve e1{BezierCurve({br[s.i].q, br[s.j].q}), {}};
-    const WeightedCurve e2 = curve_edge(curves[s.j], w(s.j), br[s.j].t_q, Rational(0));
+    const WeightedCurve e2 = curve_edge(curves[s.j], w(s.j), br[s.j].t_q, Rational(0), pieces);
     EnvelopeTriangle t;
     t.domain = {p0, br[s.i].q, br[s.j].q};
     set_warp(t, e0, e1, e2);

@@ -10,6 +10,9 @@
 #include "certmesh/quality/certified_tests.hpp"
 #include "certmesh/quality/rational_certificate.hpp"
 
+#include <array>
+#include <stdexcept>
+
 namespace certmesh::envelope {
 
 bool EnvelopeTriangle::has_positive_weights() const {
@@ -41,10 +44,29 @@ void set_warp(EnvelopeTriangle& t, const WeightedCurve& e0, const WeightedCurve&
     t.weights = {0, {}};
     return;
   }
-  const auto [x0, w0] = homogeneous_parts(e0);
-  const auto [x1, w1] = homogeneous_parts(e1);
-  const auto [x2, w2] = homogeneous_parts(e2);
-  const BezierTriangle xy = from_edges(x0, x1, x2), w = from_edges(w0, w1, w2);
+  const std::array<const WeightedCurve*, 3> edges{&e0, &e1, &e2};
+  // corner k, where edge k starts: the weight a rational edge has there, else 1
+  std::array<Rational, 3> corner{};
+  for (int k = 0; k < 3; ++k) {
+    const WeightedCurve& next = *edges[k];
+    const WeightedCurve& prev = *edges[(k + 2) % 3];
+    corner[k] = next.is_rational() ? next.weights.front() : prev.is_rational() ? prev.weights.back() : Rational(1);
+  }
+  std::array<std::pair<BezierCurve, BezierCurve>, 3> parts;
+  for (int k = 0; k < 3; ++k) {
+    const WeightedCurve& e = *edges[k];
+    const Rational& wa = corner[k];
+    const Rational& wb = corner[(k + 1) % 3];
+    if (e.is_rational() || (wa == 1 && wb == 1)) {
+      parts[k] = homogeneous_parts(e);
+      continue;
+    }
+    // a straight edge between weighted corners: the rational segment of those end weights
+    if (e.curve.degree() != 1) throw std::logic_error("set_warp: a polynomial curved edge meets a corner of weight != 1");
+    parts[k] = homogeneous_parts({e.curve, {wa, wb}});
+  }
+  const BezierTriangle xy = from_edges(parts[0].first, parts[1].first, parts[2].first);
+  const BezierTriangle w = from_edges(parts[0].second, parts[1].second, parts[2].second);
   t.warp = {xy.degree, {}};
   t.weights = {w.degree, {}};
   for (std::size_t g = 0; g < xy.net.size(); ++g) {

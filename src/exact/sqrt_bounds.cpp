@@ -5,6 +5,8 @@
 #include <gmp.h>
 
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace certmesh {
 
@@ -29,6 +31,44 @@ SqrtBounds sqrt_bounds(const Rational& x, int bits) {
   Rational lower = Rational(k) * step;
   Rational upper = lower * lower == x ? lower : lower + step;
   return {std::move(lower), std::move(upper)};
+}
+
+namespace {
+
+// floor(n^(1/k)) and whether it is exact; n >= 0.
+std::pair<Integer, bool> integer_root(const Integer& n, int k) {
+  Integer r;
+  const bool exact = mpz_root(r.backend().data(), n.backend().data(), static_cast<unsigned long>(k)) != 0;
+  return {std::move(r), exact};
+}
+
+void require_root_arguments(const Rational& x, int k, const char* what) {
+  if (x.sign() < 0 || k < 1) throw std::invalid_argument(std::string(what) + ": negative argument or order < 1");
+}
+
+}  // namespace
+
+SqrtBounds root_bounds(const Rational& x, int k, long m) {
+  require_root_arguments(x, k, "root_bounds");
+  const auto [r, exact] = integer_root(floor_to_integer(x * power_of_two(static_cast<long>(k) * m)), k);
+  const Rational step = power_of_two(-m);
+  Rational lower = Rational(r) * step;
+  bool on_grid = exact;
+  if (on_grid) {  // the floor may have cut x: exact only if x itself is on the k-th power grid
+    Rational p(1);
+    for (int i = 0; i < k; ++i) p *= lower;
+    on_grid = p == x;
+  }
+  Rational upper = on_grid ? lower : lower + step;
+  return {std::move(lower), std::move(upper)};
+}
+
+std::optional<Rational> exact_root(const Rational& x, int k) {
+  require_root_arguments(x, k, "exact_root");
+  const auto [n, n_exact] = integer_root(numerator_of(x), k);
+  const auto [d, d_exact] = integer_root(denominator_of(x), k);
+  if (!n_exact || !d_exact) return std::nullopt;
+  return Rational(n) / Rational(d);
 }
 
 Rational sqrt_lower(const Rational& x, int bits) { return sqrt_bounds(x, bits).lower; }

@@ -58,7 +58,8 @@ struct Piece {
 };
 
 // A domain edge of an envelope triangle that the warp maps onto a network curve: the
-// segment from domain[l] to domain[l+1] goes to the curve over [s_from, s_to] (linearly).
+// segment from domain[l] to domain[l+1] goes to the curve over [s_from, s_to] (linearly;
+// NearUnitEnds pieces by a Möbius map, piece_fraction).
 struct EdgeOnCurve {
   std::size_t curve = 0;
   Rational s_from, s_to;
@@ -101,10 +102,16 @@ struct JointCorners {
 };
 
 // The network curve over [s0, s1] at the mesh order: the restriction (curve_ops.hpp) of a
-// polynomial curve; for a rational one (degree order - 1) the restriction normalised to end
-// weights 1 (bezier/weighted_curve.hpp, one degree up), so that everything outside the
-// envelopes stays polynomial and the two envelopes of the piece share its net exactly.
+// polynomial curve; for a rational one the restriction normalised as the network says
+// (bezier/weighted_curve.hpp): to end weights 1 one degree up, so that everything outside
+// the envelopes stays polynomial, or to end weights near 1 at the order itself. Either way
+// the two envelopes of the piece share its net exactly.
 WeightedCurve piece_curve(const CurveNetwork& net, std::size_t curve, const Rational& s0, const Rational& s1);
+
+// Where the normalised piece of oc is at its own parameter sigma, as a fraction of
+// [s_from, s_to]: sigma itself, except for NearUnitEnds pieces, which are Möbius-reweighted
+// by q(w(s_to)) / q(w(s_from)) (bezier/weighted_curve.hpp).
+Rational piece_fraction(const CurveNetwork& net, const EdgeOnCurve& oc, const Rational& sigma);
 
 struct EnvelopeSet {
   std::vector<Piece> pieces;          // alive ones are the current cover of the network

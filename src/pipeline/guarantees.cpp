@@ -21,4 +21,16 @@ void require_mu_away_from_sharp_corners(const Mesh& mesh, const Rational& mu) {
   }
 }
 
+void require_rho(const Mesh& mesh, const Rational& rho) {
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const MeshElement& e = mesh.triangles[t];
+    if (e.sj_lower && *e.sj_lower >= rho) continue;
+    throw InputError("scaled Jacobian >= rho = " + to_decimal(rho, 6) + " could not be certified for element " +
+                         std::to_string(t) + " (" + to_string(e.tag) + ", region " + std::to_string(e.region) +
+                         ", certified only >= " + (e.sj_lower ? to_decimal(*e.sj_lower, 6) : std::string("nothing")) +
+                         "); nothing written (please report the input)",
+                     item_site("--rho"));
+  }
+}
+
 }  // namespace certmesh::pipeline

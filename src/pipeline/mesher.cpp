@@ -138,6 +138,7 @@ MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& o
   if (options.split == SplitRule::Curvature) result.mesh.params["split"] = "curvature";
   result.mesh.params["tan_phi_linear"] = to_fraction_string(params.tan_linear);
   require_mu_away_from_sharp_corners(result.mesh, options.mu);
+  require_rho(result.mesh, options.rho);
   if (options.min_angle_degrees) {
     result.mesh.params["min_angle"] = to_fraction_string(*options.min_angle_degrees);
     check_min_angle(result.mesh, *options.min_angle_degrees);

@@ -42,13 +42,14 @@ Rational smallest_width_squared(const CurveNetwork& net, const Joint& j) {
 NetworkCurve virtual_bisector_segment(const CurveNetwork& net, const Joint& j, const Point2& w, std::size_t input_curves) {
   Rational scale = power_of_two(floor_log2(smallest_width_squared(net, j) / (4 * squared_length(w))) / 2);
   for (int attempt = 0; attempt <= 60; ++attempt, scale /= 2) {
-    const BezierCurve seg = elevate(BezierCurve(std::vector<Point2>{j.point, j.point + scale * w}), net.order);
+    // from the joint's weight (pieces near unit ends) to 1 at its free end
+    WeightedCurve seg = domain::weighted_segment(j.point, j.point + scale * w, net.end_weight(j.ends.front()), Rational(1), net.order);
     bool clear = true;
     for (std::size_t c = 0; c < input_curves && clear; ++c) {
-      auto x = intersect(seg, net.curves[c].curve, 24, {}, net.curves[c].weights);
+      auto x = intersect(seg.curve, net.curves[c].curve, 24, seg.weights, net.curves[c].weights);
       clear = x.kind == IntersectionKind::Disjoint || x.kind == IntersectionKind::MeetAtSharedEndpoints;
     }
-    if (clear) return {seg, kNone, Rational(0), Rational(1), -1, true, {}};
+    if (clear) return {std::move(seg.curve), kNone, Rational(0), Rational(1), -1, true, {}, std::move(seg.weights)};
   }
   throw InputError("no room for a virtual bisector at the joint " + approx(j.point));
 }
@@ -135,7 +136,7 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
       throw LimitError("corner envelope at the joint " + approx(j.point) +
                        " did not reach the quality bounds after 200 radius halvings");
     const envelope::CornerResult res =
-        envelope::corner_envelopes(j.point, oriented, jc.sectors, r2_start, p.quality, 200, weights);
+        envelope::corner_envelopes(j.point, oriented, jc.sectors, r2_start, p.quality, 200, weights, net.pieces);
     std::vector<std::optional<Rational>> limits(jc.sectors.size());
     bool ok = true, sharp_failed = false;
     for (std::size_t s = 0; s < jc.sectors.size() && ok; ++s) {

@@ -45,8 +45,9 @@ void add_curve_edges(std::vector<CurveEdge>& out, std::size_t triangle, const st
       const Rational len2 = squared_length(b - a);
       const Rational sx = dot(x - a, b - a) / len2, sy = dot(y - a, b - a) / len2;
       const NetworkCurve& nc = net.curves[oc->curve];
+      const Rational fx = piece_fraction(net, *oc, sx), fy = piece_fraction(net, *oc, sy);
       auto emit = [&](std::size_t input_index, const Rational& t_start, const Rational& t_end) {
-        out.push_back({input_index, input_parameter(*oc, nc, sx, t_start, t_end), input_parameter(*oc, nc, sy, t_start, t_end),
+        out.push_back({input_index, input_parameter(*oc, nc, fx, t_start, t_end), input_parameter(*oc, nc, fy, t_start, t_end),
                        triangle, k});
       };
       emit(nc.input_index, nc.input_t0, nc.input_t1);
@@ -61,6 +62,17 @@ struct LinearTriangle {
   std::size_t envelope;  // envelope element holding it (kNone: free)
   int region;
 };
+
+// Where a vertex of the linear mesh goes when a warp moves it: the image and weight of the
+// homogeneous warp of an envelope holding it. NearUnitEnds pieces (bezier/weighted_curve.hpp)
+// make the straight sides of envelopes rational segments of their end weights, so a vertex
+// on such a side moves along it; a free triangle with such a vertex is then the projective
+// triangle of the images and weights, which restricts to the same segment on that side.
+struct VertexImage {
+  Point2 point;
+  Rational weight;
+};
+using VertexImages = std::unordered_map<Point2, VertexImage, Point2Hash>;
 
 // One warped element before its control points get indices.
 struct WarpedTriangle {
@@ -77,9 +89,10 @@ class TriangleWarper {
  public:
   // sharp_warp_mips: per envelope element, its certified warp MIPS bound where it is exempt
   // and holds a triangle (computed beforehand, so that warp() only reads).
+  // images: the moved vertices of free triangles (empty when no warp moves one).
   TriangleWarper(const LinearMesh& m, const CurveNetwork& net, const MeshParams& params,
-                 std::vector<std::optional<Rational>> sharp_warp_mips)
-      : m_(m), net_(net), params_(params), sharp_warp_mips_(std::move(sharp_warp_mips)) {}
+                 std::vector<std::optional<Rational>> sharp_warp_mips, VertexImages images)
+      : m_(m), net_(net), params_(params), sharp_warp_mips_(std::move(sharp_warp_mips)), images_(std::move(images)) {}
 
   // The element over t as the index-th element of the mesh; LimitError (--max-bits) when
   // one of its control points is too wide.
@@ -117,6 +130,7 @@ class TriangleWarper {
   const CurveNetwork& net_;
   const MeshParams& params_;
   std::vector<std::optional<Rational>> sharp_warp_mips_;
+  VertexImages images_;
   std::unordered_map<Point2, std::size_t, Point2Hash> index_;  // exact points to their index
   std::vector<Rational> weights_;  // per mesh point
   bool rational_points_ = false;   // some weight differs from 1
@@ -128,10 +142,12 @@ class TriangleWarper {
     w.me.region = t.region;
     const Rational lin2 = linear_mips_squared(p[0], p[1], p[2]).value();
     if (t.envelope == kNone) {
-      w.bez = linear_triangle(p[0], p[1], p[2], net_.order);
       w.me.tag = ElementTag::Free;
-      w.me.sj_lower = Rational(1);
-      w.me.mips_upper = free_mips_upper(lin2);
+      if (!moved_free_triangle(t, w)) {
+        w.bez = linear_triangle(p[0], p[1], p[2], net_.order);
+        w.me.sj_lower = Rational(1);
+        w.me.mips_upper = free_mips_upper(lin2);
+      }
       return w;
     }
     const EnvelopeElement& e = m_.elements[t.envelope];
@@ -165,6 +181,29 @@ class TriangleWarper {
     }
     add_curve_edges(w.curve_edges, index, p, e, net_);
     return w;
+  }
+
+  // A free triangle with a moved vertex (VertexImages): the projective triangle, with its
+  // own certificate; false when no vertex moved.
+  bool moved_free_triangle(const LinearTriangle& t, WarpedTriangle& w) const {
+    std::array<Point2, 3> corners = t.p;
+    std::array<Rational, 3> weights{Rational(1), Rational(1), Rational(1)};
+    bool moved = false;
+    for (int l = 0; l < 3; ++l) {
+      const auto it = images_.find(t.p[l]);
+      if (it == images_.end()) continue;
+      corners[l] = it->second.point;
+      weights[l] = it->second.weight;
+      moved = true;
+    }
+    if (!moved) return false;
+    RationalBezierTriangle r = projective_triangle(corners, weights, net_.order);
+    const ElementCertificate own = certify_element(r, {}, 32);
+    w.me.sj_lower = own.valid == Certainty::Holds && own.sj_lower ? *own.sj_lower : Rational(0);
+    w.me.mips_upper = own.mips_upper;
+    w.bez = std::move(r.poles);
+    w.weights = std::move(r.weights);
+    return true;
   }
 
   // Most nodes are shared with earlier elements: try_emplace copies nothing for those.
@@ -212,6 +251,31 @@ std::vector<std::optional<Rational>> sharp_warp_bounds(const LinearMesh& m, cons
   return bound;
 }
 
+// The images of the free triangles' vertices that an envelope's warp moves: only
+// NearUnitEnds networks have any (elsewhere the straight sides of envelopes are identities).
+VertexImages moved_vertices(const LinearMesh& m, const std::vector<LinearTriangle>& tris, const CurveNetwork& net) {
+  VertexImages images;
+  if (net.pieces == PieceWeights::UnitEnds) return images;
+  std::unordered_map<Point2, char, Point2Hash> free_vertex;
+  for (const LinearTriangle& t : tris)
+    if (t.envelope == kNone)
+      for (const Point2& x : t.p) free_vertex.emplace(x, 0);
+  for (const LinearTriangle& t : tris) {
+    if (t.envelope == kNone) continue;
+    const envelope::EnvelopeTriangle& e = *m.elements[t.envelope].tri;
+    if (!e.is_rational()) continue;
+    for (const Point2& x : t.p) {
+      const auto it = free_vertex.find(x);
+      if (it == free_vertex.end() || it->second) continue;
+      it->second = 1;
+      const Bary u = barycentric_of(x, e.domain);
+      VertexImage image{evaluate(e.rational(), u), evaluate(e.weights, u)};
+      if (image.weight != 1 || image.point != x) images.emplace(x, std::move(image));
+    }
+  }
+  return images;
+}
+
 }  // namespace
 
 Mesh warp_linear_mesh(const LinearMesh& linear, const CurveNetwork& net, const MeshParams& params, ElementStats& stats,
@@ -223,7 +287,8 @@ Mesh warp_linear_mesh(const LinearMesh& linear, const CurveNetwork& net, const M
                      "--max-elements");
   Mesh mesh;
   mesh.order = net.order;
-  TriangleWarper warper(linear, net, params, sharp_warp_bounds(linear, tris, params, observer));
+  TriangleWarper warper(linear, net, params, sharp_warp_bounds(linear, tris, params, observer),
+                        moved_vertices(linear, tris, net));
   std::size_t max_bits = stats.max_bits;
   for (const LinearTriangle& t : tris)
     for (const Point2& x : t.p) max_bits = std::max({max_bits, bit_length(x.x), bit_length(x.y)});

@@ -1,8 +1,9 @@
 #!/bin/bash
 # CLI checks of `certmesh mesh` on domains bounded by rational curves (exact circles, README
-# "Rational curves"): each domain of test/data/rational/ meshed at mu 5, rho 0.5, orders 3
-# and 4, and every output certified by `verify --curves` against the input (exact
-# conformity up to Möbius maps); --refine of a rational mesh; order 2 refused by name;
+# "Rational curves"): each domain of test/data/rational/ meshed at mu 5, rho 0.5, orders 2,
+# 3 and 4, and every output certified by `verify --curves` against the input (exact
+# conformity up to Möbius maps); --refine of a rational mesh; order 2 refused by name where
+# the joints cannot share weights;
 # threads 1 and 4 byte-identical.
 # Args: certmesh-binary data-dir project-root. Exit non-zero on failure.
 set -u
@@ -13,7 +14,7 @@ TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 
 for domain in quarter_disc unit_disc annulus plate_3_holes rounded_rectangle; do
-  for order in 3 4; do
+  for order in 2 3 4; do
     out="$TMP/$domain-$order.json"
     expect 0 "certified: min scaled Jacobian >= 0.5" "$BIN" mesh "$R/$domain.json" --order "$order" --mu 5 --rho 0.5 -o "$out"
     grep -q '"weights"' "$out" && pass || fail "$domain order $order: no per-point weights in the mesh"
@@ -22,10 +23,19 @@ for domain in quarter_disc unit_disc annulus plate_3_holes rounded_rectangle; do
   done
 done
 
-# order = degree: the normalised pieces need one degree more (exit 2, nothing written)
-expect 2 "curve 0 (curve_id 0): rational curve of degree 2 needs --order >= 3" \
-  "$BIN" mesh "$R/unit_disc.json" --order 2 -o "$TMP/o2.json"
+# order = degree: two arcs of different circles whose end-weight ratios multiply to no
+# square cannot share joint weights (exit 2, nothing written); order 3 meshes them
+expect 2 "cannot share one weight at the joint (0, 1) at order 2" \
+  "$BIN" mesh "$R/crescent.json" --order 2 -o "$TMP/o2.json"
 [ ! -e "$TMP/o2.json" ] && pass || fail "a refused order left $TMP/o2.json"
+expect 0 "" "$BIN" mesh "$R/crescent.json" --order 3 --quiet -o "$TMP/c3.json"
+expect 0 "PASS" "$BIN" verify "$TMP/c3.json" --curves "$R/crescent.json" --rho 0.5 --mu 5
+# a rational cubic at order 3 (its own degree): joint weights near 1 as for the conics
+expect 0 "certified: min scaled Jacobian >= 0.5" "$BIN" mesh "$R/quarter_disc_cubic.json" --order 3 -o "$TMP/qc3.json"
+expect 0 "PASS" "$BIN" verify "$TMP/qc3.json" --curves "$R/quarter_disc_cubic.json" --rho 0.5 --mu 5
+# order 2 --refine: the projective free elements split too, all still certified and exact
+expect 0 "--refine 1: " "$BIN" mesh "$R/plate_3_holes.json" --order 2 --refine 1 -o "$TMP/p2.json" -o "$TMP/p2.msh"
+expect 0 "PASS" "$BIN" verify "$TMP/p2.json" --curves "$R/plate_3_holes.json" --rho 0.5 --mu 5
 # the default order counts the rational degree one up
 expect 0 "order 3" "$BIN" mesh "$R/quarter_disc.json" -o "$TMP/default.json"
 # --refine splits the homogeneous nets: 4^K times the elements, still exactly on the circles

@@ -76,12 +76,12 @@ expect 2 "truncated.json" "$BIN" stats "$V/truncated.json"
 # --- SVG drawings through `certmesh mesh` (when the mesh command reads SVG)
 if "$BIN" mesh --help 2>&1 | grep -q -- "--arcs-to-cubics"; then
   # a circle is read exactly (rational quadratics) and meshed exactly (order 3 by default),
-  # its mesh certified against the drawing itself; order 2 is refused, leaving no output
+  # its mesh certified against the drawing itself, also at order 2 (the conics' own degree)
   expect 0 "" "$BIN" mesh "$S/circle.svg" -o "$TMP/c.json" --quiet
   grep -q "\"order\": 3" "$TMP/c.json" && pass || fail "circle.svg: not meshed at order 3"
   expect 0 "PASS" "$BIN" verify "$TMP/c.json" --curves "$S/circle.svg" --rho 0.5 --mu 5
-  expect 2 "needs --order >= 3" "$BIN" mesh "$DATA/rational/quarter_disc.json" --order 2 -o "$TMP/q.json" --quiet
-  [ ! -e "$TMP/q.json" ] && pass || fail "a refused rational input left $TMP/q.json"
+  expect 0 "" "$BIN" mesh "$S/circle.svg" --order 2 -o "$TMP/c2.json" --quiet
+  expect 0 "PASS" "$BIN" verify "$TMP/c2.json" --curves "$S/circle.svg" --rho 0.5 --mu 5
   expect 2 "rotate(33)" "$BIN" mesh "$S/bad_rotate.svg" -o "$TMP/r.json" --quiet
   # straight sides crossing: split exactly at (1, 1), two triangles; curved ones are refused
   expect 0 "" "$BIN" mesh "$S/bowtie.svg" -o "$TMP/b.json" --quiet

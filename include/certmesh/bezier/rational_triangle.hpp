@@ -53,6 +53,11 @@ RationalBezierCurve edge_curve(const RationalBezierTriangle& t, int l);
 // MIPS = Qn / (w D)) do not change; their nets are then products of short integers.
 RationalBezierTriangle with_integer_homogeneous_net(const RationalBezierTriangle& t);
 
+// The straight triangle a, b, c with corner weights wa, wb, wc > 0 (a projective map: edges
+// straight, each the rational segment of its end weights) over the degree-n basis.
+RationalBezierTriangle projective_triangle(const std::array<Point2, 3>& corners, const std::array<Rational, 3>& weights,
+                                           int n);
+
 // A polynomial triangle as the rational one with all weights 1.
 RationalBezierTriangle with_unit_weights(const BezierTriangle& t);
 

@@ -19,6 +19,16 @@
 // = X / w), end weights exactly 1 and every weight > 0 (a product of positive Bernstein
 // coefficients). It does not depend on a common scale of h (f scales inversely), and it
 // commutes with reversal, so two envelopes made from the same piece get the same net.
+//
+// When the curve is already of the mesh order (a rational quadratic at order 2) there is no
+// degree to spare, and the end weights of a piece of degree m can change only by a common
+// scale and a Möbius factor (w_i lambda rho^i): their ratio is fixed up to a rational m-th
+// power. The piece then keeps its degree and gets end weights near 1 instead
+// (`with_near_unit_end_weights`): at an end of weight w, W = w q^m with q(w) the simplest
+// rational such that W lies within 2^-8 of 1 (q = 1 when w already does). lambda = q_0^m and
+// rho = q_m / q_0 give exactly those ends. W depends on w and m alone, so the pieces,
+// envelopes and corner triangles meeting at a point of the curve all give it the same weight
+// (the mesh point's weight, model/mesh.hpp).
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
@@ -53,6 +63,21 @@ WeightedCurve reversed(const BezierCurve& c, const std::vector<Rational>& weight
 
 // The normalised net of the header (degree + 1, end weights 1); c must be rational.
 WeightedCurve with_unit_end_weights(const RationalBezierCurve& c);
+
+// The weight function sum w_i B_i(t) at t (1 for empty weights).
+Rational weight_at(const std::vector<Rational>& weights, const Rational& t);
+
+// q(w) and W = w q(w)^m of the header, for w > 0 and degree m >= 1.
+Rational near_unit_factor(const Rational& w, int m);
+Rational near_unit_weight(const Rational& w, int m);
+// The same degree, same points, end weights near_unit_weight(w_0), near_unit_weight(w_m).
+WeightedCurve with_near_unit_end_weights(const RationalBezierCurve& c);
+
+// How the network's rational curves become envelope pieces (domain/network.hpp): one degree
+// up with end weights 1 when the mesh order exceeds their degree, else the same degree with
+// end weights near 1.
+enum class PieceWeights { UnitEnds, NearUnitEnds };
+WeightedCurve normalised_piece(const RationalBezierCurve& c, PieceWeights mode);
 
 // The polynomial curve p + w(t) (c(t) - p), poles p + w_i (p_i - p): it passes through p
 // exactly where c does, and at every t it lies on the ray from p through c(t) at w(t) > 0

@@ -50,7 +50,8 @@ struct NetworkCurve {
   std::vector<CurveAlias> aliases;
   // Rational curves: one weight > 0 per pole of `curve` (bezier/weighted_curve.hpp), which
   // is then of degree order - 1 (each envelope piece gets degree order: pipeline's
-  // piece_curve); empty: polynomial, of degree order.
+  // piece_curve), or of degree order when the network's pieces are NearUnitEnds; empty:
+  // polynomial, of degree order.
   std::vector<Rational> weights{};
   // Rational curves: the Möbius factor rho of balance_rational_speeds (rational_curve.hpp's
   // `reweighted`); this curve at u is the input range at the fraction input_fraction(u).
@@ -74,6 +75,11 @@ struct Joint {
 
 struct CurveNetwork {
   int order = 1;
+  // UnitEnds: every rational curve is below the order. NearUnitEnds: some rational curve is
+  // of the order itself (a conic at order 2); then all are stored at the order, every joint
+  // has one weight near 1 shared by its curve ends (share_joint_weights) and mesh points on
+  // curves carry weights (bezier/weighted_curve.hpp).
+  PieceWeights pieces = PieceWeights::UnitEnds;
   std::vector<NetworkCurve> curves;
   std::vector<Joint> joints;
   // joint index of each curve's start and end
@@ -85,6 +91,8 @@ struct CurveNetwork {
   BezierCurve oriented_from(const CurveEnd& e) const;
   // Its weights in the same orientation (empty for a polynomial curve).
   std::vector<Rational> oriented_weights(const CurveEnd& e) const;
+  // The weight of the curve at that end (1 for a polynomial curve).
+  Rational end_weight(const CurveEnd& e) const;
   std::string describe(std::size_t curve) const;  // "curve 3 (curve_id 7)"
   // Where an input problem is, for InputError: the file, the input curves of these network
   // curves (virtual ones left out) and a point, if any.
@@ -103,9 +111,8 @@ struct CurveNetwork {
 };
 
 // Elevates to `order` (0: the max degree, a rational curve's degree counting one more;
-// smaller than a curve's degree is an InputError, as is a rational curve of degree m with
-// order <= m: "rational curve of degree m needs --order >= m+1"; rational curves are
-// elevated to order - 1),
+// smaller than a curve's degree is an InputError; rational curves are elevated to
+// order - 1 when all are below the order, else to the order, with pieces NearUnitEnds),
 // splits closed curves, builds joints. Throws InputError naming the curve for constant
 // curves.
 // `skip` (may be null): input curves left out of the network (stroke-only curves outside
@@ -121,5 +128,21 @@ CurveNetwork build_network(const CurveInput& input, int order, const std::vector
 // speed, so an unbalanced arc needs more envelopes (the unit disc of 4 such arcs: 24, not 16).
 // Polynomial curves are unchanged. Run last, when the network's curves are final.
 void balance_rational_speeds(CurveNetwork& net);
+
+// For NearUnitEnds networks, after balance_rational_speeds: gives every joint one weight W
+// and reweights the curves so that their ends there have exactly that weight. A curve of
+// degree n can take end weights (W_s, W_e) only when W_e / W_s is its own end ratio
+// w_n / w_0 times a rational n-th power (a scale and a Möbius factor, weights
+// w_i lambda rho^i), so W is fixed up to n-th powers along chains of curves; each joint takes
+// the near_unit_weight of its class. A straight segment of uniform speed takes any end
+// weights (it becomes the rational segment of those weights, Möbius-reparametrised), so it
+// ends no chain. Around a loop the ratios must multiply to an n-th power: InputError naming
+// the joint and "--order n+1" otherwise (one circle always passes at order 2; two arcs of
+// different circles may not).
+void share_joint_weights(CurveNetwork& net, const std::string& source_name);
+
+// The segment a -> b of degree `order` with end weights wa, wb (weights 1 give the
+// polynomial segment, weights left empty).
+WeightedCurve weighted_segment(const Point2& a, const Point2& b, const Rational& wa, const Rational& wb, int order);
 
 }  // namespace certmesh::domain

@@ -38,7 +38,8 @@
 // Limit: after max_halvings halvings a LimitError names the joint's coordinates.
 // Rational curves: `weights` per curve (bezier/weighted_curve.hpp; missing or empty:
 // polynomial); circle points and tangents at t are the rational curve's, and the curved
-// edges are the normalised nets of the pieces, the warp homogeneous (warp.hpp).
+// edges are the nets of the pieces normalised as `pieces` says, the warp homogeneous
+// (warp.hpp).
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
@@ -64,7 +65,8 @@ struct CornerResult {
 CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& curves,
                               const std::vector<int>& sector_starts,
                               const Rational& r_squared_start, const QualityParams& params,
-                              int max_halvings = 200, const std::vector<std::vector<Rational>>& weights = {});
+                              int max_halvings = 200, const std::vector<std::vector<Rational>>& weights = {},
+                              PieceWeights pieces = PieceWeights::UnitEnds);
 
 // The corner angle of a corner triangle (angle at p0 between its two curved edges'
 // tangents) is below phi: MIPS <= mu at such a corner needs compensation (Sec. 5.4.1).

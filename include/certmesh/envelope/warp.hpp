@@ -51,7 +51,10 @@ struct EnvelopeTriangle {
 };
 
 // The warp of edges e0, e1, e2 (barycentric_extension.hpp from_edges), homogeneous when
-// some edge has weights (the others weight 1).
+// some edge has weights. A polynomial edge has weight 1, except a straight one (degree 1)
+// between corners where a rational edge has weights != 1 (pieces near unit ends,
+// bezier/weighted_curve.hpp): it is the rational segment of those corner weights, so that
+// the boundary is one homogeneous curve and two triangles sharing that side agree on it.
 void set_warp(EnvelopeTriangle& t, const WeightedCurve& e0, const WeightedCurve& e1, const WeightedCurve& e2);
 
 // Envelope triangle of curve c (already of the mesh order n >= 1; rational: its normalised

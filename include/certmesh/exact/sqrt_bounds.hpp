@@ -1,4 +1,4 @@
-// certmesh/exact/sqrt_bounds.hpp — rational brackets around square roots.
+// certmesh/exact/sqrt_bounds.hpp — rational brackets around square (and k-th) roots.
 //
 // DESIGN.md: irrational quantities (mu_g and mu_phi of Sec. 5.4.1, lengths) never appear;
 // the mesher substitutes a rational on the safe side and proves the property on it.
@@ -12,6 +12,8 @@
 #pragma once
 
 #include "certmesh/exact/number.hpp"
+
+#include <optional>
 
 namespace certmesh {
 
@@ -29,5 +31,12 @@ struct SqrtBounds {
 SqrtBounds sqrt_bounds(const Rational& x, int bits);
 Rational sqrt_lower(const Rational& x, int bits);
 Rational sqrt_upper(const Rational& x, int bits);
+
+// The same for k-th roots (k >= 1), on the grid 2^-m: L <= x^(1/k) <= U, U - L <= 2^-m,
+// L = U when the root is on the grid; x >= 0.
+SqrtBounds root_bounds(const Rational& x, int k, long m);
+// x^(1/k) when it is rational (numerator and denominator perfect k-th powers), else nullopt;
+// x > 0.
+std::optional<Rational> exact_root(const Rational& x, int k);
 
 }  // namespace certmesh

@@ -1,4 +1,4 @@
-// certmesh/pipeline/guarantees.hpp — the mesher's promise on mu, checked on the finished mesh
+// certmesh/pipeline/guarantees.hpp — the mesher's promise on mu (and rho), checked on the finished mesh
 // (paper Sec. 5.4.1; README "Which elements are exempt from mu").
 //
 // Every element not flagged sharp_corner must carry a certified mips_upper <= mu. Curve and
@@ -15,5 +15,11 @@ namespace certmesh::pipeline {
 // InputError (option "--mu") naming the first element outside sharp corners whose certified
 // MIPS bound is missing or above mu; nothing when all hold.
 void require_mu_away_from_sharp_corners(const Mesh& mesh, const Rational& mu);
+
+// The same for the scaled Jacobian: InputError (option "--rho") naming the first element
+// whose certified lower bound is missing or below rho. Envelope elements inherit step 2d's
+// bound; free elements are linear (1), except the projective ones beside moved vertices
+// (pieces near unit ends, step 4), which carry their own certificate.
+void require_rho(const Mesh& mesh, const Rational& rho);
 
 }  // namespace certmesh::pipeline
