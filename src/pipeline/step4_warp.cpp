@@ -208,8 +208,9 @@ class TriangleWarper {
 
   // Most nodes are shared with earlier elements: try_emplace copies nothing for those.
   // Points are stored once with one weight: elements sharing an edge restrict one
-  // homogeneous map to it (or meet on a curve piece's shared normalised net, or on straight
-  // edges of weight 1), so a second weight at the same point is a bug, not an input problem.
+  // homogeneous map to it (or meet on a curve piece's shared normalised net, on straight
+  // edges of weight 1, or on the rational segment of an envelope side, VertexImages), so a
+  // second weight at the same point is a bug, not an input problem.
   std::size_t point_index(Mesh& mesh, Point2&& p, const Rational& weight) {
     auto [it, fresh] = index_.try_emplace(std::move(p), mesh.points.size());
     if (fresh) {
