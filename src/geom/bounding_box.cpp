@@ -43,12 +43,15 @@ namespace {
 using Cell = std::pair<long long, long long>;
 using Grids = std::map<int, std::map<Cell, std::vector<std::size_t>>>;  // level -> cell -> boxes
 
-// Box corners as integers in units of the finest cell, so that coarser cells are shifts;
-// far apart scales (more than 2^60) coarsen the unit instead of overflowing.
+// Box corners as integers in units of 2^-kUnitBits of the finest cell, so that cells of
+// every level are shifts and most disjoint pairs separate on integers (cells_apart); far
+// apart scales (more than 2^60 units) coarsen the unit instead of overflowing.
+constexpr int kUnitBits = 16;
 struct GridFrame {
   std::vector<int> level;
   std::vector<std::array<long long, 4>> base;  // lo.x, lo.y, hi.x, hi.y
-  int finest = 0;
+  int finest = 0;  // level of the finest cell
+  int unit = 0;    // the unit is 2^unit, unit <= finest
 };
 
 // floor(x / 2^e) on the numerator and denominator alone: dividing the Rational would
@@ -70,37 +73,50 @@ GridFrame grid_frame(const std::vector<BoundingBox>& boxes) {
     f.level[i] = size > 0 ? floor_log2(size) + 1 : 0;
     f.finest = i == 0 ? f.level[i] : std::min(f.finest, f.level[i]);
   }
+  f.unit = f.finest - kUnitBits;
   std::vector<std::array<Integer, 4>> units(n);
-  Integer widest = 0;
+  std::size_t widest = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const BoundingBox& b = boxes[i];
-    units[i] = {floor_over_power_of_two(b.lo.x, f.finest), floor_over_power_of_two(b.lo.y, f.finest),
-                floor_over_power_of_two(b.hi.x, f.finest), floor_over_power_of_two(b.hi.y, f.finest)};
-    for (const Integer& u : units[i]) widest = std::max(widest, abs(u));
+    units[i] = {floor_over_power_of_two(b.lo.x, f.unit), floor_over_power_of_two(b.lo.y, f.unit),
+                floor_over_power_of_two(b.hi.x, f.unit), floor_over_power_of_two(b.hi.y, f.unit)};
+    for (const Integer& u : units[i]) widest = std::max(widest, bit_length(u));
   }
-  const int excess = std::max(0, static_cast<int>(bit_length(widest)) - 60);
+  const int excess = std::max(0, static_cast<int>(widest) - 60);
   f.base.resize(n);
   for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 4; ++k) f.base[i][k] = static_cast<long long>(units[i][k] >> excess);
-  f.finest += excess;
+    for (int k = 0; k < 4; ++k) {
+      Integer& u = units[i][k];
+      if (excess > 0) mpz_fdiv_q_2exp(u.backend().data(), u.backend().data(), static_cast<mp_bitcnt_t>(excess));
+      f.base[i][k] = mpz_get_si(u.backend().data());  // fits: at most 60 bits
+    }
+  f.unit += excess;
+  f.finest = std::max(f.finest, f.unit);
   return f;
 }
 
 template <class F>
 void for_cells(const GridFrame& f, std::size_t i, int lev, F&& visit) {
-  const int shift = std::max(0, lev - f.finest);
+  const int shift = std::max(0, lev - f.unit);
   const auto& b = f.base[i];
   for (long long x = b[0] >> shift; x <= b[2] >> shift; ++x)
     for (long long y = b[1] >> shift; y <= b[3] >> shift; ++y) visit(Cell{x, y});
 }
 
-// Disjoint already by the finest-unit cells: base is a floor of the coordinate over one
-// positive unit, so base hi < base lo of the other means hi < lo; the exact test of
+// Disjoint already by the units: base is a floor of the coordinate over one positive
+// unit, so base hi < base lo of the other means hi < lo; the exact test of
 // boxes_disjoint (Rational comparisons, costly for the large denominators of apexes) is
 // left for the pairs this cannot separate.
 bool cells_apart(const GridFrame& f, std::size_t i, std::size_t j) {
   const auto &a = f.base[i], &b = f.base[j];
   return a[2] < b[0] || b[2] < a[0] || a[3] < b[1] || b[3] < a[1];
+}
+
+// Not disjoint already by the units: base lo < base hi of the other means lo < hi (lo <
+// floor(lo) + 1 <= floor(hi) <= hi), on both axes both ways.
+bool cells_overlap(const GridFrame& f, std::size_t i, std::size_t j) {
+  const auto &a = f.base[i], &b = f.base[j];
+  return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
 }
 
 }  // namespace
@@ -124,7 +140,8 @@ std::vector<std::pair<std::size_t, std::size_t>> overlapping_pairs(const std::ve
         const auto cell = it->second.find(c);
         if (cell == it->second.end()) return;
         for (std::size_t j : cell->second)
-          if (j != i && !(old[i] && old[j]) && !cells_apart(f, i, j) && !boxes_disjoint(boxes[i], boxes[j]))
+          if (j != i && !(old[i] && old[j]) && !cells_apart(f, i, j) &&
+              (cells_overlap(f, i, j) || !boxes_disjoint(boxes[i], boxes[j])))
             out.push_back({std::min(i, j), std::max(i, j)});
       });
   };
