@@ -65,7 +65,12 @@ Rational composed_mips_upper(const Rational& warp_mips_upper, const Rational& li
   const Rational mg = std::max(warp_mips_upper, Rational(2));
   const Rational ml_sq = std::max(linear_mips_squared, Rational(4));
   constexpr int bits = 44;
-  const Rational s_g = (mg + sqrt_upper(mg * mg - 4, bits)) / 2;
+  // s_g once per warp bound and thread: step 4 asks with one bound (mu_g) for most elements
+  thread_local Rational last_mg{-1}, s_g;
+  if (mg != last_mg) {
+    s_g = (mg + sqrt_upper(mg * mg - 4, bits)) / 2;
+    last_mg = mg;
+  }
   const Rational s_l = (sqrt_upper(ml_sq, bits) + sqrt_upper(ml_sq - 4, bits)) / 2;
   // sigma1(AB) <= sigma1(A) sigma1(B), sigma2(AB) >= sigma2(A) sigma2(B): s(g o l) <= s_g s_l,
   // and s + 1/s increases for s >= 1 (s_g, s_l >= 1).
