@@ -133,6 +133,10 @@ BezierTriangle from_edges(const BezierCurve& e0, const BezierCurve& e1, const Be
   std::vector<Point2> outer;
   outer.reserve(static_cast<std::size_t>(3 * n));
   for (int l = 0; l < 3; ++l) {
+    if (edges[l]->degree() == n) {
+      outer.insert(outer.end(), edges[l]->poles.begin(), edges[l]->poles.end() - 1);
+      continue;
+    }
     const BezierCurve e = elevate(*edges[l], n);
     outer.insert(outer.end(), e.poles.begin(), e.poles.end() - 1);
   }

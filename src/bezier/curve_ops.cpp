@@ -2,6 +2,7 @@
 #include "certmesh/bezier/curve_ops.hpp"
 
 #include "certmesh/bezier/bernstein.hpp"
+#include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
 
 #include <algorithm>
@@ -73,8 +74,27 @@ BezierCurve reversed(const BezierCurve& c) {
   return BezierCurve(std::vector<Point2>(c.poles.rbegin(), c.poles.rend()));
 }
 
+namespace {
+
+// The segment a -> b at degree n: ((n - i) a + i b) / n, on integers over one denominator
+// per axis (one canonicalisation per coordinate instead of a Rational product and sum).
+BezierCurve elevated_segment(const Point2& a, const Point2& b, int n) {
+  const CommonDenominator cx = common_denominator_of({&a.x, &b.x}), cy = common_denominator_of({&a.y, &b.y});
+  const Integer dx = cx.den * n, dy = cy.den * n;
+  std::vector<Point2> poles;
+  poles.reserve(static_cast<std::size_t>(n) + 1);
+  poles.push_back(a);
+  for (int i = 1; i < n; ++i)
+    poles.emplace_back(Rational(cx.num[0] * (n - i) + cx.num[1] * i, dx), Rational(cy.num[0] * (n - i) + cy.num[1] * i, dy));
+  poles.push_back(b);
+  return BezierCurve(std::move(poles));
+}
+
+}  // namespace
+
 BezierCurve elevate(const BezierCurve& c, int n) {
   require_poles(c, 1, "elevate");
+  if (c.degree() == 1 && n > 1) return elevated_segment(c.front(), c.back(), n);
   return BezierCurve(bernstein_elevate_to(c.poles, n));
 }
 
