@@ -17,6 +17,16 @@ struct CornerCot {
 
 using CornerCots = std::array<std::optional<CornerCot>, 3>;
 
+// The corner's legs v -> p and v -> q over one denominator (cd.num holds v, p, q at
+// offsets iv, ip, iq, each x then y).
+std::optional<CornerCot> corner_cot(const CommonDenominator& cd, std::size_t iv, std::size_t ip, std::size_t iq) {
+  const Integer ax = cd.num[ip] - cd.num[iv], ay = cd.num[ip + 1] - cd.num[iv + 1];
+  const Integer bx = cd.num[iq] - cd.num[iv], by = cd.num[iq + 1] - cd.num[iv + 1];
+  Integer cross = ax * by - ay * bx;
+  if (cross.sign() <= 0) return std::nullopt;
+  return CornerCot{ax * bx + ay * by, std::move(cross)};
+}
+
 CornerCots scaled_corner_cots(const BezierTriangle& t) {
   require_triangle_net(t, "corner_angle_cots");
   if (t.degree < 1) throw InputError("corner_angle_cots: a Bézier triangle of degree 0 has no edges");
@@ -33,13 +43,26 @@ CornerCots scaled_corner_cots(const BezierTriangle& t) {
     const Point2& v = t.at(l[0][0], l[0][1], n - l[0][0] - l[0][1]);
     const Point2& p = t.at(l[1][0], l[1][1], n - l[1][0] - l[1][1]);
     const Point2& q = t.at(l[2][0], l[2][1], n - l[2][0] - l[2][1]);
-    const CommonDenominator cd = common_denominator_of({&v.x, &v.y, &p.x, &p.y, &q.x, &q.y});
-    const Integer ax = cd.num[2] - cd.num[0], ay = cd.num[3] - cd.num[1];
-    const Integer bx = cd.num[4] - cd.num[0], by = cd.num[5] - cd.num[1];
-    Integer cross = ax * by - ay * bx;
-    if (cross.sign() > 0) cots[static_cast<std::size_t>(c)] = CornerCot{ax * bx + ay * by, std::move(cross)};
+    cots[static_cast<std::size_t>(c)] = corner_cot(common_denominator_of({&v.x, &v.y, &p.x, &p.y, &q.x, &q.y}), 0, 2, 4);
   }
   return cots;
+}
+
+// The same for a straight triangle: its legs are its edges (over n in any elevation), so
+// one denominator of the three corners serves all of them.
+CornerCots scaled_corner_cots(const Point2& a, const Point2& b, const Point2& c) {
+  const CommonDenominator cd = common_denominator_of({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y});
+  return {corner_cot(cd, 0, 2, 4), corner_cot(cd, 2, 4, 0), corner_cot(cd, 4, 0, 2)};
+}
+
+std::optional<Rational> smallest_of(const CornerCots& cots) {
+  // Compared by cross-multiplication (the crosses are > 0); one quotient at the end.
+  const CornerCot* worst = nullptr;
+  for (const auto& c : cots) {
+    if (!c) return std::nullopt;
+    if (!worst || c->dot * worst->cross > worst->dot * c->cross) worst = &*c;
+  }
+  return Rational(worst->dot, worst->cross);
 }
 
 }  // namespace
@@ -52,15 +75,10 @@ std::array<std::optional<Rational>, 3> corner_angle_cots(const BezierTriangle& t
   return out;
 }
 
-std::optional<Rational> smallest_corner_angle_cot(const BezierTriangle& t) {
-  // Compared by cross-multiplication (the crosses are > 0); one quotient at the end.
-  const CornerCots cots = scaled_corner_cots(t);
-  const CornerCot* worst = nullptr;
-  for (const auto& c : cots) {
-    if (!c) return std::nullopt;
-    if (!worst || c->dot * worst->cross > worst->dot * c->cross) worst = &*c;
-  }
-  return Rational(worst->dot, worst->cross);
+std::optional<Rational> smallest_corner_angle_cot(const BezierTriangle& t) { return smallest_of(scaled_corner_cots(t)); }
+
+std::optional<Rational> smallest_corner_angle_cot(const Point2& a, const Point2& b, const Point2& c) {
+  return smallest_of(scaled_corner_cots(a, b, c));
 }
 
 }  // namespace certmesh

@@ -98,7 +98,9 @@ class TriangleWarper {
   // one of its control points is too wide.
   WarpedTriangle warp(const LinearTriangle& t, std::size_t index) const {
     WarpedTriangle w = warped(t, index);
-    w.me.angle_lower = smallest_corner_angle_cot(w.bez);  // exact: the control legs at the corners
+    // exact: the control legs at the corners (a linear free element's are its edges)
+    const bool linear = t.envelope == kNone && w.weights.net.empty();
+    w.me.angle_lower = linear ? smallest_corner_angle_cot(t.p[0], t.p[1], t.p[2]) : smallest_corner_angle_cot(w.bez);
     std::size_t bits = 0;
     for (const Point2& q : w.bez.net) bits = std::max({bits, bit_length(q.x), bit_length(q.y)});
     check_bits(bits, params_, "the control points of step 4 (element " + std::to_string(index) + ")");

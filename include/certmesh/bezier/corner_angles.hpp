@@ -34,5 +34,7 @@ std::array<std::optional<Rational>, 3> corner_angle_cots(const BezierTriangle& t
 // cot of the smallest corner angle (the largest of the three); nullopt when some corner has
 // none (see corner_angle_cots).
 std::optional<Rational> smallest_corner_angle_cot(const BezierTriangle& t);
+// The same for the straight triangle a, b, c at any degree (its legs are its edges / n).
+std::optional<Rational> smallest_corner_angle_cot(const Point2& a, const Point2& b, const Point2& c);
 
 }  // namespace certmesh
