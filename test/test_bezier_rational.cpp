@@ -560,7 +560,7 @@ TEST_CASE("weighted curve: end-weight normalisation keeps every point at its par
   for (const Rational& t : sample_parameters()) CHECK(on_unit_circle(evaluate(piece.curve, piece.weights, t)));
 }
 
-TEST_CASE("weighted curve: near-unit end weights keep the degree and the points (Möbius), ends within 2^-8 of 1") {
+TEST_CASE("weighted curve: point weights near 1 keep the degree and the points (Möbius), smooth along a circle") {
   const Rational tol = power_of_two(-8);
   // q(w) is 1 inside the tolerance, else W = w q^m lands inside it, for weights of any size
   for (int m = 1; m <= 4; ++m)
@@ -579,29 +579,55 @@ TEST_CASE("weighted curve: near-unit end weights keep the degree and the points 
   CHECK(near_unit_factor(Rational(2), 2) == Rational(12, 17));  // the simplest: W = 288/289
   CHECK(exact_root(Rational(8, 27), 3) == Rational(2, 3));
   CHECK(!exact_root(Rational(2), 2));
-  CHECK(root_bounds(Rational(2), 3, 20).lower <= root_bounds(Rational(2), 3, 20).upper);
+  const SqrtBounds cube_root_2 = root_bounds(Rational(2), 3, 20);
+  CHECK(cube_root_2.lower * cube_root_2.lower * cube_root_2.lower <= 2);
+  CHECK(cube_root_2.upper * cube_root_2.upper * cube_root_2.upper >= 2);
+  CHECK(cube_root_2.upper - cube_root_2.lower == power_of_two(-20));
   CHECK(root_bounds(Rational(27, 8), 3, 4).lower == Rational(3, 2));
   CHECK(root_bounds(Rational(27, 8), 3, 4).upper == Rational(3, 2));
   std::mt19937 rng(2027);
   for (int trial = 0; trial < 30; ++trial) {
     const RationalBezierCurve c = random_rational_curve(rng, 1 + trial % 4);
-    const WeightedCurve n = with_near_unit_end_weights(c);
-    CHECK(n.curve.degree() == c.degree());
-    CHECK(n.curve.poles == c.poles);
-    CHECK(n.weights.front() == near_unit_weight(c.weights.front(), c.degree()));
-    CHECK(n.weights.back() == near_unit_weight(c.weights.back(), c.degree()));
-    const Rational rho = near_unit_factor(c.weights.back(), c.degree()) / near_unit_factor(c.weights.front(), c.degree());
+    const int m = c.degree();
+    CHECK(point_weight_factor(c.weights, Rational(0)) == 1);
+    CHECK(point_weight_factor(c.weights, Rational(1)) == 1);
+    const Rational t0(1, 3 + trial % 5), t1(7, 8);
+    const WeightedCurve n = piece_with_point_weights(c, t0, t1);
+    CHECK(n.curve.degree() == m);
+    const Rational q0 = point_weight_factor(c.weights, t0), q1 = point_weight_factor(c.weights, t1);
+    Rational p0(1), p1(1);
+    for (int i = 0; i < m; ++i) {
+      p0 *= q0;
+      p1 *= q1;
+    }
+    CHECK(n.weights.front() == weight_at(c.weights, t0) * p0);
+    CHECK(n.weights.back() == weight_at(c.weights, t1) * p1);
+    const Rational rho = q1 / q0;
     for (const Rational& t : sample_parameters())
-      CHECK(evaluate(n.curve, n.weights, t) == evaluate(c, rho * t / ((1 - t) + rho * t)));
-    // commutes with reversal: the two envelopes of a piece share its net
+      CHECK(evaluate(n.curve, n.weights, t) == evaluate(c, t0 + (t1 - t0) * (rho * t / ((1 - t) + rho * t))));
+    // read from the other end: the same weight at the same point, the reversed net
     RationalBezierCurve back = c;
     std::reverse(back.poles.begin(), back.poles.end());
     std::reverse(back.weights.begin(), back.weights.end());
-    const WeightedCurve nb = with_near_unit_end_weights(back), nr = reversed(n.curve, n.weights);
-    CHECK(nb.curve.poles == nr.curve.poles);
-    CHECK(nb.weights == nr.weights);
-    CHECK(weight_at(c.weights, Rational(0)) == c.weights.front());
-    CHECK(weight_at(c.weights, Rational(1, 3)) == weight_at(restrict_to(c, Rational(1, 3), Rational(1)).weights, Rational(0)));
+    CHECK(point_weight_factor(back.weights, 1 - t0) == q0);
+    const WeightedCurve nb = piece_with_point_weights(back, 1 - t0, 1 - t1);
+    CHECK(nb.curve.poles == n.curve.poles);
+    CHECK(nb.weights == n.weights);
+    CHECK(weight_at(c.weights, Rational(1, 3)) == restrict_to(c, Rational(1, 3), Rational(1)).weights.front());
+  }
+  // The balanced quarter circle (weights 1, 5/7, 50/49, domain/network.hpp): W within 1/16 of
+  // 1 everywhere, q smooth, so the Möbius factor of a small piece tends to 1 (what lets the
+  // bisection converge at a tight mu).
+  const std::vector<Rational> arc{Rational(1), Rational(5, 7), Rational(50, 49)};
+  for (int k = 1; k < 16; ++k) {
+    const Rational t(k, 16);
+    const Rational q = point_weight_factor(arc, t);
+    const Rational big_w = weight_at(arc, t) * q * q;
+    CHECK(big_w >= Rational(15, 16));
+    CHECK(big_w <= Rational(17, 16));
+    const Rational q_near = point_weight_factor(arc, t + power_of_two(-20));
+    CHECK(q_near / q >= 1 - power_of_two(-16));
+    CHECK(q_near / q <= 1 + power_of_two(-16));
   }
 }
 

@@ -1163,7 +1163,7 @@ TEST_CASE("rational circles: exact curve edges, certified rational elements, con
     }
     CHECK(on_circles > 0);
     // elements off the envelopes stay polynomial (order 2: or projective, straight with the
-    // weights of their corners, near 1); rational ones are certified as such
+    // weights of their corners); rational ones are certified as such
     std::size_t rational_elements = 0, projective_free = 0;
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       const RationalBezierTriangle e = m.rational_element(t);
@@ -1180,8 +1180,9 @@ TEST_CASE("rational circles: exact curve edges, certified rational elements, con
         const std::size_t g = triangle_corner_index(e.degree(), l);
         corners[l] = e.poles.net[g];
         weights[l] = e.weights.net[g];
-        CHECK(weights[l] >= 1 - power_of_two(-8));
-        CHECK(weights[l] <= 1 + power_of_two(-8));
+        // points on curves: within 1/16 of 1 (bezier/weighted_curve.hpp point weights)
+        CHECK(weights[l] >= Rational(15, 16));
+        CHECK(weights[l] <= Rational(17, 16));
       }
       const RationalBezierTriangle straight = projective_triangle(corners, weights, e.degree());
       CHECK(straight.poles.net == e.poles.net);

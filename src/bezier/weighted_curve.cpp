@@ -97,18 +97,32 @@ Rational near_unit_weight(const Rational& w, int m) {
   return out;
 }
 
-WeightedCurve with_near_unit_end_weights(const RationalBezierCurve& c) {
-  const int m = c.degree();
-  const Rational q0 = near_unit_factor(c.weights.front(), m), qm = near_unit_factor(c.weights.back(), m);
-  RationalBezierCurve r = reweighted(c, qm / q0);
+Rational point_weight_factor(const std::vector<Rational>& weights, const Rational& t) {
+  if (t.sign() == 0 || t == 1) return Rational(1);
+  const int m = static_cast<int>(weights.size()) - 1;
+  const Rational half(1, 2);
+  const Rational qh = near_unit_factor(weight_at(weights, half), m);
+  const Rational u = 1 - t;
+  const Rational s = u * u + 2 * t * u * (2 * qh - 1) + t * t;
+  Rational v = weight_at(weights, t);
+  for (int i = 0; i < m; ++i) v *= s;
+  static const Rational loose(1, 16);
+  if (v >= 1 - loose && v <= 1 + loose) return s;
+  return s * near_unit_factor(v, m);
+}
+
+WeightedCurve piece_with_point_weights(const RationalBezierCurve& c, const Rational& t0, const Rational& t1) {
+  const Rational q0 = point_weight_factor(c.weights, t0), q1 = point_weight_factor(c.weights, t1);
+  RationalBezierCurve r = reweighted(restrict_to(c, t0, t1), q1 / q0);
   Rational scale(1);
-  for (int i = 0; i < m; ++i) scale *= q0;
+  for (int i = 0; i < c.degree(); ++i) scale *= q0;
   for (Rational& w : r.weights) w *= scale;
   return as_weighted(r);
 }
 
-WeightedCurve normalised_piece(const RationalBezierCurve& c, PieceWeights mode) {
-  return mode == PieceWeights::UnitEnds ? with_unit_end_weights(c) : with_near_unit_end_weights(c);
+WeightedCurve normalised_piece(const RationalBezierCurve& c, const Rational& t0, const Rational& t1, PieceWeights mode) {
+  if (mode == PieceWeights::UnitEnds) return with_unit_end_weights(restrict_to(c, t0, t1));
+  return piece_with_point_weights(c, t0, t1);
 }
 
 BezierCurve seen_from(const BezierCurve& c, const std::vector<Rational>& weights, const Point2& p) {

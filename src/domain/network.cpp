@@ -205,6 +205,13 @@ WeightedCurve weighted_segment(const Point2& a, const Point2& b, const Rational&
 
 namespace {
 
+// "square", "cube", "4th power", ... for messages.
+std::string power_name(int n) {
+  if (n == 2) return "square";
+  if (n == 3) return "cube";
+  return std::to_string(n) + "th power";
+}
+
 // A polynomial curve that is the elevated segment of its ends (uniform speed): it takes any
 // end weights as a rational segment.
 bool is_uniform_segment(const NetworkCurve& nc, int order) {
@@ -242,7 +249,7 @@ void share_joint_weights(CurveNetwork& net, const std::string& source_name) {
                                " cannot share one weight at the joint (" + to_decimal(net.joints[k].point.x) + ", " +
                                to_decimal(net.joints[k].point.y) + ") at order " + std::to_string(net.order) +
                                " (the end-weight ratios of its rational curves multiply to no rational " +
-                               std::to_string(net.order) + "-th power); --order " +
+                               power_name(net.order) + "); --order " +
                                std::to_string(net.order + 1) + " meshes it",
                            net.site(source_name, {e.curve}, net.joints[k].point));
         }

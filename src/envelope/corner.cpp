@@ -54,13 +54,10 @@ void set_point(const BezierCurve& c, const std::vector<Rational>& w, const Ratio
   tangent = forward_tangent(c, w, t);
 }
 
-// The corner triangle's curved edge: the curve over [from, to], normalised as `pieces` says
-// when rational (weighted_curve.hpp), so that it equals the net of the curve piece there.
-WeightedCurve curve_edge(const BezierCurve& c, const std::vector<Rational>& w, const Rational& from, const Rational& to,
-                         PieceWeights pieces) {
-  WeightedCurve e = restrict_to(c, w, from, to);
-  if (e.is_rational()) e = normalised_piece(as_rational(e.curve, e.weights), pieces);
-  return e;
+// The corner triangle's curved edge when the caller gives none (corner.hpp CornerEdge).
+WeightedCurve curve_edge(const BezierCurve& c, const std::vector<Rational>& w, const Rational& from, const Rational& to) {
+  if (w.empty()) return restrict_to(c, w, from, to);
+  return with_unit_end_weights(restrict_to(as_rational(c, w), from, to));
 }
 
 // The outer angle at `at` (forward tangent `tangent`) towards `other` is in
@@ -90,7 +87,7 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
                               const std::vector<int>& sector_starts,
                               const Rational& r_squared_start, const QualityParams& params,
                               int max_halvings, const std::vector<std::vector<Rational>>& weights,
-                              PieceWeights pieces) {
+                              const CornerEdge& edge) {
   const std::size_t m = curves.size();
   const std::vector<Rational> none;
   const auto w = [&](std::size_t i) -> const std::vector<Rational>& { return i < weights.size() ? weights[i] : none; };
@@ -199,9 +196,12 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
   for (std::size_t i = 0; i < m; ++i)
     if (in_sector[i]) result.t_q[i] = br[i].t_q;
   for (const Sector& s : sectors) {
-    const WeightedCurve e0 = curve_edge(curves[s.i], w(s.i), Rational(0), br[s.i].t_q, pieces);
+    const auto edge_along = [&](std::size_t i, const Rational& from, const Rational& to) {
+      return edge ? edge(i, from, to) : curve_edge(curves[i], w(i), from, to);
+    };
+    const WeightedCurve e0 = edge_along(s.i, Rational(0), br[s.i].t_q);
     const WeightedCurve e1{BezierCurve({br[s.i].q, br[s.j].q}), {}};
-    const WeightedCurve e2 = curve_edge(curves[s.j], w(s.j), br[s.j].t_q, Rational(0), pieces);
+    const WeightedCurve e2 = edge_along(s.j, br[s.j].t_q, Rational(0));
     EnvelopeTriangle t;
     t.domain = {p0, br[s.i].q, br[s.j].q};
     set_warp(t, e0, e1, e2);

@@ -86,12 +86,21 @@ EnvelopeTriangle curve_envelope(const BezierCurve& c, Side side, const Point2& a
     throw InputError("curve_envelope: the apex is not strictly on the requested side of the base line");
   EnvelopeTriangle t;
   t.side = side;
+  // The apex takes the mean of the end weights (1 when both are 1): as bisection shrinks a
+  // piece whose end weights tend to each other (pieces near unit ends), its warp tends to an
+  // affine map; an apex of weight 1 would leave it a projective one of weight ratio up to
+  // 1 + 2^-7, whose scaled Jacobian and MIPS no bisection improves.
+  const Rational w0 = weights.empty() ? Rational(1) : weights.front(), wn = weights.empty() ? Rational(1) : weights.back();
+  const Rational wo = (w0 + wn) / 2;
+  const auto side_edge = [&](const Point2& a, const Rational& wa, const Point2& b, const Rational& wb) {
+    return WeightedCurve{BezierCurve({a, b}), wo == 1 ? std::vector<Rational>{} : std::vector<Rational>{wa, wb}};
+  };
   if (side == Side::Left) {
     t.domain = {p0, pn, apex};
-    set_warp(t, {c, weights}, {BezierCurve({pn, apex}), {}}, {BezierCurve({apex, p0}), {}});
+    set_warp(t, {c, weights}, side_edge(pn, wn, apex, wo), side_edge(apex, wo, p0, w0));
   } else {
     t.domain = {pn, p0, apex};
-    set_warp(t, reversed(c, weights), {BezierCurve({p0, apex}), {}}, {BezierCurve({apex, pn}), {}});
+    set_warp(t, reversed(c, weights), side_edge(p0, w0, apex, wo), side_edge(apex, wo, pn, wn));
   }
   return t;
 }

@@ -13,15 +13,13 @@ namespace certmesh::pipeline {
 WeightedCurve piece_curve(const CurveNetwork& net, std::size_t curve, const Rational& s0, const Rational& s1) {
   const NetworkCurve& nc = net.curves[curve];
   if (!nc.is_rational()) return {restrict_to(nc.curve, s0, s1), {}};
-  return normalised_piece(restrict_to(as_rational(nc.curve, nc.weights), s0, s1), net.pieces);
+  return normalised_piece(as_rational(nc.curve, nc.weights), s0, s1, net.pieces);
 }
 
 Rational piece_fraction(const CurveNetwork& net, const EdgeOnCurve& oc, const Rational& sigma) {
   const NetworkCurve& nc = net.curves[oc.curve];
   if (net.pieces == PieceWeights::UnitEnds || !nc.is_rational()) return sigma;
-  const int m = nc.curve.degree();
-  const Rational rho =
-      near_unit_factor(weight_at(nc.weights, oc.s_to), m) / near_unit_factor(weight_at(nc.weights, oc.s_from), m);
+  const Rational rho = point_weight_factor(nc.weights, oc.s_to) / point_weight_factor(nc.weights, oc.s_from);
   return rho * sigma / ((1 - sigma) + rho * sigma);
 }
 

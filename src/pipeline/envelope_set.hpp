@@ -110,7 +110,7 @@ WeightedCurve piece_curve(const CurveNetwork& net, std::size_t curve, const Rati
 
 // Where the normalised piece of oc is at its own parameter sigma, as a fraction of
 // [s_from, s_to]: sigma itself, except for NearUnitEnds pieces, which are Möbius-reweighted
-// by q(w(s_to)) / q(w(s_from)) (bezier/weighted_curve.hpp).
+// by q(s_to) / q(s_from) (point_weight_factor, bezier/weighted_curve.hpp).
 Rational piece_fraction(const CurveNetwork& net, const EdgeOnCurve& oc, const Rational& sigma);
 
 struct EnvelopeSet {

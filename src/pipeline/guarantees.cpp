@@ -8,6 +8,19 @@
 
 namespace certmesh::pipeline {
 
+namespace {
+
+// The limitation behind a missing bound: free elements miss one only as projective maps
+// beside curve points of weight != 1 (rational curves at the mesh order, step 4).
+std::string why_uncertified(const MeshElement& e, const std::string& remedy) {
+  if (e.tag == ElementTag::Free)
+    return "a projective free element beside a weighted point of a rational curve at its own degree: --order one "
+           "higher or " + remedy + " meshes it";
+  return "a limitation of this version's corner envelopes: " + remedy + " meshes it; please report the input";
+}
+
+}  // namespace
+
 void require_mu_away_from_sharp_corners(const Mesh& mesh, const Rational& mu) {
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const MeshElement& e = mesh.triangles[t];
@@ -15,8 +28,8 @@ void require_mu_away_from_sharp_corners(const Mesh& mesh, const Rational& mu) {
     throw InputError("MIPS <= mu = " + to_decimal(mu, 6) + " could not be certified for element " + std::to_string(t) +
                          " (" + to_string(e.tag) + ", region " + std::to_string(e.region) + ", certified only <= " +
                          (e.mips_upper ? to_decimal(*e.mips_upper, 6) : std::string("nothing")) +
-                         "), which is not in a corner sharper than phi; nothing written (a limitation of this"
-                         " version's corner envelopes: a larger --mu meshes it; please report the input)",
+                         "), which is not in a corner sharper than phi; nothing written (" +
+                         why_uncertified(e, "a larger --mu") + ")",
                      item_site("--mu"));
   }
 }
@@ -28,7 +41,7 @@ void require_rho(const Mesh& mesh, const Rational& rho) {
     throw InputError("scaled Jacobian >= rho = " + to_decimal(rho, 6) + " could not be certified for element " +
                          std::to_string(t) + " (" + to_string(e.tag) + ", region " + std::to_string(e.region) +
                          ", certified only >= " + (e.sj_lower ? to_decimal(*e.sj_lower, 6) : std::string("nothing")) +
-                         "); nothing written (please report the input)",
+                         "); nothing written (" + why_uncertified(e, "a smaller --rho") + ")",
                      item_site("--rho"));
   }
 }

@@ -42,8 +42,10 @@ Rational smallest_width_squared(const CurveNetwork& net, const Joint& j) {
 NetworkCurve virtual_bisector_segment(const CurveNetwork& net, const Joint& j, const Point2& w, std::size_t input_curves) {
   Rational scale = power_of_two(floor_log2(smallest_width_squared(net, j) / (4 * squared_length(w))) / 2);
   for (int attempt = 0; attempt <= 60; ++attempt, scale /= 2) {
-    // from the joint's weight (pieces near unit ends) to 1 at its free end
-    WeightedCurve seg = domain::weighted_segment(j.point, j.point + scale * w, net.end_weight(j.ends.front()), Rational(1), net.order);
+    // from the joint's weight (pieces near unit ends; above the curves' degree joints have
+    // weight 1 whatever their curves' end weights) to 1 at its free end
+    const Rational joint_weight = net.pieces == PieceWeights::NearUnitEnds ? net.end_weight(j.ends.front()) : Rational(1);
+    WeightedCurve seg = domain::weighted_segment(j.point, j.point + scale * w, joint_weight, Rational(1), net.order);
     bool clear = true;
     for (std::size_t c = 0; c < input_curves && clear; ++c) {
       auto x = intersect(seg.curve, net.curves[c].curve, 24, seg.weights, net.curves[c].weights);
@@ -129,6 +131,15 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
   oriented.resize(j.ends.size());
   weights.resize(j.ends.size());
   for (std::size_t k = 0; k < j.ends.size(); ++k) restrict_end(k);
+  // a corner edge is the piece of the network curve there (piece_curve), at the network's
+  // parameters: point weights near 1 depend on them, not on the restricted curve's
+  const envelope::CornerEdge corner_edge = [&](std::size_t k, const Rational& from, const Rational& to) {
+    const auto network_parameter = [&](const Rational& local) {
+      const Rational tau = local * jc.limit[k];
+      return j.ends[k].at_start ? tau : Rational(1) - tau;
+    };
+    return piece_curve(net, j.ends[k].curve, network_parameter(from), network_parameter(to));
+  };
   int sharp_compensation_failures = 0;
   for (int attempt = 0;; ++attempt) {
     obs.check_time();
@@ -136,7 +147,7 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
       throw LimitError("corner envelope at the joint " + approx(j.point) +
                        " did not reach the quality bounds after 200 radius halvings");
     const envelope::CornerResult res =
-        envelope::corner_envelopes(j.point, oriented, jc.sectors, r2_start, p.quality, 200, weights, net.pieces);
+        envelope::corner_envelopes(j.point, oriented, jc.sectors, r2_start, p.quality, 200, weights, corner_edge);
     std::vector<std::optional<Rational>> limits(jc.sectors.size());
     bool ok = true, sharp_failed = false;
     for (std::size_t s = 0; s < jc.sectors.size() && ok; ++s) {

@@ -33,6 +33,15 @@ expect 0 "PASS" "$BIN" verify "$TMP/c3.json" --curves "$R/crescent.json" --rho 0
 # a rational cubic at order 3 (its own degree): joint weights near 1 as for the conics
 expect 0 "certified: min scaled Jacobian >= 0.5" "$BIN" mesh "$R/quarter_disc_cubic.json" --order 3 -o "$TMP/qc3.json"
 expect 0 "PASS" "$BIN" verify "$TMP/qc3.json" --curves "$R/quarter_disc_cubic.json" --rho 0.5 --mu 5
+# order 2 at a tight mu: the point weights are smooth along the circle and the apexes blend
+# the end weights, so small pieces tend to affine warps and bisection converges (a stall
+# before: weights jumping by 2^-8 from point to point kept every warp projective)
+expect 0 "certified: min scaled Jacobian >= 0.8" "$BIN" mesh "$R/quarter_disc.json" --order 2 --mu 3.5 --rho 0.8 -o "$TMP/q35.json"
+expect 0 "PASS" "$BIN" verify "$TMP/q35.json" --curves "$R/quarter_disc.json" --rho 0.8 --mu 3.5
+# a joint with a virtual bisector whose arc end has weight != 1 above the curves' degree:
+# the bisector stays a polynomial segment of the order (it was made rational, one degree up)
+expect 0 "" "$BIN" mesh "$R/wide_corner_arc.json" --order 4 --tan-phi 13/20 --mu 10 --quiet -o "$TMP/vb4.json"
+expect 0 "PASS" "$BIN" verify "$TMP/vb4.json" --curves "$R/wide_corner_arc.json"
 # order 2 --refine: the projective free elements split too, all still certified and exact
 expect 0 "--refine 1: " "$BIN" mesh "$R/plate_3_holes.json" --order 2 --refine 1 -o "$TMP/p2.json" -o "$TMP/p2.msh"
 expect 0 "PASS" "$BIN" verify "$TMP/p2.json" --curves "$R/plate_3_holes.json" --rho 0.5 --mu 5
@@ -53,6 +62,9 @@ expect 2 "crossings of rational curves are not split yet" "$BIN" mesh "$R/crossi
 expect 0 "" "$BIN" mesh "$R/unit_disc.json" --threads 1 -o "$TMP/t1.json" --quiet
 expect 0 "" "$BIN" mesh "$R/unit_disc.json" --threads 4 -o "$TMP/t4.json" --quiet
 cmp -s "$TMP/t1.json" "$TMP/t4.json" && pass || fail "unit disc: --threads 1 and 4 differ"
+expect 0 "" "$BIN" mesh "$R/plate_3_holes.json" --order 2 --threads 1 -o "$TMP/p1.json" --quiet
+expect 0 "" "$BIN" mesh "$R/plate_3_holes.json" --order 2 --threads 4 -o "$TMP/p4.json" --quiet
+cmp -s "$TMP/p1.json" "$TMP/p4.json" && pass || fail "plate, order 2: --threads 1 and 4 differ"
 
 echo "rational_mesh: $passes passed, $failures failed"
 [ "$failures" = 0 ]

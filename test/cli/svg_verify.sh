@@ -81,6 +81,7 @@ if "$BIN" mesh --help 2>&1 | grep -q -- "--arcs-to-cubics"; then
   grep -q "\"order\": 3" "$TMP/c.json" && pass || fail "circle.svg: not meshed at order 3"
   expect 0 "PASS" "$BIN" verify "$TMP/c.json" --curves "$S/circle.svg" --rho 0.5 --mu 5
   expect 0 "" "$BIN" mesh "$S/circle.svg" --order 2 -o "$TMP/c2.json" --quiet
+  grep -q "\"order\": 2" "$TMP/c2.json" && pass || fail "circle.svg: not meshed at order 2"
   expect 0 "PASS" "$BIN" verify "$TMP/c2.json" --curves "$S/circle.svg" --rho 0.5 --mu 5
   expect 2 "rotate(33)" "$BIN" mesh "$S/bad_rotate.svg" -o "$TMP/r.json" --quiet
   # straight sides crossing: split exactly at (1, 1), two triangles; curved ones are refused

@@ -23,12 +23,19 @@
 // When the curve is already of the mesh order (a rational quadratic at order 2) there is no
 // degree to spare, and the end weights of a piece of degree m can change only by a common
 // scale and a Möbius factor (w_i lambda rho^i): their ratio is fixed up to a rational m-th
-// power. The piece then keeps its degree and gets end weights near 1 instead
-// (`with_near_unit_end_weights`): at an end of weight w, W = w q^m with q(w) the simplest
-// rational such that W lies within 2^-8 of 1 (q = 1 when w already does). lambda = q_0^m and
-// rho = q_m / q_0 give exactly those ends. W depends on w and m alone, so the pieces,
-// envelopes and corner triangles meeting at a point of the curve all give it the same weight
-// (the mesh point's weight, model/mesh.hpp).
+// power. The piece then keeps its degree, and each point of the curve gets a weight near 1
+// instead (`piece_with_point_weights`): at parameter t, W(t) = w(t) q(t)^m. The curve's ends
+// already carry their joints' weights (domain/network.hpp), so q(0) = q(1) = 1; inside,
+//     q(t) = s(t) c(t),   s = the quadratic (1, 2 q_h - 1, 1) in Bernstein form,
+// q_h = near_unit_factor(w(1/2)) (the simplest rational with w q_h^m within 2^-8 of 1), and
+// c(t) = 1 while w s^m lies within 1/16 of 1, else near_unit_factor(w s^m). For a circle c
+// is 1 everywhere: q is then one smooth polynomial, so a piece [t0, t1] (Möbius factor
+// q(t1) / q(t0)) tends to its plain restriction as it shrinks, and bisection converges for
+// any mu the curve allows (a factor jumping from point to point gives small pieces a fixed
+// speed ratio that no bisection removes). s stays > 0 (its minimum is q_h at t = 1/2), W
+// depends on the weights and t alone and is the same read from either end, so the pieces,
+// envelopes and corner triangles meeting at a point all give it one weight (the mesh
+// point's, model/mesh.hpp). lambda = q(t0)^m and rho = q(t1) / q(t0) give a piece those ends.
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
@@ -67,17 +74,21 @@ WeightedCurve with_unit_end_weights(const RationalBezierCurve& c);
 // The weight function sum w_i B_i(t) at t (1 for empty weights).
 Rational weight_at(const std::vector<Rational>& weights, const Rational& t);
 
-// q(w) and W = w q(w)^m of the header, for w > 0 and degree m >= 1.
+// The simplest rational q with w q^m within 2^-8 of 1 (1 when w already is), and w q^m;
+// for w > 0 and degree m >= 1.
 Rational near_unit_factor(const Rational& w, int m);
 Rational near_unit_weight(const Rational& w, int m);
-// The same degree, same points, end weights near_unit_weight(w_0), near_unit_weight(w_m).
-WeightedCurve with_near_unit_end_weights(const RationalBezierCurve& c);
+// q(t) of the header for the curve of these weights (degree weights.size() - 1).
+Rational point_weight_factor(const std::vector<Rational>& weights, const Rational& t);
+// c over [t0, t1] (t0 > t1: reversed), same degree, end weights W(t0) and W(t1).
+WeightedCurve piece_with_point_weights(const RationalBezierCurve& c, const Rational& t0, const Rational& t1);
 
 // How the network's rational curves become envelope pieces (domain/network.hpp): one degree
 // up with end weights 1 when the mesh order exceeds their degree, else the same degree with
-// end weights near 1.
+// the point weights of the header.
 enum class PieceWeights { UnitEnds, NearUnitEnds };
-WeightedCurve normalised_piece(const RationalBezierCurve& c, PieceWeights mode);
+// c over [t0, t1] normalised by `mode`.
+WeightedCurve normalised_piece(const RationalBezierCurve& c, const Rational& t0, const Rational& t1, PieceWeights mode);
 
 // The polynomial curve p + w(t) (c(t) - p), poles p + w_i (p_i - p): it passes through p
 // exactly where c does, and at every t it lies on the ray from p through c(t) at w(t) > 0

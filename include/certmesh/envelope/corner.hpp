@@ -38,14 +38,14 @@
 // Limit: after max_halvings halvings a LimitError names the joint's coordinates.
 // Rational curves: `weights` per curve (bezier/weighted_curve.hpp; missing or empty:
 // polynomial); circle points and tangents at t are the rational curve's, and the curved
-// edges are the nets of the pieces normalised as `pieces` says, the warp homogeneous
-// (warp.hpp).
+// edges are the nets of the pieces (`edge`), the warp homogeneous (warp.hpp).
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
 #include "certmesh/envelope/params.hpp"
 #include "certmesh/envelope/warp.hpp"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -57,6 +57,13 @@ struct CornerResult {
   std::vector<EnvelopeTriangle> triangles;  // one per sector, in sector_starts order
 };
 
+// The curved edge along curves[i] (oriented from the joint) from its parameter `from` to
+// `to`, as the caller's curve pieces have it there (pipeline: the normalised piece of the
+// network curve, so that a corner edge equals the net of the piece that later starts at
+// its end). Empty: the curve restricted, and a rational one normalised to unit end weights
+// (bezier/weighted_curve.hpp).
+using CornerEdge = std::function<WeightedCurve(std::size_t i, const Rational& from, const Rational& to)>;
+
 // Algorithm 1 for all sectors of one joint at once, starting from r_squared_start
 // (the pipeline passes min width^2 of the incident curves first, and a halved radius when
 // a corner curve must be refined). InputError for inconsistent input (curve not starting
@@ -66,7 +73,7 @@ CornerResult corner_envelopes(const Point2& p0, const std::vector<BezierCurve>& 
                               const std::vector<int>& sector_starts,
                               const Rational& r_squared_start, const QualityParams& params,
                               int max_halvings = 200, const std::vector<std::vector<Rational>>& weights = {},
-                              PieceWeights pieces = PieceWeights::UnitEnds);
+                              const CornerEdge& edge = {});
 
 // The corner angle of a corner triangle (angle at p0 between its two curved edges'
 // tangents) is below phi: MIPS <= mu at such a corner needs compensation (Sec. 5.4.1).

@@ -58,8 +58,9 @@ struct EnvelopeTriangle {
 void set_warp(EnvelopeTriangle& t, const WeightedCurve& e0, const WeightedCurve& e1, const WeightedCurve& e2);
 
 // Envelope triangle of curve c (already of the mesh order n >= 1; rational: its normalised
-// net with `weights`) on `side` with apex o (from apex()). InputError when (p0, pn, o) is
-// not strictly on `side`.
+// net with `weights`) on `side` with apex o (from apex()), the apex of weight the mean of the
+// curve's end weights (1 for end weights 1). InputError when (p0, pn, o) is not strictly on
+// `side`.
 EnvelopeTriangle curve_envelope(const BezierCurve& c, Side side, const Point2& apex,
                                 const std::vector<Rational>& weights = {});
 
