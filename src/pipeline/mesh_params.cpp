@@ -78,14 +78,15 @@ void check_bits(std::size_t bits, const MeshParams& params, const std::string& w
                      "--max-bits");
 }
 
-MeshParams derive_params(const MeshOptions& o) {
+MeshParams derive_params(const MeshOptions& o, bool projective_free) {
   MeshParams p;
   p.options = o;
+  p.free_mu = projective_free ? o.mu * Rational(15, 16) : o.mu;
   if (o.rho < 0 || o.rho >= 1) refuse("--rho", "rho must be in [0, 1), got " + to_decimal(o.rho, 8));
   if (o.tan_phi <= 0) refuse("--tan-phi", "tan(phi) must be positive");
   p.tan_phi = o.tan_phi;
   p.tan_outer = o.tan_phi_outer.value_or(o.tan_phi);
-  p.tan_linear = o.tan_phi_linear ? *o.tan_phi_linear : smallest_linear_tan(o.mu);
+  p.tan_linear = o.tan_phi_linear ? *o.tan_phi_linear : smallest_linear_tan(p.free_mu);
   if (o.tan_phi_outer && (p.tan_outer <= 0 || p.tan_outer > o.tan_phi))
     refuse("--tan-phi-outer", "--tan-phi-outer must be in (0, tan(phi)] = (0, " + to_decimal(o.tan_phi, 8) +
                                   "]: bisection only drives the outer angles towards phi and above (Sec. 4.1)");

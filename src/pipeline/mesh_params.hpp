@@ -40,6 +40,10 @@ struct MeshParams {
   Rational tan_phi, tan_outer, tan_linear, tan_inside;
   RationalAngle phi, phi_outer, four_phi;
   Rational mu_g;
+  // The MIPS bound free linear triangles keep (tan_linear, coarsening): mu, or mu (1 - 1/16)
+  // when free elements beside curve points become projective (rational curves at their own
+  // degree, step 4), so that their own certificate has room to stay within mu.
+  Rational free_mu;
   envelope::QualityParams quality;  // tan_phi, rho, mu, depth, rounding for envelope/
 };
 
@@ -49,6 +53,7 @@ void check_bits(std::size_t bits, const MeshParams& params, const std::string& w
 
 // InputError naming the option for every value the algorithm cannot honour (rho outside
 // [0, 1), angles above what termination allows, lambda outside [0, 1], mu <= mu_phi).
-MeshParams derive_params(const MeshOptions& options);
+// projective_free: the network's pieces are NearUnitEnds (free_mu above).
+MeshParams derive_params(const MeshOptions& options, bool projective_free = false);
 
 }  // namespace certmesh::pipeline

@@ -100,7 +100,7 @@ void record_preparation(MeshStats& st, const CurveInput& input, const domain::Pr
 }
 
 MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& options, RunObserver& obs) {
-  const MeshParams params = derive_params(options);
+  MeshParams params = derive_params(options);  // the options refused before any work on the domain
   std::optional<domain::PreparedDomain> prepared;
   {
     auto timer = obs.time(&StepTimes::validate);
@@ -108,6 +108,7 @@ MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& o
         input, domain::DomainOptions{options.order, options.box, options.all_faces, options.hole_points, options.fill_rule},
         [&obs](const std::string& s) { obs.progress(s); });
   }
+  if (prepared->net.pieces == PieceWeights::NearUnitEnds) params = derive_params(options, true);
   MeshResult result;
   MeshStats& st = result.stats;
   record_preparation(st, input, *prepared);

@@ -17,7 +17,7 @@ namespace {
 // kept as LinearMipsParts (geom/mips.hpp) and compared without reduced quotients.
 class FreeTriangleTest {
  public:
-  explicit FreeTriangleTest(const MeshParams& params) : mu2_(params.options.mu * params.options.mu) {
+  explicit FreeTriangleTest(const MeshParams& params) : mu2_(params.free_mu * params.free_mu) {
     if (params.options.max_edge) max_edge2_ = *params.options.max_edge * *params.options.max_edge;
     if (params.options.min_angle_degrees) tan_min_angle_ = params.tan_linear;
   }
@@ -152,13 +152,13 @@ std::size_t coarsen_linear_mesh(LinearMesh& m, const MeshParams& params, const R
     for (std::uint32_t i = 0; i < m.cdt.vertex_count(); ++i) {
       observer.check_time();
       const cdt::VertexId v{i};
-      if (removable(m.cdt, v) && try_remove(m.cdt, v, test, params.options.mu)) {
+      if (removable(m.cdt, v) && try_remove(m.cdt, v, test, params.free_mu)) {
         ++removed;
         changed = true;
       }
     }
     // better shaped neighbours let more vertices go in the next pass
-    if (improve_by_flips(m.cdt, test, params.options.mu, observer)) changed = true;
+    if (improve_by_flips(m.cdt, test, params.free_mu, observer)) changed = true;
   }
   unmark_envelope_interiors(m);
   return removed;
