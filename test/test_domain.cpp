@@ -547,11 +547,18 @@ TEST_CASE("degenerate handles: refused by name, repaired on request by a small d
 
 TEST_CASE("joint weights at order 2: one weight per joint near 1, the same points at the mapped parameters") {
   const Rational tol = power_of_two(-8);
-  for (const char* file : {"unit_disc.json", "quarter_disc.json", "plate_3_holes.json", "rounded_rectangle.json"}) {
+  struct Case {
+    const char* file;
+    int order;
+  };
+  // unit_disc_cubic_arcs: conics written as cubics, at order 3 (elevations: any end weights)
+  for (const Case& k : {Case{"unit_disc.json", 2}, Case{"quarter_disc.json", 2}, Case{"plate_3_holes.json", 2},
+                        Case{"rounded_rectangle.json", 2}, Case{"unit_disc_cubic_arcs.json", 3}}) {
+    const std::string file = k.file;
     CAPTURE(file);
     CurveInput in = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/rational/" + file);
     DomainOptions opt;
-    opt.order = 2;
+    opt.order = k.order;
     const PreparedDomain d = prepare_domain(in, opt);
     REQUIRE(d.net.pieces == PieceWeights::NearUnitEnds);
     REQUIRE(d.net.is_valid() == "");
@@ -563,11 +570,13 @@ TEST_CASE("joint weights at order 2: one weight per joint near 1, the same point
       CHECK(w <= 1 + tol);
       weighted_joints += w != 1;
     }
-    // the quarter circles' class-2 ends: a weight near 1 but not 1 (50/49 and the like)
-    CHECK(weighted_joints > 0);
+    // the quarter circles' class-2 ends: a weight near 1 but not 1 (50/49 and the like);
+    // elevated conics take any end weights, so their joints all keep 1
+    if (k.order == 2) CHECK(weighted_joints > 0);
+    else CHECK(weighted_joints == 0);
     for (const NetworkCurve& nc : d.net.curves) {
       CAPTURE(nc.id);
-      CHECK(nc.curve.degree() == 2);
+      CHECK(nc.curve.degree() == k.order);
       const InputCurve& ic = in.curves[nc.input_index];
       for (int k = 0; k <= 8; ++k) {
         const Rational u(k, 8);

@@ -9,6 +9,7 @@
 #include "certmesh/exact/sqrt_bounds.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace certmesh {
 
@@ -54,10 +55,10 @@ WeightedCurve reversed(const BezierCurve& c, const std::vector<Rational>& weight
   return {reversed(c), std::vector<Rational>(weights.rbegin(), weights.rend())};
 }
 
-WeightedCurve with_unit_end_weights(const RationalBezierCurve& c) {
+WeightedCurve with_end_weights(const RationalBezierCurve& c, const Rational& w_start, const Rational& w_end) {
   const std::vector<HomogeneousPoint> h = homogeneous_poles(c);
   const int m = c.degree();
-  const Rational fa = Rational(1) / c.weights.front(), fb = Rational(1) / c.weights.back();
+  const Rational fa = w_start / c.weights.front(), fb = w_end / c.weights.back();
   std::vector<HomogeneousPoint> out;
   out.reserve(h.size() + 1);
   // Bernstein product with the degree-1 f: c_k = ((m+1-k) h_k f_0 + k h_(k-1) f_1) / (m+1).
@@ -68,6 +69,26 @@ WeightedCurve with_unit_end_weights(const RationalBezierCurve& c) {
     out.push_back(ck);
   }
   return as_weighted(from_homogeneous(out));
+}
+
+WeightedCurve with_unit_end_weights(const RationalBezierCurve& c) { return with_end_weights(c, Rational(1), Rational(1)); }
+
+std::optional<RationalBezierCurve> degree_reduced(const RationalBezierCurve& c) {
+  const std::vector<HomogeneousPoint> h = homogeneous_poles(c);
+  const int m = c.degree();
+  if (m < 2) return std::nullopt;
+  // elevation h_i = (i/m) r_(i-1) + (1 - i/m) r_i, solved forwards; it holds for i < m by
+  // construction, so h_m = r_(m-1) decides
+  std::vector<HomogeneousPoint> r{h.front()};
+  for (int i = 1; i < m; ++i) {
+    const HomogeneousPoint prev = r.back();
+    r.push_back(Rational(1, m - i) * (Rational(m) * h[static_cast<std::size_t>(i)] + Rational(-i) * prev));
+  }
+  const HomogeneousPoint& last = r.back();
+  if (last.x != h.back().x || last.y != h.back().y || last.w != h.back().w) return std::nullopt;
+  for (const HomogeneousPoint& p : r)
+    if (sign_of(p.w) <= 0) return std::nullopt;
+  return from_homogeneous(r);
 }
 
 Rational weight_at(const std::vector<Rational>& weights, const Rational& t) {

@@ -212,19 +212,26 @@ std::string power_name(int n) {
   return std::to_string(n) + "th power";
 }
 
-// A polynomial curve that is the elevated segment of its ends (uniform speed): it takes any
-// end weights as a rational segment.
-bool is_uniform_segment(const NetworkCurve& nc, int order) {
-  return !nc.is_rational() && elevate(BezierCurve(std::vector<Point2>{nc.curve.front(), nc.curve.back()}), order).poles ==
-                                  nc.curve.poles;
+// A curve that is the elevation of one of lower degree (a segment at any order, a conic
+// written as a cubic): its lower net times a linear weight factor takes any end weights at
+// the same degree, same points, same parameters (weighted_curve.hpp with_end_weights).
+std::optional<RationalBezierCurve> lower_degree_form(const NetworkCurve& nc) {
+  // A Möbius reweighting (balance_rational_speeds) keeps the degree of the curve but makes
+  // its net a product with a linear factor, not an elevation: undone for the test, redone on
+  // the lower net (same points at the same parameters).
+  const RationalBezierCurve c = as_rational(nc.curve, nc.weights);
+  if (nc.moebius_rho == 1) return degree_reduced(c);
+  const std::optional<RationalBezierCurve> lower = degree_reduced(reweighted(c, 1 / nc.moebius_rho));
+  if (!lower) return std::nullopt;
+  return reweighted(*lower, nc.moebius_rho);
 }
 
 }  // namespace
 
 void share_joint_weights(CurveNetwork& net, const std::string& source_name) {
   const std::size_t n = net.curves.size();
-  std::vector<char> free_segment(n);
-  for (std::size_t c = 0; c < n; ++c) free_segment[c] = is_uniform_segment(net.curves[c], net.order);
+  std::vector<std::optional<RationalBezierCurve>> lower(n);  // free curves: their lower-degree form
+  for (std::size_t c = 0; c < n; ++c) lower[c] = lower_degree_form(net.curves[c]);
   const auto ratio = [&](std::size_t c) {  // w_n / w_0 of curve c
     const NetworkCurve& nc = net.curves[c];
     return nc.is_rational() ? nc.weights.back() / nc.weights.front() : Rational(1);
@@ -238,7 +245,7 @@ void share_joint_weights(CurveNetwork& net, const std::string& source_name) {
       const std::size_t j = stack.back();
       stack.pop_back();
       for (const CurveEnd& e : net.joints[j].ends) {
-        if (free_segment[e.curve]) continue;
+        if (lower[e.curve]) continue;
         const std::size_t k = e.at_start ? net.end_joint[e.curve] : net.start_joint[e.curve];
         const Rational wanted = *weight[j] * (e.at_start ? ratio(e.curve) : 1 / ratio(e.curve));  // up to order-th powers
         if (!weight[k]) {
@@ -260,12 +267,11 @@ void share_joint_weights(CurveNetwork& net, const std::string& source_name) {
     NetworkCurve& nc = net.curves[c];
     const Rational& ws = *weight[net.start_joint[c]];
     const Rational& we = *weight[net.end_joint[c]];
-    if (free_segment[c]) {
-      if (ws == 1 && we == 1) continue;
-      WeightedCurve seg = weighted_segment(nc.curve.front(), nc.curve.back(), ws, we, net.order);
-      nc.curve = std::move(seg.curve);
-      nc.weights = std::move(seg.weights);
-      nc.moebius_rho *= we / ws;  // the segment of weights (1, rho) is the uniform one at rho u / (1 - u + rho u)
+    if (lower[c]) {
+      if (nc.is_rational() ? (nc.weights.front() == ws && nc.weights.back() == we) : (ws == 1 && we == 1)) continue;
+      WeightedCurve w = with_end_weights(*lower[c], ws, we);
+      nc.curve = std::move(w.curve);
+      nc.weights = std::move(w.weights);
       continue;
     }
     if (!nc.is_rational() && ws == 1 && we == 1) continue;

@@ -33,6 +33,11 @@ expect 0 "PASS" "$BIN" verify "$TMP/c3.json" --curves "$R/crescent.json" --rho 0
 # a rational cubic at order 3 (its own degree): joint weights near 1 as for the conics
 expect 0 "certified: min scaled Jacobian >= 0.5" "$BIN" mesh "$R/quarter_disc_cubic.json" --order 3 -o "$TMP/qc3.json"
 expect 0 "PASS" "$BIN" verify "$TMP/qc3.json" --curves "$R/quarter_disc_cubic.json" --rho 0.5 --mu 5
+# a circle of 4 conics written as rational cubics, at order 3: each is the elevation of a
+# quadratic, so it takes any end weights (a linear weight factor) and 16, no cube, does not
+# matter
+expect 0 "certified: min scaled Jacobian >= 0.5" "$BIN" mesh "$R/unit_disc_cubic_arcs.json" --order 3 -o "$TMP/dc3.json"
+expect 0 "PASS" "$BIN" verify "$TMP/dc3.json" --curves "$R/unit_disc_cubic_arcs.json" --rho 0.5 --mu 5
 # order 2 at a tight mu: the point weights are smooth along the circle and the apexes blend
 # the end weights, so small pieces tend to affine warps and bisection converges (a stall
 # before: weights jumping by 2^-8 from point to point kept every warp projective)

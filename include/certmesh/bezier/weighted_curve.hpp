@@ -41,6 +41,7 @@
 #include "certmesh/bezier/curve.hpp"
 #include "certmesh/bezier/rational_curve.hpp"
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -70,6 +71,10 @@ WeightedCurve reversed(const BezierCurve& c, const std::vector<Rational>& weight
 
 // The normalised net of the header (degree + 1, end weights 1); c must be rational.
 WeightedCurve with_unit_end_weights(const RationalBezierCurve& c);
+// The same product with end weights w_start, w_end > 0 (f = (1 - t) w_start / w_0 + t w_end / w_m).
+WeightedCurve with_end_weights(const RationalBezierCurve& c, const Rational& w_start, const Rational& w_end);
+// The curve of degree - 1 whose elevation is c (homogeneous net, weights > 0), if there is one.
+std::optional<RationalBezierCurve> degree_reduced(const RationalBezierCurve& c);
 
 // The weight function sum w_i B_i(t) at t (1 for empty weights).
 Rational weight_at(const std::vector<Rational>& weights, const Rational& t);

@@ -134,9 +134,9 @@ void balance_rational_speeds(CurveNetwork& net);
 // degree n can take end weights (W_s, W_e) only when W_e / W_s is its own end ratio
 // w_n / w_0 times a rational n-th power (a scale and a Möbius factor, weights
 // w_i lambda rho^i), so W is fixed up to n-th powers along chains of curves; each joint takes
-// the near_unit_weight of its class. A straight segment of uniform speed takes any end
-// weights (it becomes the rational segment of those weights, Möbius-reparametrised), so it
-// ends no chain. Around a loop the ratios must multiply to an n-th power: InputError naming
+// the near_unit_weight of its class. A curve that is the elevation of one of lower degree
+// (a uniform segment, a conic written as a cubic) takes any end weights (its lower net times
+// a linear weight factor: same points at the same parameters), so it ends no chain. Around a loop the ratios must multiply to an n-th power: InputError naming
 // the joint and "--order n+1" otherwise (one circle always passes at order 2; two arcs of
 // different circles may not).
 void share_joint_weights(CurveNetwork& net, const std::string& source_name);
