@@ -73,6 +73,11 @@ RationalBezierCurve reweighted(const RationalBezierCurve& c, const Rational& rho
   return r;
 }
 
+Rational moebius_parameter(const Rational& rho, const Rational& s) {
+  if (rho == 1) return s;
+  return rho * s / ((1 - s) + rho * s);
+}
+
 RationalBezierCurve restrict_to(const RationalBezierCurve& c, const Rational& t0, const Rational& t1) {
   require_rational_curve(c, "restrict_to");
   if (t0 == t1 || t0 < 0 || t0 > 1 || t1 < 0 || t1 > 1)

@@ -2,6 +2,7 @@
 // rational_curve.hpp (homogeneous de Casteljau), chosen by whether weights are given.
 #include "certmesh/bezier/weighted_curve.hpp"
 
+#include "certmesh/bezier/bernstein.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/exact/bits.hpp"
@@ -93,11 +94,7 @@ std::optional<RationalBezierCurve> degree_reduced(const RationalBezierCurve& c) 
 
 Rational weight_at(const std::vector<Rational>& weights, const Rational& t) {
   if (weights.empty()) return Rational(1);
-  std::vector<Rational> b = weights;
-  const Rational s = 1 - t;
-  for (std::size_t r = b.size() - 1; r > 0; --r)
-    for (std::size_t i = 0; i < r; ++i) b[i] = s * b[i] + t * b[i + 1];
-  return b.front();
+  return bernstein_evaluate(weights, t);
 }
 
 Rational near_unit_factor(const Rational& w, int m) {
@@ -118,11 +115,16 @@ Rational near_unit_weight(const Rational& w, int m) {
   return out;
 }
 
-Rational point_weight_factor(const std::vector<Rational>& weights, const Rational& t) {
+namespace {
+
+// q_h of the header: one per curve, so taken once for both ends of a piece.
+Rational middle_point_factor(const std::vector<Rational>& weights) {
+  return near_unit_factor(weight_at(weights, Rational(1, 2)), static_cast<int>(weights.size()) - 1);
+}
+
+Rational point_weight_factor(const std::vector<Rational>& weights, const Rational& qh, const Rational& t) {
   if (t.sign() == 0 || t == 1) return Rational(1);
   const int m = static_cast<int>(weights.size()) - 1;
-  const Rational half(1, 2);
-  const Rational qh = near_unit_factor(weight_at(weights, half), m);
   const Rational u = 1 - t;
   const Rational s = u * u + 2 * t * u * (2 * qh - 1) + t * t;
   Rational v = weight_at(weights, t);
@@ -132,8 +134,20 @@ Rational point_weight_factor(const std::vector<Rational>& weights, const Rationa
   return s * near_unit_factor(v, m);
 }
 
+}  // namespace
+
+Rational point_weight_factor(const std::vector<Rational>& weights, const Rational& t) {
+  return point_weight_factor(weights, middle_point_factor(weights), t);
+}
+
+Rational point_weight_ratio(const std::vector<Rational>& weights, const Rational& t0, const Rational& t1) {
+  const Rational qh = middle_point_factor(weights);
+  return point_weight_factor(weights, qh, t1) / point_weight_factor(weights, qh, t0);
+}
+
 WeightedCurve piece_with_point_weights(const RationalBezierCurve& c, const Rational& t0, const Rational& t1) {
-  const Rational q0 = point_weight_factor(c.weights, t0), q1 = point_weight_factor(c.weights, t1);
+  const Rational qh = middle_point_factor(c.weights);
+  const Rational q0 = point_weight_factor(c.weights, qh, t0), q1 = point_weight_factor(c.weights, qh, t1);
   RationalBezierCurve r = reweighted(restrict_to(c, t0, t1), q1 / q0);
   Rational scale(1);
   for (int i = 0; i < c.degree(); ++i) scale *= q0;

@@ -39,6 +39,10 @@ Rational CurveNetwork::end_weight(const CurveEnd& e) const {
   return e.at_start ? w.front() : w.back();
 }
 
+Rational CurveNetwork::joint_weight(const Joint& j) const {
+  return pieces == PieceWeights::NearUnitEnds ? end_weight(j.ends.front()) : Rational(1);
+}
+
 std::string CurveNetwork::describe(std::size_t curve) const {
   const NetworkCurve& c = curves[curve];
   if (c.is_virtual) return "virtual bisector " + std::to_string(curve);
@@ -162,10 +166,7 @@ ErrorSite curve_site(const CurveInput& input, std::size_t i) {
 
 }  // namespace
 
-Rational NetworkCurve::input_fraction(const Rational& u) const {
-  if (moebius_rho == 1) return u;
-  return moebius_rho * u / ((1 - u) + moebius_rho * u);
-}
+Rational NetworkCurve::input_fraction(const Rational& u) const { return moebius_parameter(moebius_rho, u); }
 
 namespace {
 

@@ -2,6 +2,7 @@
 
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/curve_shape.hpp"
+#include "certmesh/exact/bits.hpp"
 #include "certmesh/geom/angle.hpp"
 #include "certmesh/geom/circumcenter.hpp"
 #include "certmesh/geom/predicates.hpp"
@@ -52,12 +53,7 @@ std::pair<Point2, Integer> scaled_direction(const Point2& a, const Point2& b) {
 }
 
 // cross(u, v) of integer directions, on the numerators.
-Integer integer_cross(const Point2& u, const Point2& v) {
-  Integer t;
-  mpz_mul(t.backend().data(), mpq_numref(u.x.backend().data()), mpq_numref(v.y.backend().data()));
-  mpz_submul(t.backend().data(), mpq_numref(u.y.backend().data()), mpq_numref(v.x.backend().data()));
-  return t;
-}
+Integer integer_cross(const Point2& u, const Point2& v) { return integer_product_difference(u.x, v.y, u.y, v.x); }
 
 int cross_sign(const Point2& u, const Point2& v) { return integer_cross(u, v).sign(); }
 

@@ -133,4 +133,11 @@ long floor_log2(const Rational& x) {
   return lhs >= rhs ? e0 : e0 - 1;
 }
 
+Integer integer_product_difference(const Rational& p, const Rational& q, const Rational& r, const Rational& s) {
+  Integer t;
+  mpz_mul(t.backend().data(), mpq_numref(p.backend().data()), mpq_numref(q.backend().data()));
+  mpz_submul(t.backend().data(), mpq_numref(r.backend().data()), mpq_numref(s.backend().data()));
+  return t;
+}
+
 }  // namespace certmesh

@@ -60,14 +60,6 @@ namespace {
 
 bool is_integer(const Rational& r) { return mpz_cmp_ui(mpq_denref(r.backend().data()), 1) == 0; }
 
-// sign(p q - r s) for integer-valued Rationals, on their numerators (no gcd, no Rational).
-int sign_of_difference_of_products(const Rational& p, const Rational& q, const Rational& r, const Rational& s) {
-  Integer t;
-  mpz_mul(t.backend().data(), mpq_numref(p.backend().data()), mpq_numref(q.backend().data()));
-  mpz_submul(t.backend().data(), mpq_numref(r.backend().data()), mpq_numref(s.backend().data()));
-  return t.sign();
-}
-
 }  // namespace
 
 int compare_angles(const RationalAngle& a, const RationalAngle& b) {
@@ -75,7 +67,7 @@ int compare_angles(const RationalAngle& a, const RationalAngle& b) {
   // counter-clockwise than a exactly when cross(a, b) > 0 — except for the pair
   // 0° / 180°, where the cross product vanishes too.
   const bool integers = is_integer(a.c) && is_integer(a.s) && is_integer(b.c) && is_integer(b.s);
-  const int side = integers ? sign_of_difference_of_products(a.c, b.s, a.s, b.c) : sign_of(a.c * b.s - a.s * b.c);
+  const int side = integers ? integer_product_difference(a.c, b.s, a.s, b.c).sign() : sign_of(a.c * b.s - a.s * b.c);
   if (side != 0) return -side;
   if (sign_of(a.c * b.c + a.s * b.s) > 0) return 0;
   return a.c.sign() > 0 ? -1 : 1;

@@ -16,11 +16,10 @@ WeightedCurve piece_curve(const CurveNetwork& net, std::size_t curve, const Rati
   return normalised_piece(as_rational(nc.curve, nc.weights), s0, s1, net.pieces);
 }
 
-Rational piece_fraction(const CurveNetwork& net, const EdgeOnCurve& oc, const Rational& sigma) {
+Rational piece_moebius_factor(const CurveNetwork& net, const EdgeOnCurve& oc) {
   const NetworkCurve& nc = net.curves[oc.curve];
-  if (net.pieces == PieceWeights::UnitEnds || !nc.is_rational()) return sigma;
-  const Rational rho = point_weight_factor(nc.weights, oc.s_to) / point_weight_factor(nc.weights, oc.s_from);
-  return rho * sigma / ((1 - sigma) + rho * sigma);
+  if (net.pieces == PieceWeights::UnitEnds || !nc.is_rational()) return Rational(1);
+  return point_weight_ratio(nc.weights, oc.s_from, oc.s_to);
 }
 
 void EnvelopeSet::add_piece(const CurveNetwork& net, std::size_t curve, const Rational& s0, const Rational& s1) {

@@ -59,7 +59,7 @@ struct Piece {
 
 // A domain edge of an envelope triangle that the warp maps onto a network curve: the
 // segment from domain[l] to domain[l+1] goes to the curve over [s_from, s_to] (linearly;
-// NearUnitEnds pieces by a Möbius map, piece_fraction).
+// NearUnitEnds pieces by a Möbius map, piece_moebius_factor).
 struct EdgeOnCurve {
   std::size_t curve = 0;
   Rational s_from, s_to;
@@ -108,10 +108,11 @@ struct JointCorners {
 // the two envelopes of the piece share its net exactly.
 WeightedCurve piece_curve(const CurveNetwork& net, std::size_t curve, const Rational& s0, const Rational& s1);
 
-// Where the normalised piece of oc is at its own parameter sigma, as a fraction of
-// [s_from, s_to]: sigma itself, except for NearUnitEnds pieces, which are Möbius-reweighted
-// by q(s_to) / q(s_from) (point_weight_factor, bezier/weighted_curve.hpp).
-Rational piece_fraction(const CurveNetwork& net, const EdgeOnCurve& oc, const Rational& sigma);
+// The Möbius factor of the normalised piece of oc against the restriction over [s_from,
+// s_to]: 1, except for NearUnitEnds pieces, reweighted by q(s_to) / q(s_from)
+// (point_weight_ratio, bezier/weighted_curve.hpp). The piece at its parameter sigma is the
+// restriction at moebius_parameter(factor, sigma) (rational_curve.hpp).
+Rational piece_moebius_factor(const CurveNetwork& net, const EdgeOnCurve& oc);
 
 struct EnvelopeSet {
   std::vector<Piece> pieces;          // alive ones are the current cover of the network

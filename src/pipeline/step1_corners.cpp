@@ -42,10 +42,8 @@ Rational smallest_width_squared(const CurveNetwork& net, const Joint& j) {
 NetworkCurve virtual_bisector_segment(const CurveNetwork& net, const Joint& j, const Point2& w, std::size_t input_curves) {
   Rational scale = power_of_two(floor_log2(smallest_width_squared(net, j) / (4 * squared_length(w))) / 2);
   for (int attempt = 0; attempt <= 60; ++attempt, scale /= 2) {
-    // from the joint's weight (pieces near unit ends; above the curves' degree joints have
-    // weight 1 whatever their curves' end weights) to 1 at its free end
-    const Rational joint_weight = net.pieces == PieceWeights::NearUnitEnds ? net.end_weight(j.ends.front()) : Rational(1);
-    WeightedCurve seg = domain::weighted_segment(j.point, j.point + scale * w, joint_weight, Rational(1), net.order);
+    // from the joint's weight to 1 at its free end
+    WeightedCurve seg = domain::weighted_segment(j.point, j.point + scale * w, net.joint_weight(j), Rational(1), net.order);
     bool clear = true;
     for (std::size_t c = 0; c < input_curves && clear; ++c) {
       auto x = intersect(seg.curve, net.curves[c].curve, 24, seg.weights, net.curves[c].weights);

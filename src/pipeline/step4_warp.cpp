@@ -45,7 +45,8 @@ void add_curve_edges(std::vector<CurveEdge>& out, std::size_t triangle, const st
       const Rational len2 = squared_length(b - a);
       const Rational sx = dot(x - a, b - a) / len2, sy = dot(y - a, b - a) / len2;
       const NetworkCurve& nc = net.curves[oc->curve];
-      const Rational fx = piece_fraction(net, *oc, sx), fy = piece_fraction(net, *oc, sy);
+      const Rational rho = piece_moebius_factor(net, *oc);
+      const Rational fx = moebius_parameter(rho, sx), fy = moebius_parameter(rho, sy);
       auto emit = [&](std::size_t input_index, const Rational& t_start, const Rational& t_end) {
         out.push_back({input_index, input_parameter(*oc, nc, fx, t_start, t_end), input_parameter(*oc, nc, fy, t_start, t_end),
                        triangle, k});

@@ -70,6 +70,8 @@ RationalBezierCurve elevate(const RationalBezierCurve& c, int n);
 
 // The same point set, parameter changed by the Möbius map of weights w_i rho^i; rho > 0.
 RationalBezierCurve reweighted(const RationalBezierCurve& c, const Rational& rho);
+// That map: the parameter rho s / ((1 - s) + rho s) of c where reweighted(c, rho) is at s.
+Rational moebius_parameter(const Rational& rho, const Rational& s);
 
 // N = X' w - X w' in Bernstein form of degree 2n - 2 (formula above); needs degree >= 1.
 std::vector<Point2> derivative_numerator(const RationalBezierCurve& c);

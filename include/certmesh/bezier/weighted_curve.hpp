@@ -83,8 +83,10 @@ Rational weight_at(const std::vector<Rational>& weights, const Rational& t);
 // for w > 0 and degree m >= 1.
 Rational near_unit_factor(const Rational& w, int m);
 Rational near_unit_weight(const Rational& w, int m);
-// q(t) of the header for the curve of these weights (degree weights.size() - 1).
+// q(t) of the header for the curve of these weights (degree weights.size() - 1), and
+// q(t1) / q(t0): the Möbius factor of the piece from t0 to t1.
 Rational point_weight_factor(const std::vector<Rational>& weights, const Rational& t);
+Rational point_weight_ratio(const std::vector<Rational>& weights, const Rational& t0, const Rational& t1);
 // c over [t0, t1] (t0 > t1: reversed), same degree, end weights W(t0) and W(t1).
 WeightedCurve piece_with_point_weights(const RationalBezierCurve& c, const Rational& t0, const Rational& t1);
 

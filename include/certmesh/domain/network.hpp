@@ -93,6 +93,9 @@ struct CurveNetwork {
   std::vector<Rational> oriented_weights(const CurveEnd& e) const;
   // The weight of the curve at that end (1 for a polynomial curve).
   Rational end_weight(const CurveEnd& e) const;
+  // The mesh point's weight at joint j: its curve ends' (share_joint_weights) for
+  // NearUnitEnds pieces, else 1 (pieces normalised to end weights 1).
+  Rational joint_weight(const Joint& j) const;
   std::string describe(std::size_t curve) const;  // "curve 3 (curve_id 7)"
   // Where an input problem is, for InputError: the file, the input curves of these network
   // curves (virtual ones left out) and a point, if any.

@@ -61,6 +61,9 @@ struct CommonDenominator {
 };
 CommonDenominator common_denominator_of(const std::vector<const Rational*>& values);
 
+// p q - r s for Rationals of denominator 1, on their numerators (no Rational, no gcd).
+Integer integer_product_difference(const Rational& p, const Rational& q, const Rational& r, const Rational& s);
+
 // out = w[0] a + w[1] b + w[2] c, accumulated in place (no temporaries).
 void assign_weighted_sum(Integer& out, const Integer (&w)[3], const Integer& a, const Integer& b,
                          const Integer& c);
