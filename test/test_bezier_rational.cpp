@@ -7,6 +7,7 @@
 #include "certmesh/bezier/curve_ops.hpp"
 #include "certmesh/bezier/rational_curve.hpp"
 #include "certmesh/bezier/rational_jacobian.hpp"
+#include "certmesh/bezier/tangent_joint.hpp"
 #include "certmesh/bezier/triangle_subdivision.hpp"
 #include "certmesh/bezier/curve_intersection.hpp"
 #include "certmesh/bezier/weighted_curve.hpp"
@@ -679,4 +680,39 @@ TEST_CASE("weighted curve: intersections of rational curves") {
   CHECK(intersect(arc, BezierCurve(next.poles), 24, q.weights, next.weights).kind ==
         IntersectionKind::MeetAtSharedEndpoints);
   CHECK(self_intersection(arc, 16, q.weights).kind == SelfIntersectionKind::Simple);
+}
+
+TEST_CASE("tangent joint: rational arcs leaving a point in one direction are ordered by curvature and separated") {
+  // the quarter of the circle of radius r centred at (0, r), from (0, 0) along +x: curvature
+  // 1 / r, so in the frame u = (1, 0) (Y = K X^2 near the joint) K = 1 / (2 r)
+  auto arc = [](const Rational& r) {
+    return RationalBezierCurve({{0, 0}, {r, 0}, {r, r}}, {Rational(1), Rational(1), Rational(2)});
+  };
+  const Point2 u(1, 0);
+  for (const Rational& r : {Rational(1), Rational(2), Rational(3, 7)}) {
+    const RationalBezierCurve c = arc(r);
+    CHECK(bending_at_start(BezierCurve(c.poles), u, c.weights) == 1 / (2 * r));
+    // a Möbius map, a scale of the weights and elevation change the parameter, not K
+    const RationalBezierCurve m = elevate(reweighted(c, Rational(5, 3)), 4);
+    std::vector<Rational> scaled = m.weights;
+    for (Rational& w : scaled) w *= 7;
+    CHECK(bending_at_start(BezierCurve(m.poles), u, scaled) == 1 / (2 * r));
+  }
+  // the osculating parabola y = x^2 / 2 of the unit circle: same K, so no certificate
+  const BezierCurve parabola({{0, 0}, {1, 0}, {2, 2}});
+  CHECK(bending_at_start(parabola, u) == Rational(1, 2));
+  const RationalBezierCurve unit = arc(1);
+  CHECK_FALSE(separate_at_tangent_start(BezierCurve(unit.poles), parabola, unit.weights, {}).has_value());
+  // the straight segment (K = 0) and circles of radius 1 and 2: pieces that share only the
+  // joint, where Y / X^2 keeps apart (a common point would have equal values)
+  const BezierCurve segment({{0, 0}, {1, 0}, {2, 0}});
+  const RationalBezierCurve big = arc(2);
+  const auto sep = separate_at_tangent_start(BezierCurve(unit.poles), BezierCurve(big.poles), unit.weights, big.weights);
+  REQUIRE(sep.has_value());
+  CHECK(sep->ha <= Rational(1, 4));
+  auto g = [](const Point2& p) { return p.y / (p.x * p.x); };
+  for (int i = 1; i <= 8; ++i)
+    for (int k = 1; k <= 8; ++k)
+      CHECK(g(evaluate(unit, sep->ha * Rational(i, 8))) > g(evaluate(big, sep->hb * Rational(k, 8))));
+  CHECK(separate_at_tangent_start(segment, BezierCurve(big.poles), {}, big.weights).has_value());
 }

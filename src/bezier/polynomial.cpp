@@ -39,6 +39,15 @@ PowerPolynomial derivative(const PowerPolynomial& p) {
   return d;
 }
 
+PowerPolynomial multiply(const PowerPolynomial& a, const PowerPolynomial& b) {
+  if (a.empty() || b.empty()) return {};
+  PowerPolynomial p(a.size() + b.size() - 1);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) p[i + j] += a[i] * b[j];
+  trim(p);
+  return p;
+}
+
 std::pair<PowerPolynomial, PowerPolynomial> divide(const PowerPolynomial& a, const PowerPolynomial& b_in) {
   PowerPolynomial b = b_in;
   trim(b);

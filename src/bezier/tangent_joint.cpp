@@ -9,18 +9,21 @@ namespace certmesh {
 
 namespace {
 
-// x~ and y~ of the header, in the power basis.
+// x~ and y~ w of the header (w = 1 for a polynomial curve), in the power basis.
 struct Frame {
   PowerPolynomial x, y;
 };
 
-Frame frame_of(const BezierCurve& c, const Point2& u) {
+Frame frame_of(const BezierCurve& c, const Point2& u, const std::vector<Rational>& weights) {
   std::vector<Rational> xb, yb;
-  for (const Point2& p : c.poles) {
-    xb.push_back(dot(u, p - c.poles.front()));
-    yb.push_back(cross(u, p - c.poles.front()));
+  for (std::size_t i = 0; i < c.poles.size(); ++i) {
+    const Point2 d = c.poles[i] - c.poles.front();
+    const Rational w = weights.empty() ? Rational(1) : weights[i];
+    xb.push_back(w * dot(u, d));
+    yb.push_back(w * cross(u, d));
   }
   PowerPolynomial px = power_from_bernstein(xb), py = power_from_bernstein(yb);
+  if (!weights.empty()) py = multiply(py, power_from_bernstein(weights));
   px.resize(std::max<std::size_t>(px.size(), 2));
   py.resize(std::max<std::size_t>(py.size(), 3));
   if (px[1] <= 0 || py[1] != 0)
@@ -50,15 +53,16 @@ std::optional<std::pair<Rational, Rational>> bending_range(const Frame& f, const
 
 }  // namespace
 
-Rational bending_at_start(const BezierCurve& c, const Point2& u) {
-  const Frame f = frame_of(c, u);
+Rational bending_at_start(const BezierCurve& c, const Point2& u, const std::vector<Rational>& weights) {
+  const Frame f = frame_of(c, u, weights);
   return f.y[0] / (f.x[0] * f.x[0]);
 }
 
 std::optional<TangentSeparation> separate_at_tangent_start(const BezierCurve& a, const BezierCurve& b,
-                                                           int max_depth) {
+                                                           const std::vector<Rational>& a_weights,
+                                                           const std::vector<Rational>& b_weights, int max_depth) {
   const Point2 u = a.poles[1] - a.poles[0];
-  const Frame fa = frame_of(a, u), fb = frame_of(b, u);
+  const Frame fa = frame_of(a, u, a_weights), fb = frame_of(b, u, b_weights);
   if (fa.y[0] / (fa.x[0] * fa.x[0]) == fb.y[0] / (fb.x[0] * fb.x[0])) return std::nullopt;
   Rational h(1, 4);
   for (int k = 2; k <= max_depth; ++k, h /= 2) {

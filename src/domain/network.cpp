@@ -62,15 +62,9 @@ namespace {
 
 // Sign of K(end k) - K(end l) for two ends leaving in the same direction.
 int compare_bending(const CurveNetwork& net, const CurveEnd& k, const CurveEnd& l) {
-  // bending_at_start reads the polynomial form; a rational curve's curvature carries its
-  // weights too (not done yet)
-  for (const CurveEnd* e : {&k, &l})
-    if (net.curves[e->curve].is_rational())
-      throw InputError(net.describe(e->curve) + " is a rational curve leaving a joint in the same direction as " +
-                       net.describe(e == &k ? l.curve : k.curve) +
-                       " (a zero angle): zero angles at rational curves are not supported yet");
   const Point2 u = net.outgoing_tangent(k);
-  return bending_at_start(net.oriented_from(k), u).compare(bending_at_start(net.oriented_from(l), u));
+  return bending_at_start(net.oriented_from(k), u, net.oriented_weights(k))
+      .compare(bending_at_start(net.oriented_from(l), u, net.oriented_weights(l)));
 }
 
 }  // namespace

@@ -113,48 +113,49 @@ void report(const CurveNetwork& net, std::size_t i, std::size_t j, const CurveIn
 // the general test again.
 void check_tangent_pair(const CurveNetwork& net, std::size_t i, std::size_t j, const CurveIntersection& first,
                         const std::string& src) {
-  const BezierCurve& a = net.curves[i].curve;
-  const BezierCurve& b = net.curves[j].curve;
-  if (net.curves[i].is_rational() || net.curves[j].is_rational())  // tangent_joint.hpp reads polynomial forms
-    throw InputError(src + ": " + net.describe(i) + " and " + net.describe(j) +
-                         " meet at a zero angle at a joint: zero angles at rational curves are not supported yet",
-                     net.site(src, {i, j}));
+  const NetworkCurve& a = net.curves[i];
+  const NetworkCurve& b = net.curves[j];
   struct Cut {
     bool a_start, b_start;
     Rational ha, hb;
   };
+  auto from = [](const NetworkCurve& c, bool start) {
+    return start ? WeightedCurve{c.curve, c.weights} : reversed(c.curve, c.weights);
+  };
   std::vector<Cut> cuts;
   for (bool a_start : {true, false})
     for (bool b_start : {true, false}) {
-      const Point2& p = a_start ? a.front() : a.back();
-      if (p != (b_start ? b.front() : b.back())) continue;
-      if (compare_directions(a_start ? start_tangent(a) : end_tangent(a), b_start ? start_tangent(b) : end_tangent(b)) != 0)
-        continue;
-      const auto sep = separate_at_tangent_start(a_start ? a : reversed(a), b_start ? b : reversed(b));
+      const Point2& p = a_start ? a.curve.front() : a.curve.back();
+      if (p != (b_start ? b.curve.front() : b.curve.back())) continue;
+      const WeightedCurve fa = from(a, a_start), fb = from(b, b_start);
+      if (compare_directions(start_tangent(fa.curve), start_tangent(fb.curve)) != 0) continue;
+      const auto sep = separate_at_tangent_start(fa.curve, fb.curve, fa.weights, fb.weights);
       if (!sep)
         throw InputError(src + ": " + net.describe(i) + " and " + net.describe(j) + " meet at a zero angle at " +
                              approx(p) + " with the same curvature there: not supported",
                          net.site(src, {i, j}, p));
       cuts.push_back({a_start, b_start, sep->ha, sep->hb});
     }
-  if (cuts.empty()) report(net, i, j, first, {a, {}}, src);
+  if (cuts.empty()) report(net, i, j, first, {a.curve, a.weights}, src);
   // pieces: [0] the middle, then one per cut
-  auto pieces = [&](const BezierCurve& c, bool of_a) {
+  auto pieces = [&](const NetworkCurve& c, bool of_a) {
     Rational lo = 0, hi = 1;
-    std::vector<BezierCurve> out(1);
+    std::vector<WeightedCurve> out(1);
     for (const Cut& cut : cuts) {
       const bool at_start = of_a ? cut.a_start : cut.b_start;
       const Rational& h = of_a ? cut.ha : cut.hb;
       (at_start ? lo : hi) = at_start ? h : Rational(1) - h;
-      out.push_back(at_start ? restrict_to(c, Rational(0), h) : restrict_to(c, Rational(1) - h, Rational(1)));
+      out.push_back(at_start ? restrict_to(c.curve, c.weights, Rational(0), h)
+                             : restrict_to(c.curve, c.weights, Rational(1) - h, Rational(1)));
     }
-    out[0] = restrict_to(c, lo, hi);
+    out[0] = restrict_to(c.curve, c.weights, lo, hi);
     return out;
   };
-  const std::vector<BezierCurve> pa = pieces(a, true), pb = pieces(b, false);
+  const std::vector<WeightedCurve> pa = pieces(a, true), pb = pieces(b, false);
   for (std::size_t x = 0; x < pa.size(); ++x)
     for (std::size_t y = 0; y < pb.size(); ++y)
-      if (x == 0 || x != y) report(net, i, j, intersect(pa[x], pb[y], 28), {pa[x], {}}, src);
+      if (x == 0 || x != y)
+        report(net, i, j, intersect(pa[x].curve, pb[y].curve, 28, pa[x].weights, pb[y].weights), pa[x], src);
 }
 
 void check_pair(const CurveNetwork& net, std::size_t i, std::size_t j, const std::string& src) {

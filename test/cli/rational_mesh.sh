@@ -3,7 +3,7 @@
 # "Rational curves"): each domain of test/data/rational/ meshed at mu 5, rho 0.5, orders 2,
 # 3 and 4, and every output certified by `verify --curves` against the input (exact
 # conformity up to Möbius maps); --refine of a rational mesh; order 2 refused by name where
-# the joints cannot share weights;
+# the joints cannot share weights; zero angles at rational curves outside the domain;
 # threads 1 and 4 byte-identical.
 # Args: certmesh-binary data-dir project-root. Exit non-zero on failure.
 set -u
@@ -22,6 +22,20 @@ for domain in quarter_disc unit_disc annulus plate_3_holes rounded_rectangle; do
     expect 0 "PASS" "$BIN" verify "$out" --curves "$R/$domain.json" --rho 0.5 --mu 5
   done
 done
+
+# zero angles at rational curves: two discs touching at (1, 0), and a disc standing on a
+# square at (0, 0) (a circle tangent to a segment), meshed with the cusps outside the
+# domain at orders 2-4; a hole touching its disc from inside puts the zero angle inside
+# the domain: refused by name
+for domain in tangent_discs disc_on_square; do
+  for order in 2 3 4; do
+    expect 0 "zero angles outside 2" "$BIN" mesh "$R/$domain.json" --order "$order" -o "$TMP/$domain-$order.json"
+    expect 0 "PASS" "$BIN" verify "$TMP/$domain-$order.json" --curves "$R/$domain.json" --rho 0.5 --mu 5
+  done
+done
+expect 2 "form a zero angle at the joint (2, 0) inside the domain" \
+  "$BIN" mesh "$R/inner_tangent_hole.json" --order 2 -o "$TMP/it.json"
+[ ! -e "$TMP/it.json" ] && pass || fail "a refused zero angle left $TMP/it.json"
 
 # order = degree: two arcs of different circles whose end-weight ratios multiply to no
 # square cannot share joint weights (exit 2, nothing written); order 3 meshes them

@@ -83,6 +83,9 @@ if "$BIN" mesh --help 2>&1 | grep -q -- "--arcs-to-cubics"; then
   expect 0 "" "$BIN" mesh "$S/circle.svg" --order 2 -o "$TMP/c2.json" --quiet
   grep -q "\"order\": 2" "$TMP/c2.json" && pass || fail "circle.svg: not meshed at order 2"
   expect 0 "PASS" "$BIN" verify "$TMP/c2.json" --curves "$S/circle.svg" --rho 0.5 --mu 5
+  # two circles touching: a zero angle between exact circles, outside the filled area
+  expect 0 "zero angles outside 2" "$BIN" mesh "$S/tangent_circles.svg" --order 2 -o "$TMP/tc.json"
+  expect 0 "PASS" "$BIN" verify "$TMP/tc.json" --curves "$S/tangent_circles.svg" --rho 0.5 --mu 5
   expect 2 "rotate(33)" "$BIN" mesh "$S/bad_rotate.svg" -o "$TMP/r.json" --quiet
   # straight sides crossing: split exactly at (1, 1), two triangles; curved ones are refused
   expect 0 "" "$BIN" mesh "$S/bowtie.svg" -o "$TMP/b.json" --quiet

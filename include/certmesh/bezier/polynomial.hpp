@@ -25,6 +25,7 @@ PowerPolynomial power_from_bernstein(const std::vector<Rational>& b);
 void trim(PowerPolynomial& p);
 Rational evaluate_power(const PowerPolynomial& p, const Rational& t);
 PowerPolynomial derivative(const PowerPolynomial& p);
+PowerPolynomial multiply(const PowerPolynomial& a, const PowerPolynomial& b);
 // Quotient and remainder of a / b (b nonzero, std::invalid_argument otherwise).
 std::pair<PowerPolynomial, PowerPolynomial> divide(const PowerPolynomial& a, const PowerPolynomial& b);
 // Monic greatest common divisor; {} only when both are zero.

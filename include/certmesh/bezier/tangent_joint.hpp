@@ -12,6 +12,11 @@
 // g(t) = Y / X^2 = y~(t) / x~(t)^2 tends to K: when the ranges of g over a[0, ha] and b[0, hb]
 // are disjoint, the two pieces meet only at J (a common point would have equal g).
 // Equal K (same second-order behaviour) is not decided here.
+//
+// A rational curve c = H / w (H = sum w_i p_i B_i, bezier/rational_curve.hpp) has
+// X = X^ / w and Y = Y^ / w with X^, Y^ the same products on the homogeneous net
+// (w_i (p_i - J)); so g = Y^ w / X^^2 = y^~ w / x^~^2, a quotient of polynomials again, and
+// K = y^~(0) w(0) / x^~(0)^2. Weights left empty mean a polynomial curve (w = 1).
 #pragma once
 
 #include "certmesh/bezier/curve.hpp"
@@ -21,8 +26,8 @@
 namespace certmesh {
 
 // K of c, which starts at c(0) in the direction of u (u parallel to c'(0), same sense);
-// c regular at 0 (std::invalid_argument otherwise).
-Rational bending_at_start(const BezierCurve& c, const Point2& u);
+// c regular at 0 (std::invalid_argument otherwise); weights one per pole, or empty.
+Rational bending_at_start(const BezierCurve& c, const Point2& u, const std::vector<Rational>& weights = {});
 
 // Parameters ha, hb (powers of 1/2, at most 1/4) such that a[0, ha] and b[0, hb] have only
 // their common start point; a and b start at the same point in the same direction. nullopt
@@ -31,6 +36,8 @@ struct TangentSeparation {
   Rational ha, hb;
 };
 std::optional<TangentSeparation> separate_at_tangent_start(const BezierCurve& a, const BezierCurve& b,
+                                                           const std::vector<Rational>& a_weights = {},
+                                                           const std::vector<Rational>& b_weights = {},
                                                            int max_depth = 48);
 
 }  // namespace certmesh
