@@ -28,14 +28,19 @@ FaceArrangement::FaceArrangement(const CurveNetwork& net) : net_(net) {
 }
 
 std::size_t FaceArrangement::face_at(const Point2& p) const {
+  const std::optional<std::size_t> best = innermost_cycle_around(p, kNone);
+  return best ? face_[*best] : 0;
+}
+
+std::optional<std::size_t> FaceArrangement::innermost_cycle_around(const Point2& p, std::size_t skip) const {
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < cycles_.size(); ++i) {
     const Cycle& cy = cycles_[i];
-    if (!cy.bounded || !in_box(p, cy.box)) continue;
-    if (best && inside_of(cycles_[*best], cy)) continue;
+    if (!cy.bounded || cy.component == skip || !in_box(p, cy.box)) continue;
+    if (best && (cycles_[*best].component == cy.component || inside_of(cycles_[*best], cy))) continue;
     if (inside(p, cy)) best = i;
   }
-  return best ? face_[*best] : 0;
+  return best;
 }
 
 std::size_t FaceArrangement::end_position(std::size_t joint, std::size_t curve, bool at_start) const {
@@ -155,13 +160,7 @@ std::vector<std::size_t> FaceArrangement::faces_of_cycles() const {
   for (std::size_t comp = 0; comp < outer_of_.size(); ++comp) {
     const std::size_t outer = outer_of_[comp];
     const Point2& p = net_.curves[cycles_[outer].darts.front() / 2].curve.front();
-    std::optional<std::size_t> best;
-    for (std::size_t i = 0; i < cycles_.size(); ++i) {
-      const Cycle& cy = cycles_[i];
-      if (!cy.bounded || cy.component == comp || !in_box(p, cy.box)) continue;
-      if (best && inside_of(cycles_[*best], cy)) continue;
-      if (inside(p, cy)) best = i;
-    }
+    const std::optional<std::size_t> best = innermost_cycle_around(p, comp);
     face[outer] = best ? face[*best] : 0;
   }
   return face;

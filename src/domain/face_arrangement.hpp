@@ -21,6 +21,7 @@
 #include "certmesh/domain/network.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace certmesh::domain {
@@ -47,9 +48,15 @@ class FaceArrangement {
     std::size_t component = 0;
   };
 
-  // Cycle a lies inside cycle b (both bounded, nested or apart): by their exact areas, or,
-  // when a rational curve leaves an area inexact, by the ray parity of a's first joint.
+  // Cycle a lies inside cycle b (both bounded, of different components, so nested or
+  // apart): by their exact areas, or, when a rational curve leaves an area inexact, by the
+  // ray parity of a's first joint.
   bool inside_of(const Cycle& a, const Cycle& b) const;
+  // The innermost bounded cycle holding p (a point on none of them), ignoring the cycles of
+  // component `skip`. The bounded faces of one component have disjoint insides, so once one
+  // holds p the others of its component are not asked (their rays from a shared joint would
+  // all be degenerate).
+  std::optional<std::size_t> innermost_cycle_around(const Point2& p, std::size_t skip) const;
 
   const CurveNetwork& net_;
   std::vector<Cycle> cycles_;

@@ -37,6 +37,17 @@ expect 2 "form a zero angle at the joint (2, 0) inside the domain" \
   "$BIN" mesh "$R/inner_tangent_hole.json" --order 2 -o "$TMP/it.json"
 [ ! -e "$TMP/it.json" ] && pass || fail "a refused zero angle left $TMP/it.json"
 
+# --hole in a face that shares its joints with another face of the same component (a lens
+# cut from a disc by a second arc): the hole's face is found without rays from the shared
+# joints (exit 4 before). Inside a larger disc the lens becomes a hole (its 2 sides and the
+# outer circle's 4 outer sides are outside); alone, the lens's outer arc would border no
+# domain: exit 2 naming it
+expect 0 "curve sides outside the domain (no envelope) 6;" \
+  "$BIN" mesh "$R/lens_hole_in_disc.json" --order 2 --hole 0.6,0.6 -o "$TMP/lh.json"
+expect 0 "PASS" "$BIN" verify "$TMP/lh.json" --curves "$R/lens_hole_in_disc.json" --rho 0.5 --mu 5
+expect 2 "curve 0 (curve_id 0) lies outside the domain (in a hole)" \
+  "$BIN" mesh "$R/lens_hole.json" --order 2 --hole 0.6,0.6 -o "$TMP/lh2.json"
+
 # order = degree: two arcs of different circles whose end-weight ratios multiply to no
 # square cannot share joint weights (exit 2, nothing written); order 3 meshes them
 expect 2 "cannot share one weight at the joint (0, 1) at order 2" \
