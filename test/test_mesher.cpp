@@ -188,6 +188,18 @@ TEST_CASE("regression: complex joint mixing sharp and non-sharp sectors keeps MI
   CHECK(mesh_outside_sharp_corners(in, 10).stats.elements.sharp_corner_elements == 0);
 }
 
+// Four circles through one point: a corner whose tangents meet at >= phi but whose chords
+// met at 24.9 degrees at the first radius. Step 3's shells kept a 12.4 degree triangle
+// there, below the corner's own angle that its warp limit compensates (MIPS 5.03 > mu 5,
+// refused). Step 1 now shrinks such corners until their chords meet at >= phi too.
+TEST_CASE("regression: a corner that is not sharp by its tangents is not left sharp by its chords") {
+  const CurveInput in =
+      io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/regressions/four_circles_chord_corner.json");
+  const pipeline::MeshResult r = mesh_outside_sharp_corners(in, 5);
+  CHECK(*r.stats.elements.max_mips_away_from_corners <= 5);
+  CHECK(r.stats.envelopes.radius_halvings > 0);
+}
+
 // --merge-envelopes (src/pipeline/step2_merge.hpp): on a network where later bisections
 // make earlier ones unnecessary, pieces are merged back, the mesh has fewer curve envelopes
 // and passes the oracle (every certificate, conformity, area); threads do not change it.

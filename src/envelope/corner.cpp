@@ -236,6 +236,11 @@ bool corner_is_sharp(const EnvelopeTriangle& t, const Rational& tan_phi) {
   return !angle_at_least(u, v, angle_from_tan(tan_phi));
 }
 
+bool corner_chords_sharp(const EnvelopeTriangle& t, const Rational& tan_phi) {
+  const auto& d = t.domain;
+  return !angle_at_least(d[1] - d[0], d[2] - d[0], angle_from_tan(tan_phi));
+}
+
 std::optional<Rational> corner_mips_limit(const EnvelopeTriangle& t, const Rational& mu, const Rational& tan_smallest) {
   const std::optional<Rational> tan_min = tan_of_smallest_angle(t.domain[0], t.domain[1], t.domain[2]);
   if (!tan_min) return std::nullopt;
