@@ -477,6 +477,35 @@ TEST_CASE("FixedInt arithmetic equals GMP's on values that fit (1, 2, 3, 4, 8 li
   check_fixed_width<8>(rng);
 }
 
+TEST_CASE("short bounds: exact when short, else 64 significant bits on the safe side, never past keep") {
+  const Rational small(355, 113);
+  CHECK(short_lower_bound(small) == small);
+  CHECK(short_upper_bound(small, Rational(3)) == small);
+  std::mt19937 rng(17);
+  for (int i = 0; i < 300; ++i) {
+    // a long value: a ratio of two random integers of about 1,200 bits, either sign
+    Integer p = 1, q = 1;
+    for (int k = 0; k < 40; ++k) p = p * Integer(static_cast<long>(rng() % 1000000007)) + 1, q = q * Integer(static_cast<long>(rng() % 1000000009)) + 3;
+    const Rational x = Rational(p, q) * (i % 2 ? 1 : -1);
+    REQUIRE(bit_length(x) > kShortBoundBits);
+    const Rational lo = short_lower_bound(x), hi = short_upper_bound(x);
+    CHECK(lo <= x);
+    CHECK(hi >= x);
+    CHECK(bit_length(lo) <= 64 + 64);  // a dyadic with 64 significant bits (x is near 1)
+    CHECK(is_integer(hi * power_of_two(63 - floor_log2(abs(x)))));
+    CHECK(abs(x - lo) <= abs(x) * power_of_two(-62));
+    CHECK(abs(hi - x) <= abs(x) * power_of_two(-62));
+    // a threshold just inside x is kept, never crossed
+    const Rational below = x - abs(x) * power_of_two(-80), above = x + abs(x) * power_of_two(-80);
+    CHECK(short_lower_bound(x, below) == std::max(lo, below));
+    CHECK(short_lower_bound(x, below) <= x);
+    CHECK(short_upper_bound(x, above) == std::min(hi, above));
+    // a threshold on the wrong side is ignored (the bound still holds, the threshold does not)
+    CHECK(short_lower_bound(x, above) == lo);
+    CHECK(short_upper_bound(x, below) == hi);
+  }
+}
+
 TEST_CASE("denominator_split, scaled_numerator and dyadic_rational") {
   std::uint64_t odd = 0;
   int twos = 0;

@@ -14,7 +14,8 @@
 // groups "curve C ..." of io/gmsh_msh.hpp) must lie on their curves within half an ulp of
 // each node's binary64, nodes in parameter order, covering each curve end to end, and
 // boundary element edges must be line elements (verify/line_conformity.hpp).
-// Exit: 0 every check holds; 1 some check fails or is undecided; 2 bad input or usage.
+// Exit: 0 every check holds; 1 some check fails or is undecided; 2 bad input or usage; 3 a
+// number above --max-bits.
 #include "args.hpp"
 #include "mesh_options.hpp"
 #include "command.hpp"
@@ -41,7 +42,7 @@ namespace certmesh::cli {
 namespace {
 
 const char* kUsage =
-    "usage: certmesh verify MESH [--curves IN.json|IN.svg [--arcs-to-cubics] [--repair-handles]] [--rho R] [--mu M] [--max-edge H] [--depth D] [--threads N] [--json]\n"
+    "usage: certmesh verify MESH [--curves IN.json|IN.svg [--arcs-to-cubics] [--repair-handles]] [--rho R] [--mu M] [--max-edge H] [--depth D] [--threads N] [--max-bits B] [--json]\n"
     "Certifies every element of MESH (certmesh JSON or Gmsh MSH 2.2/4.1): validity (with a\n"
     "witness point where det J <= 0), enclosures of its scaled Jacobian and max MIPS (relative\n"
     "to the equilateral triangle), scaled Jacobian >= R and MIPS <= M (not required of corner\n"
@@ -53,7 +54,9 @@ const char* kUsage =
     "--depth: subdivision levels (default 10). --json: machine-readable result on stdout.\n"
     "--threads N: threads for the per-element certificates (default: the hardware's count);\n"
     "the result is the same for every N.\n"
-    "Exit: 0 all checks hold, 1 some check fails or is undecided, 2 bad input.\n";
+    "--max-bits B: bits allowed per numerator and denominator of a number read from MESH (our\n"
+    "JSON) and --curves (default 4096, as for `mesh`; a longer number: exit 3).\n"
+    "Exit: 0 all checks hold, 1 some check fails or is undecided, 2 bad input, 3 a limit (--max-bits).\n";
 
 std::string frac(const Rational& r) { return to_fraction_string(r); }
 std::string dec(const Rational& r) { return to_decimal(r, 6); }
@@ -255,7 +258,7 @@ void print_text(std::ostream& o, const std::string& path, const io::MeshFile& fi
 
 int run(const std::vector<std::string>& argv) {
   return run_guarded("verify", kUsage, [&]() -> int {
-    const Args args(argv, {"--curves", "--rho", "--mu", "--depth", "--max-edge", "--threads"}, {"--json", "--help", "--arcs-to-cubics", "--repair-handles"});
+    const Args args(argv, {"--curves", "--rho", "--mu", "--depth", "--max-edge", "--threads", "--max-bits"}, {"--json", "--help", "--arcs-to-cubics", "--repair-handles"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -270,11 +273,12 @@ int run(const std::vector<std::string>& argv) {
     opt.threads = parse_threads(args, default_thread_count());
     const bool json = args.flag("--json");
 
-    const io::MeshFile file = io::read_mesh_any(path);
+    const std::size_t max_bits = static_cast<std::size_t>(args.integer("--max-bits", 64, 1LL << 24).value_or(kDefaultMaxBits));
+    const io::MeshFile file = io::read_mesh_any(path, max_bits);
     opt.tags_known = file.tags_known;
     std::optional<CurveInput> curves;
     if (auto c = args.value("--curves")) {
-      curves = read_input_domain(*c, args.flag("--arcs-to-cubics"), kDefaultMaxBits, args.flag("--repair-handles"), true).curves;
+      curves = read_input_domain(*c, args.flag("--arcs-to-cubics"), max_bits, args.flag("--repair-handles"), true).curves;
       // MSH line elements are compared with the polynomial curves' points (verify/line_conformity.hpp)
       if (file.format == io::MeshFormat::GmshMsh) require_polynomial_curves(*curves);
       opt.curves = &*curves;

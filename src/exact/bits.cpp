@@ -68,6 +68,25 @@ Rational ceil_to_dyadic(const Rational& x, long m) {
   return Rational(ceil_to_integer(x * power_of_two(m))) * power_of_two(-m);
 }
 
+namespace {
+
+// The grid exponent that leaves x (nonzero) 64 significant bits.
+long significant_grid(const Rational& x) { return 63 - floor_log2(abs(x)); }
+
+}  // namespace
+
+Rational short_lower_bound(const Rational& x, const std::optional<Rational>& keep) {
+  if (bit_length(x) <= kShortBoundBits) return x;
+  const Rational r = floor_to_dyadic(x, significant_grid(x));
+  return keep && *keep <= x && r < *keep ? *keep : r;
+}
+
+Rational short_upper_bound(const Rational& x, const std::optional<Rational>& keep) {
+  if (bit_length(x) <= kShortBoundBits) return x;
+  const Rational r = ceil_to_dyadic(x, significant_grid(x));
+  return keep && x <= *keep && *keep < r ? *keep : r;
+}
+
 Rational dyadic_rational(const Integer& k, long m) {
   Rational r(k);
   if (m > 0) mpq_div_2exp(r.backend().data(), r.backend().data(), static_cast<mp_bitcnt_t>(m));

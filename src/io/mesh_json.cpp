@@ -81,10 +81,10 @@ const JsonValue& required_array(const JsonValue& object, std::string_view key,
 }
 
 std::optional<Rational> optional_bound(const JsonValue& element, std::string_view key,
-                                       const std::string& source, const std::string& what) {
+                                       const std::string& source, const std::string& what, std::size_t max_bits) {
   const JsonValue* v = element.find(key);
   if (v == nullptr || v->is_null()) return std::nullopt;
-  return json_rational(*v, source, what + " " + std::string(key));
+  return json_rational(*v, source, what + " " + std::string(key), max_bits);
 }
 
 }  // namespace
@@ -138,7 +138,7 @@ void write_mesh_json_file(const std::string& path, const Mesh& mesh) {
   write_file_atomically(path, [&](std::ostream& out) { write_mesh_json(out, mesh); });
 }
 
-Mesh parse_mesh_json(std::string_view text, const std::string& source) {
+Mesh parse_mesh_json(std::string_view text, const std::string& source, std::size_t max_bits) {
   const JsonValue doc = parse_json(text, source);
   if (!doc.is_object())
     throw InputError(json_location(source, doc) + "expected a mesh object, found " +
@@ -164,8 +164,8 @@ Mesh parse_mesh_json(std::string_view text, const std::string& source) {
     const std::string what = "point " + std::to_string(i);
     if (!p.is_array() || p.items.size() != 2)
       throw InputError(json_location(source, p) + what + ": expected [x, y]");
-    mesh.points.push_back(Point2{json_rational(p.items[0], source, what + " x"),
-                                 json_rational(p.items[1], source, what + " y")});
+    mesh.points.push_back(Point2{json_rational(p.items[0], source, what + " x", max_bits),
+                                 json_rational(p.items[1], source, what + " y", max_bits)});
   }
   // Version 2: "weights", one per point, each > 0 (rational elements); version 1 has none.
   const JsonValue* weights = doc.find("weights");
@@ -182,7 +182,7 @@ Mesh parse_mesh_json(std::string_view text, const std::string& source) {
     mesh.point_weights.reserve(weights->items.size());
     for (std::size_t i = 0; i < weights->items.size(); ++i) {
       const std::string what = "weight of point " + std::to_string(i);
-      Rational w = json_rational(weights->items[i], source, what);
+      Rational w = json_rational(weights->items[i], source, what, max_bits);
       if (w <= 0)
         throw InputError(json_location(source, weights->items[i]) + what + " is " + to_fraction_string(w) +
                          " (rational weights must be > 0)");
@@ -222,9 +222,9 @@ Mesh parse_mesh_json(std::string_view text, const std::string& source) {
     e.region = static_cast<int>(json_integer(json_required(v, "region", source, what), source,
                                              what + " region", std::numeric_limits<int>::min(),
                                              std::numeric_limits<int>::max()));
-    e.sj_lower = optional_bound(v, "sj_lower", source, what);
-    e.mips_upper = optional_bound(v, "mips_upper", source, what);
-    e.angle_lower = optional_bound(v, "angle_lower", source, what);  // absent in older files
+    e.sj_lower = optional_bound(v, "sj_lower", source, what, max_bits);
+    e.mips_upper = optional_bound(v, "mips_upper", source, what, max_bits);
+    e.angle_lower = optional_bound(v, "angle_lower", source, what, max_bits);  // absent in older files
     // All or none: a file of an older writer has the flag on no element (every corner
     // element then counts as exempt from mu, as those writers meant, Mesh::sharp_corner_known).
     const JsonValue* sharp = v.find("sharp_corner");
@@ -255,8 +255,8 @@ Mesh parse_mesh_json(std::string_view text, const std::string& source) {
       ce.curve = static_cast<std::size_t>(
           json_integer(json_required(v, "curve", source, what), source, what + " curve", 0,
                        std::numeric_limits<long long>::max()));
-      ce.t0 = json_rational(json_required(v, "t0", source, what), source, what + " t0");
-      ce.t1 = json_rational(json_required(v, "t1", source, what), source, what + " t1");
+      ce.t0 = json_rational(json_required(v, "t0", source, what), source, what + " t0", max_bits);
+      ce.t1 = json_rational(json_required(v, "t1", source, what), source, what + " t1", max_bits);
       const JsonValue& tri = json_required(v, "triangle", source, what);
       if (last_triangle < 0)
         throw InputError(json_location(source, tri) + what + ": refers to a triangle but there are none");
@@ -274,7 +274,9 @@ Mesh parse_mesh_json(std::string_view text, const std::string& source) {
   return mesh;
 }
 
-Mesh read_mesh_json(const std::string& path) { return parse_mesh_json(read_file_bytes(path), path); }
+Mesh read_mesh_json(const std::string& path, std::size_t max_bits) {
+  return parse_mesh_json(read_file_bytes(path), path, max_bits);
+}
 
 void record_input_provenance(Mesh& mesh, const std::string& input_path) {
   mesh.provenance["input"] = input_path;

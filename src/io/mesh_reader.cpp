@@ -9,13 +9,13 @@ namespace certmesh::io {
 
 const char* to_string(MeshFormat f) { return f == MeshFormat::GmshMsh ? "Gmsh MSH" : "certmesh JSON"; }
 
-MeshFile parse_mesh_any(std::string_view text, const std::string& source_name) {
+MeshFile parse_mesh_any(std::string_view text, const std::string& source_name, std::size_t max_bits) {
   std::size_t k = 0;
   if (text.substr(0, 3) == "\xEF\xBB\xBF") k = 3;  // UTF-8 byte order mark
   while (k < text.size() && (text[k] == ' ' || text[k] == '\t' || text[k] == '\n' || text[k] == '\r')) ++k;
   MeshFile f;
   if (k < text.size() && text[k] == '{') {
-    f.mesh = parse_mesh_json(text, source_name);
+    f.mesh = parse_mesh_json(text, source_name, max_bits);
     f.format = MeshFormat::CertmeshJson;
     f.tags_known = true;
   } else if (text.substr(k, 11) == "$MeshFormat") {
@@ -31,6 +31,8 @@ MeshFile parse_mesh_any(std::string_view text, const std::string& source_name) {
   return f;
 }
 
-MeshFile read_mesh_any(const std::string& path) { return parse_mesh_any(read_file_bytes(path), path); }
+MeshFile read_mesh_any(const std::string& path, std::size_t max_bits) {
+  return parse_mesh_any(read_file_bytes(path), path, max_bits);
+}
 
 }  // namespace certmesh::io

@@ -110,6 +110,7 @@ class TriangleWarper {
 
   void add(Mesh& mesh, WarpedTriangle&& w, ElementStats& stats) {
     MeshElement& me = w.me;
+    shorten_claims(me);
     if (me.tag == ElementTag::Free) ++stats.free_elements;
     else (me.tag == ElementTag::Corner ? stats.corner_elements : stats.curve_elements)++;
     stats.sharp_corner_elements += w.sharp;
@@ -138,6 +139,15 @@ class TriangleWarper {
   std::vector<Rational> weights_;  // per mesh point
   bool rational_points_ = false;   // some weight differs from 1
   const Rational one_{1};
+
+  // The claims as written: exact when short, else short bounds on the safe side that still
+  // meet rho and mu (exact/bits.hpp), so that long joint weights do not make files that a
+  // reader's number limit refuses.
+  void shorten_claims(MeshElement& me) const {
+    if (me.sj_lower) me.sj_lower = short_lower_bound(*me.sj_lower, params_.options.rho);
+    if (me.mips_upper) me.mips_upper = short_upper_bound(*me.mips_upper, params_.options.mu);
+    if (me.angle_lower) me.angle_lower = short_upper_bound(*me.angle_lower);  // a cot: larger is safe
+  }
 
   WarpedTriangle warped(const LinearTriangle& t, std::size_t index) const {
     WarpedTriangle w;

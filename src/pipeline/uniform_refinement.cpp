@@ -2,10 +2,10 @@
 #include "certmesh/pipeline/uniform_refinement.hpp"
 
 #include "certmesh/bezier/corner_angles.hpp"
-
 #include "certmesh/bezier/rational_curve.hpp"
 #include "certmesh/bezier/rational_triangle.hpp"
 #include "certmesh/bezier/triangle_subdivision.hpp"
+#include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/quality/element_certificate.hpp"
 #include "certmesh/quality/rational_certificate.hpp"
@@ -38,8 +38,11 @@ void certify_child(MeshElement& child, const RationalBezierTriangle& net, int de
   options.limits.max_depth = depth;
   const ElementCertificate own = polynomial ? certify_element(net.poles, options) : certify_element(net, options);
   if (own.valid != Certainty::Holds) return;
-  if (own.sj_lower && (!child.sj_lower || *own.sj_lower > *child.sj_lower)) child.sj_lower = own.sj_lower;
-  if (own.mips_upper && (!child.mips_upper || *own.mips_upper < *child.mips_upper)) child.mips_upper = own.mips_upper;
+  // short bounds on the safe side (exact/bits.hpp), never weaker than the inherited ones
+  if (own.sj_lower && (!child.sj_lower || *own.sj_lower > *child.sj_lower))
+    child.sj_lower = short_lower_bound(*own.sj_lower, child.sj_lower);
+  if (own.mips_upper && (!child.mips_upper || *own.mips_upper < *child.mips_upper))
+    child.mips_upper = short_upper_bound(*own.mips_upper, child.mips_upper);
 }
 
 // The four children of element t, poles and weights (for a rational mesh the sub-triangles
@@ -96,6 +99,7 @@ Mesh split_once(const Mesh& mesh, const CurveInput* input, int depth) {
       }
       certify_child(e, c, depth);
       e.angle_lower = smallest_corner_angle_cot(c.poles);  // new corners inside: their own angles
+      if (e.angle_lower) e.angle_lower = short_upper_bound(*e.angle_lower);
       out.triangles.push_back(std::move(e));
     }
   }

@@ -48,6 +48,23 @@ expect 0 "PASS" "$BIN" verify "$TMP/lh.json" --curves "$R/lens_hole_in_disc.json
 expect 2 "curve 0 (curve_id 0) lies outside the domain (in a hole)" \
   "$BIN" mesh "$R/lens_hole.json" --order 2 --hole 0.6,0.6 -o "$TMP/lh2.json"
 
+# a circle cut into 62 arcs at rational points, at order 2: the joint weights grow long
+# (points of over 1,000 bits), but the claims are written as short bounds (at most 1024
+# bits, exact/bits.hpp), so verify reads the file at its default --max-bits; a lower
+# --max-bits is a limit (exit 3) that names the option
+expect 0 "" "$BIN" mesh "$R/circle_62_arcs.json" --order 2 --quiet -o "$TMP/c62.json"
+python3 - "$TMP/c62.json" <<'PY' && pass || fail "circle_62_arcs: a claim longer than 1024 bits"
+import json, sys
+from fractions import Fraction
+m = json.load(open(sys.argv[1]))
+bits = lambda v: max(Fraction(v).numerator.bit_length(), Fraction(v).denominator.bit_length())
+longest = max(bits(t[k]) for t in m["triangles"] for k in ("sj_lower", "mips_upper", "angle_lower") if t.get(k))
+points = max(bits(c) for p in m["points"] for c in p)
+sys.exit(0 if longest <= 1024 < points else 1)
+PY
+expect 0 "PASS" "$BIN" verify "$TMP/c62.json" --curves "$R/circle_62_arcs.json" --rho 0.5 --mu 5
+expect 3 "(--max-bits)" "$BIN" verify "$TMP/c62.json" --max-bits 512
+
 # order = degree: two arcs of different circles whose end-weight ratios multiply to no
 # square cannot share joint weights (exit 2, nothing written); order 3 meshes them
 expect 2 "cannot share one weight at the joint (0, 1) at order 2" \

@@ -18,6 +18,7 @@
 #include "certmesh/exact/number.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace certmesh {
@@ -41,6 +42,16 @@ Rational round_to_dyadic(const Rational& x, long m);
 // the largest grid point <= x and the smallest grid point >= x.
 Rational floor_to_dyadic(const Rational& x, long m);
 Rational ceil_to_dyadic(const Rational& x, long m);
+
+// Short bounds on the safe side, for certified claims written to files: x itself when it
+// has at most kShortBoundBits bits (bit_length; high enough that ordinary meshes keep their
+// exact claims and bytes), else x rounded to 64 significant bits,
+// down for a lower bound and up for an upper one. `keep`, when x is on its safe side of it
+// (a threshold the claim must still meet: rho, mu, an inherited bound), is never crossed:
+// the result is then max(rounded, keep) (resp. min), which still bounds x.
+inline constexpr std::size_t kShortBoundBits = 1024;
+Rational short_lower_bound(const Rational& x, const std::optional<Rational>& keep = std::nullopt);
+Rational short_upper_bound(const Rational& x, const std::optional<Rational>& keep = std::nullopt);
 
 // k * 2^-m as a canonical Rational, for any integer m (cheaper than k * power_of_two(-m):
 // only common factors 2 are removed, no gcd).

@@ -27,6 +27,7 @@
 // InputError "FILE:LINE:COLUMN: ...".
 #pragma once
 
+#include "certmesh/exact/decimal.hpp"
 #include "certmesh/model/mesh.hpp"
 
 #include <iosfwd>
@@ -44,8 +45,10 @@ void write_mesh_json(std::ostream& out, const Mesh& mesh);
 // Atomic (io/atomic_file.hpp); "-" is stdout.
 void write_mesh_json_file(const std::string& path, const Mesh& mesh);
 
-Mesh parse_mesh_json(std::string_view text, const std::string& source_name);
-Mesh read_mesh_json(const std::string& path);
+// max_bits: per numerator and denominator of every number read (exact/decimal.hpp,
+// LimitError above it; `verify --max-bits`).
+Mesh parse_mesh_json(std::string_view text, const std::string& source_name, std::size_t max_bits = kDefaultMaxBits);
+Mesh read_mesh_json(const std::string& path, std::size_t max_bits = kDefaultMaxBits);
 
 // Records "input" (the path as given) and "input_sha256" (of the file's bytes).
 void record_input_provenance(Mesh& mesh, const std::string& input_path);

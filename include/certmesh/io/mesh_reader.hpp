@@ -10,6 +10,7 @@
 // triangles (InputError "no triangles").
 #pragma once
 
+#include "certmesh/exact/decimal.hpp"
 #include "certmesh/io/gmsh_msh.hpp"
 #include "certmesh/model/mesh.hpp"
 
@@ -33,7 +34,8 @@ struct MeshFile {
   std::vector<MshLineElement> lines;
 };
 
-MeshFile parse_mesh_any(std::string_view text, const std::string& source_name);
-MeshFile read_mesh_any(const std::string& path);
+// max_bits bounds the numbers of our JSON (io/mesh_json.hpp); MSH numbers keep the default.
+MeshFile parse_mesh_any(std::string_view text, const std::string& source_name, std::size_t max_bits = kDefaultMaxBits);
+MeshFile read_mesh_any(const std::string& path, std::size_t max_bits = kDefaultMaxBits);
 
 }  // namespace certmesh::io

@@ -42,7 +42,8 @@ struct MeshElement {
   // the only elements exempt from mu (FORMATS.md "sharp_corner").
   bool sharp_corner = false;
   // cot of the element's smallest interior corner angle (bezier/corner_angles.hpp): the angle
-  // is >= arccot(angle_lower), in (0°, 180°); the mesher writes the exact value. nullopt:
+  // is >= arccot(angle_lower), in (0°, 180°); the mesher writes the exact value, or above
+  // 1024 bits a 64-bit dyadic rounded up (exact/bits.hpp short_upper_bound). nullopt:
   // not claimed (files of older writers, or a corner without an interior angle).
   std::optional<Rational> angle_lower;
 };
