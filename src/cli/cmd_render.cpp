@@ -56,10 +56,6 @@ int run(const std::vector<std::string>& argv) {
     if (out) check_outputs({*out});
     const io::MeshFile file = io::read_mesh_any(path);
     const Mesh& mesh = file.mesh;
-    // The picture draws the poles as polynomial curves: a rational element would be drawn
-    // wrongly, so it is refused (exit 2, no output) until svg_picture draws conics.
-    if (mesh.is_rational())
-      throw InputError(path + ": rational elements (\"weights\", mesh format version 2) cannot be drawn yet");
     const std::string color = args.value("--color").value_or(file.tags_known ? "tag" : "mips");
     if (color != "mips" && color != "sj" && color != "tag")
       throw UsageError("--color must be mips, sj or tag, got " + color);
@@ -68,7 +64,7 @@ int run(const std::vector<std::string>& argv) {
     verify::ElementRequest req;
     if (auto d = args.integer("--depth", 0, 24)) req.depth = static_cast<int>(*d);
     std::optional<CurveInput> curves;
-    if (auto c = args.value("--curves")) curves = read_input_domain(*c, args.flag("--arcs-to-cubics")).curves;
+    if (auto c = args.value("--curves")) curves = read_input_domain(*c, args.flag("--arcs-to-cubics"), kDefaultMaxBits, false, true).curves;
 
     io::MeshPicture pic;
     pic.fill.resize(mesh.triangles.size());

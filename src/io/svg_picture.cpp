@@ -2,7 +2,9 @@
 #include "certmesh/io/svg_picture.hpp"
 
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/rational_triangle.hpp"
 #include "certmesh/bezier/triangle_ops.hpp"
+#include "certmesh/bezier/weighted_curve.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/decimal.hpp"
 
@@ -36,10 +38,15 @@ class PathText {
     text_ += 'M';
     point(p);
   }
-  // Appends the curve c (its first point is the current point).
-  void curve(const BezierCurve& c) {
+  // Appends the curve c with its weights (empty: polynomial); its first point is the
+  // current point.
+  void curve(const BezierCurve& c, const std::vector<Rational>& weights = {}) {
     const int n = c.degree();
-    if (n <= 1) {
+    if (!weights.empty() || n >= 4) {
+      // a rational curve's speed varies more along it (the quarter circle (1, 1, 2): 2 to 1):
+      // 8 pieces keep the drawn arc within about 3e-5 of its radius (4e-4 with 4)
+      hermite_pieces(c, weights, weights.empty() ? 4 : 8);
+    } else if (n <= 1) {
       text_ += 'L';
       point(c.back());
     } else if (n == 2) {
@@ -47,16 +54,8 @@ class PathText {
       point(c.poles[1]);
       text_ += ' ';
       point(c.poles[2]);
-    } else if (n == 3) {
+    } else {
       cubic(c.poles[1], c.poles[2], c.poles[3]);
-    } else {  // drawing only: 4 pieces, each the Hermite cubic of the piece
-      BezierCurve rest = c;
-      for (int k = 4; k >= 2; --k) {
-        auto [piece, tail] = split(rest, Rational(1, k));
-        hermite(piece);
-        rest = std::move(tail);
-      }
-      hermite(rest);
     }
   }
   void close() { text_ += 'Z'; }
@@ -71,20 +70,35 @@ class PathText {
     text_ += ' ';
     point(c);
   }
-  void hermite(const BezierCurve& p) {
-    const Rational s(p.degree(), 3);
-    const auto& q = p.poles;
-    cubic(q.front() + s * (q[1] - q.front()), q.back() - s * (q.back() - q[q.size() - 2]), q.back());
+  // Drawing only: the pieces [k/n, (k+1)/n], each as the cubic with the piece's exact end
+  // points and end tangents (c' / (3n) at both ends: a piece's own derivative over 3).
+  void hermite_pieces(const BezierCurve& c, const std::vector<Rational>& weights, int n) {
+    const Rational h(1, 3 * n);
+    for (int k = 0; k < n; ++k) {
+      const Rational t0(k, n), t1(k + 1, n);
+      const Point2 b = evaluate(c, weights, t1);
+      cubic(evaluate(c, weights, t0) + h * derivative_at(c, weights, t0), b - h * derivative_at(c, weights, t1), b);
+    }
   }
   int digits_;
   std::string text_;
 };
 
-std::string element_path(const Mesh& mesh, std::size_t t, int digits) {
-  const BezierTriangle e = mesh.element(t);
+std::string element_path(const Mesh& mesh, bool rational, std::size_t t, int digits) {
   PathText p(digits);
-  p.move(e.net[triangle_corner_index(e.degree, 0)]);
-  for (int l = 0; l < 3; ++l) p.curve(BezierCurve(edge_net(e, l)));
+  if (!rational) {
+    const BezierTriangle e = mesh.element(t);
+    p.move(e.net[triangle_corner_index(e.degree, 0)]);
+    for (int l = 0; l < 3; ++l) p.curve(BezierCurve(edge_net(e, l)));
+  } else {
+    const RationalBezierTriangle e = mesh.rational_element(t);
+    p.move(e.poles.net[triangle_corner_index(e.poles.degree, 0)]);
+    for (int l = 0; l < 3; ++l) {
+      RationalBezierCurve c = edge_curve(e, l);
+      const bool unit = std::all_of(c.weights.begin(), c.weights.end(), [](const Rational& w) { return w == 1; });
+      p.curve(BezierCurve(std::move(c.poles)), unit ? std::vector<Rational>{} : c.weights);
+    }
+  }
   p.close();
   return p.str();
 }
@@ -172,16 +186,17 @@ void write_mesh_picture(std::ostream& out, const Mesh& mesh, const MeshPicture& 
   out << "<svg x=\"0\" y=\"" << legend_px << "\" width=\"" << pic.width_px << "\" height=\"" << height_px
       << "\" viewBox=\"" << to_decimal(vx, d) << ' ' << to_decimal(vy, d) << ' ' << to_decimal(vw, d) << ' '
       << to_decimal(vh, d) << "\">\n";
+  const bool rational = mesh.is_rational();  // a scan of the weights: once
   out << "<g stroke=\"#333333\" stroke-width=\"" << to_decimal(stroke, 4) << "\" stroke-linejoin=\"round\">\n";
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const std::string fill = t < pic.fill.size() && !pic.fill[t].empty() ? pic.fill[t] : "#dddddd";
-    out << "<path d=\"" << element_path(mesh, t, d) << "\" fill=\"" << fill << "\"><title>element " << t
+    out << "<path d=\"" << element_path(mesh, rational, t, d) << "\" fill=\"" << fill << "\"><title>element " << t
         << "</title></path>\n";
   }
   out << "</g>\n<g fill=\"none\" stroke-width=\"" << to_decimal(stroke * 3, 4) << "\" stroke-linejoin=\"round\">\n";
   for (std::size_t t = 0; t < mesh.triangles.size() && t < pic.highlight.size(); ++t)
     if (!pic.highlight[t].empty())
-      out << "<path d=\"" << element_path(mesh, t, d) << "\" stroke=\"" << pic.highlight[t] << "\"/>\n";
+      out << "<path d=\"" << element_path(mesh, rational, t, d) << "\" stroke=\"" << pic.highlight[t] << "\"/>\n";
   out << "</g>\n";
   if (pic.curves) {
     out << "<g fill=\"none\" stroke=\"black\" stroke-width=\"" << to_decimal(stroke * 4, 4)
@@ -189,7 +204,7 @@ void write_mesh_picture(std::ostream& out, const Mesh& mesh, const MeshPicture& 
     for (const auto& c : pic.curves->curves) {
       PathText p(d);
       p.move(c.curve.front());
-      p.curve(c.curve);
+      p.curve(c.curve, c.weights);
       out << "<path d=\"" << p.str() << "\"><title>curve " << c.id << "</title></path>\n";
     }
     out << "</g>\n";

@@ -25,8 +25,8 @@ void require_polynomial_curves(const CurveInput& input) {
     site.curves = {i};
     throw InputError(input.source_name + ": curve " + std::to_string(i) + " (curve_id " +
                          std::to_string(input.curves[i].id) +
-                         ") is a rational Bézier curve: not supported yet here (the curve is read exactly; `render "
-                         "--curves`, `--repair-handles` and `verify` of an MSH file refuse rational curves, `mesh` and "
+                         ") is a rational Bézier curve: not supported yet here (the curve is read exactly; "
+                         "`--repair-handles` and `verify` of an MSH file refuse rational curves, `mesh`, `render` and "
                          "`verify` of an exact mesh JSON take them); SVG circles, ellipses and arcs can be approximated by "
                          "cubic Béziers with --arcs-to-cubics",
                      std::move(site));

@@ -40,12 +40,33 @@ expect 2 "is a rational Bézier curve" \
   "$BIN" verify "$R/quarter_disc_projective_sides.json" --curves "$R/quarter_disc.json" --repair-handles
 # the JSON report has no polynomial area for rational elements
 expect 0 '"area": null' "$BIN" verify "$R/quarter_disc_mesh.json" --json
-# render draws poles as polynomial curves: rational elements refused, no picture written
+# render draws rational edges and input curves as cubics through their exact eighth points
+# with their exact tangents: every drawn point of the arc lies on the unit circle to 1e-4
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-expect 2 "rational elements (\"weights\", mesh format version 2) cannot be drawn yet" \
-  "$BIN" render "$R/quarter_disc_mesh.json" -o "$TMP/q.svg"
-[ ! -e "$TMP/q.svg" ] && pass || fail "render wrote a picture of a rational mesh"
+expect 0 "" "$BIN" render "$R/quarter_disc_mesh.json" -o "$TMP/q.svg" --curves "$R/quarter_disc.json"
+python3 - "$TMP/q.svg" "$R/quarter_disc_mesh.json" <<'PY' && pass || fail "render: the drawn arc leaves the circle"
+import json, re, sys
+svg = open(sys.argv[1]).read()
+elements = len(json.load(open(sys.argv[2]))["triangles"])
+assert svg.count("<title>element ") == elements
+curves = re.findall(r'<path d="([^"]*)"><title>curve', svg)
+cubics = 0
+for d in curves:
+    nums = [float(v) for v in re.findall(r"-?[0-9.]+(?:e-?[0-9]+)?", d)]
+    if "C" not in d:
+        continue
+    pts = [(nums[i], nums[i + 1]) for i in range(0, len(nums), 2)]
+    for k in range(1, len(pts) - 1, 3):
+        p0, p1, p2, p3 = pts[k - 1], pts[k], pts[k + 1], pts[k + 2]
+        for t in (0.25, 0.5, 0.75):
+            b = [(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3]
+            x = sum(c * q[0] for c, q in zip(b, (p0, p1, p2, p3)))
+            y = sum(c * q[1] for c, q in zip(b, (p0, p1, p2, p3)))
+            assert abs((x * x + y * y) ** 0.5 - 1) < 1e-4, (x, y)
+        cubics += 1
+assert cubics == 8, cubics
+PY
 # MSH line elements are compared with polynomial curves' points: rational curves refused there
 expect 0 "" "$BIN" convert "$R/quarter_disc_projective_sides.json" -o "$TMP/q.msh"
 expect 2 "is a rational Bézier curve" "$BIN" verify "$TMP/q.msh" --curves "$R/quarter_disc.json"

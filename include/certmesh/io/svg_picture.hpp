@@ -2,8 +2,10 @@
 //
 // Mesh pictures draw every element with its exact edges: an order-1 edge is a line 'L', an
 // order-2 edge the exact quadratic 'Q', an order-3 edge the exact cubic 'C' (SVG's Bézier
-// commands are the same Bernstein forms); higher orders are split into 4 pieces, each drawn
-// as the cubic with the piece's end points and end tangents (for drawing only). Numbers are
+// commands are the same Bernstein forms); higher orders are split into 4 pieces, and
+// rational edges and curves (weights) into 8, each drawn as the cubic with the piece's
+// exact end points and end tangents (for drawing only: within about 3e-5 of the radius on
+// a quarter circle). Numbers are
 // printed with to_decimal (9 significant digits). The y axis is flipped (SVG's points down)
 // so that the picture looks like the math: a counter-clockwise element appears
 // counter-clockwise. Layers, bottom to top: element fills with thin outlines, highlighted
