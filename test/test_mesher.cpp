@@ -191,13 +191,16 @@ TEST_CASE("regression: complex joint mixing sharp and non-sharp sectors keeps MI
 // Four circles through one point: a corner whose tangents meet at >= phi but whose chords
 // met at 24.9 degrees at the first radius. Step 3's shells kept a 12.4 degree triangle
 // there, below the corner's own angle that its warp limit compensates (MIPS 5.03 > mu 5,
-// refused). Step 1 now shrinks such corners until their chords meet at >= phi too.
+// refused). The mesher now runs again with such corners shrunk until their chords meet at
+// >= phi too; a mesh that needs no second run (the complex joint) is left as it was.
 TEST_CASE("regression: a corner that is not sharp by its tangents is not left sharp by its chords") {
   const CurveInput in =
       io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/regressions/four_circles_chord_corner.json");
   const pipeline::MeshResult r = mesh_outside_sharp_corners(in, 5);
   CHECK(*r.stats.elements.max_mips_away_from_corners <= 5);
-  CHECK(r.stats.envelopes.radius_halvings > 0);
+  CHECK(r.stats.chord_corner_retry);
+  const CurveInput joint = io::read_curve_json(std::string(CERTMESH_TEST_DATA) + "/regressions/complex_joint_mips.json");
+  CHECK_FALSE(mesh_outside_sharp_corners(joint, 5).stats.chord_corner_retry);
 }
 
 // --merge-envelopes (src/pipeline/step2_merge.hpp): on a network where later bisections

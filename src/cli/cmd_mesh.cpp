@@ -127,7 +127,8 @@ std::string summary(const std::string& in, const pipeline::MeshResult& r) {
     << "  curves " << s.input_curves << " (network " << s.network_curves << ", joints " << s.joints
     << ", virtual bisectors " << e.virtual_curves << ", crossings split " << s.split_points << ", duplicates merged " << s.merged_duplicates << ")\n"
     << "  faces " << s.bounded_faces << " bounded; curve sides outside the domain (no envelope) " << s.exterior_sides
-    << (s.both_sides_fallback ? " (fallback: both sides enveloped)" : "") << "; zero angles outside " << s.zero_angles
+    << (s.both_sides_fallback ? " (fallback: both sides enveloped)" : "")
+    << (s.chord_corner_retry ? " (retry: corners sharp by their chords shrunk)" : "") << "; zero angles outside " << s.zero_angles
     << "; curves outside the domain " << s.curves_outside
     << (s.skipped_curves ? "; stroke-only curves outside the fill, left out " + std::to_string(s.skipped_curves) : "")
     << (s.kept_faces ? "; even faces kept as domain (they hold curves) " + std::to_string(s.kept_faces) : "")
@@ -170,6 +171,7 @@ void write_stats(const std::string& path, const std::string& in, const pipeline:
       << ", \"split_points\": " << s.split_points << ", \"merged_duplicates\": " << s.merged_duplicates << ",\n"
       << " \"bounded_faces\": " << s.bounded_faces << ", \"exterior_sides\": " << s.exterior_sides
       << ", \"both_sides_fallback\": " << (s.both_sides_fallback ? "true" : "false")
+      << ", \"chord_corner_retry\": " << (s.chord_corner_retry ? "true" : "false")
       << ", \"zero_angles\": " << s.zero_angles << ", \"curves_outside\": " << s.curves_outside << ",\n"
       << " \"curve_envelopes\": " << s.curve_envelopes << ", \"corner_envelopes\": " << s.corner_envelopes
       << ", \"bisections\": " << e.bisections << ", \"off_center_splits\": " << e.off_center_splits

@@ -45,6 +45,10 @@ struct MeshParams {
   // degree, step 4), so that their own certificate has room to stay within mu.
   Rational free_mu;
   envelope::QualityParams quality;  // tan_phi, rho, mu, depth, rounding for envelope/
+  // Step 1 also shrinks corners that are sharp by their chords but not by their tangents
+  // (envelope::corner_chords_sharp); the mesher's second attempt when a corner element
+  // missed mu without it (pipeline/mesher.cpp).
+  bool chords_keep_phi = false;
 };
 
 // LimitError (limit "--max-bits") when constructed coordinates need more than

@@ -11,6 +11,7 @@
 #include "step3_linear_mesh.hpp"
 #include "step4_warp.hpp"
 
+#include <algorithm>
 #include <optional>
 
 namespace certmesh::pipeline {
@@ -86,6 +87,14 @@ std::optional<Mesh> envelope_and_mesh(const domain::PreparedDomain& prepared, co
   }
 }
 
+// An element of a corner envelope outside the sharp corners whose bound is above mu or
+// missing (guarantees.hpp would refuse the mesh).
+bool corner_element_above_mu(const Mesh& mesh, const Rational& mu) {
+  return std::any_of(mesh.triangles.begin(), mesh.triangles.end(), [&](const MeshElement& e) {
+    return e.tag == ElementTag::Corner && !e.sharp_corner && (!e.mips_upper || *e.mips_upper > mu);
+  });
+}
+
 void record_preparation(MeshStats& st, const CurveInput& input, const domain::PreparedDomain& d) {
   st.input_curves = input.curves.size();
   st.split_points = d.split_points;
@@ -114,15 +123,27 @@ MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& o
   record_preparation(st, input, *prepared);
   std::string mismatch;
   std::optional<Mesh> mesh = envelope_and_mesh(*prepared, prepared->sides, params, st, obs, mismatch, input.source_name);
+  std::optional<DomainSides> both;
   if (!mesh) {
     // The degree argument behind one-sided envelopes needs the straight envelope edges to
     // bound the same faces as the curves; enveloping both sides always does.
     obs.progress(mismatch + "; enveloping both sides of every curve instead");
     st.both_sides_fallback = true;
-    const DomainSides both = domain::both_sides_except_zero_sectors(*prepared);
-    st.exterior_sides = both.exterior_sides;
-    mesh = envelope_and_mesh(*prepared, both, params, st, obs, mismatch, input.source_name);
+    both = domain::both_sides_except_zero_sectors(*prepared);
+    st.exterior_sides = both->exterior_sides;
+    mesh = envelope_and_mesh(*prepared, *both, params, st, obs, mismatch, input.source_name);
     if (!mesh) throw LimitError(mismatch + ", also with envelopes on both sides (next to a zero angle)");
+  }
+  if (corner_element_above_mu(*mesh, options.mu)) {
+    // Step 3's concentric shells can keep a triangle narrower than a corner whose chords,
+    // not its tangents, meet below phi: beyond what that corner's warp limit compensates
+    // (envelope::corner_chords_sharp). Such corners are shrunk in a second run, so that
+    // every mesh that needs no retry stays as it was.
+    obs.progress("a corner element missed mu; steps 1-4 again with corners that are sharp by their chords shrunk");
+    params.chords_keep_phi = true;
+    st.chord_corner_retry = true;
+    mesh = envelope_and_mesh(*prepared, both ? *both : prepared->sides, params, st, obs, mismatch, input.source_name);
+    if (!mesh) throw LimitError(mismatch + " (steps 1-4 again, corners shrunk)");
   }
   result.mesh = std::move(*mesh);
   if (result.mesh.triangles.size() > options.max_elements)

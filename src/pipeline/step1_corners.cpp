@@ -113,8 +113,9 @@ constexpr int kSharpCompensationHalvings = 16;
 // Runs Algorithm 1 at joint ji from r2_start, halving until every corner warp passes:
 // scaled Jacobian >= rho, and MIPS <= the corner's own compensated limit (Sec. 5.4.1,
 // envelope::corner_mips_limit) unless the corner is sharp and mu_phi(corner angle) >= mu,
-// or its compensation ran out of halvings; such corners alone are exempt from mu. A corner
-// that is not sharp must not be sharp by its chords either (envelope::corner_chords_sharp).
+// or its compensation ran out of halvings; such corners alone are exempt from mu. With
+// p.chords_keep_phi, a corner that is not sharp must not be sharp by its chords either
+// (envelope::corner_chords_sharp).
 void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, Rational r2_start, const MeshParams& p,
                     const RunObserver& obs) {
   const Joint& j = net.joints[ji];
@@ -157,7 +158,7 @@ void compute_corner(EnvelopeSet& set, const CurveNetwork& net, std::size_t ji, R
         break;
       }
       const bool sharp = envelope::corner_is_sharp(tri, p.tan_phi);
-      if (!sharp && envelope::corner_chords_sharp(tri, p.tan_inside)) {
+      if (p.chords_keep_phi && !sharp && envelope::corner_chords_sharp(tri, p.tan_inside)) {
         ok = false;
         ++set.stats.fail_mips;
         break;

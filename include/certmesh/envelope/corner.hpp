@@ -82,15 +82,17 @@ bool corner_is_sharp(const EnvelopeTriangle& t, const Rational& tan_phi);
 // small angles of envelope segments meeting below phi (cdt/refine.hpp's concentric shells),
 // and a kept triangle between two shell points can be narrower than the corner itself (a
 // 12° triangle seen in a 24.9° chord corner): so a corner that is not sharp by its tangents
-// must not be by its chords either. They tend to the tangents as the radius shrinks.
+// must not be by its chords either (the pipeline's second run, MeshParams::chords_keep_phi).
+// They tend to the tangents as the radius shrinks.
 bool corner_chords_sharp(const EnvelopeTriangle& t, const Rational& tan_phi);
 
 // Sec. 5.4.1's compensation, per corner. Every element of the output inside corner triangle
 // t is a linear triangle of its domain with angles >= min(phi_smallest, the smallest angle
 // of t.domain): step 3 refines to phi_smallest and keeps smaller angles only at envelope
 // corners sharper than that, where the kept triangle's small angle is the corner's own angle
-// (cdt/refine.hpp; the pipeline refuses chord angles below phi at corners that are not
-// sharp, corner_chords_sharp, as shells can keep narrower ones). So with t_min = min(tan_smallest, tan of the smallest domain angle),
+// (cdt/refine.hpp; shells can keep narrower ones where the chords meet below phi at a
+// corner that is not sharp, corner_chords_sharp: the pipeline then shrinks such corners in
+// a second run). So with t_min = min(tan_smallest, tan of the smallest domain angle),
 // rounded down to about 40 significant bits, warp MIPS <= mu_g_lower(mu, t_min) keeps every
 // such element at MIPS <= mu (params.hpp). nullopt when mu <= mu_phi(t_min): no warp limit
 // can compensate that domain triangle.

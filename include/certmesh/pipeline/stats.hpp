@@ -56,6 +56,7 @@ struct MeshStats {
   std::size_t bounded_faces = 0;   // of the curve arrangement (loop mode)
   std::size_t exterior_sides = 0;  // curve sides outside the domain: no envelope built
   bool both_sides_fallback = false;  // domain-side envelopes failed the face check
+  bool chord_corner_retry = false;   // steps 1-4 again with MeshParams::chords_keep_phi
   std::size_t zero_angles = 0;       // at joints, all outside the domain
   std::size_t merged_duplicates = 0;  // network curves identical to another one (shared sides)
   std::size_t curves_outside = 0;    // network curves with the exterior on both sides
