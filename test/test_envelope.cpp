@@ -648,6 +648,21 @@ TEST_CASE("interiors_overlap on hand-made configurations") {
   CHECK_FALSE(interiors_overlap(a, {P(1, 1), P(2, 2), P(3, 3)}));    // degenerate
 }
 
+TEST_CASE("touch_off_vertices: contacts a triangulation cannot have, with disjoint interiors") {
+  const Triangle2 a{P(0, 0), P(4, 0), P(0, 4)};
+  CHECK_FALSE(touch_off_vertices(a, {P(0, 0), P(-2, 0), P(0, -3)}));  // shared vertex only
+  CHECK_FALSE(touch_off_vertices(a, {P(4, 0), P(0, 4), P(4, 4)}));    // shared edge
+  CHECK_FALSE(touch_off_vertices(a, {P(5, 5), P(6, 5), P(5, 6)}));    // apart
+  CHECK(touch_off_vertices(a, {P(2, 0), P(3, -1), P(1, -1)}));        // a vertex inside an edge
+  CHECK(touch_off_vertices({P(2, 0), P(3, -1), P(1, -1)}, a));        // either order
+  CHECK(touch_off_vertices(a, {P(1, 0), P(3, 0), P(2, -1)}));         // edges overlapping in part
+  CHECK(touch_off_vertices(a, {P(0, 0), P(2, 0), P(1, -1)}));         // shared vertex, half an edge
+  // the configuration found on circles tangent from inside (radii 1 : 2): one chord's end
+  // is the midpoint of the other chord, both from the tangent point
+  CHECK(touch_off_vertices({P(0, 0), P(2, 2), P(3, 0)}, {P(0, 0), P(1, 1), P(-1, 2)}));
+  CHECK_FALSE(interiors_overlap({P(0, 0), P(2, 2), P(3, 0)}, {P(0, 0), P(1, 1), P(-1, 2)}));
+}
+
 TEST_CASE("interiors_overlap agrees with exact clipping on random triangles") {
   std::mt19937 gen(61);
   for (int trial = 0; trial < 400; ++trial) {

@@ -17,6 +17,7 @@
 
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/fixed_int.hpp"
+#include "certmesh/geom/segment.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -251,6 +252,18 @@ Relation relation(const Triangle2& a, const std::array<bool, 3>& a_on_curve, con
 
 bool interiors_overlap(const Triangle2& a, const Triangle2& b) {
   return relation(a, {}, b, {}, Rational(0)) == Relation::Overlap;
+}
+
+bool touch_off_vertices(const Triangle2& a, const Triangle2& b) {
+  const auto one_way = [](const Triangle2& s, const Triangle2& t) {
+    for (const Point2& p : s) {
+      if (p == t[0] || p == t[1] || p == t[2]) continue;
+      for (int l = 0; l < 3; ++l)
+        if (point_on_segment(p, t[l], t[(l + 1) % 3])) return true;
+    }
+    return false;
+  };
+  return one_way(a, b) || one_way(b, a);
 }
 
 bool closer_than_margin(const Triangle2& a, const std::array<bool, 3>& a_on_curve,

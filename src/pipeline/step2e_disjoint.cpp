@@ -198,6 +198,10 @@ DisjointEnvelopes::Violation DisjointEnvelopes::test_pair(const EnvelopeSet& set
       return beyond_exterior_edge(a, b) && beyond_exterior_edge(b, a) ? Violation::None : Violation::TooClose;
     case envelope::Relation::Apart: break;
   }
+  // Without a margin, touching is not yet excluded: a vertex on the other's edge (two
+  // circles tangent from inside, radii 1 : 2, bisected alike: the small circle's point is
+  // the midpoint of the large one's chord) is split like an overlap.
+  if (!margin && envelope::touch_off_vertices(a.v, b.v)) return Violation::Overlap;
   return Violation::None;
 }
 

@@ -33,6 +33,16 @@ for domain in tangent_discs disc_on_square; do
     expect 0 "PASS" "$BIN" verify "$TMP/$domain-$order.json" --curves "$R/$domain.json" --rho 0.5 --mu 5
   done
 done
+# an island disc touching its hole from inside (radii 1 : 2, zero angle outside): bisected
+# alike, the island's chord end was the midpoint of the hole's chord, a T-junction step 2e
+# did not see (no margin at a cusp) and step 3 refused as a bug (exit 4); the same with
+# cubic arcs (test/data/regressions)
+for input in "$R/island_in_tangent_hole.json" "$2/regressions/island_in_tangent_hole_cubic.json"; do
+  expect 0 "zero angles outside 2" "$BIN" mesh "$input" --rho 0.8 -o "$TMP/island.json"
+  expect 0 "PASS" "$BIN" verify "$TMP/island.json" --curves "$input" --rho 0.8
+done
+expect 0 "" "$BIN" mesh "$R/island_in_tangent_hole.json" --order 2 --rho 0.8 --quiet -o "$TMP/island2.json"
+expect 0 "PASS" "$BIN" verify "$TMP/island2.json" --curves "$R/island_in_tangent_hole.json" --rho 0.8
 expect 2 "form a zero angle at the joint (2, 0) inside the domain" \
   "$BIN" mesh "$R/inner_tangent_hole.json" --order 2 -o "$TMP/it.json"
 [ ! -e "$TMP/it.json" ] && pass || fail "a refused zero angle left $TMP/it.json"
