@@ -1,6 +1,6 @@
 // src/cli/cmd_render.cpp — `certmesh render`: an SVG picture of a mesh.
 //
-//   certmesh render MESH -o pic.svg [--color mips|sj|tag] [--envelopes] [--curves IN.json|IN.svg [--arcs-to-cubics]] [--depth D]
+//   certmesh render MESH -o pic.svg [--color mips|sj|tag] [--envelopes] [--curves IN.json|IN.svg [--arcs-to-cubics]] [--depth D] [--max-bits B]
 //
 // Elements are drawn with their exact edges (io/svg_picture.hpp) and filled by the certified
 // quality (verify/element_check.hpp): --color mips by the MIPS upper bound (2 green, the
@@ -13,6 +13,7 @@
 #include "guarded.hpp"
 #include "output_paths.hpp"
 #include "input_domain.hpp"
+#include "mesh_options.hpp"
 
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
@@ -28,10 +29,11 @@ namespace certmesh::cli {
 namespace {
 
 const char* kUsage =
-    "usage: certmesh render MESH -o pic.svg [--color mips|sj|tag] [--envelopes] [--curves IN.json|IN.svg [--arcs-to-cubics]] [--depth D]\n"
+    "usage: certmesh render MESH -o pic.svg [--color mips|sj|tag] [--envelopes] [--curves IN.json|IN.svg [--arcs-to-cubics]] [--depth D] [--max-bits B]\n"
     "Draws MESH (certmesh JSON or Gmsh MSH) with exact curved edges, coloured by certified\n"
     "MIPS, scaled Jacobian or tag; --envelopes outlines envelope elements; --curves draws the\n"
-    "input curves on top. Exit: 0 written, 2 bad input.\n";
+    "input curves on top. --max-bits: as for `mesh` and `verify` (default 4096).\n"
+    "Exit: 0 written, 2 bad input, 3 a number above --max-bits.\n";
 
 const char* tag_color(ElementTag t) {
   switch (t) {
@@ -44,7 +46,7 @@ const char* tag_color(ElementTag t) {
 
 int run(const std::vector<std::string>& argv) {
   return run_guarded("render", kUsage, [&]() -> int {
-    const Args args(argv, {"-o", "--color", "--curves", "--depth"}, {"--envelopes", "--help", "--arcs-to-cubics"});
+    const Args args(argv, {"-o", "--color", "--curves", "--depth", "--max-bits"}, {"--envelopes", "--help", "--arcs-to-cubics"});
     if (args.flag("--help")) {
       std::cout << kUsage;
       return kOk;
@@ -54,7 +56,8 @@ int run(const std::vector<std::string>& argv) {
     if (!out) throw UsageError("no output: give -o pic.svg");
     const std::string path = args.positional()[0];
     if (out) check_outputs({*out});
-    const io::MeshFile file = io::read_mesh_any(path);
+    const std::size_t max_bits = parse_max_bits(args);
+    const io::MeshFile file = io::read_mesh_any(path, max_bits);
     const Mesh& mesh = file.mesh;
     const std::string color = args.value("--color").value_or(file.tags_known ? "tag" : "mips");
     if (color != "mips" && color != "sj" && color != "tag")
@@ -64,7 +67,7 @@ int run(const std::vector<std::string>& argv) {
     verify::ElementRequest req;
     if (auto d = args.integer("--depth", 0, 24)) req.depth = static_cast<int>(*d);
     std::optional<CurveInput> curves;
-    if (auto c = args.value("--curves")) curves = read_input_domain(*c, args.flag("--arcs-to-cubics"), kDefaultMaxBits, false, true).curves;
+    if (auto c = args.value("--curves")) curves = read_input_domain(*c, args.flag("--arcs-to-cubics"), max_bits, false, true).curves;
 
     io::MeshPicture pic;
     pic.fill.resize(mesh.triangles.size());

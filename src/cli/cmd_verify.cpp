@@ -273,7 +273,7 @@ int run(const std::vector<std::string>& argv) {
     opt.threads = parse_threads(args, default_thread_count());
     const bool json = args.flag("--json");
 
-    const std::size_t max_bits = static_cast<std::size_t>(args.integer("--max-bits", 64, 1LL << 24).value_or(kDefaultMaxBits));
+    const std::size_t max_bits = parse_max_bits(args);
     const io::MeshFile file = io::read_mesh_any(path, max_bits);
     opt.tags_known = file.tags_known;
     std::optional<CurveInput> curves;

@@ -32,7 +32,7 @@ pipeline::MeshOptions parse_mesh_options(const Args& args) {
   if (auto v = args.integer("--order", 1, 12)) opt.order = static_cast<int>(*v);
   if (auto v = args.integer("--max-elements", 1, 1LL << 40)) opt.max_elements = static_cast<std::size_t>(*v);
   if (auto v = args.integer("--max-bisections", 1, 1LL << 40)) opt.max_bisections = static_cast<std::size_t>(*v);
-  if (auto v = args.integer("--max-bits", 64, 1LL << 24)) opt.max_bits = static_cast<std::size_t>(*v);
+  opt.max_bits = parse_max_bits(args);
   if (auto v = args.rational("--max-edge")) opt.max_edge = *v;
   opt.box = args.flag("--box") ? pipeline::BoxMode::Force
             : args.flag("--no-box") ? pipeline::BoxMode::Refuse
@@ -61,6 +61,10 @@ pipeline::MeshOptions parse_mesh_options(const Args& args) {
     }
   }
   return opt;
+}
+
+std::size_t parse_max_bits(const Args& args) {
+  return static_cast<std::size_t>(args.integer("--max-bits", 64, 1LL << 24).value_or(static_cast<long long>(kDefaultMaxBits)));
 }
 
 unsigned parse_threads(const Args& args, unsigned fallback) {

@@ -32,6 +32,10 @@ pipeline::MeshOptions parse_mesh_options(const Args& args);
 // parameter: the output does not depend on it, so batch does not record it with the options.
 unsigned parse_threads(const Args& args, unsigned fallback);
 
+// --max-bits B (64 <= B <= 2^24: bits per numerator and denominator of every number read,
+// exact/decimal.hpp), else kDefaultMaxBits; shared by mesh, verify and render.
+std::size_t parse_max_bits(const Args& args);
+
 // The mesher options present in `args` as arguments for another `certmesh mesh`: "--name=V"
 // per value (in the order of the option names, values as given) and "--flag".
 std::vector<std::string> mesh_option_arguments(const Args& args);

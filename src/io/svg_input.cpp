@@ -6,6 +6,8 @@
 
 #include "certmesh/bezier/curve_intersection.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/curve_shape.hpp"
+#include "certmesh/bezier/weighted_curve.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/io/read_file.hpp"
@@ -57,11 +59,14 @@ std::vector<std::string> report(const CurveInput& in, const std::vector<std::str
   std::vector<Box> boxes;
   boxes.reserve(cs.size());
   for (const auto& c : cs) boxes.push_back(box_of(c.curve));
+  // rational curves (SVG circles, ellipses, arcs) are tested and located with their weights
   for (std::size_t i = 0; i < cs.size(); ++i) {
-    if (cs[i].curve.degree() >= 2) {
-      const SelfIntersection si = self_intersection(cs[i].curve);
+    const BezierCurve& ci = cs[i].curve;
+    const std::vector<Rational>& wi = cs[i].weights;
+    if (ci.degree() >= 2) {
+      const SelfIntersection si = self_intersection(ci, 16, wi);
       if (si.kind == SelfIntersectionKind::Intersect) {
-        const Point2 p = si.point ? *si.point : evaluate(cs[i].curve, (si.where.a0 + si.where.a1) / 2);
+        const Point2 p = si.point ? *si.point : evaluate(ci, wi, (si.where.a0 + si.where.a1) / 2);
         emit(labels[i], labels[i], labels[i] + ": curve " + std::to_string(i) + " crosses itself near " + where(p));
       } else if (si.kind == SelfIntersectionKind::Undecided) {
         emit(labels[i], labels[i], labels[i] + ": curve " + std::to_string(i) + " may cross itself (undecided)");
@@ -69,15 +74,23 @@ std::vector<std::string> report(const CurveInput& in, const std::vector<std::str
     }
     for (std::size_t j = i + 1; j < cs.size(); ++j) {
       if (!boxes_meet(boxes[i], boxes[j])) continue;
-      const CurveIntersection x = intersect(cs[i].curve, cs[j].curve);
+      const CurveIntersection x = intersect(ci, cs[j].curve, 24, wi, cs[j].weights);
       const std::string pair = labels[i] == labels[j] ? labels[i] + " crosses itself"
                                                       : labels[i] + " and " + labels[j];
       if (x.kind == IntersectionKind::Intersect) {
-        const Point2 p = x.point ? *x.point : evaluate(cs[i].curve, (x.where.a0 + x.where.a1) / 2);
+        const Point2 p = x.point ? *x.point : evaluate(ci, wi, (x.where.a0 + x.where.a1) / 2);
         emit(labels[i], labels[j], pair + (x.overlap ? ": curves overlap" : ": curves intersect") + " near " + where(p) +
                                        " (curves " + std::to_string(i) + ", " + std::to_string(j) + ")");
       } else if (x.kind == IntersectionKind::Undecided) {
-        const Point2 p = evaluate(cs[i].curve, (x.where.a0 + x.where.a1) / 2);
+        // a zero angle is at a shared end point, the middle of the undecided pieces elsewhere
+        Point2 p = evaluate(ci, wi, (x.where.a0 + x.where.a1) / 2);
+        const BezierCurve& cj = cs[j].curve;
+        if (x.tangent_at_joint)
+          for (bool si : {true, false})
+            for (bool sj : {true, false})
+              if ((si ? ci.front() : ci.back()) == (sj ? cj.front() : cj.back()) &&
+                  cross(si ? start_tangent(ci) : end_tangent(ci), sj ? start_tangent(cj) : end_tangent(cj)) == 0)
+                p = si ? ci.front() : ci.back();
         emit(labels[i], labels[j], pair + (x.tangent_at_joint ? ": zero angle (tangent) at a shared point near "
                                                                : ": undecided contact near ") +
                                        where(p) + " (curves " + std::to_string(i) + ", " + std::to_string(j) + ")");

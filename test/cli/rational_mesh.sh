@@ -74,6 +74,8 @@ sys.exit(0 if longest <= 1024 < points else 1)
 PY
 expect 0 "PASS" "$BIN" verify "$TMP/c62.json" --curves "$R/circle_62_arcs.json" --rho 0.5 --mu 5
 expect 3 "(--max-bits)" "$BIN" verify "$TMP/c62.json" --max-bits 512
+expect 3 "(--max-bits)" "$BIN" render "$TMP/c62.json" -o "$TMP/c62.svg" --max-bits 512
+expect 0 "" "$BIN" render "$TMP/c62.json" -o "$TMP/c62.svg" --curves "$R/circle_62_arcs.json"
 
 # order = degree: two arcs of different circles whose end-weight ratios multiply to no
 # square cannot share joint weights (exit 2, nothing written); order 3 meshes them

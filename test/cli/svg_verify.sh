@@ -83,6 +83,12 @@ if "$BIN" mesh --help 2>&1 | grep -q -- "--arcs-to-cubics"; then
   expect 0 "" "$BIN" mesh "$S/circle.svg" --order 2 -o "$TMP/c2.json" --quiet
   grep -q "\"order\": 2" "$TMP/c2.json" && pass || fail "circle.svg: not meshed at order 2"
   expect 0 "PASS" "$BIN" verify "$TMP/c2.json" --curves "$S/circle.svg" --rho 0.5 --mu 5
+  # the element report locates contacts of circles on the circles (with their weights):
+  # a circle touching another from inside at the joint (2, 0) (a zero angle inside the fill),
+  # two circles touching mid-arc at (3, 4)
+  expect 2 "zero angle (tangent) at a shared point near (2, 0)" \
+    "$BIN" mesh "$S/circle_touching_inside.svg" --order 2 -o "$TMP/ti.json"
+  expect 2 "curves intersect near (3, 4)" "$BIN" mesh "$S/circles_touching_mid_arc.svg" --order 2 -o "$TMP/tm.json"
   # two circles touching: a zero angle between exact circles, outside the filled area
   expect 0 "zero angles outside 2" "$BIN" mesh "$S/tangent_circles.svg" --order 2 -o "$TMP/tc.json"
   expect 0 "PASS" "$BIN" verify "$TMP/tc.json" --curves "$S/tangent_circles.svg" --rho 0.5 --mu 5
