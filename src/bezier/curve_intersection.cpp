@@ -133,12 +133,14 @@ struct Search {
   std::vector<Point2> joints;
   std::optional<CurveIntersection> open;
 
-  void leave_open(const Piece& pa, const Piece& pb, bool tangent) {
+  // tangent_joint: the joint of a zero angle that left the pair open, if that is why
+  void leave_open(const Piece& pa, const Piece& pb, const std::optional<Point2>& tangent_joint = std::nullopt) {
     if (open) return;
     open = CurveIntersection{};
     open->kind = IntersectionKind::Undecided;
     open->where = box_of(pa, pb);
-    open->tangent_at_joint = tangent;
+    open->tangent_at_joint = tangent_joint.has_value();
+    open->point = tangent_joint;
   }
   void add_joint(const Point2& p) {
     if (std::find(joints.begin(), joints.end(), p) == joints.end()) joints.push_back(p);
@@ -214,7 +216,7 @@ std::optional<CurveIntersection> examine(const Pair& pair, int depth, Search& s,
     }
     // The first vectors are the tangent directions at P (lowest non-vanishing derivative).
     if (sign_of(cross(va.front(), vb.front())) == 0 && sign_of(dot(va.front(), vb.front())) > 0) {
-      s.leave_open(pa, pb, true);
+      s.leave_open(pa, pb, p);
       return std::nullopt;
     }
   } else if (joints.empty()) {
@@ -223,7 +225,7 @@ std::optional<CurveIntersection> examine(const Pair& pair, int depth, Search& s,
       if (auto r = widened_crossing(pa, pb, s)) return r;
   }
   if (depth >= s.max_depth) {
-    s.leave_open(pa, pb, false);
+    s.leave_open(pa, pb);
     return std::nullopt;
   }
   pa.ensure_halves();
@@ -330,7 +332,7 @@ CurveIntersection intersect(const BezierCurve& a_in, const BezierCurve& b_in, in
   std::vector<Pair> next;
   for (int depth = 0; !level.empty(); ++depth) {
     if (level.size() > kMaxPairsPerLevel) {
-      s.leave_open(*level.front().a, *level.front().b, false);
+      s.leave_open(*level.front().a, *level.front().b);
       break;
     }
     next.clear();

@@ -17,7 +17,6 @@
 
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/fixed_int.hpp"
-#include "certmesh/geom/segment.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -109,6 +108,22 @@ bool meet_beyond_a_touch(const Vec<T>& a0, const Vec<T>& a1, const Vec<T>& b0, c
   return o1 * o2 < 0 && o3 * o4 < 0;
 }
 
+// Some vertex of s lies on a closed edge of t without being a vertex of t (overlap.hpp
+// touch_off_vertices).
+template <class T>
+bool vertex_on_edge_of(const Tri<T>& s, const Tri<T>& t) {
+  for (const Vec<T>& p : s) {
+    if (same_point(p, t[0]) || same_point(p, t[1]) || same_point(p, t[2])) continue;
+    for (std::size_t l = 0; l < 3; ++l) {
+      const Vec<T>& q0 = t[l];
+      const Vec<T>& q1 = t[(l + 1) % 3];
+      if (orient_of(q0, q1, p) == 0 && sign_of(dot_of(p - q0, q1 - q0)) >= 0 && sign_of(dot_of(p - q1, q0 - q1)) >= 0)
+        return true;
+    }
+  }
+  return false;
+}
+
 template <class T>
 T longest_squared_edge(const Tri<T>& t) {
   T l = dot_of(t[1] - t[0], t[1] - t[0]);
@@ -153,7 +168,8 @@ template <class T>
 Relation relation_of(const Tri<T>& a, const std::array<bool, 3>& a_on, const Tri<T>& b,
                      const std::array<bool, 3>& b_on, const T& lambda_num, const T& lambda_den) {
   if (overlap_of(a, b)) return Relation::Overlap;
-  if (sign_of(lambda_num) == 0) return Relation::Apart;
+  if (sign_of(lambda_num) == 0)
+    return vertex_on_edge_of(a, b) || vertex_on_edge_of(b, a) ? Relation::Touch : Relation::Apart;
   const T la = longest_squared_edge(a), lb = longest_squared_edge(b);
   const T num = lambda_num * lambda_num * (compare(la, lb) <= 0 ? la : lb);
   const T den = lambda_den * lambda_den;
@@ -255,15 +271,7 @@ bool interiors_overlap(const Triangle2& a, const Triangle2& b) {
 }
 
 bool touch_off_vertices(const Triangle2& a, const Triangle2& b) {
-  const auto one_way = [](const Triangle2& s, const Triangle2& t) {
-    for (const Point2& p : s) {
-      if (p == t[0] || p == t[1] || p == t[2]) continue;
-      for (int l = 0; l < 3; ++l)
-        if (point_on_segment(p, t[l], t[(l + 1) % 3])) return true;
-    }
-    return false;
-  };
-  return one_way(a, b) || one_way(b, a);
+  return relation(a, {}, b, {}, Rational(0)) == Relation::Touch;
 }
 
 bool closer_than_margin(const Triangle2& a, const std::array<bool, 3>& a_on_curve,

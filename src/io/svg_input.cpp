@@ -6,7 +6,6 @@
 
 #include "certmesh/bezier/curve_intersection.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
-#include "certmesh/bezier/curve_shape.hpp"
 #include "certmesh/bezier/weighted_curve.hpp"
 #include "certmesh/exact/decimal.hpp"
 #include "certmesh/exact/error.hpp"
@@ -82,15 +81,8 @@ std::vector<std::string> report(const CurveInput& in, const std::vector<std::str
         emit(labels[i], labels[j], pair + (x.overlap ? ": curves overlap" : ": curves intersect") + " near " + where(p) +
                                        " (curves " + std::to_string(i) + ", " + std::to_string(j) + ")");
       } else if (x.kind == IntersectionKind::Undecided) {
-        // a zero angle is at a shared end point, the middle of the undecided pieces elsewhere
-        Point2 p = evaluate(ci, wi, (x.where.a0 + x.where.a1) / 2);
-        const BezierCurve& cj = cs[j].curve;
-        if (x.tangent_at_joint)
-          for (bool si : {true, false})
-            for (bool sj : {true, false})
-              if ((si ? ci.front() : ci.back()) == (sj ? cj.front() : cj.back()) &&
-                  cross(si ? start_tangent(ci) : end_tangent(ci), sj ? start_tangent(cj) : end_tangent(cj)) == 0)
-                p = si ? ci.front() : ci.back();
+        // a zero angle at its joint, else the middle of the undecided pieces
+        const Point2 p = x.point ? *x.point : evaluate(ci, wi, (x.where.a0 + x.where.a1) / 2);
         emit(labels[i], labels[j], pair + (x.tangent_at_joint ? ": zero angle (tangent) at a shared point near "
                                                                : ": undecided contact near ") +
                                        where(p) + " (curves " + std::to_string(i) + ", " + std::to_string(j) + ")");

@@ -74,10 +74,13 @@ class PathText {
   // points and end tangents (c' / (3n) at both ends: a piece's own derivative over 3).
   void hermite_pieces(const BezierCurve& c, const std::vector<Rational>& weights, int n) {
     const Rational h(1, 3 * n);
-    for (int k = 0; k < n; ++k) {
-      const Rational t0(k, n), t1(k + 1, n);
-      const Point2 b = evaluate(c, weights, t1);
-      cubic(evaluate(c, weights, t0) + h * derivative_at(c, weights, t0), b - h * derivative_at(c, weights, t1), b);
+    Point2 a = c.front(), da = derivative_at(c, weights, Rational(0));  // the piece's start, carried on
+    for (int k = 1; k <= n; ++k) {
+      const Rational t(k, n);
+      const Point2 b = k == n ? c.back() : evaluate(c, weights, t), db = derivative_at(c, weights, t);
+      cubic(a + h * da, b - h * db, b);
+      a = b;
+      da = db;
     }
   }
   int digits_;

@@ -21,10 +21,14 @@ std::string why_uncertified(const MeshElement& e, const std::string& remedy) {
 
 }  // namespace
 
+bool misses_mu(const MeshElement& e, const Rational& mu) {
+  return !e.sharp_corner && (!e.mips_upper || *e.mips_upper > mu);
+}
+
 void require_mu_away_from_sharp_corners(const Mesh& mesh, const Rational& mu) {
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const MeshElement& e = mesh.triangles[t];
-    if (e.sharp_corner || (e.mips_upper && *e.mips_upper <= mu)) continue;
+    if (!misses_mu(e, mu)) continue;
     throw InputError("MIPS <= mu = " + to_decimal(mu, 6) + " could not be certified for element " + std::to_string(t) +
                          " (" + to_string(e.tag) + ", region " + std::to_string(e.region) + ", certified only <= " +
                          (e.mips_upper ? to_decimal(*e.mips_upper, 6) : std::string("nothing")) +

@@ -87,12 +87,10 @@ std::optional<Mesh> envelope_and_mesh(const domain::PreparedDomain& prepared, co
   }
 }
 
-// An element of a corner envelope outside the sharp corners whose bound is above mu or
-// missing (guarantees.hpp would refuse the mesh).
-bool corner_element_above_mu(const Mesh& mesh, const Rational& mu) {
-  return std::any_of(mesh.triangles.begin(), mesh.triangles.end(), [&](const MeshElement& e) {
-    return e.tag == ElementTag::Corner && !e.sharp_corner && (!e.mips_upper || *e.mips_upper > mu);
-  });
+// An element of a corner envelope that misses mu (guarantees.hpp would refuse the mesh).
+bool corner_element_misses_mu(const Mesh& mesh, const Rational& mu) {
+  return std::any_of(mesh.triangles.begin(), mesh.triangles.end(),
+                     [&](const MeshElement& e) { return e.tag == ElementTag::Corner && misses_mu(e, mu); });
 }
 
 void record_preparation(MeshStats& st, const CurveInput& input, const domain::PreparedDomain& d) {
@@ -134,7 +132,7 @@ MeshResult mesh_without_total_time(const CurveInput& input, const MeshOptions& o
     mesh = envelope_and_mesh(*prepared, *both, params, st, obs, mismatch, input.source_name);
     if (!mesh) throw LimitError(mismatch + ", also with envelopes on both sides (next to a zero angle)");
   }
-  if (corner_element_above_mu(*mesh, options.mu)) {
+  if (corner_element_misses_mu(*mesh, options.mu)) {
     // Step 3's concentric shells can keep a triangle narrower than a corner whose chords,
     // not its tangents, meet below phi: beyond what that corner's warp limit compensates
     // (envelope::corner_chords_sharp). Such corners are shrunk in a second run, so that

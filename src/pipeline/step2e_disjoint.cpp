@@ -196,12 +196,12 @@ DisjointEnvelopes::Violation DisjointEnvelopes::test_pair(const EnvelopeSet& set
     case envelope::Relation::Overlap: return Violation::Overlap;
     case envelope::Relation::TooClose:
       return beyond_exterior_edge(a, b) && beyond_exterior_edge(b, a) ? Violation::None : Violation::TooClose;
+    // Without a margin, a vertex on the other's edge (two circles tangent from inside, radii
+    // 1 : 2, bisected alike: the small circle's point is the midpoint of the large one's
+    // chord) is split like an overlap.
+    case envelope::Relation::Touch: return Violation::Overlap;
     case envelope::Relation::Apart: break;
   }
-  // Without a margin, touching is not yet excluded: a vertex on the other's edge (two
-  // circles tangent from inside, radii 1 : 2, bisected alike: the small circle's point is
-  // the midpoint of the large one's chord) is split like an overlap.
-  if (!margin && envelope::touch_off_vertices(a.v, b.v)) return Violation::Overlap;
   return Violation::None;
 }
 

@@ -61,7 +61,7 @@ struct CurveIntersection {
   // Intersect: contains a common point that is not a joint (a0 == a1 and b0 == b1 when it
   // is exact). Undecided: the first pair left open.
   ParameterBox where;
-  std::optional<Point2> point;    // the exact common point, when known
+  std::optional<Point2> point;    // the exact common point, when known (tangent_at_joint: that joint)
   bool overlap = false;           // identical pieces: the curves share a whole arc
   bool tangent_at_joint = false;  // Undecided because of a zero angle at a joint
   std::vector<Point2> joints;     // shared end points where the curves were seen to meet

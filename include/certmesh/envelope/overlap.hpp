@@ -25,16 +25,16 @@ Rational triangle_area2(const Triangle2& t);
 
 bool interiors_overlap(const Triangle2& a, const Triangle2& b);
 
-// A vertex of one triangle lies on a (closed) edge of the other without being one of its
-// vertices: the closed triangles touch in a way no triangulation has (a T-junction, or edges
-// overlapping in part), which step 3's constrained triangulation cannot take even where
-// the interiors are disjoint and no margin is asked (a shared vertex, a cusp).
+// Disjoint interiors, but a vertex of one triangle lies on a (closed) edge of the other
+// without being one of its vertices: the closed triangles touch in a way no triangulation
+// has (a T-junction, or edges overlapping in part), which step 3's constrained triangulation
+// cannot take even where no margin is asked (a shared vertex, a cusp).
 bool touch_off_vertices(const Triangle2& a, const Triangle2& b);
 
 // Both tests of step (2e) on one alignment of the six vertices (overlap.cpp): Overlap when
-// the interiors overlap, else TooClose when closer_than_margin holds (never for lambda 0),
-// else Apart.
-enum class Relation : unsigned char { Apart, Overlap, TooClose };
+// the interiors overlap, else TooClose when closer_than_margin holds, else Apart. For
+// lambda 0 (no margin, never TooClose): Touch when touch_off_vertices holds, else Apart.
+enum class Relation : unsigned char { Apart, Overlap, TooClose, Touch };
 Relation relation(const Triangle2& a, const std::array<bool, 3>& a_on_curve, const Triangle2& b,
                   const std::array<bool, 3>& b_on_curve, const Rational& lambda);
 

@@ -12,8 +12,10 @@
 
 namespace certmesh::pipeline {
 
-// InputError (option "--mu") naming the first element outside sharp corners whose certified
-// MIPS bound is missing or above mu; nothing when all hold.
+// e is not flagged sharp_corner and its certified MIPS bound is missing or above mu.
+bool misses_mu(const MeshElement& e, const Rational& mu);
+
+// InputError (option "--mu") naming the first element that misses_mu; nothing when none does.
 void require_mu_away_from_sharp_corners(const Mesh& mesh, const Rational& mu);
 
 // The same for the scaled Jacobian: InputError (option "--rho") naming the first element
