@@ -399,47 +399,121 @@ TEST_CASE("rational det J: random rational triangles agree with the quotient rul
     }
 }
 
+namespace {
+
+bool same_nets(const IntegerJacobianNets& x, const IntegerJacobianNets& y) {
+  return x.det.degree == y.det.degree && x.det.net == y.det.net && x.q.degree == y.q.degree && x.q.net == y.q.net &&
+         x.scale == y.scale;
+}
+
+Rational integer_net_value(const BernsteinTriangle<Integer>& n, const Bary& u) {
+  BernsteinTriangle<Rational> r{n.degree, {}};
+  for (const Integer& v : n.net) r.net.emplace_back(v);
+  return evaluate(r, u);
+}
+
+Rational net_ratio(const IntegerJacobianNets& x, const Bary& u) {
+  return integer_net_value(x.q, u) / integer_net_value(x.det, u);
+}
+
+// rational_quotient_nets builds on integers end to end (fixed width where the bit bounds
+// allow, GMP beyond); the nets and scales must be the ones integer_polynomial_net /
+// integer_quotient_nets make of the Rational polynomials of the integer homogeneous net.
+void check_integer_path(const RationalBezierTriangle& t) {
+  const RationalJacobianPolynomials jp = rational_jacobian_polynomials(with_integer_homogeneous_net(t));
+  const RationalJacobianFactors f = rational_jacobian_factors(t);
+  const RationalQuotientNets nets = rational_quotient_nets(f);
+  CHECK(same_nets(nets.det, integer_polynomial_net(jp.det)));
+  CHECK(same_nets(rational_det_net(f), integer_polynomial_net(jp.det)));
+  CHECK(same_nets(rational_quotient_nets(f, false).cube_over_det, nets.cube_over_det));
+  CHECK(same_nets(nets.mips, integer_quotient_nets(jp.q, jp.weight_det)));
+  CHECK(same_nets(nets.det_over_cube, integer_quotient_nets(jp.det, jp.weight_cube)));
+  CHECK(same_nets(rational_det_over_cube_nets(f), nets.det_over_cube));
+  CHECK(same_nets(nets.cube_over_det, integer_quotient_nets(jp.weight_cube, jp.det)));
+  const Rational half(1, 2);
+  CHECK(same_nets(rational_metric_quotient_nets(f, 1, half, 1, 1), nets.mips));
+  // linear in the metric, inversely proportional to the det factor
+  const IntegerJacobianNets m1 = rational_metric_quotient_nets(f, 3, Rational(-1, 3), Rational(2, 7), 1);
+  const IntegerJacobianNets m2 = rational_metric_quotient_nets(f, 2, Rational(-5, 6), Rational(-5, 7), 1);
+  const IntegerJacobianNets m3 = rational_metric_quotient_nets(f, 1, half, 1, Rational(5, 3));
+  for (const Bary& u : sample_barycentrics(2)) {
+    if (evaluate(jp.weight_det, u) == 0) continue;
+    CHECK(net_ratio(m1, u) - net_ratio(m2, u) == net_ratio(nets.mips, u));
+    CHECK(net_ratio(m3, u) * Rational(5, 3) == net_ratio(nets.mips, u));
+  }
+}
+
+// A random integer of about `bits` bits (either sign).
+Integer random_wide_integer(std::mt19937& rng, int bits) {
+  Integer v = 1;
+  for (int b = 0; b < bits; b += 31) v = (v << 31) + Integer(rng() & 0x7fffffffu);
+  return rng() % 2 == 0 ? v : Integer(-v);
+}
+
+}  // namespace
+
 TEST_CASE("rational quotient nets: the integer path equals the Rational polynomials' nets exactly") {
-  // rational_quotient_nets builds on integers end to end; the nets and scales must be the
-  // ones integer_polynomial_net / integer_quotient_nets make of the Rational polynomials of
-  // the integer homogeneous net (random rational weights here, so that net is not t's).
-  const auto same = [](const IntegerJacobianNets& x, const IntegerJacobianNets& y) {
-    return x.det.degree == y.det.degree && x.det.net == y.det.net && x.q.degree == y.q.degree && x.q.net == y.q.net &&
-           x.scale == y.scale;
-  };
-  const auto ratio = [](const IntegerJacobianNets& x, const Bary& u) {
-    const auto value = [&](const BernsteinTriangle<Integer>& n) {
-      BernsteinTriangle<Rational> r{n.degree, {}};
-      for (const Integer& v : n.net) r.net.emplace_back(v);
-      return evaluate(r, u);
-    };
-    return value(x.q) / value(x.det);
-  };
+  // short entries: every net in the fixed-width tier
   std::mt19937 rng(2718);
+  for (int n = 1; n <= 4; ++n)
+    for (int trial = 0; trial < 3; ++trial) check_integer_path(random_rational_triangle(rng, n));
+}
+
+TEST_CASE("rational quotient nets: entries too wide for the fixed tier give the same nets on GMP") {
+  // Entries of 70-200 bits: Qn (about 4 b + 40 bits) leaves the 383-bit tier at about 90-bit
+  // entries and D (3 b + 10) at about 120, so the computations switch to GMP part way (some
+  // nets of one triangle fixed, some GMP) or from the start; the answers must not change.
+  std::mt19937 rng(3141);
+  for (int bits : {70, 100, 130, 200})
+    for (int n = 1; n <= 3; ++n) {
+      RationalBezierTriangle t = random_rational_triangle(rng, n);
+      for (Point2& p : t.poles.net) p = Point2{Rational(random_wide_integer(rng, bits), 7), p.y + 1};
+      for (Rational& w : t.weights.net) w = Rational(abs(random_wide_integer(rng, bits / 2)) + 1, 3);
+      CAPTURE(bits);
+      CAPTURE(n);
+      check_integer_path(t);
+    }
+}
+
+TEST_CASE("rational factors: exact corner values and the coefficient ranges of D and w") {
+  std::mt19937 rng(1729);
   for (int n = 1; n <= 4; ++n)
     for (int trial = 0; trial < 3; ++trial) {
       const RationalBezierTriangle t = random_rational_triangle(rng, n);
-      const RationalJacobianPolynomials jp = rational_jacobian_polynomials(with_integer_homogeneous_net(t));
+      const RationalBezierTriangle ti = with_integer_homogeneous_net(t);
+      const RationalJacobianPolynomials jp = rational_jacobian_polynomials(ti);
       const RationalJacobianFactors f = rational_jacobian_factors(t);
-      const RationalQuotientNets nets = rational_quotient_nets(f);
-      CHECK(same(nets.det, integer_polynomial_net(jp.det)));
-      CHECK(same(rational_det_net(f), integer_polynomial_net(jp.det)));
-      CHECK(same(rational_quotient_nets(f, false).cube_over_det, nets.cube_over_det));
-      CHECK(same(nets.mips, integer_quotient_nets(jp.q, jp.weight_det)));
-      CHECK(same(nets.det_over_cube, integer_quotient_nets(jp.det, jp.weight_cube)));
-      CHECK(same(rational_det_over_cube_nets(f), nets.det_over_cube));
-      CHECK(same(nets.cube_over_det, integer_quotient_nets(jp.weight_cube, jp.det)));
-      const Rational half(1, 2);
-      CHECK(same(rational_metric_quotient_nets(f, 1, half, 1, 1), nets.mips));
-      // linear in the metric, inversely proportional to the det factor
-      const IntegerJacobianNets m1 = rational_metric_quotient_nets(f, 3, Rational(-1, 3), Rational(2, 7), 1);
-      const IntegerJacobianNets m2 = rational_metric_quotient_nets(f, 2, Rational(-5, 6), Rational(-5, 7), 1);
-      const IntegerJacobianNets m3 = rational_metric_quotient_nets(f, 1, half, 1, Rational(5, 3));
-      for (const Bary& u : sample_barycentrics(2)) {
-        if (evaluate(jp.weight_det, u) == 0) continue;
-        CHECK(ratio(m1, u) - ratio(m2, u) == ratio(nets.mips, u));
-        CHECK(ratio(m3, u) * Rational(5, 3) == ratio(nets.mips, u));
+      // the factors' net is ti's homogeneous net, entry for entry
+      const BernsteinTriangle<HomogeneousPoint> h = homogeneous_net(ti);
+      for (std::size_t g = 0; g < h.net.size(); ++g) {
+        CHECK(Rational(f.homogeneous[0].net[g]) == h.net[g].x);
+        CHECK(Rational(f.homogeneous[1].net[g]) == h.net[g].y);
+        CHECK(Rational(f.homogeneous[2].net[g]) == h.net[g].w);
       }
+      for (int l = 0; l < 3; ++l) {
+        Bary corner{Rational(0), Rational(0), Rational(0)};
+        corner[static_cast<std::size_t>(l)] = 1;
+        const RationalJacobianAt v = rational_jacobian_at_corner(f, l);
+        CHECK(Rational(v.weight) == evaluate(ti.weights, corner));
+        CHECK(Rational(v.det) == evaluate(jp.det, corner));
+        Rational qn = 0;
+        for (std::size_t c = 0; c < 2; ++c) {
+          const Rational nu(v.normal_u[c]), nv(v.normal_v[c]);
+          qn += nu * nu - nu * nv + nv * nv;
+        }
+        CHECK(qn == evaluate(jp.q, corner));
+        // and the exact scaled Jacobian's quotient of t itself: D / w^3 = det J
+        CHECK(Rational(v.det) / (Rational(v.weight) * v.weight * v.weight) == jacobian_at(t, corner).det);
+      }
+      CHECK_THROWS_AS(rational_jacobian_at_corner(f, 3), InputError);
+      // the ranges are the least and largest Bernstein coefficients
+      const RationalFactorRanges r = rational_factor_ranges(f);
+      const auto [dlow, dhigh] = std::minmax_element(jp.det.net.begin(), jp.det.net.end());
+      CHECK(r.det.low == *dlow);
+      CHECK(r.det.high == *dhigh);
+      const auto [wlow, whigh] = std::minmax_element(ti.weights.net.begin(), ti.weights.net.end());
+      CHECK(r.weight.low == *wlow);
+      CHECK(r.weight.high == *whigh);
     }
 }
 

@@ -85,20 +85,48 @@ RationalBezierTriangle with_unit_weights(const BezierTriangle& t) {
   return {t, {t.degree, std::vector<Rational>(t.net.size(), Rational(1))}};
 }
 
-RationalBezierTriangle with_integer_homogeneous_net(const RationalBezierTriangle& t) {
+namespace {
+
+// The homogeneous entries (w p, w) of t and the least common multiple of their denominators.
+struct HomogeneousEntries {
+  std::array<std::vector<Rational>, 3> components;  // x, y, w
   Integer common = 1;
-  const auto take = [&](const Rational& v) {
-    const Integer d = denominator_of(v);
-    if (d != 1) common = boost::multiprecision::lcm(common, d);
-  };
+};
+HomogeneousEntries homogeneous_entries(const RationalBezierTriangle& t, const char* what) {
+  require_rational_triangle(t, what);
+  HomogeneousEntries e;
+  for (std::vector<Rational>& c : e.components) c.reserve(t.poles.net.size());
   for (std::size_t k = 0; k < t.poles.net.size(); ++k) {
-    take(t.weights.net[k]);
-    take(t.weights.net[k] * t.poles.net[k].x);
-    take(t.weights.net[k] * t.poles.net[k].y);
+    const Rational& w = t.weights.net[k];
+    e.components[0].push_back(w * t.poles.net[k].x);
+    e.components[1].push_back(w * t.poles.net[k].y);
+    e.components[2].push_back(w);
   }
+  for (const std::vector<Rational>& c : e.components)
+    for (const Rational& v : c) {
+      const Integer d = denominator_of(v);
+      if (d != 1) e.common = boost::multiprecision::lcm(e.common, d);
+    }
+  return e;
+}
+
+}  // namespace
+
+RationalBezierTriangle with_integer_homogeneous_net(const RationalBezierTriangle& t) {
+  const Rational scale(homogeneous_entries(t, "with_integer_homogeneous_net").common);
   RationalBezierTriangle out = t;
-  const Rational scale(common);
   for (Rational& w : out.weights.net) w *= scale;
+  return out;
+}
+
+HomogeneousIntegers integer_homogeneous_components(const RationalBezierTriangle& t) {
+  const HomogeneousEntries e = homogeneous_entries(t, "integer_homogeneous_components");
+  HomogeneousIntegers out;
+  for (std::size_t c = 0; c < 3; ++c) {
+    out[c] = {t.degree(), {}};
+    out[c].net.reserve(e.components[c].size());
+    for (const Rational& v : e.components[c]) out[c].net.push_back(numerator_of(v) * (e.common / denominator_of(v)));
+  }
   return out;
 }
 

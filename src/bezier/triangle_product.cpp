@@ -19,18 +19,23 @@ Integer triangle_multinomial(int d, int i, int j) {
 
 namespace {
 
+// C(d; g) by storage index g.
+std::vector<Integer> multinomials_in_storage_order(int d) {
+  std::vector<Integer> out;
+  out.reserve(triangle_net_size(d));
+  for (int i = d; i >= 0; --i)
+    for (int j = d - i; j >= 0; --j) out.push_back(triangle_multinomial(d, i, j));
+  return out;
+}
+
 std::unique_ptr<ProductTable> build_table(int m1, int m2) {
   auto t = std::make_unique<ProductTable>();
   t->m1 = m1;
   t->m2 = m2;
   const int d = m1 + m2;
-  t->result_multinomial.reserve(triangle_net_size(d));
+  t->result_multinomial = multinomials_in_storage_order(d);
   t->common_multiple = 1;
-  for (int i = d; i >= 0; --i)
-    for (int j = d - i; j >= 0; --j) {
-      t->result_multinomial.push_back(triangle_multinomial(d, i, j));
-      t->common_multiple = boost::multiprecision::lcm(t->common_multiple, t->result_multinomial.back());
-    }
+  for (const Integer& c : t->result_multinomial) t->common_multiple = boost::multiprecision::lcm(t->common_multiple, c);
   const auto bits = [](const Integer& z) { return z.is_zero() ? std::size_t{0} : boost::multiprecision::msb(z) + 1; };
   const auto small = [&](const Integer& z) { return bits(z) <= 62 ? z.convert_to<long>() : 0L; };
   for (const Integer& c : t->result_multinomial) {
@@ -38,19 +43,24 @@ std::unique_ptr<ProductTable> build_table(int m1, int m2) {
     t->small_cofactor.push_back(small(t->cofactor.back()));
     t->cofactor_bits = std::max(t->cofactor_bits, bits(t->cofactor.back()));
   }
+  const std::vector<Integer> first = multinomials_in_storage_order(m1), second = multinomials_in_storage_order(m2);
   for (int gi = d; gi >= 0; --gi)
     for (int gj = d - gi; gj >= 0; --gj)
       for (int ri = std::max(0, gi - m2); ri <= std::min(gi, m1); ++ri)
         for (int rj = std::max(0, gj - m2); rj <= std::min(gj, m1 - ri); ++rj) {
           const int si = gi - ri, sj = gj - rj;
           if (si + sj > m2) continue;
-          t->terms.push_back({static_cast<std::uint32_t>(triangle_net_index(m1, ri, rj)),
-                              static_cast<std::uint32_t>(triangle_net_index(m2, si, sj)),
-                              static_cast<std::uint32_t>(triangle_net_index(d, gi, gj)),
-                              triangle_multinomial(m1, ri, rj) * triangle_multinomial(m2, si, sj), 0L});
+          const std::size_t r = triangle_net_index(m1, ri, rj), s = triangle_net_index(m2, si, sj);
+          t->terms.push_back({static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(s),
+                              static_cast<std::uint32_t>(triangle_net_index(d, gi, gj)), first[r] * second[s], 0L});
           t->terms.back().small_weight = small(t->terms.back().weight);
           t->weight_bits = std::max(t->weight_bits, bits(t->terms.back().weight));
         }
+  if (m1 == m2)
+    for (const ProductTerm& term : t->terms) {
+      if (term.r < term.s) t->upper.push_back({term.r, term.s, term.g});
+      if (term.r == term.s) t->diagonal.push_back({term.r, term.s, term.g});
+    }
   return t;
 }
 

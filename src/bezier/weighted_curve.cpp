@@ -57,19 +57,31 @@ WeightedCurve reversed(const BezierCurve& c, const std::vector<Rational>& weight
 }
 
 WeightedCurve with_end_weights(const RationalBezierCurve& c, const Rational& w_start, const Rational& w_end) {
-  const std::vector<HomogeneousPoint> h = homogeneous_poles(c);
-  const int m = c.degree();
+  require_rational_curve(c, "with_end_weights");
+  if (sign_of(w_start) <= 0 || sign_of(w_end) <= 0)
+    throw InputError("with_end_weights: end weights " + w_start.str() + ", " + w_end.str() + " must be positive");
+  const std::size_t m = c.poles.size() - 1;
   const Rational fa = w_start / c.weights.front(), fb = w_end / c.weights.back();
-  std::vector<HomogeneousPoint> out;
-  out.reserve(h.size() + 1);
-  // Bernstein product with the degree-1 f: c_k = ((m+1-k) h_k f_0 + k h_(k-1) f_1) / (m+1).
-  for (int k = 0; k <= m + 1; ++k) {
-    HomogeneousPoint ck(Rational(0), Rational(0), Rational(0));
-    if (k <= m) ck = ck + (Rational(m + 1 - k, m + 1) * fa) * h[static_cast<std::size_t>(k)];
-    if (k >= 1) ck = ck + (Rational(k, m + 1) * fb) * h[static_cast<std::size_t>(k - 1)];
-    out.push_back(ck);
+  // The Bernstein product with the degree-1 f: homogeneous c_k = a_k h_k + b_k h_(k-1) with
+  // a_k = (m+1-k) f_0 w_k / (m+1) and b_k = k f_1 w_(k-1) / (m+1) the weights' parts, so
+  // the weight is a_k + b_k and the pole p_(k-1) + (a_k / (a_k + b_k)) (p_k - p_(k-1)).
+  WeightedCurve out;
+  out.curve.poles.reserve(m + 2);
+  out.weights.reserve(m + 2);
+  out.curve.poles.push_back(c.poles.front());
+  out.weights.push_back(w_start);
+  const Rational step_a = fa / Rational(static_cast<long>(m + 1)), step_b = fb / Rational(static_cast<long>(m + 1));
+  for (std::size_t k = 1; k <= m; ++k) {
+    const Rational a = (Rational(static_cast<long>(m + 1 - k)) * step_a) * c.weights[k];
+    const Rational b = (Rational(static_cast<long>(k)) * step_b) * c.weights[k - 1];
+    out.weights.push_back(a + b);
+    const Point2& p0 = c.poles[k - 1];
+    const Point2& p1 = c.poles[k];
+    out.curve.poles.push_back(p0 + (a / out.weights.back()) * (p1 - p0));
   }
-  return as_weighted(from_homogeneous(out));
+  out.curve.poles.push_back(c.poles.back());
+  out.weights.push_back(w_end);
+  return out;
 }
 
 WeightedCurve with_unit_end_weights(const RationalBezierCurve& c) { return with_end_weights(c, Rational(1), Rational(1)); }
@@ -194,11 +206,21 @@ XdyBounds x_dy_bounds(const BezierCurve& c, const std::vector<Rational>& weights
     const Rational v = x_dy_integral(c);
     return {v, v};
   }
+  // 2^halvings pieces by halving every piece of the level before: one split per new piece
+  std::vector<RationalBezierCurve> pieces{as_rational(c, weights)};
+  const Rational half(1, 2);
+  for (int level = 0; level < halvings; ++level) {
+    std::vector<RationalBezierCurve> next;
+    next.reserve(2 * pieces.size());
+    for (const RationalBezierCurve& p : pieces) {
+      auto [left, right] = split(p, half);
+      next.push_back(std::move(left));
+      next.push_back(std::move(right));
+    }
+    pieces = std::move(next);
+  }
   XdyBounds b{Rational(0), Rational(0)};
-  const RationalBezierCurve whole = as_rational(c, weights);
-  const long count = 1L << std::max(0, halvings);
-  for (long k = 0; k < count; ++k)
-    add_piece_bounds(count == 1 ? whole : restrict_to(whole, Rational(k, count), Rational(k + 1, count)), b);
+  for (const RationalBezierCurve& p : pieces) add_piece_bounds(p, b);
   return b;
 }
 

@@ -183,6 +183,25 @@ IntegerJacobianNets rational_mips_nets(const RationalJacobianFactors& f, const s
   return rational_metric_quotient_nets(f, m.e2e2, m.e1e2, m.e1e1, domain_det(domain));
 }
 
+// An exact MIPS above mu (or D <= 0) at a corner of the triangle refutes MIPS <= mu before
+// any quotient net is built: where bisection is still needed, a corner usually shows it.
+bool corner_refutes_rational_mips(const RationalJacobianFactors& f, const std::array<Point2, 3>& domain,
+                                  const Rational& mu) {
+  const DomainMetric m = domain_metric(domain);
+  const Rational limit = mu * domain_det(domain);
+  for (int l = 0; l < 3; ++l) {
+    const RationalJacobianAt v = rational_jacobian_at_corner(f, l);
+    if (v.det.sign() <= 0) return true;
+    Rational numerator = 0;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Rational p(v.normal_u[k]), q(v.normal_v[k]);
+      numerator += m.e2e2 * p * p - 2 * m.e1e2 * p * q + m.e1e1 * q * q;
+    }
+    if (numerator > limit * Rational(v.weight * v.det)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::optional<Rational> warp_mips_upper(const BezierTriangle& g, const std::array<Point2, 3>& domain,
@@ -193,6 +212,7 @@ std::optional<Rational> warp_mips_upper(const BezierTriangle& g, const std::arra
 
 Certainty rational_warp_mips_at_most(const RationalJacobianFactors& f, const std::array<Point2, 3>& domain,
                                      const Rational& mu, int depth) {
+  if (corner_refutes_rational_mips(f, domain, mu)) return Certainty::Fails;
   const Integer a = numerator_of(mu), b = denominator_of(mu);
   const SubdivisionLimits limits{depth, std::numeric_limits<std::size_t>::max()};
   return quotient_at_most(rational_mips_nets(f, domain), [&](const Integer& q, const Integer& det) {

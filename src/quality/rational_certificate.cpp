@@ -4,6 +4,21 @@
 
 namespace certmesh {
 
+namespace {
+
+// min (D / w^3) >= rho max (D / w^3) from the coefficient ranges of D and w alone (the
+// factors' representative): D_low / w_high^3 bounds the min, D_high / w_low^3 the max. An
+// envelope's warp after a few bisections passes this way at moderate rho; a miss decides
+// nothing.
+bool ranges_prove_scaled_jacobian(const RationalJacobianFactors& f, const Rational& rho) {
+  const RationalFactorRanges r = rational_factor_ranges(f);
+  if (sign_of(r.det.low) <= 0 || sign_of(r.weight.low) <= 0) return false;
+  const auto cube = [](const Rational& v) { return v * v * v; };
+  return r.det.low * cube(r.weight.low) >= rho * r.det.high * cube(r.weight.high);
+}
+
+}  // namespace
+
 RationalQualityNets rational_quality_nets(const RationalBezierTriangle& t, bool with_mips) {
   return rational_quotient_nets(rational_jacobian_factors(t), with_mips);
 }
@@ -40,6 +55,11 @@ Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const Enclo
 
 CertifiedAnswer scaled_jacobian_at_least(const RationalJacobianFactors& f, const Rational& rho,
                                          const EnclosureOptions& options) {
+  if (ranges_prove_scaled_jacobian(f, rho)) {
+    CertifiedAnswer out;
+    out.answer = Certainty::Holds;
+    return out;
+  }
   // A decision, not an enclosure: one subdivision of (D, w^3) serves both ends, and it
   // stops as soon as the bounds are rho apart.
   return quotient_spread_at_least(rational_det_over_cube_nets(f), rho, options.limits);

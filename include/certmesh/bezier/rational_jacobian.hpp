@@ -63,12 +63,10 @@ struct RationalQuotientNets {
 // What every quotient of one triangle is built from, computed once (one warp check's
 // scaled Jacobian and MIPS tests share it): the homogeneous net of
 // with_integer_homogeneous_net(t) (the quotients have homogeneous degree 0: same answers,
-// short integers) with its common denominator `scale` L, and D and w in the scaled
-// Bernstein form c_g = C(d; g) b_g (bezier/triangle_product.hpp) times L^3 and L.
-using HomogeneousIntegers = std::array<BernsteinTriangle<Integer>, 3>;  // x, y, w nets
+// short integers), and D and w in the scaled Bernstein form c_g = C(d; g) b_g
+// (bezier/triangle_product.hpp).
 struct RationalJacobianFactors {
-  HomogeneousIntegers homogeneous;  // the homogeneous net times scale, as integers
-  Integer scale;
+  HomogeneousIntegers homogeneous;           // integer_homogeneous_components(t)
   BernsteinTriangle<Integer> det_scaled;     // degree 3n - 3
   BernsteinTriangle<Integer> weight_scaled;  // degree n
 };
@@ -76,6 +74,27 @@ struct RationalJacobianFactors {
 RationalJacobianFactors rational_jacobian_factors(const RationalBezierTriangle& t);
 
 RationalQuotientNets rational_quotient_nets(const RationalJacobianFactors& f, bool with_mips = true);
+
+// The least and largest Bernstein coefficient of D and of w (of the factors' homogeneous
+// net): by the convex hull property each function lies within its range on the whole
+// triangle, so cheap sufficient tests can be tried before any quotient net is built
+// (quality/rational_certificate.hpp's scaled Jacobian).
+struct CoefficientRange {
+  Rational low, high;
+};
+struct RationalFactorRanges {
+  CoefficientRange det, weight;
+};
+RationalFactorRanges rational_factor_ranges(const RationalJacobianFactors& f);
+
+// Exact values at corner l (0, 1, 2) of the triangle, read off the entries next to it: w,
+// D = det[[X, Y, w], [X_u, Y_u, w_u], [X_v, Y_v, w_v]], N_u and N_v (x, y) of the factors'
+// homogeneous net, so D / w^3 and Qn / (w D) there are exact (a refutation costs no net).
+struct RationalJacobianAt {
+  Integer weight, det;
+  std::array<Integer, 2> normal_u, normal_v;
+};
+RationalJacobianAt rational_jacobian_at_corner(const RationalJacobianFactors& f, int l);
 
 // D alone (validity).
 IntegerJacobianNets rational_det_net(const RationalJacobianFactors& f);

@@ -13,6 +13,7 @@
 #include "certmesh/bezier/triangle_ops.hpp"
 
 #include <cstdint>
+#include <type_traits>
 
 namespace certmesh {
 
@@ -27,9 +28,15 @@ struct ProductTerm {
   long small_weight;  // the same when it fits in 62 bits, else 0 (integer fast paths)
 };
 
+// The storage indices of one term without its weight.
+struct TermIndices {
+  std::uint32_t r, s, g;
+};
+
 struct ProductTable {
   int m1 = 0, m2 = 0;
   std::vector<ProductTerm> terms;          // grouped by g, in storage order of g
+  std::vector<TermIndices> upper, diagonal;  // m1 == m2 only: the terms with r < s, r == s
   std::vector<Integer> result_multinomial;  // C(m1+m2; g) by storage index of g
   Integer common_multiple;                  // lcm of all C(m1+m2; g)
   std::vector<Integer> cofactor;            // common_multiple / C(m1+m2; g)
@@ -55,14 +62,16 @@ std::vector<S> bernstein_product_raw(const BernsteinTriangle<A>& a, const Bernst
 // out_g += sum_{r+s=g} f(r, s) for a symmetric f (f(r, s) = f(s, r), a table of one degree
 // with itself, e.g. a square): each unordered pair {r, s} is taken once and doubled, then
 // the diagonal added; about half the work of all ordered pairs. add(out_g, r, s) adds
-// f(r, s) to out_g (storage indices). `out` starts at zero (its terms are doubled).
-template <class Add>
-void add_symmetric_products(const ProductTable& square, std::vector<Integer>& out, Add add) {
-  for (const ProductTerm& t : square.terms)
-    if (t.r < t.s) add(out[t.g], t.r, t.s);
-  for (Integer& v : out) mpz_mul_2exp(v.backend().data(), v.backend().data(), 1);
-  for (const ProductTerm& t : square.terms)
-    if (t.r == t.s) add(out[t.g], t.r, t.r);
+// f(r, s) to out_g (storage indices). `out` starts at zero (its terms are doubled); T is
+// Integer or a type with + (exact/fixed_int.hpp).
+template <class T, class Add>
+void add_symmetric_products(const ProductTable& square, std::vector<T>& out, Add add) {
+  for (const TermIndices& t : square.upper) add(out[t.g], t.r, t.s);
+  for (T& v : out) {
+    if constexpr (std::is_same_v<T, Integer>) mpz_mul_2exp(v.backend().data(), v.backend().data(), 1);
+    else v = v + v;
+  }
+  for (const TermIndices& t : square.diagonal) add(out[t.g], t.r, t.r);
 }
 
 // The exact product polynomial (degree m1 + m2); f as above, returning a Rational.

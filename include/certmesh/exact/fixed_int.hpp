@@ -237,9 +237,13 @@ inline int bit_length(const FixedInt<N>& a) {
 template <int N>
 Integer to_integer(const FixedInt<N>& a) {
   const FixedInt<N> m = abs_of(a);
+  int size = N;
+  while (size > 0 && m.w[size - 1] == 0) --size;
   Integer z;
-  mpz_import(z.backend().data(), N, -1, sizeof(std::uint64_t), 0, 0, m.w);
-  if (is_negative(a)) mpz_neg(z.backend().data(), z.backend().data());
+  if (size == 0) return z;
+  mp_limb_t* limbs = mpz_limbs_write(z.backend().data(), size);
+  std::copy(m.w, m.w + size, limbs);
+  mpz_limbs_finish(z.backend().data(), is_negative(a) ? -size : size);
   return z;
 }
 
