@@ -496,12 +496,11 @@ TEST_CASE("rational factors: exact corner values and the coefficient ranges of D
         const RationalJacobianAt v = rational_jacobian_at_corner(f, l);
         CHECK(Rational(v.weight) == evaluate(ti.weights, corner));
         CHECK(Rational(v.det) == evaluate(jp.det, corner));
-        Rational qn = 0;
-        for (std::size_t c = 0; c < 2; ++c) {
-          const Rational nu(v.normal_u[c]), nv(v.normal_v[c]);
-          qn += nu * nu - nu * nv + nv * nv;
-        }
-        CHECK(qn == evaluate(jp.q, corner));
+        CHECK(metric_at(v, 1, Rational(1, 2), 1) == evaluate(jp.q, corner));
+        // another metric against its quotient net's value at the corner
+        const IntegerJacobianNets m = rational_metric_quotient_nets(f, 3, Rational(-1, 3), Rational(2, 7), 1);
+        CHECK(metric_at(v, 3, Rational(-1, 3), Rational(2, 7)) / (Rational(v.weight) * v.det) ==
+              net_ratio(m, corner));
         // and the exact scaled Jacobian's quotient of t itself: D / w^3 = det J
         CHECK(Rational(v.det) / (Rational(v.weight) * v.weight * v.weight) == jacobian_at(t, corner).det);
       }

@@ -209,6 +209,23 @@ TEST_CASE("Bernstein product: values multiply") {
     }
 }
 
+TEST_CASE("Bernstein product: a square's symmetric terms give the full product; other tables refused") {
+  Rng rng(607);
+  for (int m = 0; m <= 6; ++m) {
+    const auto a = rng.scalar(m);
+    const ProductTable& table = product_table(m, m);
+    const auto term = [&](std::size_t r, std::size_t s) { return a.net[r] * a.net[s]; };
+    std::vector<Rational> full(triangle_net_size(2 * m)), symmetric(full.size());
+    for (const ProductTerm& t : table.terms) full[t.g] += term(t.r, t.s);
+    add_symmetric_products(table, symmetric, [&](Rational& g, std::size_t r, std::size_t s) { g += term(r, s); });
+    CHECK(symmetric == full);
+    CHECK(table.upper.size() + table.diagonal.size() == (table.terms.size() + triangle_net_size(m)) / 2);
+  }
+  std::vector<Rational> out(triangle_net_size(5));
+  CHECK_THROWS_AS(add_symmetric_products(product_table(2, 3), out, [](Rational&, std::size_t, std::size_t) {}),
+                  InputError);
+}
+
 TEST_CASE("det J and Q coefficients equal the pointwise values of the map's derivatives") {
   Rng rng(707);
   const Bary du{Rational(1), Rational(0), Rational(-1)};  // d/du: towards v0, away from v2

@@ -19,14 +19,6 @@ namespace {
 
 using Scalar = BernsteinTriangle<Rational>;
 
-// The coordinate `c` (0: x, 1: y, 2: w) of a homogeneous net.
-Scalar component(const BernsteinTriangle<HomogeneousPoint>& h, int c) {
-  Scalar s{h.degree, {}};
-  s.net.reserve(h.net.size());
-  for (const HomogeneousPoint& p : h.net) s.net.push_back(c == 0 ? p.x : c == 1 ? p.y : p.w);
-  return s;
-}
-
 Integer common_denominator(const std::vector<const Scalar*>& nets) {
   Integer common = 1;
   for (const Scalar* s : nets)
@@ -162,7 +154,8 @@ void with_lengths(int la, int lb, const F& f) {
 }
 
 // A polynomial of degree `degree` in the scaled Bernstein form: c_g = C(d; g) b_g times the
-// scale of the homogeneous net it was built from (kept by the caller); |c_g| < 2^bits.
+// scale of the homogeneous net it was built from (kept by the caller); in the fixed tier
+// |c_g| < 2^bits (on GMP `bits` is not kept).
 template <class T>
 struct Monomials {
   int degree = 0;
@@ -210,8 +203,10 @@ template <class T>
 Monomials<T> from_integers(int degree, const std::vector<Integer>& c) {
   Monomials<T> out{degree, {}, 0};
   out.c.reserve(c.size());
-  for (const Integer& v : c) out.bits = std::max(out.bits, bit_length(v));
-  require_width<T>(out.bits);
+  if constexpr (std::is_same_v<T, Wide>) {  // GMP needs no bound
+    for (const Integer& v : c) out.bits = std::max(out.bits, bit_length(v));
+    require_width<T>(out.bits);
+  }
   for (const Integer& v : c) out.c.push_back(converted<T>(v));
   return out;
 }
@@ -366,23 +361,12 @@ template <class T>
 IntegerJacobianNets quotient_nets(const Monomials<T>& num, const Integer& num_scale, const Monomials<T>& den,
                                   const Integer& den_scale) {
   const int d = std::max(num.degree, den.degree);
-  // both scales get the table's common multiple: the lcm of the two scales decides
+  // one scale for both sides, the table's common multiple times lcm(num_scale, den_scale):
+  // each side's entries are multiplied by the lcm over its own scale
   const Integer common = boost::multiprecision::lcm(num_scale, den_scale);
   auto [a, sa] = bernstein_integers(elevated(num, d), num_scale, common / num_scale);
   auto [b, sb] = bernstein_integers(elevated(den, d), den_scale, common / den_scale);
   return reduced(std::move(b), std::move(a), product_table(d, 0).common_multiple * common);
-}
-
-// The homogeneous net's common denominator L: every net linear in h (components, H_l,
-// derivatives) has integer entries times L, a form of homogeneous degree k gets L^k.
-Integer homogeneous_scale(const BernsteinTriangle<HomogeneousPoint>& h) {
-  const Scalar x = component(h, 0), y = component(h, 1), w = component(h, 2);
-  return common_denominator({&x, &y, &w});
-}
-
-// The homogeneous net times its common denominator `scale`: integer x, y and w nets.
-HomogeneousIntegers scaled_components(const BernsteinTriangle<HomogeneousPoint>& h, const Integer& scale) {
-  return {times(component(h, 0), scale), times(component(h, 1), scale), times(component(h, 2), scale)};
 }
 
 template <class T>
@@ -506,13 +490,14 @@ void require_jacobian_triangle(const RationalBezierTriangle& t, const char* what
 
 }  // namespace
 
-
 RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTriangle& t, bool with_mips) {
   using M = Monomials<Integer>;
   require_jacobian_triangle(t, "rational_jacobian_polynomials");
-  const BernsteinTriangle<HomogeneousPoint> hr = homogeneous_net(t);
-  const Integer s = homogeneous_scale(hr);
-  const HomogeneousIntegers h = scaled_components(hr, s);
+  // every net linear in the homogeneous net (components, H_l, derivatives) has integer
+  // entries times its scale L; a form of homogeneous degree k gets L^k
+  const IntegerHomogeneousNet hn = integer_homogeneous_net(t);
+  const HomogeneousIntegers& h = hn.components;
+  const Integer& s = hn.scale;
   RationalJacobianPolynomials out;
   const M d = det_monomials<Integer>(h);
   const M w = monomials<Integer>(h[2]);
@@ -529,7 +514,7 @@ RationalJacobianPolynomials rational_jacobian_polynomials(const RationalBezierTr
 RationalJacobianFactors rational_jacobian_factors(const RationalBezierTriangle& t) {
   require_jacobian_triangle(t, "rational_jacobian_factors");
   RationalJacobianFactors f;
-  f.homogeneous = integer_homogeneous_components(t);
+  f.homogeneous = integer_homogeneous_net(t).components;
   f.det_scaled = fixed_width_first([&]<class T>() {
     const Monomials<T> d = det_monomials<T>(f.homogeneous);
     IntegerNet out{d.degree, {}};
@@ -567,6 +552,15 @@ RationalFactorRanges rational_factor_ranges(const RationalJacobianFactors& f) {
 RationalJacobianAt rational_jacobian_at_corner(const RationalJacobianFactors& f, int l) {
   if (l < 0 || l > 2) throw InputError("rational_jacobian_at_corner: corner " + std::to_string(l) + " is not 0, 1 or 2");
   return jacobian_at_corner(f.homogeneous, l);
+}
+
+Rational metric_at(const RationalJacobianAt& v, const Rational& a, const Rational& b, const Rational& c) {
+  Rational out = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Rational nu(v.normal_u[k]), nv(v.normal_v[k]);
+    out += a * nu * nu - 2 * b * nu * nv + c * nv * nv;
+  }
+  return out;
 }
 
 IntegerJacobianNets rational_det_over_cube_nets(const RationalJacobianFactors& f) {

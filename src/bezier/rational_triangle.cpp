@@ -85,48 +85,36 @@ RationalBezierTriangle with_unit_weights(const BezierTriangle& t) {
   return {t, {t.degree, std::vector<Rational>(t.net.size(), Rational(1))}};
 }
 
-namespace {
-
-// The homogeneous entries (w p, w) of t and the least common multiple of their denominators.
-struct HomogeneousEntries {
-  std::array<std::vector<Rational>, 3> components;  // x, y, w
-  Integer common = 1;
-};
-HomogeneousEntries homogeneous_entries(const RationalBezierTriangle& t, const char* what) {
-  require_rational_triangle(t, what);
-  HomogeneousEntries e;
-  for (std::vector<Rational>& c : e.components) c.reserve(t.poles.net.size());
+IntegerHomogeneousNet integer_homogeneous_net(const RationalBezierTriangle& t) {
+  require_rational_triangle(t, "integer_homogeneous_net");
+  std::array<std::vector<Rational>, 3> entries;  // x, y, w of (w p, w)
+  for (std::vector<Rational>& c : entries) c.reserve(t.poles.net.size());
   for (std::size_t k = 0; k < t.poles.net.size(); ++k) {
     const Rational& w = t.weights.net[k];
-    e.components[0].push_back(w * t.poles.net[k].x);
-    e.components[1].push_back(w * t.poles.net[k].y);
-    e.components[2].push_back(w);
+    entries[0].push_back(w * t.poles.net[k].x);
+    entries[1].push_back(w * t.poles.net[k].y);
+    entries[2].push_back(w);
   }
-  for (const std::vector<Rational>& c : e.components)
+  IntegerHomogeneousNet out;
+  out.scale = 1;
+  for (const std::vector<Rational>& c : entries)
     for (const Rational& v : c) {
       const Integer d = denominator_of(v);
-      if (d != 1) e.common = boost::multiprecision::lcm(e.common, d);
+      if (d != 1) out.scale = boost::multiprecision::lcm(out.scale, d);
     }
-  return e;
-}
-
-}  // namespace
-
-RationalBezierTriangle with_integer_homogeneous_net(const RationalBezierTriangle& t) {
-  const Rational scale(homogeneous_entries(t, "with_integer_homogeneous_net").common);
-  RationalBezierTriangle out = t;
-  for (Rational& w : out.weights.net) w *= scale;
+  for (std::size_t c = 0; c < 3; ++c) {
+    out.components[c] = {t.degree(), {}};
+    out.components[c].net.reserve(entries[c].size());
+    for (const Rational& v : entries[c])
+      out.components[c].net.push_back(numerator_of(v) * (out.scale / denominator_of(v)));
+  }
   return out;
 }
 
-HomogeneousIntegers integer_homogeneous_components(const RationalBezierTriangle& t) {
-  const HomogeneousEntries e = homogeneous_entries(t, "integer_homogeneous_components");
-  HomogeneousIntegers out;
-  for (std::size_t c = 0; c < 3; ++c) {
-    out[c] = {t.degree(), {}};
-    out[c].net.reserve(e.components[c].size());
-    for (const Rational& v : e.components[c]) out[c].net.push_back(numerator_of(v) * (e.common / denominator_of(v)));
-  }
+RationalBezierTriangle with_integer_homogeneous_net(const RationalBezierTriangle& t) {
+  const Rational scale(integer_homogeneous_net(t).scale);
+  RationalBezierTriangle out = t;
+  for (Rational& w : out.weights.net) w *= scale;
   return out;
 }
 

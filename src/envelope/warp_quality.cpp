@@ -178,26 +178,18 @@ std::optional<Rational> quotient_upper(const IntegerJacobianNets& nets, const Ra
 }
 
 // Numerator and det E * w D of the rational MIPS relative to the domain (header).
-IntegerJacobianNets rational_mips_nets(const RationalJacobianFactors& f, const std::array<Point2, 3>& domain) {
-  const DomainMetric m = domain_metric(domain);
-  return rational_metric_quotient_nets(f, m.e2e2, m.e1e2, m.e1e1, domain_det(domain));
+IntegerJacobianNets rational_mips_nets(const RationalJacobianFactors& f, const DomainMetric& m, const Rational& det_e) {
+  return rational_metric_quotient_nets(f, m.e2e2, m.e1e2, m.e1e1, det_e);
 }
 
 // An exact MIPS above mu (or D <= 0) at a corner of the triangle refutes MIPS <= mu before
 // any quotient net is built: where bisection is still needed, a corner usually shows it.
-bool corner_refutes_rational_mips(const RationalJacobianFactors& f, const std::array<Point2, 3>& domain,
+bool corner_refutes_rational_mips(const RationalJacobianFactors& f, const DomainMetric& m, const Rational& det_e,
                                   const Rational& mu) {
-  const DomainMetric m = domain_metric(domain);
-  const Rational limit = mu * domain_det(domain);
   for (int l = 0; l < 3; ++l) {
     const RationalJacobianAt v = rational_jacobian_at_corner(f, l);
     if (v.det.sign() <= 0) return true;
-    Rational numerator = 0;
-    for (std::size_t k = 0; k < 2; ++k) {
-      const Rational p(v.normal_u[k]), q(v.normal_v[k]);
-      numerator += m.e2e2 * p * p - 2 * m.e1e2 * p * q + m.e1e1 * q * q;
-    }
-    if (numerator > limit * Rational(v.weight * v.det)) return true;
+    if (metric_at(v, m.e2e2, m.e1e2, m.e1e1) > mu * det_e * Rational(v.weight * v.det)) return true;
   }
   return false;
 }
@@ -212,10 +204,12 @@ std::optional<Rational> warp_mips_upper(const BezierTriangle& g, const std::arra
 
 Certainty rational_warp_mips_at_most(const RationalJacobianFactors& f, const std::array<Point2, 3>& domain,
                                      const Rational& mu, int depth) {
-  if (corner_refutes_rational_mips(f, domain, mu)) return Certainty::Fails;
+  const DomainMetric m = domain_metric(domain);
+  const Rational det_e = domain_det(domain);
+  if (corner_refutes_rational_mips(f, m, det_e, mu)) return Certainty::Fails;
   const Integer a = numerator_of(mu), b = denominator_of(mu);
   const SubdivisionLimits limits{depth, std::numeric_limits<std::size_t>::max()};
-  return quotient_at_most(rational_mips_nets(f, domain), [&](const Integer& q, const Integer& det) {
+  return quotient_at_most(rational_mips_nets(f, m, det_e), [&](const Integer& q, const Integer& det) {
     return b * q <= a * det;
   }, limits).answer;
 }
@@ -227,7 +221,8 @@ Certainty rational_warp_mips_at_most(const RationalBezierTriangle& g, const std:
 
 std::optional<Rational> rational_warp_mips_upper(const RationalBezierTriangle& g, const std::array<Point2, 3>& domain,
                                                  int depth) {
-  return quotient_upper(rational_mips_nets(rational_jacobian_factors(g), domain), Rational(1), depth);
+  return quotient_upper(rational_mips_nets(rational_jacobian_factors(g), domain_metric(domain), domain_det(domain)),
+                        Rational(1), depth);
 }
 
 }  // namespace certmesh::envelope

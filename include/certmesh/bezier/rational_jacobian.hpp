@@ -61,12 +61,12 @@ struct RationalQuotientNets {
 };
 
 // What every quotient of one triangle is built from, computed once (one warp check's
-// scaled Jacobian and MIPS tests share it): the homogeneous net of
-// with_integer_homogeneous_net(t) (the quotients have homogeneous degree 0: same answers,
-// short integers), and D and w in the scaled Bernstein form c_g = C(d; g) b_g
+// scaled Jacobian and MIPS tests share it): the integer homogeneous net of
+// rational_triangle.hpp (t's net times its scale; the quotients have homogeneous degree 0:
+// same answers, short integers), and D and w in the scaled Bernstein form c_g = C(d; g) b_g
 // (bezier/triangle_product.hpp).
 struct RationalJacobianFactors {
-  HomogeneousIntegers homogeneous;           // integer_homogeneous_components(t)
+  HomogeneousIntegers homogeneous;           // integer_homogeneous_net(t).components
   BernsteinTriangle<Integer> det_scaled;     // degree 3n - 3
   BernsteinTriangle<Integer> weight_scaled;  // degree n
 };
@@ -95,6 +95,9 @@ struct RationalJacobianAt {
   std::array<Integer, 2> normal_u, normal_v;
 };
 RationalJacobianAt rational_jacobian_at_corner(const RationalJacobianFactors& f, int l);
+// a |N_u|^2 - 2 b N_u . N_v + c |N_v|^2 there: the numerator that
+// rational_metric_quotient_nets(f, a, b, c, 1) divides by w D.
+Rational metric_at(const RationalJacobianAt& v, const Rational& a, const Rational& b, const Rational& c);
 
 // D alone (validity).
 IntegerJacobianNets rational_det_net(const RationalJacobianFactors& f);

@@ -53,10 +53,15 @@ RationalBezierCurve edge_curve(const RationalBezierTriangle& t, int l);
 // MIPS = Qn / (w D)) do not change; their nets are then products of short integers.
 RationalBezierTriangle with_integer_homogeneous_net(const RationalBezierTriangle& t);
 
-// The homogeneous net of with_integer_homogeneous_net(t) itself, as integer x, y and w nets
+// The homogeneous net of with_integer_homogeneous_net(t) itself, as integer x, y and w nets:
+// t's homogeneous net (w p, w) times `scale`, the least common multiple of its denominators
 // (InputError as require_rational_triangle).
 using HomogeneousIntegers = std::array<BernsteinTriangle<Integer>, 3>;
-HomogeneousIntegers integer_homogeneous_components(const RationalBezierTriangle& t);
+struct IntegerHomogeneousNet {
+  HomogeneousIntegers components;  // x, y, w
+  Integer scale;
+};
+IntegerHomogeneousNet integer_homogeneous_net(const RationalBezierTriangle& t);
 
 // The straight triangle a, b, c with corner weights wa, wb, wc > 0 (a projective map: edges
 // straight, each the rational segment of its end weights) over the degree-n basis.

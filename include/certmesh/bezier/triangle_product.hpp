@@ -11,8 +11,10 @@
 #pragma once
 
 #include "certmesh/bezier/triangle_ops.hpp"
+#include "certmesh/exact/error.hpp"
 
 #include <cstdint>
+#include <string>
 #include <type_traits>
 
 namespace certmesh {
@@ -66,6 +68,9 @@ std::vector<S> bernstein_product_raw(const BernsteinTriangle<A>& a, const Bernst
 // Integer or a type with + (exact/fixed_int.hpp).
 template <class T, class Add>
 void add_symmetric_products(const ProductTable& square, std::vector<T>& out, Add add) {
+  if (square.m1 != square.m2)
+    throw InputError("add_symmetric_products: the table of degrees " + std::to_string(square.m1) + ", " +
+                     std::to_string(square.m2) + " is not a square's");
   for (const TermIndices& t : square.upper) add(out[t.g], t.r, t.s);
   for (T& v : out) {
     if constexpr (std::is_same_v<T, Integer>) mpz_mul_2exp(v.backend().data(), v.backend().data(), 1);

@@ -35,7 +35,9 @@ Enclosure scaled_jacobian_enclosure(const RationalQualityNets& nets, const Enclo
 // min (D / w^3) >= rho max (D / w^3) decided on one subdivision of the pair (D, w^3)
 // (quotient_spread_at_least of certified_tests.hpp), not from the enclosure above: Holds
 // from termwise bounds, Fails from two exact values (witness, witness_other), Undecided
-// within the limits otherwise (options.limits; the tolerances are not read).
+// within the limits otherwise (options.limits; the tolerances are not read). First the
+// Bernstein ranges of D and w alone are tried (rational_factor_ranges: D_low w_low^3 >=
+// rho D_high w_high^3); a Holds from them has no subdivision (depth 0, one sub-net).
 CertifiedAnswer scaled_jacobian_at_least(const RationalBezierTriangle& t, const Rational& rho,
                                          const EnclosureOptions& options = {});
 // The same from the factors a caller shares with other tests of the triangle.
