@@ -90,12 +90,24 @@ Enclosure scaled_jacobian_enclosure(const IntegerJacobianNets& nets, const Enclo
   return out;
 }
 
+namespace {
+
+// q / det with det > 0, kept as the pair: quotients are compared by cross products and made
+// Rational (a gcd of long integers) only where a caller reads one.
+struct Ratio {
+  Integer q, det;
+  bool operator<(const Ratio& o) const { return q * o.det < o.q * det; }
+  Rational value() const { return Rational(q, det); }
+};
+
+}  // namespace
+
 QuotientEnclosure max_quotient_enclosure(const IntegerJacobianNets& nets, const QuotientTolerance& close_enough,
                                          const SubdivisionLimits& limits) {
   if (nets.q.net.size() != nets.det.net.size())
     throw InputError("max_quotient_enclosure: the Jacobian nets carry no Q polynomial");
   struct Item {
-    std::optional<Rational> bound;  // upper bound of Q / det on the sub-net; nullopt: none
+    std::optional<Ratio> bound;  // upper bound of Q / det on the sub-net; nullopt: none
     JacobianSubnet net;
   };
   const auto earlier = [](const Item& a, const Item& b) {  // unbounded first, then largest bound
@@ -105,18 +117,25 @@ QuotientEnclosure max_quotient_enclosure(const IntegerJacobianNets& nets, const 
   };
   std::priority_queue<Item, std::vector<Item>, decltype(earlier)> heap(earlier);
   QuotientEnclosure out;
-  bool have_exact = false;
+  std::optional<Ratio> lower;  // the largest exact corner value so far
+  bool lower_changed = false;  // since out.lower was last set from it
+  const auto read_lower = [&] {
+    if (lower_changed) out.lower = lower->value();
+    lower_changed = false;
+  };
   // Returns false when a corner has det <= 0 (the quotient is unbounded there: stop).
   const auto push = [&](JacobianSubnet net) {
     const int d = net.det.degree;
     for (int l = 0; l < 3; ++l) {
       const std::size_t c = triangle_corner_index(d, l);
       if (net.det.net[c].sign() <= 0) return false;
-      const Rational v(net.q.net[c], net.det.net[c]);  // the common scale cancels
-      if (!have_exact || v > out.lower) out.lower = v;
-      have_exact = true;
+      Ratio v{net.q.net[c], net.det.net[c]};  // the common scale cancels
+      if (!lower || *lower < v) {
+        lower = std::move(v);
+        lower_changed = true;
+      }
     }
-    std::optional<Rational> bound;
+    std::optional<Ratio> bound;
     bool positive = true;
     std::size_t best = 0;
     for (std::size_t g = 0; g < net.det.net.size() && positive; ++g) {
@@ -124,9 +143,8 @@ QuotientEnclosure max_quotient_enclosure(const IntegerJacobianNets& nets, const 
       if (positive && net.q.net[g] * net.det.net[best] > net.q.net[best] * net.det.net[g]) best = g;
     }
     if (positive) {
-      Rational r(net.q.net[best], net.det.net[best]);
-      if (r.sign() < 0) r = 0;
-      bound = std::move(r);
+      if (net.q.net[best].sign() < 0) bound = Ratio{Integer(0), Integer(1)};
+      else bound = Ratio{net.q.net[best], net.det.net[best]};
     }
     if (net.level > out.depth) out.depth = net.level;
     heap.push({std::move(bound), std::move(net)});
@@ -134,17 +152,20 @@ QuotientEnclosure max_quotient_enclosure(const IntegerJacobianNets& nets, const 
   };
   if (!push(root_subnet(nets, true))) {
     out.valid_corners = false;
+    read_lower();
     return out;
   }
   for (;;) {
     const Item& top = heap.top();
-    if (top.bound && close_enough(out.lower, *top.bound)) {
-      out.upper = top.bound;
+    read_lower();
+    const std::optional<Rational> upper = top.bound ? std::optional<Rational>(top.bound->value()) : std::nullopt;
+    if (upper && close_enough(out.lower, *upper)) {
+      out.upper = upper;
       out.converged = true;
       return out;
     }
     if (!may_split(top.net.level, out.subnets, limits)) {
-      out.upper = top.bound;
+      out.upper = upper;
       return out;
     }
     JacobianSubnet net = top.net;
@@ -152,6 +173,7 @@ QuotientEnclosure max_quotient_enclosure(const IntegerJacobianNets& nets, const 
     for (JacobianSubnet& c : split_subnet(net))
       if (!push(std::move(c))) {
         out.valid_corners = false;
+        read_lower();
         out.upper.reset();
         return out;
       }
