@@ -156,6 +156,23 @@ TEST_CASE("evaluate, split and restrict agree on random curves of degree 1..6") 
     }
 }
 
+TEST_CASE("evaluate and derivative_at on integers equal the Rational de Casteljau") {
+  // curve_ops evaluates over a common denominator; bernstein.hpp's recurrence on Point2 is
+  // the reference (any t, also outside [0, 1] and with a non-dyadic denominator)
+  std::mt19937 rng(4242);
+  for (int n = 1; n <= 6; ++n)
+    for (int rep = 0; rep < 8; ++rep) {
+      const BezierCurve c = random_curve(rng, n);
+      for (int k = 0; k < 6; ++k) {
+        const Rational t = k == 0 ? Rational(1, 3) : random_rational(rng, 4, 9);
+        CHECK(evaluate(c, t) == bernstein_evaluate(c.poles, t));
+        CHECK(derivative_at(c, t) == bernstein_evaluate(bernstein_derivative(c.poles), t));
+      }
+    }
+  const BezierCurve point({P(2, 3)});
+  CHECK(evaluate(point, Rational(5, 7)) == P(2, 3));
+}
+
 TEST_CASE("parameter errors are InputErrors") {
   const BezierCurve c({P(0, 0), P(1, 2), P(3, 0)});
   CHECK_THROWS_AS(split(c, Rational(0)), InputError);

@@ -539,8 +539,17 @@ void check_kernel_predicates(const Point2& a, const Point2& b, const Point2& c, 
         triangle_all_angles_at_least(a, b, c, tan_phi));
   if (a != b) CHECK(kernel_floor_log2_squared_distance(ka, kb) == floor_log2(squared_distance(a, b)));
   const Rational twice_area = cross(b - a, c - a);
-  for (const Rational& bound : {twice_area, twice_area + Rational(1, 1024), Rational(3, 7)})
+  // bounds at the area, near it and a factor 2 or 4 off (where the prepared bound's bit
+  // lengths decide alone, and just where they cannot)
+  const Rational near_up = Rational((Integer(1) << 40) + 1, Integer(1) << 40);
+  const Rational near_down = Rational((Integer(1) << 40) - 1, Integer(1) << 40);
+  const Rational abs_area = abs(twice_area);
+  for (const Rational& bound : {twice_area, twice_area + Rational(1, 1024), Rational(3, 7), abs_area * 2, abs_area / 2,
+                                abs_area * 4, abs_area / 4, abs_area * 3, abs_area / 3, abs_area * near_up,
+                                abs_area * near_down}) {
     CHECK(kernel_compare_twice_area(ka, kb, kc, bound) == sign_of(twice_area - bound));
+    CHECK(kernel_compare_twice_area(ka, kb, kc, make_kernel_area_bound(bound)) == sign_of(twice_area - bound));
+  }
   const Rational dt = dot(b - a, c - a);
   CHECK(kernel_sharper_than_60(ka, kb, kc) == (dt > 0 && twice_area * twice_area < 3 * dt * dt));
   CHECK(kernel_forward(ka, kb, kc) == sign_of(dt));

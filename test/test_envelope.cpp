@@ -253,8 +253,27 @@ TEST_CASE("warp map of a straight curve is the identity: MIPS exactly 2, det con
       CHECK(scaled_jacobian_at_least(t.warp, Rational(1)).answer == Certainty::Holds);
       const WarpCheck w = check_warp(t, kParams, *mu_g_lower(kParams.mu, kParams.tan_phi));
       CHECK(w.ok);
+      // check_warp answers the identity without subdividing, with the full test's answers
+      CHECK(is_identity_on(t.warp, t.domain));
+      QualityParams exact_one = kParams;
+      exact_one.rho = 1;
+      CHECK(check_warp(t, exact_one, Rational(2)).ok);
+      const WarpCheck below_two = check_warp(t, kParams, Rational(1999, 1000));
+      CHECK_FALSE(below_two.ok);
+      CHECK(below_two.reason == WarpCheck::Mips);
     }
   }
+  // Not the identity: a curved edge; collinear poles spaced unevenly (t not linear); a
+  // domain other than the map's corners.
+  const BezierCurve arc = curve_of({P(0, 0), P(2, 1), P(5, 1), P(7, 0)});
+  const EnvelopeTriangle curved = curve_envelope(arc, Side::Right, *apex(arc, Side::Right, kParams));
+  CHECK_FALSE(is_identity_on(curved.warp, curved.domain));
+  const BezierCurve uneven = curve_of({P(0, 0), P(1, 0), P(3, 0), P(6, 0)});
+  const EnvelopeTriangle slow = curve_envelope(uneven, Side::Left, P(3, 1));
+  CHECK_FALSE(is_identity_on(slow.warp, slow.domain));
+  const BezierTriangle id = linear_triangle(P(0, 0), P(4, 0), P(0, 4), 3);
+  CHECK(is_identity_on(id, {P(0, 0), P(4, 0), P(0, 4)}));
+  CHECK_FALSE(is_identity_on(id, {P(0, 0), P(4, 0), P(0, 5)}));
 }
 
 TEST_CASE("warp MIPS relative to a domain triangle equals pointwise exact evaluation") {

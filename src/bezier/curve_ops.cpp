@@ -19,6 +19,46 @@ std::string describe(const Rational& r) {
   return os.str();
 }
 
+// The poles' x (axis 0) or y (axis 1) over one common denominator.
+CommonDenominator axis_over_common_denominator(const BezierCurve& c, int axis) {
+  std::vector<const Rational*> v;
+  v.reserve(c.poles.size());
+  for (const Point2& q : c.poles) v.push_back(axis == 0 ? &q.x : &q.y);
+  return common_denominator_of(v);
+}
+
+// sum_i B_i^m(t) b_i / den for t = p / q (q > 0), de Casteljau on integers:
+// b_i <- (q - p) b_i + p b_(i+1) needs no division, and the value is b_0 / (den q^m), reduced
+// once (the Rational recurrence takes a gcd per operation). b is used up.
+Rational integer_de_casteljau(std::vector<Integer>& b, const Integer& den, const Integer& p, const Integer& q) {
+  const Integer s = q - p;
+  Integer scale = den;
+  for (std::size_t level = b.size() - 1; level > 0; --level) {
+    for (std::size_t i = 0; i < level; ++i) {
+      mpz_mul(b[i].backend().data(), b[i].backend().data(), s.backend().data());
+      mpz_addmul(b[i].backend().data(), p.backend().data(), b[i + 1].backend().data());
+    }
+    scale *= q;
+  }
+  return Rational(b[0], scale);
+}
+
+// The poles, or with `derivative` the hodograph's vectors m (p_(i+1) - p_i), evaluated at t.
+Point2 evaluate_on_integers(const BezierCurve& c, const Rational& t, bool derivative) {
+  const Integer p = numerator_of(t), q = denominator_of(t);
+  const auto axis = [&](int a) {
+    CommonDenominator cd = axis_over_common_denominator(c, a);
+    if (derivative) {
+      const Integer m(static_cast<long>(c.degree()));
+      for (std::size_t i = 0; i + 1 < cd.num.size(); ++i) cd.num[i] = (cd.num[i + 1] - cd.num[i]) * m;
+      cd.num.pop_back();
+    }
+    return integer_de_casteljau(cd.num, cd.den, p, q);
+  };
+  Rational x = axis(0);
+  return {std::move(x), axis(1)};
+}
+
 }  // namespace
 
 void require_poles(const BezierCurve& c, std::size_t min_poles, const char* operation) {
@@ -45,7 +85,9 @@ void require_nondegenerate(const BezierCurve& c, const char* operation) {
 
 Point2 evaluate(const BezierCurve& c, const Rational& t) {
   require_poles(c, 1, "evaluate");
-  return bernstein_evaluate(c.poles, t);
+  if (c.poles.size() == 1 || t.is_zero()) return c.poles.front();
+  if (t == 1) return c.poles.back();
+  return evaluate_on_integers(c, t, false);
 }
 
 std::pair<BezierCurve, BezierCurve> split(const BezierCurve& c, const Rational& t) {
@@ -105,7 +147,7 @@ BezierCurve hodograph(const BezierCurve& c) {
 
 Point2 derivative_at(const BezierCurve& c, const Rational& t) {
   require_poles(c, 2, "derivative_at");
-  return bernstein_evaluate(bernstein_derivative(c.poles), t);
+  return evaluate_on_integers(c, t, true);
 }
 
 }  // namespace certmesh

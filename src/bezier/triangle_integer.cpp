@@ -122,6 +122,27 @@ BezierTriangle linear_triangle(const Point2& a, const Point2& b, const Point2& c
   return t;
 }
 
+bool is_identity_on(const BezierTriangle& t, const std::array<Point2, 3>& domain) {
+  const int n = t.degree;
+  if (n < 1 || t.net.size() != triangle_net_size(n)) return false;
+  const Point2 &a = domain[0], &b = domain[1], &c = domain[2];
+  std::size_t g = 0;
+  // net order as in linear_triangle; a curved edge differs at its second control point
+  for (int i = n; i >= 0; --i)
+    for (int j = n - i; j >= 0; --j, ++g) {
+      const int k = n - i - j;
+      const Point2& q = t.net[g];
+      if (i == n || j == n || k == n) {
+        if (q != (i == n ? a : (j == n ? b : c))) return false;
+        continue;
+      }
+      // n q == i a + j b + k c, division free
+      const Rational ri(i), rj(j), rk(k), rn(n);
+      if (q.x * rn != ri * a.x + rj * b.x + rk * c.x || q.y * rn != ri * a.y + rj * b.y + rk * c.y) return false;
+    }
+  return true;
+}
+
 BezierTriangle subtriangle(const BezierTriangle& p, const std::array<Bary, 3>& corners) {
   require_triangle_net(p, "subtriangle");
   require_subtriangle_corners(corners);

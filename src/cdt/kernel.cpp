@@ -240,24 +240,48 @@ bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, cons
   return triangle_all_angles_at_least(a.p, b.p, c.p, tan_phi);
 }
 
+KernelAreaBound make_kernel_area_bound(const Rational& bound) {
+  KernelAreaBound k;
+  k.value = bound;
+  k.fixed = bound.sign() > 0 && numerator_to_fixed(bound, k.num) && denominator_to_fixed(bound, k.den);
+  if (k.fixed) {
+    k.num_bits = bit_length(k.num);
+    k.den_bits = bit_length(k.den);
+  }
+  return k;
+}
+
 int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
                               const Rational& bound) {
+  return kernel_compare_twice_area(a, b, c, make_kernel_area_bound(bound));
+}
+
+int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
+                              const KernelAreaBound& bound) {
   const KernelPoint* const pts[3] = {&a, &b, &c};
   Plan<3> pl;
-  if (!plan(pts, pl)) return sign_of(cross(b.p - a.p, c.p - a.p) - bound);
+  if (!plan(pts, pl)) return sign_of(cross(b.p - a.p, c.p - a.p) - bound.value);
   // twice the area = d / (O 2^E)^2 with d the aligned determinant: compare d * den with
   // num * O^2 * 2^(2E) (bound = num / den > 0 in two limbs each, the refinement's case) in
   // 2C + 2 limbs, when the shifted right side fits there (|d den| < 2^(128C+127) always).
-  FixedInt<2> num2{}, den2{};
-  if (bound.sign() > 0 && numerator_to_fixed(bound, num2) && denominator_to_fixed(bound, den2)) {
+  if (bound.fixed) {
     const int c = dispatch(pl.tier, [&](auto tier) {
       constexpr int C = decltype(tier)::value;
       constexpr int W = 2 * C + 2;
-      const FixedInt<4> r = mul(num2, mul(FixedInt<1>{{pl.O}}, FixedInt<1>{{pl.O}}));
-      if (bit_length(r) + 2 * pl.E > 64 * W - 2) return 2;  // GMP below
       FixedInt<C> x[3], y[3];
       load(pl, pts, x, y);
-      const FixedInt<W> lhs = mul(twice_area_fixed(x[0], y[0], x[1], y[1], x[2], y[2]), den2);
+      const FixedInt<2 * C> d = twice_area_fixed(x[0], y[0], x[1], y[1], x[2], y[2]);
+      if (sign_of(d) <= 0) return -1;  // the bound is positive
+      if (pl.O == 1) {
+        // Bit lengths first: 2^(ld + lden - 2) <= d den < 2^(ld + lden) against
+        // 2^(lnum + 2E - 1) <= num 2^(2E) < 2^(lnum + 2E) decide most triangles.
+        const int lhs_bits = bit_length(d) + bound.den_bits, rhs_bits = bound.num_bits + 2 * pl.E;
+        if (lhs_bits < rhs_bits) return -1;
+        if (lhs_bits - 2 >= rhs_bits) return 1;
+      }
+      const FixedInt<4> r = pl.O == 1 ? resized<4>(bound.num) : mul(bound.num, mul(FixedInt<1>{{pl.O}}, FixedInt<1>{{pl.O}}));
+      if (bit_length(r) + 2 * pl.E > 64 * W - 2) return 2;  // GMP below
+      const FixedInt<W> lhs = mul(d, bound.den);
       return compare(lhs, shifted_left(resized<W>(r), 2 * pl.E));
     });
     if (c != 2) return c;
@@ -268,8 +292,8 @@ int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const 
     load(pl, pts, x, y);
     return to_integer(twice_area_fixed(x[0], y[0], x[1], y[1], x[2], y[2]));
   });
-  Integer lhs = d * denominator_of(bound);
-  Integer rhs = numerator_of(bound) * Integer(pl.O) * Integer(pl.O);
+  Integer lhs = d * denominator_of(bound.value);
+  Integer rhs = numerator_of(bound.value) * Integer(pl.O) * Integer(pl.O);
   rhs <<= static_cast<unsigned>(2 * pl.E);
   return lhs < rhs ? -1 : (lhs > rhs ? 1 : 0);
 }

@@ -70,7 +70,7 @@ class Refiner {
       throw std::invalid_argument("refine: rounding_k must be in [2, 200]");
     if (o_.max_edge && o_.max_edge->sign() <= 0)
       throw std::invalid_argument("refine: max edge must be positive");
-    if (o_.max_area) twice_max_area_ = 2 * *o_.max_area;
+    if (o_.max_area) twice_max_area_ = make_kernel_area_bound(2 * *o_.max_area);
     if (o_.max_edge) max_edge_squared_ = *o_.max_edge * *o_.max_edge;
     if (o_.offcenters) offcenter_scale_ = detail::offcenter_scale(o_.tan_min_angle);
     original_count_ = t_.vertex_count();
@@ -371,7 +371,8 @@ class Refiner {
 
   Triangulation& t_;
   const RefineOptions& o_;
-  Rational twice_max_area_, max_edge_squared_;
+  KernelAreaBound twice_max_area_;
+  Rational max_edge_squared_;
   Rational offcenter_scale_;  // s of src/cdt/offcenter.hpp
   std::size_t original_count_ = 0;
   std::vector<std::vector<VertexId>> input_segments_;  // other ends of constrained edges

@@ -4,6 +4,7 @@
 
 #include "certmesh/bezier/barycentric_extension.hpp"
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/envelope/warp_quality.hpp"
 #include "certmesh/exact/error.hpp"
 #include "certmesh/geom/predicates.hpp"
@@ -121,6 +122,10 @@ WarpCheck check_warp(const EnvelopeTriangle& t, const QualityParams& params, con
       return {false, WarpCheck::Mips};
     return {true, WarpCheck::None};
   }
+  // The identity (a straight piece's envelope) has scaled Jacobian 1 and MIPS 2, the least
+  // MIPS there is (geom/mips.hpp), everywhere: nothing to subdivide.
+  if (is_identity_on(t.warp, t.domain) && params.rho <= 1 && (!mips_limit || *mips_limit >= 2))
+    return {true, WarpCheck::None};
   if (scaled_jacobian_at_least(t.warp, params.rho, limits).answer != Certainty::Holds)
     return {false, WarpCheck::ScaledJacobian};
   if (mips_limit && warp_mips_at_most(t.warp, t.domain, *mips_limit, params.quality_depth) != Certainty::Holds)

@@ -300,6 +300,12 @@ bool decimal_digits_u128(std::uint64_t p, std::uint64_t q, long n_digits, long& 
     ++exponent;
   }
   digits.assign(static_cast<std::size_t>(n_digits), '0');
+  if (n_digits <= 19) {
+    // mantissa < 10^19 < 2^64: 64-bit divisions by 10 are multiplications, 128-bit ones calls
+    std::uint64_t m = static_cast<std::uint64_t>(mantissa);
+    for (std::size_t i = digits.size(); i-- > 0; m /= 10) digits[i] = static_cast<char>('0' + static_cast<int>(m % 10));
+    return true;
+  }
   for (std::size_t i = digits.size(); i-- > 0; mantissa /= 10) digits[i] = static_cast<char>('0' + static_cast<int>(mantissa % 10));
   return true;
 }

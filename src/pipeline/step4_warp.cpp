@@ -91,9 +91,15 @@ class TriangleWarper {
   // sharp_warp_mips: per envelope element, its certified warp MIPS bound where it is exempt
   // and holds a triangle (computed beforehand, so that warp() only reads).
   // images: the moved vertices of free triangles (empty when no warp moves one).
+  // identity: per envelope element, whether its warp is the identity (identity_warps).
   TriangleWarper(const LinearMesh& m, const CurveNetwork& net, const MeshParams& params,
-                 std::vector<std::optional<Rational>> sharp_warp_mips, VertexImages images)
-      : m_(m), net_(net), params_(params), sharp_warp_mips_(std::move(sharp_warp_mips)), images_(std::move(images)) {}
+                 std::vector<std::optional<Rational>> sharp_warp_mips, VertexImages images, std::vector<char> identity)
+      : m_(m),
+        net_(net),
+        params_(params),
+        sharp_warp_mips_(std::move(sharp_warp_mips)),
+        images_(std::move(images)),
+        identity_(std::move(identity)) {}
 
   // The element over t as the index-th element of the mesh; LimitError (--max-bits) when
   // one of its control points is too wide.
@@ -135,6 +141,7 @@ class TriangleWarper {
   const MeshParams& params_;
   std::vector<std::optional<Rational>> sharp_warp_mips_;
   VertexImages images_;
+  std::vector<char> identity_;
   std::unordered_map<Point2, std::size_t, Point2Hash> index_;  // exact points to their index
   std::vector<Rational> weights_;  // per mesh point
   bool rational_points_ = false;   // some weight differs from 1
@@ -164,15 +171,20 @@ class TriangleWarper {
       return w;
     }
     const EnvelopeElement& e = m_.elements[t.envelope];
-    const auto& d = e.tri->domain;
-    const std::array<Bary, 3> corners{barycentric_of(p[0], d), barycentric_of(p[1], d), barycentric_of(p[2], d)};
-    if (e.tri->is_rational()) {
-      // the restriction of the homogeneous warp, projected (rational_triangle.hpp)
-      RationalBezierTriangle r = subtriangle(e.tri->rational(), corners);
-      w.bez = std::move(r.poles);
-      w.weights = std::move(r.weights);
+    if (identity_[t.envelope]) {
+      // the restriction of the identity: the net the subdivision would give, without it
+      w.bez = linear_triangle(p[0], p[1], p[2], net_.order);
     } else {
-      w.bez = subtriangle(e.tri->warp, corners);
+      const auto& d = e.tri->domain;
+      const std::array<Bary, 3> corners{barycentric_of(p[0], d), barycentric_of(p[1], d), barycentric_of(p[2], d)};
+      if (e.tri->is_rational()) {
+        // the restriction of the homogeneous warp, projected (rational_triangle.hpp)
+        RationalBezierTriangle r = subtriangle(e.tri->rational(), corners);
+        w.bez = std::move(r.poles);
+        w.weights = std::move(r.weights);
+      } else {
+        w.bez = subtriangle(e.tri->warp, corners);
+      }
     }
     w.me.tag = e.tag;
     w.me.sj_lower = params_.options.rho;  // certified on the whole envelope triangle by step 2d
@@ -265,6 +277,17 @@ std::vector<std::optional<Rational>> sharp_warp_bounds(const LinearMesh& m, cons
   return bound;
 }
 
+// Per envelope element: its warp is the identity on its domain (a straight piece's envelope,
+// envelope/warp.hpp), so that its triangles are elevated, not subdivided.
+std::vector<char> identity_warps(const LinearMesh& m, const MeshParams& params) {
+  std::vector<char> identity(m.elements.size(), 0);
+  parallel_for(params.options.threads, m.elements.size(), [&](std::size_t e) {
+    const envelope::EnvelopeTriangle& t = *m.elements[e].tri;
+    identity[e] = !t.is_rational() && is_identity_on(t.warp, t.domain);
+  });
+  return identity;
+}
+
 // The images of the free triangles' vertices that an envelope's warp moves: only
 // NearUnitEnds networks have any (elsewhere the straight sides of envelopes are identities).
 VertexImages moved_vertices(const LinearMesh& m, const std::vector<LinearTriangle>& tris, const CurveNetwork& net) {
@@ -302,7 +325,7 @@ Mesh warp_linear_mesh(const LinearMesh& linear, const CurveNetwork& net, const M
   Mesh mesh;
   mesh.order = net.order;
   TriangleWarper warper(linear, net, params, sharp_warp_bounds(linear, tris, params, observer),
-                        moved_vertices(linear, tris, net));
+                        moved_vertices(linear, tris, net), identity_warps(linear, params));
   std::size_t max_bits = stats.max_bits;
   for (const LinearTriangle& t : tris)
     for (const Point2& x : t.p) max_bits = std::max({max_bits, bit_length(x.x), bit_length(x.y)});

@@ -115,4 +115,9 @@ BezierCurve edge_curve(const BezierTriangle& p, int l);
 // (i a + j b + k c) / n (uniform points along every edge).
 BezierTriangle linear_triangle(const Point2& a, const Point2& b, const Point2& c, int n);
 
+// Whether t is the identity on the straight triangle `domain`: its corners are domain's and
+// every control point is (i a + j b + k c) / n (the net linear_triangle gives). A straight,
+// uniformly parameterised curve edge makes an envelope's warp this (linear reproduction).
+bool is_identity_on(const BezierTriangle& t, const std::array<Point2, 3>& domain);
+
 }  // namespace certmesh

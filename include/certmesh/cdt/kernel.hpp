@@ -75,6 +75,17 @@ bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, cons
 // Sign of (twice the signed area of a, b, c) - bound (the refinement's max-area test).
 int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
                               const Rational& bound);
+// The same with the bound prepared once (the refinement compares every triangle with one
+// bound): its numerator and denominator in two limbs when it is positive and they fit.
+struct KernelAreaBound {
+  Rational value;
+  bool fixed = false;
+  FixedInt<2> num{}, den{};
+  int num_bits = 0, den_bits = 0;
+};
+KernelAreaBound make_kernel_area_bound(const Rational& bound);
+int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
+                              const KernelAreaBound& bound);
 
 // A key that grows with the circumradius of triangle (a, b, c). For dyadic points whose
 // mantissas align within 62 bits (and, with fine_at_any_width, for dyadic points of any
