@@ -550,6 +550,13 @@ void check_kernel_predicates(const Point2& a, const Point2& b, const Point2& c, 
     CHECK(kernel_compare_twice_area(ka, kb, kc, bound) == sign_of(twice_area - bound));
     CHECK(kernel_compare_twice_area(ka, kb, kc, make_kernel_area_bound(bound)) == sign_of(twice_area - bound));
   }
+  // MIPS parts from the aligned integers: a positive multiple of geom's, the same MIPS
+  const std::optional<LinearMipsParts> km = kernel_mips_parts(ka, kb, kc), gm = linear_mips_parts(a, b, c);
+  CHECK(km.has_value() == gm.has_value());
+  if (km && gm) {
+    CHECK(mips_squared_of(*km) == mips_squared_of(*gm));
+    CHECK(compare_mips(*km, *gm) == 0);
+  }
   const Rational dt = dot(b - a, c - a);
   CHECK(kernel_sharper_than_60(ka, kb, kc) == (dt > 0 && twice_area * twice_area < 3 * dt * dt));
   CHECK(kernel_forward(ka, kb, kc) == sign_of(dt));

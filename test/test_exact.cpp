@@ -313,6 +313,8 @@ TEST_CASE("integer square roots and square-root brackets") {
     }
     CHECK(sqrt_lower(x, bits) == b.lower);
     CHECK(sqrt_upper(x, bits) == b.upper);
+    // one bracket on the grid: a point exactly when the root is on it
+    CHECK((b.lower == b.upper) == (b.lower * b.lower == x));
   }
   CHECK(sqrt_bounds(Rational(9, 4), 5).lower == Rational(3, 2));
   CHECK(sqrt_bounds(Rational(9, 4), 5).upper == Rational(3, 2));

@@ -240,6 +240,15 @@ bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, cons
   return triangle_all_angles_at_least(a.p, b.p, c.p, tan_phi);
 }
 
+std::optional<LinearMipsParts> kernel_mips_parts(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c) {
+  const KernelPoint* const pts[3] = {&a, &b, &c};
+  Plan<3> pl;
+  if (!plan(pts, pl) || pl.tier > 2) return linear_mips_parts(a.p, b.p, c.p);
+  FixedInt<2> x[3], y[3];
+  load(pl, pts, x, y);
+  return linear_mips_parts_of_integers({x[0], y[0], x[1], y[1], x[2], y[2]});
+}
+
 KernelAreaBound make_kernel_area_bound(const Rational& bound) {
   KernelAreaBound k;
   k.value = bound;

@@ -25,12 +25,21 @@ SqrtBounds sqrt_bounds(const Rational& x, int bits) {
   const long e = floor_log2(x);
   const long half_e = e >= 0 ? e / 2 : -((-e + 1) / 2);
   const long m = static_cast<long>(bits) - (half_e > 0 ? half_e : 0);
-  // floor(sqrt(y)) = floor(sqrt(floor(y))) for y >= 0, with y = x * 4^m.
-  const Integer k = isqrt_floor(floor_to_integer(x * power_of_two(2 * m)));
-  const Rational step = power_of_two(-m);
-  Rational lower = Rational(k) * step;
-  Rational upper = lower * lower == x ? lower : lower + step;
-  return {std::move(lower), std::move(upper)};
+  // floor(sqrt(y)) = floor(sqrt(floor(y))) for y >= 0, with y = x * 4^m = p 4^m / q, on
+  // integers: sqrt(x) is on the grid exactly when y is an integer (no remainder) that is a
+  // perfect square (no root remainder).
+  Integer num = numerator_of(x), den = denominator_of(x), y, rest;
+  if (m >= 0) mpz_mul_2exp(num.backend().data(), num.backend().data(), static_cast<mp_bitcnt_t>(2 * m));
+  else mpz_mul_2exp(den.backend().data(), den.backend().data(), static_cast<mp_bitcnt_t>(-2 * m));
+  mpz_tdiv_qr(y.backend().data(), rest.backend().data(), num.backend().data(), den.backend().data());
+  const bool integral = rest.is_zero();
+  Integer k;
+  mpz_sqrtrem(k.backend().data(), rest.backend().data(), y.backend().data());
+  const bool on_grid = integral && rest.is_zero();
+  Rational lower = Rational(k) * power_of_two(-m);
+  if (on_grid) return {lower, lower};
+  ++k;
+  return {std::move(lower), Rational(k) * power_of_two(-m)};
 }
 
 namespace {

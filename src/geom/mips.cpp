@@ -40,17 +40,20 @@ FixedMipsParts fixed_mips_parts(const std::array<FixedInt<2>, 6>& v) {
 
 }  // namespace
 
+std::optional<LinearMipsParts> linear_mips_parts_of_integers(const std::array<FixedInt<2>, 6>& v) {
+  const FixedMipsParts p = fixed_mips_parts(v);
+  if (sign_of(p.area) <= 0) return std::nullopt;
+  return LinearMipsParts{to_integer(p.sum), to_integer(p.area)};
+}
+
 std::optional<LinearMipsParts> linear_mips_parts(const Point2& a, const Point2& b, const Point2& c) {
   // Over the common denominator D of the coordinates s = S / D^2 and d = A / D^2 with integers
   // S, A, so s^2 / (3 d^2) = S^2 / (3 A^2). The numerators usually fit two limbs (coarsening
   // and step 4 call this thousands of times on dyadic mesh points): then S and A are formed
   // without allocation.
   std::array<FixedInt<2>, 6> v2;
-  if (int bits = 0; align_to_fixed({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y}, fixed_tier_max_bits<2>, v2, bits)) {
-    const FixedMipsParts p = fixed_mips_parts(v2);
-    if (sign_of(p.area) <= 0) return std::nullopt;
-    return LinearMipsParts{to_integer(p.sum), to_integer(p.area)};
-  }
+  if (int bits = 0; align_to_fixed({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y}, fixed_tier_max_bits<2>, v2, bits))
+    return linear_mips_parts_of_integers(v2);
   const CommonDenominator cd = common_denominator_of({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y});
   const auto& v = cd.num;
   const Integer abx = v[2] - v[0], aby = v[3] - v[1], bcx = v[4] - v[2], bcy = v[5] - v[3];

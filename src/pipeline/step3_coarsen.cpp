@@ -1,7 +1,7 @@
 // Bound-preserving coarsening of step 3's linear mesh (src/pipeline/step3_coarsen.hpp).
 #include "step3_coarsen.hpp"
 
-#include "certmesh/geom/angle.hpp"
+#include "certmesh/cdt/kernel.hpp"
 #include "certmesh/geom/mips.hpp"
 
 #include <optional>
@@ -14,7 +14,8 @@ namespace {
 // The new triangles' acceptance test, as exact values: MIPS^2 of a CCW triangle within mu,
 // the size bound, and with --min-angle the angle bound that step 3 gave the free elements
 // (tan_linear, mesh_params.hpp); nullopt when the triangle is not allowed. MIPS values are
-// kept as LinearMipsParts (geom/mips.hpp) and compared without reduced quotients.
+// kept as LinearMipsParts (geom/mips.hpp) and compared without reduced quotients; they come
+// from the CDT's kernel points (cdt/kernel.hpp), already integers over a shared denominator.
 class FreeTriangleTest {
  public:
   explicit FreeTriangleTest(const MeshParams& params) : mu2_(params.free_mu * params.free_mu) {
@@ -22,13 +23,14 @@ class FreeTriangleTest {
     if (params.options.min_angle_degrees) tan_min_angle_ = params.tan_linear;
   }
 
-  std::optional<LinearMipsParts> mips(const Point2& a, const Point2& b, const Point2& c) const {
-    if (max_edge2_ && (squared_length(b - a) > *max_edge2_ || squared_length(c - b) > *max_edge2_ ||
-                       squared_length(a - c) > *max_edge2_))
+  std::optional<LinearMipsParts> mips(const cdt::KernelPoint& a, const cdt::KernelPoint& b,
+                                      const cdt::KernelPoint& c) const {
+    if (max_edge2_ && (squared_length(b.p - a.p) > *max_edge2_ || squared_length(c.p - b.p) > *max_edge2_ ||
+                       squared_length(a.p - c.p) > *max_edge2_))
       return std::nullopt;
-    std::optional<LinearMipsParts> m2 = linear_mips_parts(a, b, c);
+    std::optional<LinearMipsParts> m2 = cdt::kernel_mips_parts(a, b, c);
     if (!m2 || !mips_squared_at_most(*m2, mu2_)) return std::nullopt;
-    if (tan_min_angle_ && !triangle_all_angles_at_least(a, b, c, *tan_min_angle_)) return std::nullopt;
+    if (tan_min_angle_ && !cdt::kernel_all_angles_at_least(a, b, c, *tan_min_angle_)) return std::nullopt;
     return m2;
   }
 
@@ -41,7 +43,8 @@ class FreeTriangleTest {
 // The triangulation of polygon p (CCW, simple) without new vertices whose largest MIPS is
 // smallest, every triangle passing `test`; empty when there is none. Ties go to the
 // smallest middle vertex, so the choice is a function of p alone.
-std::vector<std::array<std::size_t, 3>> best_triangulation(const std::vector<Point2>& p, const FreeTriangleTest& test) {
+std::vector<std::array<std::size_t, 3>> best_triangulation(const std::vector<const cdt::KernelPoint*>& p,
+                                                           const FreeTriangleTest& test) {
   const std::size_t n = p.size();
   // cost[i][l]: the best largest MIPS^2 over triangulations of the sub-polygon p_i .. p_l
   // (closed by the chord p_l p_i); split[i][l]: the apex j of the triangle on that chord.
@@ -56,7 +59,7 @@ std::vector<std::array<std::size_t, 3>> best_triangulation(const std::vector<Poi
       const std::size_t l = i + len;
       for (std::size_t j = i + 1; j < l; ++j) {
         if (!cost[i][j] || !cost[j][l]) continue;
-        std::optional<LinearMipsParts> t = test.mips(p[i], p[j], p[l]);
+        std::optional<LinearMipsParts> t = test.mips(*p[i], *p[j], *p[l]);
         if (!t) continue;
         const LinearMipsParts& worst = larger(larger(*t, *cost[i][j]), *cost[j][l]);
         if (!cost[i][l] || compare_mips(worst, *cost[i][l]) < 0) {
@@ -92,15 +95,15 @@ bool removable(const cdt::Triangulation& cdt, cdt::VertexId v) {
 // Removes v when its link has an acceptable triangulation; whether it did.
 bool try_remove(cdt::Triangulation& cdt, cdt::VertexId v, const FreeTriangleTest& test, const Rational& mu) {
   const std::vector<cdt::VertexId> ring = cdt.link(v);
-  std::vector<Point2> p;
+  std::vector<const cdt::KernelPoint*> p;
   p.reserve(ring.size());
-  for (cdt::VertexId x : ring) p.push_back(cdt.point(x));
+  for (cdt::VertexId x : ring) p.push_back(&cdt.kernel_point(x));
   const std::vector<std::array<std::size_t, 3>> tri = best_triangulation(p, test);
   if (tri.empty()) return false;
   std::vector<std::array<cdt::VertexId, 3>> fresh;
   for (const auto& t : tri) {
     // the bound step 4 will write must be within mu too, not only the exact value
-    if (free_mips_upper(mips_squared_of(*linear_mips_parts(p[t[0]], p[t[1]], p[t[2]]))) > mu) return false;
+    if (free_mips_upper(mips_squared_of(*cdt::kernel_mips_parts(*p[t[0]], *p[t[1]], *p[t[2]]))) > mu) return false;
     fresh.push_back({ring[t[0]], ring[t[1]], ring[t[2]]});
   }
   cdt.replace_star(v, fresh);
@@ -121,14 +124,15 @@ bool improve_by_flips(cdt::Triangulation& cdt, const FreeTriangleTest& test, con
       const cdt::TriangleId u = cdt.neighbours(t)[i];
       if (!u.valid() || cdt.is_constrained(t, i) || cdt.region_tag(u) <= 0) continue;
       const auto tv = cdt.vertices(t), uv = cdt.vertices(u);
-      const Point2 &a = cdt.point(tv[i]), &b = cdt.point(tv[(i + 1) % 3]), &c = cdt.point(tv[(i + 2) % 3]);
+      const cdt::KernelPoint &a = cdt.kernel_point(tv[i]), &b = cdt.kernel_point(tv[(i + 1) % 3]),
+                             &c = cdt.kernel_point(tv[(i + 2) % 3]);
       cdt::VertexId dv = uv[0];
       for (cdt::VertexId x : uv)
         if (x != tv[(i + 1) % 3] && x != tv[(i + 2) % 3]) dv = x;
-      const Point2& d = cdt.point(dv);
+      const cdt::KernelPoint& d = cdt.kernel_point(dv);
       const std::optional<LinearMipsParts> n1 = test.mips(a, b, d), n2 = test.mips(a, d, c);
       if (!n1 || !n2) continue;
-      const std::optional<LinearMipsParts> o1 = linear_mips_parts(a, b, c), o2 = linear_mips_parts(d, c, b);
+      const std::optional<LinearMipsParts> o1 = cdt::kernel_mips_parts(a, b, c), o2 = cdt::kernel_mips_parts(d, c, b);
       if (!o1 || !o2) continue;
       const LinearMipsParts& new_worst = compare_mips(*n1, *n2) < 0 ? *n2 : *n1;
       const LinearMipsParts& old_worst = compare_mips(*o1, *o2) < 0 ? *o2 : *o1;

@@ -25,6 +25,7 @@
 #pragma once
 
 #include "certmesh/exact/fixed_int.hpp"
+#include "certmesh/geom/mips.hpp"
 #include "certmesh/geom/point.hpp"
 
 #include <cstdint>
@@ -100,6 +101,10 @@ std::int64_t kernel_circumradius_key(const KernelPoint& a, const KernelPoint& b,
 
 // floor(log2 |a - b|^2) for a != b (the refinement's size key).
 long kernel_floor_log2_squared_distance(const KernelPoint& a, const KernelPoint& b);
+
+// geom/mips.hpp's linear_mips_parts of (a, b, c) from the aligned integers (no Rational
+// alignment): the same MIPS, compared and reduced alike (coarsening's many candidates).
+std::optional<LinearMipsParts> kernel_mips_parts(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c);
 
 // The circumcenter of the non-degenerate triangle (a, b, c) rounded to the dyadic grid of
 // geom/circumcenter.hpp (grid_exponent_for(R^2, k)): the same point as

@@ -10,9 +10,11 @@
 // the paper's 3.4915.. belongs to 28.6°, t = 109/200 gives 3.4927...
 #pragma once
 
+#include "certmesh/exact/fixed_int.hpp"
 #include "certmesh/exact/number.hpp"
 #include "certmesh/geom/point.hpp"
 
+#include <array>
 #include <optional>
 
 namespace certmesh {
@@ -27,6 +29,10 @@ struct LinearMipsParts {
   Integer s, a;
 };
 std::optional<LinearMipsParts> linear_mips_parts(const Point2& a, const Point2& b, const Point2& c);
+// The same from integer coordinates v = (ax, ay, bx, by, cx, cy), each below 2^125, that are
+// the true ones times one positive factor (cdt/kernel.hpp's aligned points): s and a scale
+// by its square alike, so MIPS is the same.
+std::optional<LinearMipsParts> linear_mips_parts_of_integers(const std::array<FixedInt<2>, 6>& v);
 // s^2 / (3 a^2) in lowest terms (linear_mips_squared's value); a > 0.
 Rational mips_squared_of(const LinearMipsParts& p);
 // -1, 0, +1 as MIPS(x) <, =, > MIPS(y) (a > 0 and s >= 0 in both).
