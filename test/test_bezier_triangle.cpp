@@ -316,12 +316,14 @@ TEST_CASE("barycentric extension: linear reproduction, from_edges, corner averag
     const std::vector<Point2> outer = outer_control_points(p);
     const BezierTriangle ext = barycentric_extension(n, outer);
     CHECK(outer_control_points(ext) == outer);
-    if (n >= 3) {
-      const auto& w = cotan_weights(n, 1, 1);
-      Point2 expect;
-      for (std::size_t t = 0; t < outer.size(); ++t) expect += w[t] * outer[t];
-      CHECK(ext.at(1, 1, n - 2) == expect);
-    }
+    // every inner point (formed on integers) is the Rational cotan combination
+    for (int i = 1; i < n; ++i)
+      for (int j = 1; i + j < n; ++j) {
+        const auto& w = cotan_weights(n, i, j);
+        Point2 expect;
+        for (std::size_t t = 0; t < outer.size(); ++t) expect += w[t] * outer[t];
+        CHECK(ext.at(i, j, n - i - j) == expect);
+      }
   }
   // one cubic curved edge and two straight edges (degree 1 and degree 2) are joined
   const BezierCurve arc({Point2(0, 0), Point2(1, -1), Point2(2, -1), Point2(3, 0)});

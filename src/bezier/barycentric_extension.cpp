@@ -6,6 +6,7 @@
 #include "certmesh/bezier/barycentric_extension.hpp"
 
 #include "certmesh/bezier/curve_ops.hpp"
+#include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/error.hpp"
 
 #include <map>
@@ -32,8 +33,14 @@ Rational scaled_cot(const Lattice& at, const Lattice& p, const Lattice& q) {
   return Rational(twice_dot, det);
 }
 
+// Weights of one inner point: as Rationals, and over their common denominator (the
+// extension's sums are formed on integers).
+struct InnerWeights {
+  std::vector<Rational> w;
+  CommonDenominator over_common;
+};
 // Weights of all inner points of degree n, by storage index of the inner point.
-using WeightTable = std::map<std::pair<int, int>, std::vector<Rational>>;
+using WeightTable = std::map<std::pair<int, int>, InnerWeights>;
 
 std::unique_ptr<WeightTable> build_weights(int n) {
   auto table = std::make_unique<WeightTable>();
@@ -56,7 +63,10 @@ std::unique_ptr<WeightTable> build_weights(int n) {
         sum += w[static_cast<std::size_t>(t)];
       }
       for (Rational& v : w) v /= sum;
-      (*table)[{i, j}] = std::move(w);
+      std::vector<const Rational*> refs;
+      for (const Rational& v : w) refs.push_back(&v);
+      CommonDenominator over_common = common_denominator_of(refs);
+      (*table)[{i, j}] = InnerWeights{std::move(w), std::move(over_common)};
     }
   return table;
 }
@@ -90,7 +100,9 @@ std::array<int, 3> outer_multi_index(int n, int m) {
   return {t, 0, n - t};
 }
 
-const std::vector<Rational>& cotan_weights(int n, int i, int j) {
+namespace {
+
+const InnerWeights& inner_weights(int n, int i, int j) {
   if (n < 3 || i < 1 || j < 1 || n - i - j < 1)
     throw InputError("cotan_weights: (" + std::to_string(i) + ", " + std::to_string(j) +
                      ") is not an inner control point of degree " + std::to_string(n));
@@ -102,16 +114,34 @@ const std::vector<Rational>& cotan_weights(int n, int i, int j) {
   return slot->at({i, j});
 }
 
+}  // namespace
+
+const std::vector<Rational>& cotan_weights(int n, int i, int j) { return inner_weights(n, i, j).w; }
+
 BezierTriangle barycentric_extension(int n, const std::vector<Point2>& outer) {
   require_outer(n, outer, "barycentric_extension");
   BezierTriangle p = with_outer(n, outer);
+  if (n < 3) return p;  // no inner points
+  // sum_t (u_t / U) (X_t / D) over the weights' and the coordinates' common denominators:
+  // integer products, one reduction per coordinate
+  std::vector<const Rational*> xs, ys;
+  for (const Point2& q : outer) {
+    xs.push_back(&q.x);
+    ys.push_back(&q.y);
+  }
+  const CommonDenominator cx = common_denominator_of(xs), cy = common_denominator_of(ys);
+  Integer sx, sy;
   for (int i = 1; i < n; ++i)
     for (int j = 1; i + j < n; ++j) {
-      const std::vector<Rational>& w = cotan_weights(n, i, j);
-      Point2 sum;
-      for (std::size_t t = 0; t < outer.size(); ++t)
-        if (sign_of(w[t]) != 0) sum += w[t] * outer[t];
-      p.at(i, j, n - i - j) = std::move(sum);
+      const CommonDenominator& u = inner_weights(n, i, j).over_common;
+      sx = 0;
+      sy = 0;
+      for (std::size_t t = 0; t < outer.size(); ++t) {
+        if (u.num[t].is_zero()) continue;
+        mpz_addmul(sx.backend().data(), u.num[t].backend().data(), cx.num[t].backend().data());
+        mpz_addmul(sy.backend().data(), u.num[t].backend().data(), cy.num[t].backend().data());
+      }
+      p.at(i, j, n - i - j) = Point2(Rational(sx, u.den * cx.den), Rational(sy, u.den * cy.den));
     }
   return p;
 }

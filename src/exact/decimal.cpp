@@ -351,12 +351,21 @@ std::string to_decimal(const Rational& r, int significant_digits) {
 }
 
 std::string to_fraction_string(const Rational& r) {
-  const Integer q = denominator_of(r);
-  std::string s = numerator_of(r).str();
-  if (q != 1) {
-    s += '/';
-    s += q.str();
+  // Printed from the mpq parts into one buffer (no Integer copies, no temporary strings):
+  // mesh files hold hundreds of thousands of these. mpz_sizeinbase may exceed the digit
+  // count by one, hence the trim.
+  const __mpz_struct* num = mpq_numref(r.backend().data());
+  const __mpz_struct* den = mpq_denref(r.backend().data());
+  const bool whole = mpz_cmp_ui(den, 1) == 0;
+  std::string s(mpz_sizeinbase(num, 10) + 2 + (whole ? 0 : mpz_sizeinbase(den, 10) + 1), '\0');
+  mpz_get_str(s.data(), 10, num);
+  std::size_t len = std::char_traits<char>::length(s.data());
+  if (!whole) {
+    s[len++] = '/';
+    mpz_get_str(s.data() + len, 10, den);
+    len += std::char_traits<char>::length(s.data() + len);
   }
+  s.resize(len);
   return s;
 }
 
