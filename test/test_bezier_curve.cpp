@@ -13,9 +13,11 @@
 #include "certmesh/bezier/polynomial.hpp"
 #include "certmesh/bezier/tangent_joint.hpp"
 #include "certmesh/exact/error.hpp"
+#include "certmesh/geom/predicates.hpp"
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -329,6 +331,59 @@ TEST_CASE("convex hulls and their separation") {
   CHECK_FALSE(hulls_disjoint({P(0, 0), P(2, 2)}, {P(1, 1), P(3, 3)}));
   CHECK(hulls_disjoint({P(0, 0), P(2, 2)}, {P(3, 3)}));
   CHECK_FALSE(hulls_disjoint(square, {P(1, 1)}));
+}
+
+namespace {
+
+// x on the closed segment [a, b] (a == b allowed).
+bool on_segment(const Point2& a, const Point2& b, const Point2& x) {
+  return orient2d(a, b, x) == 0 && std::min(a.x, b.x) <= x.x && x.x <= std::max(a.x, b.x) &&
+         std::min(a.y, b.y) <= x.y && x.y <= std::max(a.y, b.y);
+}
+
+bool closed_segments_meet(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d), o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return on_segment(a, b, c) || on_segment(a, b, d) || on_segment(c, d, a) || on_segment(c, d, b);
+}
+
+// Oracle: closed convex hulls (CCW, from convex_hull) meet when edges meet or one holds a
+// vertex of the other.
+bool closed_hulls_meet(const std::vector<Point2>& a, const std::vector<Point2>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j)
+      if (closed_segments_meet(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) return true;
+  const auto holds = [](const std::vector<Point2>& h, const Point2& x) {
+    if (h.size() < 3) return false;
+    for (std::size_t i = 0; i < h.size(); ++i)
+      if (orient2d(h[i], h[(i + 1) % h.size()], x) < 0) return false;
+    return true;
+  };
+  return holds(a, b.front()) || holds(b, a.front());
+}
+
+}  // namespace
+
+TEST_CASE("hulls_disjoint agrees with an edge and containment oracle on random fractional hulls") {
+  // Coordinates on a coarse grid of thirds and sevenths: many touching and collinear cases.
+  std::mt19937 rng(5150);
+  std::uniform_int_distribution<int> coord(-6, 6), count(1, 5);
+  int disjoint = 0, meeting = 0;
+  for (int rep = 0; rep < 400; ++rep) {
+    const auto random_hull = [&](int den) {
+      std::vector<Point2> pts;
+      for (int k = count(rng); k > 0; --k) pts.push_back(P(Rational(coord(rng), den), Rational(coord(rng), den)));
+      return convex_hull(pts);
+    };
+    const std::vector<Point2> a = random_hull(3), b = random_hull(rep % 2 == 0 ? 3 : 7);
+    const bool apart = hulls_disjoint(a, b);
+    CAPTURE(rep);
+    CHECK(apart == !closed_hulls_meet(a, b));
+    CHECK(hulls_disjoint(b, a) == apart);
+    (apart ? disjoint : meeting)++;
+  }
+  CHECK(disjoint > 50);
+  CHECK(meeting > 50);
 }
 
 namespace {
