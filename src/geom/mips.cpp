@@ -80,12 +80,23 @@ Rational mips_squared_of(const LinearMipsParts& p) {
 int compare_mips(const LinearMipsParts& x, const LinearMipsParts& y) {
   // s_x^2 / (3 a_x^2) against s_y^2 / (3 a_y^2), all four positive (s = 0 only for the
   // zero of best-triangulation costs): the order of s_x a_y and s_y a_x.
-  const Integer l = x.s * y.a, r = y.s * x.a;
-  return l < r ? -1 : (r < l ? 1 : 0);
+  thread_local Integer l, r;  // scratch, as in mips_squared_at_most
+  mpz_mul(l.backend().data(), x.s.backend().data(), y.a.backend().data());
+  mpz_mul(r.backend().data(), y.s.backend().data(), x.a.backend().data());
+  const int c = mpz_cmp(l.backend().data(), r.backend().data());
+  return c < 0 ? -1 : (c > 0 ? 1 : 0);
 }
 
 bool mips_squared_at_most(const LinearMipsParts& x, const Rational& mu2) {
-  return x.s * x.s * denominator_of(mu2) <= 3 * numerator_of(mu2) * x.a * x.a;
+  // s^2 q <= 3 p a^2 for mu2 = p / q, on scratch integers: no copies of p and q and, once
+  // the scratch has grown, no allocation (coarsening asks this of every candidate).
+  thread_local Integer l, r;
+  mpz_mul(l.backend().data(), x.s.backend().data(), x.s.backend().data());
+  mpz_mul(l.backend().data(), l.backend().data(), mpq_denref(mu2.backend().data()));
+  mpz_mul(r.backend().data(), x.a.backend().data(), x.a.backend().data());
+  mpz_mul(r.backend().data(), r.backend().data(), mpq_numref(mu2.backend().data()));
+  mpz_mul_ui(r.backend().data(), r.backend().data(), 3);
+  return mpz_cmp(l.backend().data(), r.backend().data()) <= 0;
 }
 
 std::optional<Rational> linear_mips_squared(const Point2& a, const Point2& b, const Point2& c) {
