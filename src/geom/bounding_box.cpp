@@ -57,10 +57,18 @@ struct GridFrame {
 // floor(x / 2^e) on the numerator and denominator alone: dividing the Rational would
 // canonicalize (a gcd) only for the floor to discard it.
 Integer floor_over_power_of_two(const Rational& x, long e) {
-  Integer n(numerator_of(x)), d(denominator_of(x)), q;
-  if (e >= 0) mpz_mul_2exp(d.backend().data(), d.backend().data(), static_cast<mp_bitcnt_t>(e));
-  else mpz_mul_2exp(n.backend().data(), n.backend().data(), static_cast<mp_bitcnt_t>(-e));
-  mpz_fdiv_q(q.backend().data(), n.backend().data(), d.backend().data());
+  // the shifted side in a scratch integer, the other read in place (no copies)
+  const __mpz_struct* n = mpq_numref(x.backend().data());
+  const __mpz_struct* d = mpq_denref(x.backend().data());
+  thread_local Integer shifted;
+  Integer q;
+  if (e >= 0) {
+    mpz_mul_2exp(shifted.backend().data(), d, static_cast<mp_bitcnt_t>(e));
+    mpz_fdiv_q(q.backend().data(), n, shifted.backend().data());
+  } else {
+    mpz_mul_2exp(shifted.backend().data(), n, static_cast<mp_bitcnt_t>(-e));
+    mpz_fdiv_q(q.backend().data(), shifted.backend().data(), d);
+  }
   return q;
 }
 

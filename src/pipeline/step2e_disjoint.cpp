@@ -2,6 +2,7 @@
 #include "step2e_disjoint.hpp"
 
 #include "certmesh/envelope/overlap.hpp"
+#include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/parallel.hpp"
 #include "certmesh/geom/bounding_box.hpp"
 #include "certmesh/geom/predicates.hpp"
@@ -35,8 +36,35 @@ bool share_a_vertex(const EnvelopeTriangleView& a, const EnvelopeTriangleView& b
 // The slot of a curve envelope in the per piece * 2 + side tables.
 std::size_t piece_side(const EnvelopeTriangleView& t) { return 2 * t.index + static_cast<std::size_t>(t.side); }
 
-Rational longest_edge_squared(const std::array<Point2, 3>& v) {
-  return std::max({squared_length(v[1] - v[0]), squared_length(v[2] - v[1]), squared_length(v[0] - v[2])});
+// The tight box of three points, each side copied once (comparisons pick it).
+BoundingBox box_of(const std::array<Point2, 3>& v) {
+  const Rational *lx = &v[0].x, *hx = lx, *ly = &v[0].y, *hy = ly;
+  for (const Point2& p : v) {
+    if (p.x < *lx) lx = &p.x;
+    if (p.x > *hx) hx = &p.x;
+    if (p.y < *ly) ly = &p.y;
+    if (p.y > *hy) hy = &p.y;
+  }
+  return {Point2(*lx, *ly), Point2(*hx, *hy)};
+}
+
+// The squared longest edge and |twice the area| over the vertices' common denominator D:
+// integer differences and products, one reduction each (Rational arithmetic would take a
+// gcd per operation).
+std::pair<Rational, Rational> longest_edge_squared_and_area(const std::array<Point2, 3>& v) {
+  const CommonDenominator cd = common_denominator_of({&v[0].x, &v[0].y, &v[1].x, &v[1].y, &v[2].x, &v[2].y});
+  const auto& n = cd.num;
+  Integer longest, length, area;
+  for (int l = 0; l < 3; ++l) {
+    const std::size_t a = static_cast<std::size_t>(2 * l), b = static_cast<std::size_t>(2 * ((l + 1) % 3));
+    const Integer dx = n[b] - n[a], dy = n[b + 1] - n[a + 1];
+    length = dx * dx + dy * dy;
+    if (l == 0 || length > longest) longest = length;
+  }
+  // cross(v1 - v0, v2 - v0)
+  area = (n[2] - n[0]) * (n[5] - n[1]) - (n[3] - n[1]) * (n[4] - n[0]);
+  const Integer d2 = cd.den * cd.den;
+  return {Rational(longest, d2), Rational(abs(area), d2)};
 }
 
 }  // namespace
@@ -71,11 +99,11 @@ const DisjointEnvelopes::TriangleData& DisjointEnvelopes::data_of(const Envelope
   if (store.size() <= k) store.resize(k + 1);
   std::unique_ptr<const TriangleData>& d = store[k];
   if (!d || d->v != t.v) {
-    const BoundingBox b = bounding_box(std::vector<Point2>(t.v.begin(), t.v.end()));
+    const BoundingBox b = box_of(t.v);
     // every edge is at most width + height long, so this covers lambda * longest edge
     const BoundingBox g = grown(b, lambda_ * ((b.hi.x - b.lo.x) + (b.hi.y - b.lo.y)));
-    d = std::make_unique<const TriangleData>(
-        TriangleData{t.v, b, g, longest_edge_squared(t.v), abs(envelope::triangle_area2(t.v))});
+    auto [longest2, area] = longest_edge_squared_and_area(t.v);
+    d = std::make_unique<const TriangleData>(TriangleData{t.v, b, g, lambda_ * lambda_ * longest2, std::move(area)});
   }
   return *d;
 }
@@ -99,15 +127,13 @@ std::vector<std::pair<std::size_t, std::size_t>> DisjointEnvelopes::candidate_pa
   corner_data_.swap(corners);
   std::vector<bool> checked(tris.size());
   for (std::size_t i = 0; i < tris.size(); ++i) checked[i] = was_checked(tris[i]);
-  const Rational lambda2 = lambda_ * lambda_;
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (const auto& [i, j] : overlapping_pairs(boxes, checked)) {
     // boxes at least the margin apart: neither overlap nor too close, without the exact
     // triangle tests (the expensive part of step 2e); touching or overlapping tight boxes
     // (distance 0) always go to the tests, decided by comparisons alone
     const BoundingBox &bi = data[i]->tight, &bj = data[j]->tight;
-    if (boxes_disjoint(bi, bj) && squared_distance(bi, bj) >= lambda2 * std::min(data[i]->longest2, data[j]->longest2))
-      continue;
+    if (boxes_disjoint(bi, bj) && squared_distance(bi, bj) >= std::min(data[i]->margin2, data[j]->margin2)) continue;
     pairs.emplace_back(i, j);
   }
   return pairs;

@@ -66,7 +66,7 @@ class DisjointEnvelopes {
   struct TriangleData {
     std::array<Point2, 3> v;
     BoundingBox tight, grown;  // grown by the margin bound lambda * (width + height)
-    Rational longest2, area;   // squared longest edge, |doubled area|
+    Rational margin2, area;    // lambda^2 times the squared longest edge, |doubled area|
   };
   // Only the triangles of the last pass are kept (a bisected piece's data is dropped).
   mutable std::vector<std::unique_ptr<const TriangleData>> piece_data_;   // per piece * 2 + side
