@@ -14,13 +14,6 @@ namespace {
 // Bounded bit lengths: thresholds end up in every termwise test of (2c).
 constexpr long kResultGrid = 40;
 
-Rational round_down(const Rational& x, long m) {
-  return Rational(floor_to_integer(x * power_of_two(m))) * power_of_two(-m);
-}
-Rational round_up(const Rational& x, long m) {
-  return Rational(ceil_to_integer(x * power_of_two(m))) * power_of_two(-m);
-}
-
 }  // namespace
 
 Rational mu_phi_upper(const Rational& tan_phi) {
@@ -43,7 +36,7 @@ std::optional<Rational> mu_g_lower(const Rational& mu, const Rational& tan_phi) 
     const Rational x_low = s_mu_low / s_phi_up;
     if (x_low <= 1) continue;
     const Rational g = x_low + 1 / x_low;  // > 2
-    const Rational rounded = round_down(g, kResultGrid);
+    const Rational rounded = floor_to_dyadic(g, kResultGrid);
     Rational low = rounded > 2 ? rounded : g;
     // Keep the pipeline's per-element bound composed_mips_upper(low, lin^2) below mu for
     // every linear triangle (lin <= mu_phi), despite its own upward rounding: shrink low
@@ -52,7 +45,7 @@ std::optional<Rational> mu_g_lower(const Rational& mu, const Rational& tan_phi) 
     // Geometrically growing steps 2^-34, 2^-33, ... of the distance to 2.
     for (long i = 0; i < 34 && composed_mips_upper(low, mu_phi_sq) > target; ++i)
       low -= (low - 2) * power_of_two(i - 34);
-    if (const Rational shorter = round_down(low, kResultGrid); shorter > 2) low = shorter;
+    if (const Rational shorter = floor_to_dyadic(low, kResultGrid); shorter > 2) low = shorter;
     if (composed_mips_upper(low, mu_phi_sq) > target) continue;
     return low;
   }
@@ -75,7 +68,7 @@ Rational composed_mips_upper(const Rational& warp_mips_upper, const Rational& li
   // sigma1(AB) <= sigma1(A) sigma1(B), sigma2(AB) >= sigma2(A) sigma2(B): s(g o l) <= s_g s_l,
   // and s + 1/s increases for s >= 1 (s_g, s_l >= 1).
   const Rational s = s_g * s_l;
-  return round_up(s + 1 / s, kResultGrid);
+  return ceil_to_dyadic(s + 1 / s, kResultGrid);
 }
 
 std::optional<Rational> warp_mips_for_angle(const Rational& tan_tau, const Rational& tan_target_upper,
@@ -91,9 +84,9 @@ std::optional<Rational> warp_mips_for_angle(const Rational& tan_tau, const Ratio
   };
   if (fits(cap)) return cap;
   // Bisection on the grid: lo = 2 stands for "nothing yet", hi does not fit.
-  Rational lo{2}, hi = round_up(cap, kResultGrid);
+  Rational lo{2}, hi = ceil_to_dyadic(cap, kResultGrid);
   while (hi - lo > power_of_two(-kResultGrid)) {
-    const Rational mid = round_down((lo + hi) / 2, kResultGrid);
+    const Rational mid = floor_to_dyadic((lo + hi) / 2, kResultGrid);
     if (mid <= lo || mid >= hi) break;
     (fits(mid) ? lo : hi) = mid;
   }

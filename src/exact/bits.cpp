@@ -60,13 +60,29 @@ Rational round_to_dyadic(const Rational& x, long m) {
   return Rational(round_half_even(x * power_of_two(m))) * power_of_two(-m);
 }
 
-Rational floor_to_dyadic(const Rational& x, long m) {
-  return Rational(floor_to_integer(x * power_of_two(m))) * power_of_two(-m);
+namespace {
+
+// floor (or with `up` the ceiling) of x 2^m, on the numerator and denominator: no Rational
+// product and no gcd before the rounding discards them.
+Integer rounded_times_power_of_two(const Rational& x, long m, bool up) {
+  const __mpz_struct* n = mpq_numref(x.backend().data());
+  const __mpz_struct* d = mpq_denref(x.backend().data());
+  Integer shifted, q;
+  if (m >= 0) {
+    mpz_mul_2exp(shifted.backend().data(), n, static_cast<mp_bitcnt_t>(m));
+    (up ? mpz_cdiv_q : mpz_fdiv_q)(q.backend().data(), shifted.backend().data(), d);
+  } else {
+    mpz_mul_2exp(shifted.backend().data(), d, static_cast<mp_bitcnt_t>(-m));
+    (up ? mpz_cdiv_q : mpz_fdiv_q)(q.backend().data(), n, shifted.backend().data());
+  }
+  return q;
 }
 
-Rational ceil_to_dyadic(const Rational& x, long m) {
-  return Rational(ceil_to_integer(x * power_of_two(m))) * power_of_two(-m);
-}
+}  // namespace
+
+Rational floor_to_dyadic(const Rational& x, long m) { return dyadic_rational(rounded_times_power_of_two(x, m, false), m); }
+
+Rational ceil_to_dyadic(const Rational& x, long m) { return dyadic_rational(rounded_times_power_of_two(x, m, true), m); }
 
 namespace {
 

@@ -36,10 +36,10 @@ SqrtBounds sqrt_bounds(const Rational& x, int bits) {
   Integer k;
   mpz_sqrtrem(k.backend().data(), rest.backend().data(), y.backend().data());
   const bool on_grid = integral && rest.is_zero();
-  Rational lower = Rational(k) * power_of_two(-m);
+  Rational lower = dyadic_rational(k, m);
   if (on_grid) return {lower, lower};
   ++k;
-  return {std::move(lower), Rational(k) * power_of_two(-m)};
+  return {std::move(lower), dyadic_rational(k, m)};
 }
 
 namespace {
