@@ -174,7 +174,7 @@ std::optional<Rational> quotient_upper(const IntegerJacobianNets& nets, const Ra
   if (!e.valid_corners || !e.upper) return std::nullopt;
   const Rational bound = *e.upper / det_scale;
   const long grid = 40;  // round up: short numbers in the statistics
-  return Rational(ceil_to_integer(bound * power_of_two(grid))) * power_of_two(-grid);
+  return ceil_to_dyadic(bound, grid);
 }
 
 // Numerator and det E * w D of the rational MIPS relative to the domain (header).

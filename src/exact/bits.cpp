@@ -38,14 +38,7 @@ Integer ceil_to_integer(const Rational& x) {
   return q;
 }
 
-Integer round_half_even(const Rational& x) {
-  const Integer lo = floor_to_integer(x);
-  const Rational frac = x - Rational(lo);  // in [0, 1)
-  const Rational half(1, 2);
-  if (frac < half) return lo;
-  if (frac > half) return lo + 1;
-  return mpz_even_p(lo.backend().data()) ? lo : Integer(lo + 1);
-}
+Integer round_half_even(const Rational& x) { return round_half_even_quotient(numerator_of(x), denominator_of(x)); }
 
 Integer round_half_even_quotient(const Integer& num, const Integer& den) {
   Integer q, r;
@@ -57,7 +50,11 @@ Integer round_half_even_quotient(const Integer& num, const Integer& den) {
 }
 
 Rational round_to_dyadic(const Rational& x, long m) {
-  return Rational(round_half_even(x * power_of_two(m))) * power_of_two(-m);
+  // x 2^m as numerator / denominator, one rounded division (no Rational product, no gcd)
+  Integer num = numerator_of(x), den = denominator_of(x);
+  if (m >= 0) mpz_mul_2exp(num.backend().data(), num.backend().data(), static_cast<mp_bitcnt_t>(m));
+  else mpz_mul_2exp(den.backend().data(), den.backend().data(), static_cast<mp_bitcnt_t>(-m));
+  return dyadic_rational(round_half_even_quotient(num, den), m);
 }
 
 namespace {
