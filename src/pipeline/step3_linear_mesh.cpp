@@ -1,6 +1,7 @@
 // Step 3 of Sec. 5.2 (src/pipeline/step3_linear_mesh.hpp).
 #include "step3_linear_mesh.hpp"
 
+#include "certmesh/cdt/kernel.hpp"
 #include "certmesh/cdt/refine.hpp"
 #include "certmesh/exact/bits.hpp"
 #include "certmesh/exact/decimal.hpp"
@@ -8,7 +9,9 @@
 #include "certmesh/geom/bounding_box.hpp"
 #include "certmesh/geom/predicates.hpp"
 
+#include <array>
 #include <deque>
+#include <memory>
 #include <unordered_map>
 #include <stdexcept>
 
@@ -190,6 +193,18 @@ LinearMeshOutcome constrained_linear_mesh(const CurveNetwork& net, const Envelop
 std::vector<std::size_t> envelope_of_triangles(const LinearMesh& m) {
   const cdt::Triangulation& cdt = m.cdt;
   std::vector<std::size_t> env(cdt.triangle_capacity(), kNone);
+  // The orientation tests run on kernel points (cdt/kernel.hpp: the same signs as geom's):
+  // the CDT's own, and the envelope corners' made once per element met.
+  std::vector<std::unique_ptr<const std::array<cdt::KernelPoint, 3>>> kernel_corners(m.elements.size());
+  const auto corners_of = [&](std::size_t e) -> const std::array<cdt::KernelPoint, 3>& {
+    auto& k = kernel_corners[e];
+    if (!k) {
+      const auto& d = m.elements[e].tri->domain;
+      k = std::make_unique<const std::array<cdt::KernelPoint, 3>>(
+          std::array<cdt::KernelPoint, 3>{cdt::make_kernel_point(d[0]), cdt::make_kernel_point(d[1]), cdt::make_kernel_point(d[2])});
+    }
+    return *k;
+  };
   std::deque<cdt::TriangleId> q;
   cdt.for_each_triangle([&](cdt::TriangleId t) {
     if (cdt.region_tag(t) == 0 || env[t.value] != kNone) return;
@@ -198,10 +213,10 @@ std::vector<std::size_t> envelope_of_triangles(const LinearMesh& m) {
       if (!cdt.is_constrained(t, i)) continue;
       for (cdt::ConstraintOwner o : cdt.owners(t, i)) {
         if (o >= kBoxOwner) continue;
-        const auto& d = m.elements[o / 4].tri->domain;
+        const auto& d = corners_of(o / 4);
         const int l = static_cast<int>(o % 4);
-        const int side = orient2d(d[l], d[(l + 1) % 3], cdt.point(v[i]));
-        if (side != 0 && side == orient2d(d[l], d[(l + 1) % 3], d[(l + 2) % 3])) {
+        const int side = cdt::kernel_orient(d[l], d[(l + 1) % 3], cdt.kernel_point(v[i]));
+        if (side != 0 && side == cdt::kernel_orient(d[l], d[(l + 1) % 3], d[(l + 2) % 3])) {
           env[t.value] = o / 4;
           q.push_back(t);
           break;
