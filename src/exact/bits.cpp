@@ -138,6 +138,10 @@ CommonDenominator common_denominator_of(const std::vector<const Rational*>& valu
   c.num.resize(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) {
     const __mpz_struct* d = mpq_denref(values[i]->backend().data());
+    if (mpz_cmp(d, c.den.backend().data()) == 0) {  // the usual case: one denominator throughout
+      mpz_set(c.num[i].backend().data(), mpq_numref(values[i]->backend().data()));
+      continue;
+    }
     mpz_divexact(c.num[i].backend().data(), c.den.backend().data(), d);
     mpz_mul(c.num[i].backend().data(), c.num[i].backend().data(), mpq_numref(values[i]->backend().data()));
   }
@@ -153,16 +157,18 @@ void assign_weighted_sum(Integer& out, const Integer (&w)[3], const Integer& a, 
 
 long floor_log2(const Rational& x) {
   if (x.sign() <= 0) throw std::invalid_argument("floor_log2: argument must be positive");
-  const Integer p = numerator_of(x), q = denominator_of(x);
-  const long e0 = static_cast<long>(bit_length(p)) - static_cast<long>(bit_length(q));
-  // x lies in (2^(e0-1), 2^(e0+1)), so the answer is e0 or e0 - 1.
-  Integer lhs = p, rhs = q;
+  const __mpz_struct* p = mpq_numref(x.backend().data());
+  const __mpz_struct* q = mpq_denref(x.backend().data());
+  const long e0 = static_cast<long>(mpz_sizeinbase(p, 2)) - static_cast<long>(mpz_sizeinbase(q, 2));
+  // x lies in (2^(e0-1), 2^(e0+1)), so the answer is e0 or e0 - 1: compare p with q 2^e0,
+  // the shifted side in a scratch integer (no copies)
+  thread_local Integer shifted;
   if (e0 >= 0) {
-    mpz_mul_2exp(rhs.backend().data(), rhs.backend().data(), static_cast<unsigned long>(e0));
-  } else {
-    mpz_mul_2exp(lhs.backend().data(), lhs.backend().data(), static_cast<unsigned long>(-e0));
+    mpz_mul_2exp(shifted.backend().data(), q, static_cast<unsigned long>(e0));
+    return mpz_cmp(p, shifted.backend().data()) >= 0 ? e0 : e0 - 1;
   }
-  return lhs >= rhs ? e0 : e0 - 1;
+  mpz_mul_2exp(shifted.backend().data(), p, static_cast<unsigned long>(-e0));
+  return mpz_cmp(shifted.backend().data(), q) >= 0 ? e0 : e0 - 1;
 }
 
 Integer integer_product_difference(const Rational& p, const Rational& q, const Rational& r, const Rational& s) {
