@@ -401,4 +401,22 @@ TEST_CASE("corner angles: exact cotangents of the control legs") {
     }
     CHECK(smallest_corner_angle_cot(r) == (all ? worst : std::nullopt));
   }
+  // Straight triangles, short (the fixed-width route) and with 140-bit coordinates (beyond
+  // it: the Integer route): the largest cot of the three corners, nullopt when clockwise.
+  for (int k = 0; k < 200; ++k) {
+    const Integer wide = k % 2 == 0 ? Integer(1) : Integer(1) << 140;
+    const auto coordinate = [&] {
+      return Rational(Integer(static_cast<long>(rng() % 2001) - 1000) * wide, static_cast<long>(rng() % 64) + 1);
+    };
+    const Point2 a(coordinate(), coordinate()), b(coordinate(), coordinate()), c(coordinate(), coordinate());
+    const Rational area = cross(b - a, c - a);
+    CAPTURE(k);
+    if (area <= 0) {
+      CHECK_FALSE(smallest_corner_angle_cot(a, b, c).has_value());
+      continue;
+    }
+    const Rational cots[3] = {dot(b - a, c - a) / area, dot(c - b, a - b) / area, dot(a - c, b - c) / area};
+    CHECK(*smallest_corner_angle_cot(a, b, c) == std::max({cots[0], cots[1], cots[2]}));
+    CHECK(*smallest_corner_angle_cot(linear_triangle(a, b, c, 2)) == std::max({cots[0], cots[1], cots[2]}));
+  }
 }

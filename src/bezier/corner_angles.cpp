@@ -3,6 +3,8 @@
 
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/exact/bits.hpp"
+#include "certmesh/exact/fixed_int.hpp"
+#include "certmesh/geom/integer_predicates.hpp"
 
 namespace certmesh {
 
@@ -65,6 +67,50 @@ std::optional<Rational> smallest_of(const CornerCots& cots) {
   return Rational(worst->dot, worst->cross);
 }
 
+// The same on fixed-width integers when a corner's coordinates align within 125 bits (the
+// usual dyadic mesh points): legs below 2^126, dot and cross below 2^253 in four limbs, the
+// comparison products in eight; no allocation before the one quotient. nullopt when some
+// corner does not fit (the Integer route above then decides).
+struct FixedCornerCot {
+  FixedInt<4> dot, cross;
+  bool valid = false;  // cross > 0
+};
+
+std::optional<FixedCornerCot> fixed_corner_cot(const std::array<const Rational*, 6>& vpq) {
+  using namespace integer_predicates_detail;
+  std::array<FixedInt<2>, 6> c;
+  if (int bits = 0; !align_to_fixed(vpq, fixed_tier_max_bits<2>, c, bits)) return std::nullopt;
+  const SignedMagnitude<2> ax = diff(c[2], c[0]), ay = diff(c[3], c[1]);
+  const SignedMagnitude<2> bx = diff(c[4], c[0]), by = diff(c[5], c[1]);
+  FixedCornerCot out{dot(ax, ay, bx, by), cross(ax, ay, bx, by)};
+  out.valid = sign_of(out.cross) > 0;
+  return out;
+}
+
+// smallest_of for fixed corners; the outer nullopt: a corner did not fit.
+std::optional<std::optional<Rational>> fixed_smallest(const std::array<std::array<const Point2*, 3>, 3>& corners) {
+  std::array<FixedCornerCot, 3> cots;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Point2 &v = *corners[k][0], &p = *corners[k][1], &q = *corners[k][2];
+    const std::optional<FixedCornerCot> c = fixed_corner_cot({&v.x, &v.y, &p.x, &p.y, &q.x, &q.y});
+    if (!c) return std::nullopt;
+    cots[k] = *c;
+  }
+  const FixedCornerCot* worst = nullptr;
+  for (const FixedCornerCot& c : cots) {
+    if (!c.valid) return std::optional<Rational>{};
+    if (!worst || compare(mul(c.dot, worst->cross), mul(worst->dot, c.cross)) > 0) worst = &c;
+  }
+  return std::optional<Rational>{Rational(to_integer(worst->dot), to_integer(worst->cross))};
+}
+
+// The (corner, towards the next corner, towards the previous one) control points of t.
+std::array<std::array<const Point2*, 3>, 3> corner_legs(const BezierTriangle& t) {
+  const int n = t.degree;
+  const auto at = [&](int i, int j) { return &t.at(i, j, n - i - j); };
+  return {{{at(n, 0), at(n - 1, 1), at(n - 1, 0)}, {at(0, n), at(0, n - 1), at(1, n - 1)}, {at(0, 0), at(1, 0), at(0, 1)}}};
+}
+
 }  // namespace
 
 std::array<std::optional<Rational>, 3> corner_angle_cots(const BezierTriangle& t) {
@@ -75,9 +121,15 @@ std::array<std::optional<Rational>, 3> corner_angle_cots(const BezierTriangle& t
   return out;
 }
 
-std::optional<Rational> smallest_corner_angle_cot(const BezierTriangle& t) { return smallest_of(scaled_corner_cots(t)); }
+std::optional<Rational> smallest_corner_angle_cot(const BezierTriangle& t) {
+  require_triangle_net(t, "corner_angle_cots");
+  if (t.degree >= 1)
+    if (const auto fixed = fixed_smallest(corner_legs(t))) return *fixed;
+  return smallest_of(scaled_corner_cots(t));
+}
 
 std::optional<Rational> smallest_corner_angle_cot(const Point2& a, const Point2& b, const Point2& c) {
+  if (const auto fixed = fixed_smallest({{{&a, &b, &c}, {&b, &c, &a}, {&c, &a, &b}}})) return *fixed;
   return smallest_of(scaled_corner_cots(a, b, c));
 }
 
