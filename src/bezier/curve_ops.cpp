@@ -147,6 +147,7 @@ BezierCurve hodograph(const BezierCurve& c) {
 
 Point2 derivative_at(const BezierCurve& c, const Rational& t) {
   require_poles(c, 2, "derivative_at");
+  if (c.poles.size() == 2) return c.poles[1] - c.poles[0];  // a segment: constant
   return evaluate_on_integers(c, t, true);
 }
 
