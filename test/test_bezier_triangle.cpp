@@ -9,6 +9,7 @@
 #include "certmesh/bezier/triangle_ops.hpp"
 #include "certmesh/bezier/triangle_product.hpp"
 #include "certmesh/bezier/triangle_subdivision.hpp"
+#include "certmesh/geom/predicates.hpp"
 
 #include "triangle_test_random.hpp"
 
@@ -271,6 +272,26 @@ TEST_CASE("det J and Q coefficients equal the pointwise values of the map's deri
   for (const Rational& v : lin.q.net)
     CHECK(2 * v == squared_distance(a, b) + squared_distance(b, c) + squared_distance(c, a));
   CHECK_THROWS_AS(jacobian_polynomials(BezierTriangle{0, {Point2()}}), InputError);
+}
+
+TEST_CASE("the identity restricted to a sub-triangle is its linear triangle (step 4's shortcut)") {
+  // is_identity_on warps: subdividing at the barycentrics of p gives exactly the net
+  // linear_triangle(p) gives, point for point in storage order
+  Rng rng(1717);
+  for (int n = 1; n <= 5; ++n) {
+    const Point2 a = rng.point();
+    Point2 b = rng.point(), c = rng.point();
+    if (orient2d(a, b, c) < 0) std::swap(b, c);
+    REQUIRE(orient2d(a, b, c) > 0);
+    const std::array<Point2, 3> domain{a, b, c};
+    const BezierTriangle id = linear_triangle(a, b, c, n);
+    REQUIRE(is_identity_on(id, domain));
+    // three points inside: convex combinations with positive weights
+    const auto inside = [&](long i, long j, long k) { return (Rational(i) * a + Rational(j) * b + Rational(k) * c) / Rational(i + j + k); };
+    const std::array<Point2, 3> p{inside(3, 1, 1), inside(1, 4, 2), inside(2, 1, 5)};
+    const std::array<Bary, 3> corners{barycentric_of(p[0], domain), barycentric_of(p[1], domain), barycentric_of(p[2], domain)};
+    CHECK(subtriangle(id, corners).net == linear_triangle(p[0], p[1], p[2], n).net);
+  }
 }
 
 TEST_CASE("cotan weights: known degree-3 answer, rational, sum 1, reproduce affine maps, symmetric") {

@@ -248,6 +248,11 @@ TEST_CASE("floor, ceil and dyadic rounding are exact and nearest") {
     CHECK(abs(x - (y + step)) >= err);
     CHECK(abs(x - (y - step)) >= err);
     if (2 * err == step) CHECK(numerator_of(k) % 2 == 0);
+    const Integer fl = floor_times_power_of_two(x, m), ce = ceil_times_power_of_two(x, m);
+    CHECK(Rational(fl) <= x * two_to(m));
+    CHECK(x * two_to(m) < Rational(fl + 1));
+    CHECK(Rational(ce) >= x * two_to(m));
+    CHECK(x * two_to(m) > Rational(ce - 1));
     const Rational lo = floor_to_dyadic(x, m), hi = ceil_to_dyadic(x, m);
     CHECK(is_integer(lo / step));
     CHECK(is_integer(hi / step));

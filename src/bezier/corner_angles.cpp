@@ -69,39 +69,38 @@ std::optional<Rational> smallest_of(const CornerCots& cots) {
 
 // The same on fixed-width integers when a corner's coordinates align within 125 bits (the
 // usual dyadic mesh points): legs below 2^126, dot and cross below 2^253 in four limbs, the
-// comparison products in eight; no allocation before the one quotient. nullopt when some
-// corner does not fit (the Integer route above then decides).
+// comparison products in eight; no allocation before the one quotient. Where a corner does
+// not align (aligned() false), the Integer route above decides.
 struct FixedCornerCot {
   FixedInt<4> dot, cross;
   bool valid = false;  // cross > 0
 };
+using Aligned = std::array<FixedInt<2>, 6>;
 
-std::optional<FixedCornerCot> fixed_corner_cot(const std::array<const Rational*, 6>& vpq) {
+// One corner of aligned coordinates c (x then y of v, p, q at offsets iv, ip, iq).
+FixedCornerCot fixed_corner_cot(const Aligned& c, std::size_t iv, std::size_t ip, std::size_t iq) {
   using namespace integer_predicates_detail;
-  std::array<FixedInt<2>, 6> c;
-  if (int bits = 0; !align_to_fixed(vpq, fixed_tier_max_bits<2>, c, bits)) return std::nullopt;
-  const SignedMagnitude<2> ax = diff(c[2], c[0]), ay = diff(c[3], c[1]);
-  const SignedMagnitude<2> bx = diff(c[4], c[0]), by = diff(c[5], c[1]);
+  const SignedMagnitude<2> ax = diff(c[ip], c[iv]), ay = diff(c[ip + 1], c[iv + 1]);
+  const SignedMagnitude<2> bx = diff(c[iq], c[iv]), by = diff(c[iq + 1], c[iv + 1]);
   FixedCornerCot out{dot(ax, ay, bx, by), cross(ax, ay, bx, by)};
   out.valid = sign_of(out.cross) > 0;
   return out;
 }
 
-// smallest_of for fixed corners; the outer nullopt: a corner did not fit.
-std::optional<std::optional<Rational>> fixed_smallest(const std::array<std::array<const Point2*, 3>, 3>& corners) {
-  std::array<FixedCornerCot, 3> cots;
-  for (std::size_t k = 0; k < 3; ++k) {
-    const Point2 &v = *corners[k][0], &p = *corners[k][1], &q = *corners[k][2];
-    const std::optional<FixedCornerCot> c = fixed_corner_cot({&v.x, &v.y, &p.x, &p.y, &q.x, &q.y});
-    if (!c) return std::nullopt;
-    cots[k] = *c;
-  }
+bool aligned(const std::array<const Point2*, 3>& pts, Aligned& c) {
+  int bits = 0;
+  return align_to_fixed({&pts[0]->x, &pts[0]->y, &pts[1]->x, &pts[1]->y, &pts[2]->x, &pts[2]->y},
+                        fixed_tier_max_bits<2>, c, bits);
+}
+
+// smallest_of for fixed corners.
+std::optional<Rational> fixed_smallest(const std::array<FixedCornerCot, 3>& cots) {
   const FixedCornerCot* worst = nullptr;
   for (const FixedCornerCot& c : cots) {
-    if (!c.valid) return std::optional<Rational>{};
+    if (!c.valid) return std::nullopt;
     if (!worst || compare(mul(c.dot, worst->cross), mul(worst->dot, c.cross)) > 0) worst = &c;
   }
-  return std::optional<Rational>{Rational(to_integer(worst->dot), to_integer(worst->cross))};
+  return Rational(to_integer(worst->dot), to_integer(worst->cross));
 }
 
 // The (corner, towards the next corner, towards the previous one) control points of t.
@@ -123,13 +122,25 @@ std::array<std::optional<Rational>, 3> corner_angle_cots(const BezierTriangle& t
 
 std::optional<Rational> smallest_corner_angle_cot(const BezierTriangle& t) {
   require_triangle_net(t, "corner_angle_cots");
-  if (t.degree >= 1)
-    if (const auto fixed = fixed_smallest(corner_legs(t))) return *fixed;
+  if (t.degree >= 1) {
+    // each corner over its own denominator (the cots are quotients: scales cancel)
+    std::array<FixedCornerCot, 3> cots;
+    bool fits = true;
+    const auto legs = corner_legs(t);
+    for (std::size_t k = 0; k < 3 && fits; ++k) {
+      Aligned c;
+      fits = aligned(legs[k], c);
+      if (fits) cots[k] = fixed_corner_cot(c, 0, 2, 4);
+    }
+    if (fits) return fixed_smallest(cots);
+  }
   return smallest_of(scaled_corner_cots(t));
 }
 
 std::optional<Rational> smallest_corner_angle_cot(const Point2& a, const Point2& b, const Point2& c) {
-  if (const auto fixed = fixed_smallest({{{&a, &b, &c}, {&b, &c, &a}, {&c, &a, &b}}})) return *fixed;
+  // the legs are the edges: one alignment of the three corners serves all of them
+  if (Aligned v; aligned({&a, &b, &c}, v))
+    return fixed_smallest({fixed_corner_cot(v, 0, 2, 4), fixed_corner_cot(v, 2, 4, 0), fixed_corner_cot(v, 4, 0, 2)});
   return smallest_of(scaled_corner_cots(a, b, c));
 }
 

@@ -127,7 +127,7 @@ bool is_identity_on(const BezierTriangle& t, const std::array<Point2, 3>& domain
   if (n < 1 || t.net.size() != triangle_net_size(n)) return false;
   const Point2 &a = domain[0], &b = domain[1], &c = domain[2];
   std::size_t g = 0;
-  // net order as in linear_triangle; a curved edge differs at its second control point
+  // net order as in linear_triangle; a curved edge usually differs early along edge 0
   for (int i = n; i >= 0; --i)
     for (int j = n - i; j >= 0; --j, ++g) {
       const int k = n - i - j;

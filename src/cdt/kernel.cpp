@@ -251,11 +251,11 @@ std::optional<LinearMipsParts> kernel_mips_parts(const KernelPoint& a, const Ker
 
 KernelAreaBound make_kernel_area_bound(const Rational& bound) {
   KernelAreaBound k;
-  k.value = bound;
-  k.fixed = bound.sign() > 0 && numerator_to_fixed(bound, k.num) && denominator_to_fixed(bound, k.den);
-  if (k.fixed) {
-    k.num_bits = bit_length(k.num);
-    k.den_bits = bit_length(k.den);
+  k.value_ = bound;
+  k.fixed_ = bound.sign() > 0 && numerator_to_fixed(bound, k.num_) && denominator_to_fixed(bound, k.den_);
+  if (k.fixed_) {
+    k.num_bits_ = bit_length(k.num_);
+    k.den_bits_ = bit_length(k.den_);
   }
   return k;
 }
@@ -269,11 +269,11 @@ int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const 
                               const KernelAreaBound& bound) {
   const KernelPoint* const pts[3] = {&a, &b, &c};
   Plan<3> pl;
-  if (!plan(pts, pl)) return sign_of(cross(b.p - a.p, c.p - a.p) - bound.value);
+  if (!plan(pts, pl)) return sign_of(cross(b.p - a.p, c.p - a.p) - bound.value_);
   // twice the area = d / (O 2^E)^2 with d the aligned determinant: compare d * den with
   // num * O^2 * 2^(2E) (bound = num / den > 0 in two limbs each, the refinement's case) in
   // 2C + 2 limbs, when the shifted right side fits there (|d den| < 2^(128C+127) always).
-  if (bound.fixed) {
+  if (bound.fixed_) {
     const int c = dispatch(pl.tier, [&](auto tier) {
       constexpr int C = decltype(tier)::value;
       constexpr int W = 2 * C + 2;
@@ -284,13 +284,13 @@ int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const 
       if (pl.O == 1) {
         // Bit lengths first: 2^(ld + lden - 2) <= d den < 2^(ld + lden) against
         // 2^(lnum + 2E - 1) <= num 2^(2E) < 2^(lnum + 2E) decide most triangles.
-        const int lhs_bits = bit_length(d) + bound.den_bits, rhs_bits = bound.num_bits + 2 * pl.E;
+        const int lhs_bits = bit_length(d) + bound.den_bits_, rhs_bits = bound.num_bits_ + 2 * pl.E;
         if (lhs_bits < rhs_bits) return -1;
         if (lhs_bits - 2 >= rhs_bits) return 1;
       }
-      const FixedInt<4> r = pl.O == 1 ? resized<4>(bound.num) : mul(bound.num, mul(FixedInt<1>{{pl.O}}, FixedInt<1>{{pl.O}}));
+      const FixedInt<4> r = pl.O == 1 ? resized<4>(bound.num_) : mul(bound.num_, mul(FixedInt<1>{{pl.O}}, FixedInt<1>{{pl.O}}));
       if (bit_length(r) + 2 * pl.E > 64 * W - 2) return 2;  // GMP below
-      const FixedInt<W> lhs = mul(d, bound.den);
+      const FixedInt<W> lhs = mul(d, bound.den_);
       return compare(lhs, shifted_left(resized<W>(r), 2 * pl.E));
     });
     if (c != 2) return c;
@@ -301,8 +301,8 @@ int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const 
     load(pl, pts, x, y);
     return to_integer(twice_area_fixed(x[0], y[0], x[1], y[1], x[2], y[2]));
   });
-  Integer lhs = d * denominator_of(bound.value);
-  Integer rhs = numerator_of(bound.value) * Integer(pl.O) * Integer(pl.O);
+  Integer lhs = d * denominator_of(bound.value_);
+  Integer rhs = numerator_of(bound.value_) * Integer(pl.O) * Integer(pl.O);
   rhs <<= static_cast<unsigned>(2 * pl.E);
   return lhs < rhs ? -1 : (lhs > rhs ? 1 : 0);
 }

@@ -122,9 +122,10 @@ WarpCheck check_warp(const EnvelopeTriangle& t, const QualityParams& params, con
       return {false, WarpCheck::Mips};
     return {true, WarpCheck::None};
   }
-  // The identity (a straight piece's envelope) has scaled Jacobian 1 and MIPS 2, the least
-  // MIPS there is (geom/mips.hpp), everywhere: nothing to subdivide.
-  if (is_identity_on(t.warp, t.domain) && params.rho <= 1 && (!mips_limit || *mips_limit >= 2))
+  // The identity (a straight piece's envelope) on a CCW domain has scaled Jacobian 1 and
+  // MIPS 2, the least MIPS there is (geom/mips.hpp), everywhere: nothing to subdivide.
+  if (is_identity_on(t.warp, t.domain) && orient2d(t.domain[0], t.domain[1], t.domain[2]) > 0 && params.rho <= 1 &&
+      (!mips_limit || *mips_limit >= 2))
     return {true, WarpCheck::None};
   if (scaled_jacobian_at_least(t.warp, params.rho, limits).answer != Certainty::Holds)
     return {false, WarpCheck::ScaledJacobian};

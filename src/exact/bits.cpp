@@ -60,26 +60,33 @@ Rational round_to_dyadic(const Rational& x, long m) {
 namespace {
 
 // floor (or with `up` the ceiling) of x 2^m, on the numerator and denominator: no Rational
-// product and no gcd before the rounding discards them.
+// product and no gcd before the rounding discards them. The shifted side goes to a scratch
+// integer (it keeps its largest allocation per thread).
 Integer rounded_times_power_of_two(const Rational& x, long m, bool up) {
   const __mpz_struct* n = mpq_numref(x.backend().data());
   const __mpz_struct* d = mpq_denref(x.backend().data());
-  Integer shifted, q;
+  thread_local Integer shifted;
+  Integer q;
+  const auto divide = up ? mpz_cdiv_q : mpz_fdiv_q;
   if (m >= 0) {
     mpz_mul_2exp(shifted.backend().data(), n, static_cast<mp_bitcnt_t>(m));
-    (up ? mpz_cdiv_q : mpz_fdiv_q)(q.backend().data(), shifted.backend().data(), d);
+    divide(q.backend().data(), shifted.backend().data(), d);
   } else {
     mpz_mul_2exp(shifted.backend().data(), d, static_cast<mp_bitcnt_t>(-m));
-    (up ? mpz_cdiv_q : mpz_fdiv_q)(q.backend().data(), n, shifted.backend().data());
+    divide(q.backend().data(), n, shifted.backend().data());
   }
   return q;
 }
 
 }  // namespace
 
-Rational floor_to_dyadic(const Rational& x, long m) { return dyadic_rational(rounded_times_power_of_two(x, m, false), m); }
+Integer floor_times_power_of_two(const Rational& x, long m) { return rounded_times_power_of_two(x, m, false); }
 
-Rational ceil_to_dyadic(const Rational& x, long m) { return dyadic_rational(rounded_times_power_of_two(x, m, true), m); }
+Integer ceil_times_power_of_two(const Rational& x, long m) { return rounded_times_power_of_two(x, m, true); }
+
+Rational floor_to_dyadic(const Rational& x, long m) { return dyadic_rational(floor_times_power_of_two(x, m), m); }
+
+Rational ceil_to_dyadic(const Rational& x, long m) { return dyadic_rational(ceil_times_power_of_two(x, m), m); }
 
 namespace {
 

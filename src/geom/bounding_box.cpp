@@ -54,24 +54,6 @@ struct GridFrame {
   int unit = 0;    // the unit is 2^unit, unit <= finest
 };
 
-// floor(x / 2^e) on the numerator and denominator alone: dividing the Rational would
-// canonicalize (a gcd) only for the floor to discard it.
-Integer floor_over_power_of_two(const Rational& x, long e) {
-  // the shifted side in a scratch integer, the other read in place (no copies)
-  const __mpz_struct* n = mpq_numref(x.backend().data());
-  const __mpz_struct* d = mpq_denref(x.backend().data());
-  thread_local Integer shifted;
-  Integer q;
-  if (e >= 0) {
-    mpz_mul_2exp(shifted.backend().data(), d, static_cast<mp_bitcnt_t>(e));
-    mpz_fdiv_q(q.backend().data(), n, shifted.backend().data());
-  } else {
-    mpz_mul_2exp(shifted.backend().data(), n, static_cast<mp_bitcnt_t>(-e));
-    mpz_fdiv_q(q.backend().data(), shifted.backend().data(), d);
-  }
-  return q;
-}
-
 GridFrame grid_frame(const std::vector<BoundingBox>& boxes) {
   const std::size_t n = boxes.size();
   GridFrame f;
@@ -86,8 +68,8 @@ GridFrame grid_frame(const std::vector<BoundingBox>& boxes) {
   std::size_t widest = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const BoundingBox& b = boxes[i];
-    units[i] = {floor_over_power_of_two(b.lo.x, f.unit), floor_over_power_of_two(b.lo.y, f.unit),
-                floor_over_power_of_two(b.hi.x, f.unit), floor_over_power_of_two(b.hi.y, f.unit)};
+    units[i] = {floor_times_power_of_two(b.lo.x, -f.unit), floor_times_power_of_two(b.lo.y, -f.unit),
+                floor_times_power_of_two(b.hi.x, -f.unit), floor_times_power_of_two(b.hi.y, -f.unit)};
     for (const Integer& u : units[i]) widest = std::max(widest, bit_length(u));
   }
   const int excess = std::max(0, static_cast<int>(widest) - 60);

@@ -173,7 +173,7 @@ class TriangleWarper {
     const EnvelopeElement& e = m_.elements[t.envelope];
     if (identity_[t.envelope]) {
       // the restriction of the identity: the net the subdivision would give, without it
-      w.bez = linear_triangle(p[0], p[1], p[2], net_.order);
+      w.bez = linear_triangle(p[0], p[1], p[2], e.tri->warp.degree);
     } else {
       const auto& d = e.tri->domain;
       const std::array<Bary, 3> corners{barycentric_of(p[0], d), barycentric_of(p[1], d), barycentric_of(p[2], d)};

@@ -77,12 +77,22 @@ bool kernel_all_angles_at_least(const KernelPoint& a, const KernelPoint& b, cons
 int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
                               const Rational& bound);
 // The same with the bound prepared once (the refinement compares every triangle with one
-// bound): its numerator and denominator in two limbs when it is positive and they fit.
-struct KernelAreaBound {
-  Rational value;
-  bool fixed = false;
-  FixedInt<2> num{}, den{};
-  int num_bits = 0, den_bits = 0;
+// bound): its numerator and denominator in two limbs when it is positive and they fit. Made
+// only by make_kernel_area_bound, so the cached forms always belong to the value.
+class KernelAreaBound {
+ public:
+  KernelAreaBound() = default;
+  const Rational& value() const { return value_; }
+
+ private:
+  Rational value_;
+  bool fixed_ = false;
+  FixedInt<2> num_{}, den_{};
+  int num_bits_ = 0, den_bits_ = 0;
+
+  friend KernelAreaBound make_kernel_area_bound(const Rational& bound);
+  friend int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,
+                                       const KernelAreaBound& bound);
 };
 KernelAreaBound make_kernel_area_bound(const Rational& bound);
 int kernel_compare_twice_area(const KernelPoint& a, const KernelPoint& b, const KernelPoint& c,

@@ -38,6 +38,9 @@ Integer round_half_even_quotient(const Integer& num, const Integer& den);
 
 // Nearest point of 2^-m Z, ties to even multiples.
 Rational round_to_dyadic(const Rational& x, long m);
+// floor(x 2^m) and ceil(x 2^m) for any integer m, from the numerator and denominator.
+Integer floor_times_power_of_two(const Rational& x, long m);
+Integer ceil_times_power_of_two(const Rational& x, long m);
 // Directed versions, for rational substitutes on a known safe side (DESIGN.md):
 // the largest grid point <= x and the smallest grid point >= x.
 Rational floor_to_dyadic(const Rational& x, long m);
