@@ -49,36 +49,39 @@ Integer round_half_even_quotient(const Integer& num, const Integer& den) {
   return q;
 }
 
-Rational round_to_dyadic(const Rational& x, long m) {
-  // x 2^m as numerator / denominator, one rounded division (no Rational product, no gcd)
-  Integer num = numerator_of(x), den = denominator_of(x);
-  if (m >= 0) mpz_mul_2exp(num.backend().data(), num.backend().data(), static_cast<mp_bitcnt_t>(m));
-  else mpz_mul_2exp(den.backend().data(), den.backend().data(), static_cast<mp_bitcnt_t>(-m));
-  return dyadic_rational(round_half_even_quotient(num, den), m);
-}
-
 namespace {
 
-// floor (or with `up` the ceiling) of x 2^m, on the numerator and denominator: no Rational
-// product and no gcd before the rounding discards them. The shifted side goes to a scratch
-// integer (it keeps its largest allocation per thread).
-Integer rounded_times_power_of_two(const Rational& x, long m, bool up) {
+// x 2^m as the unreduced fraction num / den (den > 0): the numerator or the denominator
+// shifted, into the caller's integers (no Rational product, no gcd before a rounding).
+void times_power_of_two_parts(const Rational& x, long m, Integer& num, Integer& den) {
   const __mpz_struct* n = mpq_numref(x.backend().data());
   const __mpz_struct* d = mpq_denref(x.backend().data());
-  thread_local Integer shifted;
-  Integer q;
-  const auto divide = up ? mpz_cdiv_q : mpz_fdiv_q;
   if (m >= 0) {
-    mpz_mul_2exp(shifted.backend().data(), n, static_cast<mp_bitcnt_t>(m));
-    divide(q.backend().data(), shifted.backend().data(), d);
+    mpz_mul_2exp(num.backend().data(), n, static_cast<mp_bitcnt_t>(m));
+    mpz_set(den.backend().data(), d);
   } else {
-    mpz_mul_2exp(shifted.backend().data(), d, static_cast<mp_bitcnt_t>(-m));
-    divide(q.backend().data(), n, shifted.backend().data());
+    mpz_set(num.backend().data(), n);
+    mpz_mul_2exp(den.backend().data(), d, static_cast<mp_bitcnt_t>(-m));
   }
+}
+
+// floor (or with `up` the ceiling) of x 2^m; the parts go to scratch integers (they keep
+// their largest allocation per thread).
+Integer rounded_times_power_of_two(const Rational& x, long m, bool up) {
+  thread_local Integer num, den;
+  times_power_of_two_parts(x, m, num, den);
+  Integer q;
+  (up ? mpz_cdiv_q : mpz_fdiv_q)(q.backend().data(), num.backend().data(), den.backend().data());
   return q;
 }
 
 }  // namespace
+
+Rational round_to_dyadic(const Rational& x, long m) {
+  Integer num, den;
+  times_power_of_two_parts(x, m, num, den);
+  return dyadic_rational(round_half_even_quotient(num, den), m);
+}
 
 Integer floor_times_power_of_two(const Rational& x, long m) { return rounded_times_power_of_two(x, m, false); }
 
